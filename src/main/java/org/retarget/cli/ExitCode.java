@@ -1,0 +1,37 @@
+package org.retarget.cli;
+
+/** The process exit codes, listed in {@code --help}. */
+public enum ExitCode {
+    OK(0, "success"),
+    FAILED(1, "internal error (a bug: please report it with --verbose output)"),
+    USAGE(2, "bad command line: unknown option, bad value, missing argument"),
+    BAD_INPUT(3, "an input file is not valid BVH (the message names file and line)"),
+    IO_ERROR(4, "a file could not be read or written"),
+    SOME_FAILED(5, "batch: some files failed, the others were written");
+
+    private final int code;
+    private final String meaning;
+
+    ExitCode(int code, String meaning) {
+        this.code = code;
+        this.meaning = meaning;
+    }
+
+    public int code() {
+        return code;
+    }
+
+    public String meaning() {
+        return meaning;
+    }
+
+    /** The list for {@code --help}: one line per code. */
+    static String[] helpLines() {
+        ExitCode[] all = values();
+        String[] lines = new String[all.length];
+        for (int i = 0; i < all.length; i++) {
+            lines[i] = all[i].code + ":" + all[i].meaning;
+        }
+        return lines;
+    }
+}

@@ -1,0 +1,2 @@
+/** Pictures: heat maps, stick-figure renders and animated previews; the only place with AWT and charts. */
+package org.retarget.analysis.plot;

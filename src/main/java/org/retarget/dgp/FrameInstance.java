@@ -1,0 +1,28 @@
+package org.retarget.dgp;
+
+/**
+ * The distance terms of one frame t of the dynDGP (Section IV), in parallel primitive arrays:
+ * <pre>
+ *   σ_t(θ) = Σ_e π_e (‖x_a(θ) − x_b(θ)‖ − δ_e)²  +  Σ_k w_k (‖x_{u_k}(θ) − y_k‖ − d_k)²
+ * </pre>
+ * Intra-frame pairs {@code (pairA[e], pairB[e])} with target {@code pairTarget[e]} (δ) and priority
+ * {@code pairPriority[e]} (π); inter-frame anchors: vertex {@code anchorVertex[k]} pulled toward
+ * distance {@code anchorTarget[k]} from the fixed point {@code anchorPosition[3k..3k+3)} (the
+ * already solved position at t−1 for the paper's inter-frame distance, or a predicted target
+ * position with distance 0), weight {@code anchorPriority[k]}.
+ *
+ * <p>The arrays are not copied: whoever builds an instance hands them over and must not change
+ * them afterwards; {@code pairA} and {@code pairB} may be shared by all frames of one build.
+ */
+public record FrameInstance(
+        int[] pairA, int[] pairB, double[] pairTarget, double[] pairPriority,
+        int[] anchorVertex, double[] anchorPosition, double[] anchorTarget, double[] anchorPriority) {
+
+    public int pairCount() {
+        return pairA.length;
+    }
+
+    public int anchorCount() {
+        return anchorVertex.length;
+    }
+}

@@ -1,0 +1,311 @@
+package org.retarget.dgp;
+
+import java.util.Arrays;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The dynDGP instance of Section IV between a source morphology χ and a target χ̂ of the same
+ * anatomy, handed out one frame at a time so that memory does not grow with pairs × frames.
+ *
+ * <p>Vertices are all joints and End Sites. For every pair {u, v} in one tree with τ_uv > 0 (pairs
+ * joined only by zero-length OFFSETs are skipped: their source distance is 0 on every frame and the
+ * ratio below is undefined):
+ * <ul>
+ * <li>the intra-frame target (the δ function of Section IV for q = t, read as the normalised
+ *     distance of the paper's refs [3], [17]; the printed τ̂_uv·‖…‖ has units of length²)
+ *     <pre>  δ_uv^t = (τ̂_uv / τ_uv) · ‖x_u^t − x_v^t‖,</pre>
+ *     which is exactly the new bone length for a bone;</li>
+ * <li>the priority (the π function of Section IV)
+ *     <pre>  π = 1 if u = p(v) or v = p(u) or I(u, v, t) &lt; Δ,  otherwise (P_max − |P_uv| + 2) / P_max,</pre>
+ *     with |P_uv| the path's vertex count and P_max the diameter of G in edges (the paper says
+ *     "of the graph H", a typo), so priorities run from 1 down to 1/P_max;</li>
+ * <li>the interaction distance (ref. [15]; its formula is not in the paper) — the distance at
+ *     closest approach if the current relative motion continues — {@link #interactionDistance}.</li>
+ * </ul>
+ * and, from frame 2 on, one inter-frame term of priority 1 per vertex whose position depends on the
+ * angles (τ_{root,u} > 0), in the form chosen by {@link InterFrame}.
+ *
+ * <p>Positions passed in are world positions, three per vertex, as
+ * {@link org.retarget.skeleton.ForwardKinematics#positions()} gives them. Immutable; the frame
+ * methods allocate the arrays of the instance they return.
+ */
+public final class DynDgp {
+    private final Skeleton source;
+    private final Skeleton target;
+    private final TreePaths paths;
+    private final double delta;
+    private final InterFrame interFrame;
+    private final double horizonFrames;
+    private final int diameterEdges;
+    /** Kept pairs (τ > 0): vertices, shared by every frame's instance; never changed. */
+    private final int[] pairA;
+    private final int[] pairB;
+    private final double[] ratio;
+    private final double[] basePriority;
+    private final boolean[] bone;
+    /** Vertices with an inter-frame term, their tree root and lever ratio; arrays shared, never changed. */
+    private final int[] anchorVertex;
+    private final int[] anchorRoot;
+    private final double[] leverRatio;
+    private final double[] anchorPriority;
+    private final double[] zeroTargets;
+
+    private DynDgp(Skeleton source, Skeleton target, double delta, InterFrame interFrame, double horizonFrames) {
+        if (!source.sameTopology(target)) {
+            throw new IllegalArgumentException("source and target skeletons differ in joints or channels");
+        }
+        if (!(delta >= 0)) {
+            throw new IllegalArgumentException("delta must be >= 0, was " + delta);
+        }
+        if (!(horizonFrames > 0)) {
+            throw new IllegalArgumentException("interaction horizon must be > 0 frames, was " + horizonFrames);
+        }
+        this.source = source;
+        this.target = target;
+        this.paths = TreePaths.of(source);
+        this.delta = delta;
+        this.interFrame = interFrame;
+        this.horizonFrames = horizonFrames;
+        this.diameterEdges = paths.diameterEdges();
+        double[] lengths = TreePaths.boneLengths(source);
+        double[] targetLengths = TreePaths.boneLengths(target);
+        int m = paths.pairCount();
+        int[] a = new int[m];
+        int[] b = new int[m];
+        double[] r = new double[m];
+        double[] prio = new double[m];
+        boolean[] isBone = new boolean[m];
+        int kept = 0;
+        for (int e = 0; e < m; e++) {
+            double tau = paths.weight(e, lengths);
+            if (!(tau > 0)) {
+                continue;
+            }
+            a[kept] = paths.a(e);
+            b[kept] = paths.b(e);
+            r[kept] = paths.weight(e, targetLengths) / tau;
+            isBone[kept] = paths.isBone(e);
+            prio[kept] = isBone[kept] ? 1.0 : pathPriority(paths.pathVertexCount(e), diameterEdges);
+            kept++;
+        }
+        this.pairA = Arrays.copyOf(a, kept);
+        this.pairB = Arrays.copyOf(b, kept);
+        this.ratio = Arrays.copyOf(r, kept);
+        this.basePriority = Arrays.copyOf(prio, kept);
+        this.bone = Arrays.copyOf(isBone, kept);
+
+        int n = source.vertexCount();
+        int[] root = new int[n];
+        double[] rootDistance = new double[n];
+        double[] rootDistanceTarget = new double[n];
+        for (int v = 0; v < n; v++) {
+            int p = source.parent(v);
+            root[v] = p < 0 ? v : root[p];
+            rootDistance[v] = p < 0 ? 0 : rootDistance[p] + lengths[v];
+            rootDistanceTarget[v] = p < 0 ? 0 : rootDistanceTarget[p] + targetLengths[v];
+        }
+        int[] av = new int[n];
+        int[] ar = new int[n];
+        double[] lever = new double[n];
+        int anchors = 0;
+        for (int v = 0; v < n; v++) {
+            if (rootDistance[v] > 0) {
+                av[anchors] = v;
+                ar[anchors] = root[v];
+                lever[anchors] = rootDistanceTarget[v] / rootDistance[v];
+                anchors++;
+            }
+        }
+        this.anchorVertex = Arrays.copyOf(av, anchors);
+        this.anchorRoot = Arrays.copyOf(ar, anchors);
+        this.leverRatio = Arrays.copyOf(lever, anchors);
+        this.anchorPriority = new double[anchors];
+        Arrays.fill(anchorPriority, 1.0);
+        this.zeroTargets = new double[anchors];
+    }
+
+    /**
+     * The instance from {@code source} to {@code target} (same topology).
+     *
+     * @param delta the interaction threshold Δ in file units (METHOD.md: 0.1 × height by default)
+     * @param interFrame the form of the inter-frame terms
+     * @param horizonFrames the interaction distance looks at most this many frames ahead
+     *     ({@code Double.POSITIVE_INFINITY}: the closest approach however far ahead)
+     */
+    public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame,
+            double horizonFrames) {
+        return new DynDgp(source, target, delta, interFrame, horizonFrames);
+    }
+
+    /** {@link #of(Skeleton, Skeleton, double, InterFrame, double)} with an unbounded horizon. */
+    public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame) {
+        return new DynDgp(source, target, delta, interFrame, Double.POSITIVE_INFINITY);
+    }
+
+    /** The path priority (P_max − |P| + 2) / P_max of Section IV; 1 for a bone (|P| = 2). */
+    public static double pathPriority(int pathVertexCount, int diameterEdges) {
+        return diameterEdges == 0 ? 1.0 : (diameterEdges - pathVertexCount + 2) / (double) diameterEdges;
+    }
+
+    /**
+     * The interaction distance I(u, v, t): with r = x_u^t − x_v^t and
+     * w = (x_u^t − x_u^{t−1}) − (x_v^t − x_v^{t−1}) the relative motion over the last frame,
+     * <pre>  s* = min(H, max(0, −⟨r, w⟩ / ‖w‖²))  (0 when w = 0),   I = ‖r + s*·w‖,</pre>
+     * the distance at closest approach within H frames if the relative motion continues.
+     * Symmetric in u and v, never above the current distance, 0 on a collision course.
+     */
+    public static double interactionDistance(double rx, double ry, double rz, double wx, double wy, double wz,
+            double horizonFrames) {
+        double ww = wx * wx + wy * wy + wz * wz;
+        double s = 0;
+        if (ww > 0) {
+            s = Math.min(horizonFrames, Math.max(0, -(rx * wx + ry * wy + rz * wz) / ww));
+        }
+        double x = rx + s * wx;
+        double y = ry + s * wy;
+        double z = rz + s * wz;
+        return Math.sqrt(x * x + y * y + z * z);
+    }
+
+    public Skeleton source() {
+        return source;
+    }
+
+    public Skeleton target() {
+        return target;
+    }
+
+    public TreePaths paths() {
+        return paths;
+    }
+
+    /** Δ in file units. */
+    public double delta() {
+        return delta;
+    }
+
+    public InterFrame interFrame() {
+        return interFrame;
+    }
+
+    /** P_max, the diameter of G in edges. */
+    public int diameterEdges() {
+        return diameterEdges;
+    }
+
+    /** Number of intra-frame pairs (τ > 0) per frame. */
+    public int pairCount() {
+        return pairA.length;
+    }
+
+    /** Number of inter-frame terms per frame from the second on. */
+    public int anchorCount() {
+        return anchorVertex.length;
+    }
+
+    /** τ̂_uv / τ_uv of intra-frame pair {@code e}. */
+    public double pathRatio(int e) {
+        return ratio[e];
+    }
+
+    /** The lever-arm ratio τ̂_{root,u} / τ_{root,u} of inter-frame term {@code k}. */
+    public double leverRatio(int k) {
+        return leverRatio[k];
+    }
+
+    /**
+     * The terms of the first frame: intra-frame pairs only, with I computed for w = 0 (I equals the
+     * current distance).
+     *
+     * @param x the source positions of the frame
+     */
+    public FrameInstance firstFrame(double[] x) {
+        return intraFrame(x, x, new int[0], new double[0], new double[0], new double[0]);
+    }
+
+    /**
+     * The terms of frame t ≥ 2.
+     *
+     * @param xPrevious the source positions at t − 1
+     * @param x the source positions at t
+     * @param solvedPrevious the already solved target positions x̂^{t−1}, fixed
+     * @param targetRoots target positions at t of which only the roots' entries are read (the roots
+     *     do not move with the angles; e.g. the angle-transfer positions of frame t)
+     */
+    public FrameInstance nextFrame(double[] xPrevious, double[] x, double[] solvedPrevious, double[] targetRoots) {
+        int k = anchorVertex.length;
+        double[] position = new double[3 * k];
+        double[] distance = interFrame == InterFrame.POSITION ? zeroTargets : new double[k];
+        for (int i = 0; i < k; i++) {
+            int u = 3 * anchorVertex[i];
+            int r = 3 * anchorRoot[i];
+            double lever = leverRatio[i];
+            double sq = 0;
+            double sourceSq = 0;
+            for (int c = 0; c < 3; c++) {
+                double rootShift = targetRoots[r + c] - solvedPrevious[r + c];
+                double relative = (x[u + c] - x[r + c]) - (xPrevious[u + c] - xPrevious[r + c]);
+                double step = rootShift + lever * relative;
+                double sourceStep = x[u + c] - xPrevious[u + c];
+                sq += step * step;
+                sourceSq += sourceStep * sourceStep;
+                position[3 * i + c] = solvedPrevious[u + c] + (interFrame == InterFrame.POSITION ? step : 0);
+            }
+            if (interFrame == InterFrame.DISTANCE) {
+                distance[i] = Math.sqrt(sq);
+            } else if (interFrame == InterFrame.DISTANCE_UNSCALED) {
+                distance[i] = Math.sqrt(sourceSq);
+            }
+        }
+        return intraFrame(xPrevious, x, anchorVertex, position, distance, anchorPriority);
+    }
+
+    private FrameInstance intraFrame(double[] xPrevious, double[] x, int[] av, double[] ap, double[] ad,
+            double[] aw) {
+        int m = pairA.length;
+        double[] targets = new double[m];
+        double[] priorities = new double[m];
+        for (int e = 0; e < m; e++) {
+            int u = 3 * pairA[e];
+            int v = 3 * pairB[e];
+            double rx = x[u] - x[v];
+            double ry = x[u + 1] - x[v + 1];
+            double rz = x[u + 2] - x[v + 2];
+            targets[e] = ratio[e] * Math.sqrt(rx * rx + ry * ry + rz * rz);
+            if (bone[e]) {
+                priorities[e] = 1.0;
+                continue;
+            }
+            double wx = rx - (xPrevious[u] - xPrevious[v]);
+            double wy = ry - (xPrevious[u + 1] - xPrevious[v + 1]);
+            double wz = rz - (xPrevious[u + 2] - xPrevious[v + 2]);
+            double interaction = interactionDistance(rx, ry, rz, wx, wy, wz, horizonFrames);
+            priorities[e] = interaction < delta ? 1.0 : basePriority[e];
+        }
+        return new FrameInstance(pairA, pairB, targets, priorities, av, ap, ad, aw);
+    }
+
+    /**
+     * The scale-free residual of the intra-frame terms of {@code terms} at positions {@code y}:
+     * sqrt(Σ π (d − δ)² / Σ π δ²) with d = ‖y_a − y_b‖ (METHOD.md §3).
+     */
+    public static double relativeResidual(FrameInstance terms, double[] y) {
+        double num = 0;
+        double den = 0;
+        int[] a = terms.pairA();
+        int[] b = terms.pairB();
+        double[] target = terms.pairTarget();
+        double[] prio = terms.pairPriority();
+        for (int e = 0; e < a.length; e++) {
+            int u = 3 * a[e];
+            int v = 3 * b[e];
+            double dx = y[u] - y[v];
+            double dy = y[u + 1] - y[v + 1];
+            double dz = y[u + 2] - y[v + 2];
+            double diff = Math.sqrt(dx * dx + dy * dy + dz * dz) - target[e];
+            num += prio[e] * diff * diff;
+            den += prio[e] * target[e] * target[e];
+        }
+        return den > 0 ? Math.sqrt(num / den) : 0;
+    }
+}

@@ -1,0 +1,242 @@
+package org.retarget.solve;
+
+import java.util.Arrays;
+
+/**
+ * The non-monotone spectral projected gradient method SPG2 of Birgin, Martínez and Raydan (SIAM J.
+ * Optim. 10(4) 2000, Algorithm 2.2; ACM TOMS 27(3) 2001, Algorithm 813), minimising a smooth
+ * {@link Objective} over a closed convex set given by its {@link Projection}:
+ * <pre>
+ *   d_k = P(x_k − λ_k g_k) − x_k                         (spectral projected gradient direction)
+ *   accept x_k + α d_k when  f(x_k + α d_k) ≤ f_ref + γ α ⟨g_k, d_k⟩
+ *     GLL:          f_ref = max(f_k, …, f_{k−M+1})
+ *     Zhang–Hager:  f_ref = C_k,  C_{k+1} = (η Q_k C_k + f_{k+1}) / Q_{k+1},  Q_{k+1} = η Q_k + 1
+ *   backtrack (GLL): α ← α/2 if α ≤ σ1, else α_q = −⟨g,d⟩ α² / (2 (f(x+αd) − f − α⟨g,d⟩)),
+ *                    replaced by α/2 when outside [σ1, σ2 α];   (Zhang–Hager: α ← α/2)
+ *   λ_{k+1} = ⟨s,s⟩/⟨s,y⟩ clamped to [λmin, λmax] (λmax when ⟨s,y⟩ ≤ 0), s = x_{k+1} − x_k, y = g_{k+1} − g_k
+ *   λ_0 = 1/‖P(x_0 − g_0) − x_0‖∞ (clamped), or a step carried over from a previous solve.
+ * </pre>
+ * Stops on {@code ‖P(x − g) − x‖∞ ≤ ε}, on a small relative decrease of the best value over the
+ * last M iterations (if enabled), on the iteration limit or on the evaluation limit, whichever comes
+ * first, and returns the best point among all evaluated ones (a non-monotone method may end above
+ * it). A trial point whose value is NaN or infinite is rejected by the line search.
+ *
+ * <p>The objective is evaluated with its gradient at every trial point ({@link Objective} has one
+ * method); every call counts as one evaluation. The solver keeps its work arrays between calls (no
+ * allocation inside the iteration loop) and is therefore not thread-safe: use one per thread.
+ */
+public final class SpgSolver {
+    private final SpgOptions options;
+    private int dimension = -1;
+    private double[] x;
+    private double[] g;
+    private double[] xTrial;
+    private double[] gTrial;
+    private double[] d;
+    private double[] best;
+    private final double[] lastValues;
+    private final double[] bestHistory;
+
+    public SpgSolver(SpgOptions options) {
+        this.options = options;
+        this.lastValues = new double[options.memory()];
+        this.bestHistory = new double[options.memory() + 1];
+    }
+
+    public SpgOptions options() {
+        return options;
+    }
+
+    /**
+     * Minimises {@code f} over the set of {@code p}, starting from the projection of {@code x0}
+     * (which is not changed).
+     *
+     * @param initialSpectralStep NaN for the paper's start λ0 = 1/‖P(x0 − g0) − x0‖∞ (TOMS 813), or a
+     *     positive number (e.g. {@link SpgResult#lastSpectralStep()} of the previous frame) to carry
+     *     λ over; clamped to [λmin, λmax]
+     * @throws IllegalStateException if f(x0) is not finite
+     */
+    public SpgResult minimize(Objective f, Projection p, double[] x0, double initialSpectralStep) {
+        if (!Double.isNaN(initialSpectralStep) && !(initialSpectralStep > 0)) {
+            throw new IllegalArgumentException("initialSpectralStep must be NaN or > 0, was "
+                    + initialSpectralStep);
+        }
+        allocate(x0.length);
+        final int n = x0.length;
+        final int memory = options.memory();
+        final double eps = options.projectedGradientTolerance();
+        final double relTol = options.relativeDecreaseTolerance();
+        final int maxIterations = options.maxIterations();
+        final int maxEvaluations = options.maxEvaluations();
+        final double gamma = options.gamma();
+        final double sigma1 = options.sigma1();
+        final double sigma2 = options.sigma2();
+        final double lambdaMin = options.lambdaMin();
+        final double lambdaMax = options.lambdaMax();
+        final double eta = options.zhangHagerEta();
+        final boolean gll = options.rule() == NonMonotoneRule.GLL;
+
+        double[] xk = this.x;
+        double[] gk = this.g;
+        double[] xt = this.xTrial;
+        double[] gt = this.gTrial;
+        final double[] dk = this.d;
+        final double[] xBest = this.best;
+
+        System.arraycopy(x0, 0, xk, 0, n);
+        p.project(xk);
+        double fk = f.valueAndGradient(xk, gk);
+        int evaluations = 1;
+        if (!Double.isFinite(fk)) {
+            throw new IllegalStateException("the objective is not finite at the start point: " + fk);
+        }
+        double fBest = fk;
+        System.arraycopy(xk, 0, xBest, 0, n);
+        double pg = projectedGradientNorm(p, xk, gk, dk, n);
+
+        double lambda;
+        if (Double.isNaN(initialSpectralStep)) {
+            lambda = pg > 0 ? clamp(1 / pg, lambdaMin, lambdaMax) : lambdaMax;
+        } else {
+            lambda = clamp(initialSpectralStep, lambdaMin, lambdaMax);
+        }
+
+        Arrays.fill(lastValues, Double.NEGATIVE_INFINITY);
+        lastValues[0] = fk;
+        double zhC = fk;
+        double zhQ = 1;
+        bestHistory[0] = fBest;
+
+        int iterations = 0;
+        StopReason reason;
+        outer:
+        while (true) {
+            if (pg <= eps) {
+                reason = StopReason.PROJECTED_GRADIENT;
+                break;
+            }
+            if (iterations >= maxIterations) {
+                reason = StopReason.MAX_ITERATIONS;
+                break;
+            }
+            if (evaluations >= maxEvaluations) {
+                reason = StopReason.MAX_EVALUATIONS;
+                break;
+            }
+            // d = P(x − λg) − x and ⟨g, d⟩
+            for (int i = 0; i < n; i++) {
+                dk[i] = xk[i] - lambda * gk[i];
+            }
+            p.project(dk);
+            double gtd = 0;
+            for (int i = 0; i < n; i++) {
+                double di = dk[i] - xk[i];
+                dk[i] = di;
+                gtd += gk[i] * di;
+            }
+            double fRef;
+            if (gll) {
+                fRef = lastValues[0];
+                for (int i = 1; i < memory; i++) {
+                    fRef = Math.max(fRef, lastValues[i]);
+                }
+            } else {
+                fRef = zhC;
+            }
+            // non-monotone line search
+            double alpha = 1;
+            double ft;
+            while (true) {
+                for (int i = 0; i < n; i++) {
+                    xt[i] = xk[i] + alpha * dk[i];
+                }
+                ft = f.valueAndGradient(xt, gt);
+                evaluations++;
+                if (ft < fBest) {
+                    fBest = ft;
+                    System.arraycopy(xt, 0, xBest, 0, n);
+                }
+                if (ft <= fRef + gamma * alpha * gtd) {
+                    break;
+                }
+                if (evaluations >= maxEvaluations) {
+                    reason = StopReason.MAX_EVALUATIONS;
+                    break outer;
+                }
+                if (!gll || alpha <= sigma1) {
+                    alpha *= 0.5;
+                } else {
+                    double quadratic = -gtd * alpha * alpha / (2 * (ft - fk - alpha * gtd));
+                    alpha = quadratic >= sigma1 && quadratic <= sigma2 * alpha ? quadratic : 0.5 * alpha;
+                }
+            }
+            iterations++;
+            // spectral step from s = x_{k+1} − x_k, y = g_{k+1} − g_k
+            double sts = 0;
+            double sty = 0;
+            for (int i = 0; i < n; i++) {
+                double s = xt[i] - xk[i];
+                double y = gt[i] - gk[i];
+                sts += s * s;
+                sty += s * y;
+            }
+            double[] swap = xk;
+            xk = xt;
+            xt = swap;
+            swap = gk;
+            gk = gt;
+            gt = swap;
+            fk = ft;
+            lambda = sty <= 0 ? lambdaMax : clamp(sts / sty, lambdaMin, lambdaMax);
+            if (gll) {
+                lastValues[iterations % memory] = fk;
+            } else {
+                double q = eta * zhQ + 1;
+                zhC = (eta * zhQ * zhC + fk) / q;
+                zhQ = q;
+            }
+            pg = projectedGradientNorm(p, xk, gk, dk, n);
+            bestHistory[iterations % (memory + 1)] = fBest;
+            if (relTol > 0 && iterations >= memory && pg > eps) {
+                double old = bestHistory[(iterations - memory) % (memory + 1)];
+                if (old - fBest <= relTol * Math.abs(old)) {
+                    reason = StopReason.RELATIVE_DECREASE;
+                    break;
+                }
+            }
+        }
+        return new SpgResult(Arrays.copyOf(xBest, n), fBest, iterations, evaluations, reason, lambda);
+    }
+
+    /** ‖P(x − g) − x‖∞, using {@code work} as scratch. */
+    private static double projectedGradientNorm(Projection p, double[] x, double[] g, double[] work, int n) {
+        for (int i = 0; i < n; i++) {
+            work[i] = x[i] - g[i];
+        }
+        p.project(work);
+        double norm = 0;
+        for (int i = 0; i < n; i++) {
+            double v = Math.abs(work[i] - x[i]);
+            if (!(v <= norm)) {
+                norm = v;
+            }
+        }
+        return norm;
+    }
+
+    private static double clamp(double v, double lo, double hi) {
+        return Math.max(lo, Math.min(hi, v));
+    }
+
+    private void allocate(int n) {
+        if (n != dimension) {
+            dimension = n;
+            x = new double[n];
+            g = new double[n];
+            xTrial = new double[n];
+            gTrial = new double[n];
+            d = new double[n];
+            best = new double[n];
+        }
+    }
+}

@@ -1,0 +1,16 @@
+package org.retarget.solve;
+
+/** Why {@link SpgSolver#minimize} returned. */
+public enum StopReason {
+    /** {@code ‖P(x − ∇f(x)) − x‖∞ ≤ projectedGradientTolerance}: a first-order stationary point. */
+    PROJECTED_GRADIENT,
+    /**
+     * The best value seen fell by less than {@code relativeDecreaseTolerance · |f_best(k − M)|} over
+     * the last M iterations.
+     */
+    RELATIVE_DECREASE,
+    /** {@code maxIterations} iterations were done. */
+    MAX_ITERATIONS,
+    /** {@code maxEvaluations} evaluations of the objective were spent. */
+    MAX_EVALUATIONS
+}

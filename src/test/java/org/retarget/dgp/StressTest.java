@@ -1,0 +1,251 @@
+package org.retarget.dgp;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Random;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+class StressTest {
+    private static final Path DATA = Path.of("../shared/data/bvh");
+
+    static Stream<String> realFiles() {
+        return Stream.of("cmu/01_01.bvh", "cmu/variants/131_01_max.bvh", "other/misc/walk-cycle.bvh",
+                "other/bvhio/bvhio_file2_jointRoot_6ch.bvh",
+                "edge/channel_count/kevinxie_sample_del_1_joint2channels.bvh");
+    }
+
+    private static Motion read(String relative) {
+        Path file = DATA.resolve(relative);
+        Assumptions.assumeTrue(Files.isRegularFile(file), "shared data absent: " + file.toAbsolutePath());
+        return BvhReader.read(file).motion();
+    }
+
+    /** A chain of joints, each with the three rotation channels in {@code order}, and an End Site. */
+    static Skeleton chain(String order, int joints, Random random) {
+        Skeleton.Builder b = Skeleton.builder();
+        List<Channel> rootChannels = new java.util.ArrayList<>(List.of(Channel.X_POSITION, Channel.Y_POSITION,
+                Channel.Z_POSITION));
+        rootChannels.addAll(channels(order));
+        int parent = b.addJoint("root", -1, 0, 0, 0, rootChannels);
+        for (int j = 1; j < joints; j++) {
+            parent = b.addJoint("j" + j, parent, random.nextGaussian(), random.nextGaussian(),
+                    random.nextGaussian(), channels(order));
+        }
+        b.addEndSite(parent, random.nextGaussian(), random.nextGaussian(), random.nextGaussian());
+        // a side branch off the root, to have a vertex with two children
+        int side = b.addJoint("side", 0, 1, 0.5, -0.3, channels(order));
+        b.addEndSite(side, 0.2, 1.1, 0.4);
+        return b.build();
+    }
+
+    private static List<Channel> channels(String order) {
+        List<Channel> list = new java.util.ArrayList<>();
+        for (char c : order.toCharArray()) {
+            list.add(Channel.fromBvhName(c + "rotation"));
+        }
+        return list;
+    }
+
+    /**
+     * Random terms: {@code pairs} random vertex pairs (a ≠ b) with targets the current distance
+     * times a random factor and random priorities, and anchors on random vertices, half with target
+     * 0 (target positions) and half with a positive target distance.
+     */
+    static FrameInstance randomTerms(int vertices, double[] x, int pairs, int anchors, double scale, Random random) {
+        int[] a = new int[pairs];
+        int[] b = new int[pairs];
+        double[] delta = new double[pairs];
+        double[] pi = new double[pairs];
+        for (int e = 0; e < pairs; e++) {
+            a[e] = random.nextInt(vertices);
+            do {
+                b[e] = random.nextInt(vertices);
+            } while (b[e] == a[e]);
+            double d = Math.sqrt(dist2(x, a[e], b[e]));
+            delta[e] = d * (0.5 + random.nextDouble());
+            pi[e] = 0.1 + random.nextDouble();
+        }
+        int[] u = new int[anchors];
+        double[] y = new double[3 * anchors];
+        double[] target = new double[anchors];
+        double[] w = new double[anchors];
+        for (int k = 0; k < anchors; k++) {
+            u[k] = random.nextInt(vertices);
+            for (int c = 0; c < 3; c++) {
+                y[3 * k + c] = x[3 * u[k] + c] + 0.2 * scale * random.nextGaussian();
+            }
+            target[k] = k % 2 == 0 ? 0 : 0.1 * scale * random.nextDouble();
+            w[k] = 1;
+        }
+        return new FrameInstance(a, b, delta, pi, u, y, target, w);
+    }
+
+    private static double dist2(double[] x, int a, int b) {
+        double s = 0;
+        for (int c = 0; c < 3; c++) {
+            double r = x[3 * a + c] - x[3 * b + c];
+            s += r * r;
+        }
+        return s;
+    }
+
+    /** max_k |g_k − fd_k| / max(‖g‖∞, tiny), with central differences of step h. */
+    private static double gradientError(Stress stress, double[] theta, double h) {
+        int n = theta.length;
+        double[] g = new double[n];
+        stress.valueAndGradient(theta, g);
+        double[] scratch = new double[n];
+        double worst = 0;
+        double norm = 0;
+        for (int k = 0; k < n; k++) {
+            double[] t = theta.clone();
+            t[k] = theta[k] + h;
+            double plus = stress.valueAndGradient(t, scratch);
+            t[k] = theta[k] - h;
+            double minus = stress.valueAndGradient(t, scratch);
+            double fd = (plus - minus) / (2 * h);
+            worst = Math.max(worst, Math.abs(fd - g[k]));
+            norm = Math.max(norm, Math.abs(g[k]));
+        }
+        assertTrue(norm > 0, "a zero gradient shows nothing");
+        return worst / norm;
+    }
+
+    private static void checkGradient(Skeleton target, double[] row, long seed) {
+        Random random = new Random(seed);
+        ForwardKinematics fk = new ForwardKinematics(target).compute(row);
+        double scale = Math.max(target.height(), 1e-3);
+        FrameInstance terms = randomTerms(target.vertexCount(), fk.positions().clone(), 200, 12, scale, random);
+        Stress stress = new Stress(target);
+        stress.setFrame(terms, row);
+        double[] theta = stress.variablesOf(row, new double[stress.variableCount()]);
+        for (int k = 0; k < theta.length; k++) {
+            theta[k] += 0.3 * random.nextGaussian();
+        }
+        double error = gradientError(stress, theta, 1e-6);
+        assertTrue(error < 1e-6, "relative gradient error " + error);
+    }
+
+    @ParameterizedTest
+    @MethodSource("realFiles")
+    void gradientMatchesCentralDifferencesOnRealSkeletons(String file) {
+        Motion motion = read(file);
+        Skeleton s = motion.skeleton();
+        // the target: every offset scaled differently, as a morphology change would
+        double[] offsets = s.offsets();
+        Random random = new Random(3);
+        for (int i = 0; i < offsets.length; i++) {
+            offsets[i] *= 0.6 + 0.8 * random.nextDouble();
+        }
+        Skeleton target = s.withOffsets(offsets);
+        for (int frame : new int[] {0, motion.frameCount() / 2, motion.frameCount() - 1}) {
+            checkGradient(target, motion.frame(frame), 11 + frame);
+        }
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"})
+    void gradientMatchesCentralDifferencesInEveryRotationOrder(String order) {
+        Random random = new Random(order.hashCode());
+        Skeleton s = chain(order, 6, random);
+        for (int trial = 0; trial < 5; trial++) {
+            double[] row = new double[s.channelCount()];
+            for (int i = 0; i < row.length; i++) {
+                row[i] = random.nextGaussian() * (i < 3 ? 5 : 1);
+            }
+            checkGradient(s, row, 100 * trial + order.hashCode());
+        }
+    }
+
+    /** A joint with rotation channels interleaved with position channels, and one with none. */
+    @Test
+    void gradientWithInterleavedAndMissingChannels() {
+        Skeleton.Builder b = Skeleton.builder();
+        int root = b.addJoint("root", -1, 1, 2, 3, List.of(Channel.Y_ROTATION, Channel.X_POSITION,
+                Channel.Z_ROTATION, Channel.Z_POSITION));
+        int j1 = b.addJoint("j1", root, 0, 1, 0, List.of());
+        int j2 = b.addJoint("j2", j1, 0.5, 1, 0, List.of(Channel.X_ROTATION, Channel.Y_POSITION, Channel.Y_ROTATION));
+        b.addEndSite(j2, 0, 1, 0.3);
+        int j3 = b.addJoint("j3", root, -1, 0, 0.2, List.of(Channel.Z_ROTATION));
+        b.addEndSite(j3, -1, 0, 0);
+        Skeleton s = b.build();
+        Random random = new Random(5);
+        double[] row = new double[s.channelCount()];
+        for (int i = 0; i < row.length; i++) {
+            row[i] = random.nextGaussian();
+        }
+        checkGradient(s, row, 5);
+        assertArrayEquals(new int[] {0, 2, 4, 6, 7}, new Stress(s).variableColumns());
+    }
+
+    /** Positions of Stress's fused FK equal ForwardKinematics, and δ = actual distances give 0. */
+    @ParameterizedTest
+    @MethodSource("realFiles")
+    void zeroAtTheSourceAnglesWithExactTargets(String file) {
+        Motion motion = read(file);
+        Skeleton s = motion.skeleton();
+        int n = s.vertexCount();
+        double[] row = motion.frame(motion.frameCount() / 3);
+        double[] x = new ForwardKinematics(s).compute(row).positions().clone();
+        Random random = new Random(9);
+        FrameInstance random0 = randomTerms(n, x, 300, 10, s.height(), random);
+        double[] delta = random0.pairTarget().clone();
+        for (int e = 0; e < delta.length; e++) {
+            delta[e] = Math.sqrt(dist2(x, random0.pairA()[e], random0.pairB()[e]));
+        }
+        double[] y = random0.anchorPosition().clone();
+        for (int k = 0; k < random0.anchorCount(); k++) {
+            System.arraycopy(x, 3 * random0.anchorVertex()[k], y, 3 * k, 3);
+        }
+        FrameInstance exact = new FrameInstance(random0.pairA(), random0.pairB(), delta, random0.pairPriority(),
+                random0.anchorVertex(), y, new double[random0.anchorCount()], random0.anchorPriority());
+        Stress stress = new Stress(s);
+        stress.setFrame(exact, row);
+        double[] theta = stress.variablesOf(row, new double[stress.variableCount()]);
+        double[] g = new double[theta.length];
+        double value = stress.valueAndGradient(theta, g);
+        double h = s.height();
+        assertArrayEquals(x, stress.positions(), 1e-12 * h);
+        assertEquals(0, value, 1e-20 * h * h * 300);
+        for (double gk : g) {
+            assertEquals(0, gk, 1e-9 * h * h);
+        }
+        assertEquals(0, stress.relativeResidual(theta), 1e-9);
+        // and a perturbed posture has a positive stress and residual
+        theta[theta.length - 1] += 0.5;
+        assertTrue(stress.valueAndGradient(theta, g) > 0);
+        assertTrue(stress.relativeResidual(theta) > 0);
+    }
+
+    @Test
+    void relativeResidualByHand() {
+        Skeleton.Builder b = Skeleton.builder();
+        int root = b.addJoint("root", -1, 0, 0, 0, List.of(Channel.Z_ROTATION));
+        b.addEndSite(root, 1, 0, 0);
+        Skeleton s = b.build();
+        // pair (0,1) at distance 1 with target 2, π = 0.5; anchor at vertex 1 toward (1, 0, 3), target 0, w = 2
+        FrameInstance terms = new FrameInstance(new int[] {0}, new int[] {1}, new double[] {2}, new double[] {0.5},
+                new int[] {1}, new double[] {1, 0, 3}, new double[] {0}, new double[] {2});
+        Stress stress = new Stress(s);
+        stress.setFrame(terms, new double[] {0});
+        double[] g = new double[1];
+        assertEquals(0.5 * 1 + 2 * 9, stress.valueAndGradient(new double[] {0}, g), 1e-12);
+        // numerator 0.5·1 + 2·9, denominator 0.5·4
+        assertEquals(Math.sqrt(18.5 / 2), stress.relativeResidual(new double[] {0}), 1e-12);
+    }
+}

@@ -287,11 +287,16 @@ public final class DynDgp {
 
     /**
      * The scale-free residual of the intra-frame terms of {@code terms} at positions {@code y}:
-     * sqrt(Σ π (d − δ)² / Σ π δ²) with d = ‖y_a − y_b‖ (METHOD.md §3).
+     * sqrt(Σ π (d − δ)² / Σ π δ²) with d = ‖y_a − y_b‖ (METHOD.md §3); 0 when there are no targets.
      */
     public static double relativeResidual(FrameInstance terms, double[] y) {
-        double num = 0;
-        double den = 0;
+        double den = weightedTargetSquares(terms);
+        return den > 0 ? Math.sqrt(weightedSquaredErrors(terms, y) / den) : 0;
+    }
+
+    /** Σ π (d − δ)² over the intra-frame pairs of {@code terms} at positions {@code y}. */
+    public static double weightedSquaredErrors(FrameInstance terms, double[] y) {
+        double sum = 0;
         int[] a = terms.pairA();
         int[] b = terms.pairB();
         double[] target = terms.pairTarget();
@@ -303,9 +308,19 @@ public final class DynDgp {
             double dy = y[u + 1] - y[v + 1];
             double dz = y[u + 2] - y[v + 2];
             double diff = Math.sqrt(dx * dx + dy * dy + dz * dz) - target[e];
-            num += prio[e] * diff * diff;
-            den += prio[e] * target[e] * target[e];
+            sum += prio[e] * diff * diff;
         }
-        return den > 0 ? Math.sqrt(num / den) : 0;
+        return sum;
+    }
+
+    /** Σ π δ² over the intra-frame pairs of {@code terms}. */
+    public static double weightedTargetSquares(FrameInstance terms) {
+        double sum = 0;
+        double[] target = terms.pairTarget();
+        double[] prio = terms.pairPriority();
+        for (int e = 0; e < target.length; e++) {
+            sum += prio[e] * target[e] * target[e];
+        }
+        return sum;
     }
 }

@@ -1,0 +1,97 @@
+package org.retarget.pipeline;
+
+import org.retarget.dgp.InterFrame;
+import org.retarget.solve.SpgOptions;
+
+/**
+ * Settings of {@link DistanceRetargeting}.
+ *
+ * @param deltaHeightFraction the interaction threshold Δ as a fraction of the source skeleton's
+ *     height (used when {@code deltaUnits} is NaN)
+ * @param deltaUnits Δ in file units, or NaN for {@code deltaHeightFraction × height}
+ * @param interactionHorizonFrames how far ahead the interaction distance looks, in frames
+ *     ({@code Double.POSITIVE_INFINITY}: unbounded)
+ * @param interFrame the form of the inter-frame terms
+ * @param warmStart where frame t ≥ 2 starts
+ * @param carrySpectralStep whether the spectral step λ of frame t − 1 starts frame t (otherwise λ0
+ *     of SPG2 every frame)
+ * @param steps K ≥ 1 chained stages with linearly interpolated bone lengths
+ * @param spg the solver settings (tolerances, limits, non-monotone rule)
+ */
+public record DgpSettings(double deltaHeightFraction, double deltaUnits, double interactionHorizonFrames,
+        InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, int steps, SpgOptions spg) {
+
+    /** Default relative-decrease tolerance over the last M = 10 iterations (chosen from the measured curve). */
+    public static final double DEFAULT_RELATIVE_TOLERANCE = 1e-3;
+    /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
+    public static final double DEFAULT_GRADIENT_TOLERANCE = 1e-8;
+    /** Default iteration limit per frame and stage. */
+    public static final int DEFAULT_MAX_ITERATIONS = 200;
+    /** Default evaluation limit per frame and stage. */
+    public static final int DEFAULT_MAX_EVALUATIONS = 400;
+
+    public DgpSettings {
+        if (steps < 1) {
+            throw new IllegalArgumentException("--steps must be >= 1, was " + steps);
+        }
+        if (Double.isNaN(deltaUnits) && !(deltaHeightFraction >= 0)) {
+            throw new IllegalArgumentException("delta fraction must be >= 0, was " + deltaHeightFraction);
+        }
+        if (!Double.isNaN(deltaUnits) && !(deltaUnits >= 0)) {
+            throw new IllegalArgumentException("--delta must be >= 0, was " + deltaUnits);
+        }
+        if (!(interactionHorizonFrames > 0)) {
+            throw new IllegalArgumentException("interaction horizon must be > 0 frames, was "
+                    + interactionHorizonFrames);
+        }
+    }
+
+    /** The defaults: Δ = 0.1 × height, target positions, predicted warm start, λ carried, one stage. */
+    public static DgpSettings defaults() {
+        return new DgpSettings(0.1, Double.NaN, Double.POSITIVE_INFINITY, InterFrame.POSITION,
+                WarmStart.PREDICTED, true, 1,
+                SpgOptions.defaults().withRelativeDecreaseTolerance(DEFAULT_RELATIVE_TOLERANCE)
+                        .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
+                        .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS));
+    }
+
+    /** Δ in file units for a source skeleton of this height. */
+    public double delta(double height) {
+        return Double.isNaN(deltaUnits) ? deltaHeightFraction * height : deltaUnits;
+    }
+
+    public DgpSettings withDeltaUnits(double units) {
+        return new DgpSettings(deltaHeightFraction, units, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, steps, spg);
+    }
+
+    public DgpSettings withInterFrame(InterFrame f) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
+                carrySpectralStep, steps, spg);
+    }
+
+    public DgpSettings withWarmStart(WarmStart w) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
+                carrySpectralStep, steps, spg);
+    }
+
+    public DgpSettings withCarrySpectralStep(boolean carry) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carry, steps, spg);
+    }
+
+    public DgpSettings withSteps(int k) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, k, spg);
+    }
+
+    public DgpSettings withInteractionHorizon(double frames) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
+                carrySpectralStep, steps, spg);
+    }
+
+    public DgpSettings withSpg(SpgOptions options) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, steps, options);
+    }
+}

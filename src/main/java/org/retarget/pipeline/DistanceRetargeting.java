@@ -1,0 +1,303 @@
+package org.retarget.pipeline;
+
+import java.util.function.BiFunction;
+import java.util.function.IntConsumer;
+import org.retarget.dgp.DynDgp;
+import org.retarget.dgp.FrameInstance;
+import org.retarget.dgp.Stress;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+import org.retarget.solve.BoxProjection;
+import org.retarget.solve.Objective;
+import org.retarget.solve.SpgResult;
+import org.retarget.solve.SpgSolver;
+
+/**
+ * Distance-based retargeting (Section IV), frame by frame: for every frame t the stress σ_t of the
+ * {@link DynDgp} instance is minimised over the frame's rotation channels on the target skeleton by
+ * non-monotone SPG ({@link SpgSolver}), in the box [θ0 − π, θ0 + π] around the start θ0, where
+ * <ul>
+ * <li>frame 1 starts from the original angles (Section IV: "the very first frame");</li>
+ * <li>frame t starts from θ̂_{t−1} + (θ_t − θ_{t−1}) by default ({@link WarmStart#PREDICTED}), or from
+ *     θ̂_{t−1} as the paper says ({@link WarmStart#PLAIN});</li>
+ * <li>the spectral step λ of frame t − 1 starts frame t (unless switched off), and the relative
+ *     stop of {@link org.retarget.solve.SpgOptions} ends a frame once the stress stops falling —
+ *     an absolute tolerance is never met on this flat stress (METHOD.md §3).</li>
+ * </ul>
+ * Position channels are not variables: they come from the angle-transfer baseline (the {@code
+ * transfer} function given to {@link #of}), so the root translation is copied or scaled as the user
+ * chose, and the inter-frame terms use the same root motion.
+ *
+ * <p>With {@code steps = K > 1} the bone lengths go from the source's to the target's in K stages,
+ * L_i = L + (i/K)(L̂ − L) ({@link #intermediate}); stage i retargets stage i − 1's output, so δ, π and
+ * I are rebuilt from it.
+ *
+ * <p>Memory: the instance is built one frame at a time; beyond the motions themselves the run keeps
+ * a few numbers per frame ({@link FrameLog}). This is the one stateful place of the method.
+ */
+public final class DistanceRetargeting {
+    private final DgpSettings settings;
+    private final BiFunction<Motion, Skeleton, Motion> transfer;
+
+    private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
+        this.settings = settings;
+        this.transfer = transfer;
+    }
+
+    /**
+     * A retargeter.
+     *
+     * @param transfer angle transfer: the source's channel values on the target skeleton, with the
+     *     root translation copied or scaled (e.g. {@code AngleTransfer}); also used for every stage
+     */
+    public static DistanceRetargeting of(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
+        return new DistanceRetargeting(settings, transfer);
+    }
+
+    public DgpSettings settings() {
+        return settings;
+    }
+
+    /**
+     * The skeleton of stage {@code i} of {@code k} from {@code from} to {@code to} (same topology):
+     * every bone's length L + (i/k)(L̂ − L), its direction that of the linearly interpolated offset
+     * (for edits that only change lengths, the common direction). Stage k is {@code to} itself.
+     */
+    public static Skeleton intermediate(Skeleton from, Skeleton to, int i, int k) {
+        if (i == k) {
+            return to;
+        }
+        if (i == 0) {
+            return from;
+        }
+        double f = i / (double) k;
+        double[] a = from.offsets();
+        double[] b = to.offsets();
+        double[] o = new double[a.length];
+        for (int v = 0; v < from.vertexCount(); v++) {
+            double la = from.boneLength(v);
+            double lb = to.boneLength(v);
+            double length = la + f * (lb - la);
+            double dx = a[3 * v] + f * (b[3 * v] - a[3 * v]);
+            double dy = a[3 * v + 1] + f * (b[3 * v + 1] - a[3 * v + 1]);
+            double dz = a[3 * v + 2] + f * (b[3 * v + 2] - a[3 * v + 2]);
+            double norm = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            if (from.parent(v) < 0 || norm == 0) {
+                o[3 * v] = dx;
+                o[3 * v + 1] = dy;
+                o[3 * v + 2] = dz;
+            } else {
+                o[3 * v] = dx / norm * length;
+                o[3 * v + 1] = dy / norm * length;
+                o[3 * v + 2] = dz / norm * length;
+            }
+        }
+        return from.withOffsets(o);
+    }
+
+    /**
+     * Retargets {@code source} to {@code target} (same topology).
+     *
+     * @param progress called with the number of frame solves done so far (of frames × steps)
+     */
+    public DgpRun retarget(Motion source, Skeleton target, IntConsumer progress) {
+        int frames = source.frameCount();
+        int k = settings.steps();
+        double delta = settings.delta(source.skeleton().height());
+        FrameLog log = new FrameLog(frames);
+        long start = System.nanoTime();
+        Motion stageInput = source;
+        for (int i = 1; i <= k; i++) {
+            Skeleton stageTarget = intermediate(source.skeleton(), target, i, k);
+            stageInput = solveStage(stageInput, stageTarget, delta, log, progress, (i - 1) * frames);
+        }
+        double seconds = (System.nanoTime() - start) / 1e9;
+        Motion baseline = transfer.apply(source, target);
+        return new DgpRun(stageInput, baseline, log, measure(source, stageInput, baseline, delta, log, seconds));
+    }
+
+    private Motion solveStage(Motion source, Skeleton target, double delta, FrameLog log, IntConsumer progress,
+            int done) {
+        int frames = source.frameCount();
+        int channels = target.channelCount();
+        Motion base = transfer.apply(source, target);
+        DynDgp dgp = DynDgp.of(source.skeleton(), target, delta, settings.interFrame(),
+                settings.interactionHorizonFrames());
+        Stress stress = new Stress(target);
+        SpgSolver solver = new SpgSolver(settings.spg());
+        Objective objective = stress::valueAndGradient;
+        int[] columns = stress.variableColumns();
+        int n = columns.length;
+        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
+        ForwardKinematics targetFk = new ForwardKinematics(target);
+        double[] out = new double[frames * channels];
+        double[] sourceRow = new double[channels];
+        double[] previousSourceRow = new double[channels];
+        double[] baseRow = new double[channels];
+        double[] x = new double[3 * source.skeleton().vertexCount()];
+        double[] previousX = new double[x.length];
+        double[] solvedPrevious = new double[x.length];
+        double[] basePositions = new double[x.length];
+        double[] theta0 = new double[n];
+        double[] previousTheta = new double[n];
+        double[] lower = new double[n];
+        double[] upper = new double[n];
+        double lambda = Double.NaN;
+        for (int t = 0; t < frames; t++) {
+            source.copyFrame(t, sourceRow);
+            base.copyFrame(t, baseRow);
+            System.arraycopy(sourceFk.compute(sourceRow).positions(), 0, x, 0, x.length);
+            System.arraycopy(targetFk.compute(baseRow).positions(), 0, basePositions, 0, x.length);
+            FrameInstance terms;
+            if (t == 0) {
+                for (int j = 0; j < n; j++) {
+                    theta0[j] = baseRow[columns[j]];
+                }
+                terms = dgp.firstFrame(x);
+            } else {
+                for (int j = 0; j < n; j++) {
+                    double change = settings.warmStart() == WarmStart.PREDICTED
+                            ? wrap(sourceRow[columns[j]] - previousSourceRow[columns[j]]) : 0;
+                    theta0[j] = previousTheta[j] + change;
+                }
+                terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
+            }
+            for (int j = 0; j < n; j++) {
+                lower[j] = theta0[j] - Math.PI;
+                upper[j] = theta0[j] + Math.PI;
+            }
+            stress.setFrame(terms, baseRow);
+            SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
+                    settings.carrySpectralStep() ? lambda : Double.NaN);
+            if (settings.carrySpectralStep()) {
+                lambda = r.lastSpectralStep();
+            }
+            log.record(t, r.value(), r.iterations(), r.evaluations(), r.stopReason());
+            double[] theta = r.x();
+            for (int j = 0; j < n; j++) {
+                // the same rotation, written next to the source's angle (no drift by 2π)
+                double source0 = sourceRow[columns[j]];
+                previousTheta[j] = source0 + wrap(theta[j] - source0);
+                baseRow[columns[j]] = previousTheta[j];
+            }
+            System.arraycopy(baseRow, 0, out, t * channels, channels);
+            System.arraycopy(targetFk.compute(baseRow).positions(), 0, solvedPrevious, 0, x.length);
+            double[] swapX = previousX;
+            previousX = x;
+            x = swapX;
+            double[] swapRow = previousSourceRow;
+            previousSourceRow = sourceRow;
+            sourceRow = swapRow;
+            progress.accept(done + t + 1);
+        }
+        return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
+    }
+
+    /** {@code a} moved by a multiple of 2π into (−π, π]. */
+    static double wrap(double a) {
+        if (a > -Math.PI && a <= Math.PI) {
+            return a;
+        }
+        double r = Math.IEEEremainder(a, 2 * Math.PI);
+        return r <= -Math.PI ? r + 2 * Math.PI : r;
+    }
+
+    /** The residuals against the one-stage instance, bone-length error and acceleration ratios. */
+    private RunSummary measure(Motion source, Motion output, Motion baseline, double delta, FrameLog log,
+            double seconds) {
+        Skeleton target = output.skeleton();
+        int frames = source.frameCount();
+        DynDgp dgp = DynDgp.of(source.skeleton(), target, delta, settings.interFrame(),
+                settings.interactionHorizonFrames());
+        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
+        ForwardKinematics outFk = new ForwardKinematics(target);
+        ForwardKinematics baseFk = new ForwardKinematics(target);
+        int size = 3 * target.vertexCount();
+        double[][] xs = new double[3][size];
+        double[][] xo = new double[3][size];
+        double[][] xb = new double[3][size];
+        double[] row = new double[target.channelCount()];
+        double numerator = 0;
+        double denominator = 0;
+        double transferNumerator = 0;
+        double boneError = 0;
+        Acceleration accSource = new Acceleration();
+        Acceleration accOut = new Acceleration();
+        Acceleration accBase = new Acceleration();
+        for (int t = 0; t < frames; t++) {
+            double[] s = xs[t % 3];
+            double[] o = xo[t % 3];
+            double[] b = xb[t % 3];
+            System.arraycopy(sourceFk.compute(source.copyFrame(t, row)).positions(), 0, s, 0, size);
+            System.arraycopy(outFk.compute(output.copyFrame(t, row)).positions(), 0, o, 0, size);
+            System.arraycopy(baseFk.compute(baseline.copyFrame(t, row)).positions(), 0, b, 0, size);
+            FrameInstance terms = t == 0 ? dgp.firstFrame(s)
+                    : dgp.nextFrame(xs[(t + 2) % 3], s, xo[(t + 2) % 3], o);
+            double den = DynDgp.weightedTargetSquares(terms);
+            double num = DynDgp.weightedSquaredErrors(terms, o);
+            double tnum = DynDgp.weightedSquaredErrors(terms, b);
+            log.residuals(t, den > 0 ? Math.sqrt(num / den) : 0, den > 0 ? Math.sqrt(tnum / den) : 0);
+            numerator += num;
+            transferNumerator += tnum;
+            denominator += den;
+            for (int v = 0; v < target.vertexCount(); v++) {
+                int p = target.parent(v);
+                if (p >= 0) {
+                    double dx = o[3 * v] - o[3 * p];
+                    double dy = o[3 * v + 1] - o[3 * p + 1];
+                    double dz = o[3 * v + 2] - o[3 * p + 2];
+                    boneError = Math.max(boneError, Math.abs(Math.sqrt(dx * dx + dy * dy + dz * dz)
+                            - target.boneLength(v)));
+                }
+            }
+            if (t >= 2) {
+                accSource.add(xs[t % 3], xs[(t + 2) % 3], xs[(t + 1) % 3]);
+                accOut.add(xo[t % 3], xo[(t + 2) % 3], xo[(t + 1) % 3]);
+                accBase.add(xb[t % 3], xb[(t + 2) % 3], xb[(t + 1) % 3]);
+            }
+        }
+        long iterations = 0;
+        long evaluations = 0;
+        int maxIterations = 0;
+        int maxEvaluations = 0;
+        for (int t = 0; t < frames; t++) {
+            iterations += log.iterations(t);
+            evaluations += log.evaluations(t);
+            maxIterations = Math.max(maxIterations, log.iterations(t));
+            maxEvaluations = Math.max(maxEvaluations, log.evaluations(t));
+        }
+        double perFrame = Math.max(1, frames);
+        return new RunSummary(frames, settings.steps(), dgp.pairCount(), dgp.anchorCount(), delta, iterations,
+                evaluations, iterations / perFrame, maxIterations, evaluations / perFrame, maxEvaluations,
+                denominator > 0 ? Math.sqrt(numerator / denominator) : 0,
+                denominator > 0 ? Math.sqrt(transferNumerator / denominator) : 0, boneError,
+                accSource.ratio(accOut), accSource.ratio(accBase), seconds, frames / Math.max(seconds, 1e-12));
+    }
+
+    /** Running mean of ‖x^{t+1} − 2x^t + x^{t−1}‖ over vertices and frames. */
+    private static final class Acceleration {
+        private double sum;
+        private long count;
+
+        void add(double[] next, double[] now, double[] before) {
+            for (int i = 0; i < now.length; i += 3) {
+                double ax = next[i] - 2 * now[i] + before[i];
+                double ay = next[i + 1] - 2 * now[i + 1] + before[i + 1];
+                double az = next[i + 2] - 2 * now[i + 2] + before[i + 2];
+                sum += Math.sqrt(ax * ax + ay * ay + az * az);
+                count++;
+            }
+        }
+
+        double mean() {
+            return count == 0 ? 0 : sum / count;
+        }
+
+        /** other's mean over this one's (1 when both are 0). */
+        double ratio(Acceleration other) {
+            double m = mean();
+            return m == 0 ? (other.mean() == 0 ? 1 : Double.POSITIVE_INFINITY) : other.mean() / m;
+        }
+    }
+}

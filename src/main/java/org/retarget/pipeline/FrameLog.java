@@ -1,0 +1,73 @@
+package org.retarget.pipeline;
+
+import org.retarget.solve.StopReason;
+
+/**
+ * What the solver did on every frame of a {@link DistanceRetargeting} run, in parallel arrays
+ * indexed by frame (owned by this object; the getters read single entries). Iterations and
+ * evaluations are summed over the stages of {@code --steps}; stress and stop reason are the last
+ * stage's; residuals are measured against the one-stage instance from the source to the final
+ * target (so they compare with plain transfer).
+ */
+public final class FrameLog {
+    private final double[] stress;
+    private final double[] residual;
+    private final double[] transferResidual;
+    private final int[] iterations;
+    private final int[] evaluations;
+    private final StopReason[] stopReason;
+
+    FrameLog(int frames) {
+        this.stress = new double[frames];
+        this.residual = new double[frames];
+        this.transferResidual = new double[frames];
+        this.iterations = new int[frames];
+        this.evaluations = new int[frames];
+        this.stopReason = new StopReason[frames];
+    }
+
+    public int frameCount() {
+        return stress.length;
+    }
+
+    /** σ_t at the solution of the last stage. */
+    public double stress(int t) {
+        return stress[t];
+    }
+
+    /** sqrt(Σ π (d − δ)² / Σ π δ²) of the output's frame t over the intra-frame pairs. */
+    public double residual(int t) {
+        return residual[t];
+    }
+
+    /** The same residual for the angle-transfer motion. */
+    public double transferResidual(int t) {
+        return transferResidual[t];
+    }
+
+    /** SPG iterations on frame t, summed over stages. */
+    public int iterations(int t) {
+        return iterations[t];
+    }
+
+    /** Stress+gradient evaluations on frame t, summed over stages. */
+    public int evaluations(int t) {
+        return evaluations[t];
+    }
+
+    public StopReason stopReason(int t) {
+        return stopReason[t];
+    }
+
+    void record(int t, double value, int iter, int eval, StopReason reason) {
+        stress[t] = value;
+        iterations[t] += iter;
+        evaluations[t] += eval;
+        stopReason[t] = reason;
+    }
+
+    void residuals(int t, double dgp, double transfer) {
+        residual[t] = dgp;
+        transferResidual[t] = transfer;
+    }
+}

@@ -1,0 +1,193 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.function.BiFunction;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.BvhReader;
+import org.retarget.dgp.InterFrame;
+import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+class DistanceRetargetingTest {
+    private static final Path DATA = Path.of("../shared/data/bvh");
+
+    /** Angle transfer with the root translation copied. */
+    static final BiFunction<Motion, Skeleton, Motion> COPY = Motion::onSkeleton;
+
+    /** Angle transfer with the root translation multiplied by {@code factor}. */
+    static BiFunction<Motion, Skeleton, Motion> scaledRoot(double factor) {
+        return (m, s) -> {
+            double[] values = m.values();
+            int c = s.channelCount();
+            for (int v = 0; v < s.vertexCount(); v++) {
+                if (s.parent(v) < 0) {
+                    for (int k = 0; k < s.channelCount(v); k++) {
+                        if (!s.channel(v, k).isRotation()) {
+                            for (int t = 0; t < m.frameCount(); t++) {
+                                values[t * c + s.channelStart(v) + k] *= factor;
+                            }
+                        }
+                    }
+                }
+            }
+            return Motion.ofOwned(s, m.frameTimeSeconds(), m.frameCount(), values);
+        };
+    }
+
+    static List<Path> cmuFiles() throws IOException {
+        Path cmu = DATA.resolve("cmu");
+        Assumptions.assumeTrue(Files.isDirectory(cmu), "shared test data not found: " + cmu.toAbsolutePath());
+        try (Stream<Path> s = Files.walk(cmu)) {
+            return s.filter(p -> p.toString().endsWith(".bvh")).sorted().toList();
+        }
+    }
+
+    static Skeleton scaled(Skeleton s, double factor) {
+        double[] o = s.offsets();
+        for (int v = 0; v < s.vertexCount(); v++) {
+            if (s.parent(v) >= 0) {
+                for (int a = 0; a < 3; a++) {
+                    o[3 * v + a] *= factor;
+                }
+            }
+        }
+        return s.withOffsets(o);
+    }
+
+    /** Largest distance between the vertex positions of two motions over all frames. */
+    static double largestDeviation(Motion a, Motion b, double factor, boolean rootRelative) {
+        ForwardKinematics fa = new ForwardKinematics(a.skeleton());
+        ForwardKinematics fb = new ForwardKinematics(b.skeleton());
+        double worst = 0;
+        for (int t = 0; t < a.frameCount(); t++) {
+            double[] x = fa.compute(a.frame(t)).positions();
+            double[] y = fb.compute(b.frame(t)).positions();
+            for (int v = 0; v < a.skeleton().vertexCount(); v++) {
+                for (int c = 0; c < 3; c++) {
+                    double xr = rootRelative ? x[3 * v + c] - x[c] : x[3 * v + c];
+                    double yr = rootRelative ? y[3 * v + c] - y[c] : y[3 * v + c];
+                    worst = Math.max(worst, Math.abs(factor * xr - yr));
+                }
+            }
+        }
+        return worst;
+    }
+
+    @Test
+    void identityReproducesEveryCmuFile() throws IOException {
+        DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), COPY);
+        int files = 0;
+        for (Path p : cmuFiles()) {
+            Motion m = BvhReader.read(p).motion();
+            DgpRun run = dgp.retarget(m, m.skeleton(), i -> { });
+            double height = m.skeleton().height();
+            double worst = largestDeviation(m, run.output(), 1, false);
+            assertTrue(worst <= 1e-4 * height, p + ": deviates by " + worst + " (height " + height + ")");
+            assertTrue(run.summary().residual() <= 1e-6, p + ": residual " + run.summary().residual());
+            files++;
+        }
+        assertTrue(files >= 10, "expected the shared CMU files, found " + files);
+    }
+
+    @Test
+    void uniformScaleKeepsTheAngles() {
+        Motion m = motion("cmu/05_20.bvh").frames(0, 400);
+        Skeleton target = scaled(m.skeleton(), 1.25);
+        for (InterFrame mode : List.of(InterFrame.POSITION, InterFrame.DISTANCE)) {
+            DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withInterFrame(mode), scaledRoot(1.25))
+                    .retarget(m, target, i -> { });
+            double height = m.skeleton().height();
+            assertTrue(largestDeviation(m, run.output(), 1.25, true) <= 1e-9 * height, mode.toString());
+            assertTrue(largestDeviation(m, run.output(), 1.25, false) <= 1e-9 * height, mode.toString());
+        }
+    }
+
+    @Test
+    void theLiteralUnscaledInterFrameDistanceBendsAUniformlyScaledMotion() {
+        Motion m = motion("cmu/05_20.bvh").frames(0, 200);
+        Skeleton target = scaled(m.skeleton(), 1.25);
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withInterFrame(InterFrame.DISTANCE_UNSCALED),
+                scaledRoot(1.25)).retarget(m, target, i -> { });
+        assertTrue(largestDeviation(m, run.output(), 1.25, true) > 1e-3 * m.skeleton().height());
+    }
+
+    @Test
+    void shorterShouldersLowerTheResidualBelowTransfersAndStaySmooth() {
+        Motion m = motion("cmu/05_20.bvh").frames(0, 300);
+        Skeleton s = m.skeleton();
+        double[] o = s.offsets();
+        for (String name : List.of("LeftArm", "RightArm")) {
+            int v = s.indexOf(name);
+            for (int a = 0; a < 3; a++) {
+                o[3 * v + a] *= 0.7;
+            }
+        }
+        Skeleton target = s.withOffsets(o);
+        for (DgpSettings settings : List.of(DgpSettings.defaults(), DgpSettings.defaults().withSteps(3),
+                DgpSettings.defaults().withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false))) {
+            DgpRun run = DistanceRetargeting.of(settings, COPY).retarget(m, target, i -> { });
+            RunSummary r = run.summary();
+            assertTrue(r.residual() < 0.75 * r.transferResidual(), r.toString());
+            assertTrue(r.maxBoneLengthError() < 1e-9 * s.height(), r.toString());
+            assertEquals(300, r.frames());
+            assertEquals(settings.steps(), r.stages());
+            for (int t = 0; t < 300; t++) {
+                assertTrue(run.frames().evaluations(t) >= settings.steps());
+            }
+        }
+    }
+
+    @Test
+    void intermediateSkeletonsInterpolateBoneLengths() {
+        Skeleton s = motion("cmu/05_20.bvh").skeleton();
+        Skeleton t = scaled(s, 0.5);
+        Skeleton mid = DistanceRetargeting.intermediate(s, t, 2, 5);
+        for (int v = 1; v < s.vertexCount(); v++) {
+            assertEquals(0.8 * s.boneLength(v), mid.boneLength(v), 1e-12);
+        }
+        assertTrue(DistanceRetargeting.intermediate(s, t, 5, 5) == t);
+        assertTrue(DistanceRetargeting.intermediate(s, t, 0, 5) == s);
+    }
+
+    @Test
+    void wrapMovesAnglesIntoOneTurn() {
+        assertEquals(0.5, DistanceRetargeting.wrap(0.5));
+        assertEquals(-Math.PI + 0.25, DistanceRetargeting.wrap(Math.PI + 0.25), 1e-15);
+        assertEquals(Math.PI, DistanceRetargeting.wrap(-Math.PI), 1e-15);
+        assertEquals(0.1, DistanceRetargeting.wrap(0.1 + 6 * Math.PI), 1e-12);
+    }
+
+    @Test
+    void handlesSkeletonsWithOnlyRotationsOnTheRoot() {
+        Skeleton.Builder b = Skeleton.builder();
+        int root = b.addJoint("Root", -1, 0, 0, 0, List.of(Channel.Y_ROTATION, Channel.X_ROTATION));
+        int arm = b.addJoint("Arm", root, 1, 0, 0, List.of(Channel.Z_ROTATION));
+        b.addEndSite(arm, 1, 0, 0);
+        Skeleton s = b.build();
+        double[] values = new double[30];
+        for (int t = 0; t < 10; t++) {
+            values[3 * t] = 0.1 * t;
+            values[3 * t + 1] = 0.05 * t;
+            values[3 * t + 2] = Math.sin(t);
+        }
+        Motion m = Motion.ofOwned(s, 0.1, 10, values);
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), COPY).retarget(m, scaled(s, 2), i -> { });
+        assertTrue(largestDeviation(m, run.output(), 2, false) < 1e-9);
+    }
+
+    private static Motion motion(String relative) {
+        Path p = DATA.resolve(relative);
+        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+        return BvhReader.read(p).motion();
+    }
+}

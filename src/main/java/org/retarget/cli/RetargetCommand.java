@@ -6,49 +6,94 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhFormatException;
 import org.retarget.bvh.BvhReader;
 import org.retarget.bvh.BvhWriter;
 import org.retarget.files.AtomicFile;
+import org.retarget.pipeline.AngleTransfer;
+import org.retarget.pipeline.Retargeted;
+import org.retarget.pipeline.Retargeter;
+import org.retarget.pipeline.RootTranslation;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologyException;
+import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget IN.bvh -o OUT.bvh}: adapts a motion to a changed morphology. */
 @Command(name = "retarget", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        sortOptions = false, usageHelpAutoWidth = true,
+        sortOptions = false, usageHelpWidth = 100,
+        subcommands = {InspectCommand.class},
+        synopsisSubcommandLabel = "[COMMAND]",
         description = {"Adapts a BVH motion to a character of another morphology, keeping contacts.",
-            "Distance-based retargeting after Hengeveld & Mucherino (WCO 2021)."},
-        exitCodeListHeading = "%nExit codes:%n",
-        exitCodeList = {"0:success",
-            "1:internal error (a bug: please report it with --verbose output)",
-            "2:bad command line: unknown option, bad value, missing argument",
-            "3:an input file is not valid BVH (the message names file and line)",
-            "4:a file could not be read or written",
-            "5:batch: some files failed, the others were written"})
+            "Distance-based retargeting after Hengeveld & Mucherino (WCO 2021).", ""},
+        footerHeading = "%nExamples:%n",
+        footer = {"  retarget walk.bvh --scale shoulders=0.7 -o walk_short_clavicles.bvh",
+            "  retarget walk.bvh --scale Left*=1.1 --scale forearms=0.9 -o walk_edit.bvh",
+            "  retarget walk.bvh --target-skeleton other_actor.bvh --root-translation scale -o walk_other.bvh",
+            "  retarget inspect walk.bvh"},
+        exitCodeListHeading = "%nExit codes:%n")
 public final class RetargetCommand implements Callable<Integer> {
 
-    @Parameters(index = "0", paramLabel = "IN.bvh", description = "The motion to retarget.")
-    Path input;
+    /** The retargeting methods of {@code --method}. */
+    enum Method {
+        TRANSFER, DGP;
 
-    @Option(names = {"-o", "--output"}, paramLabel = "OUT.bvh", required = true,
-            description = "Where to write the result (never the input; written to a temporary file, then moved).")
+        @Override
+        public String toString() {
+            return name().toLowerCase(Locale.ROOT);
+        }
+    }
+
+    @Parameters(paramLabel = "IN.bvh", arity = "0..*",
+            description = "The motion to retarget, e.g. walk.bvh.")
+    List<Path> inputs = new ArrayList<>();
+
+    @Option(names = {"-o", "--output"}, paramLabel = "OUT.bvh",
+            description = "Where to write the result, e.g. -o out/walk_retargeted.bvh. Never the input; written to a temporary file, then moved into place (parent folders are created).")
     Path output;
 
     @Option(names = "--method", paramLabel = "METHOD", defaultValue = "transfer",
-            description = "transfer: the original Euler angles on the new skeleton (default: ${DEFAULT-VALUE}).")
-    String method;
+            converter = MethodConverter.class,
+            description = "transfer: the original Euler angles on the new skeleton (the paper's baseline); dgp: distance-based retargeting that keeps contacts. Default: ${DEFAULT-VALUE}. e.g. --method transfer")
+    Method method;
+
+    @Option(names = "--scale", paramLabel = "SPEC",
+            description = "A morphology edit NAME=FACTOR, repeatable, applied in order; each multiplies the current bone lengths. NAME is a joint (the bones starting at it, i.e. the offsets of its children), a glob over joint names (* ? [..]), or a bone group: shoulders upper-arms forearms hands arms thighs shins feet legs spine neck head all ('retarget inspect' shows what each resolves to); joint:NAME / group:NAME force a reading. e.g. --scale shoulders=0.7 --scale LeftForeArm=1.2 --scale 'Left*=1.1'")
+    List<String> scales = new ArrayList<>();
+
+    @Option(names = "--target-skeleton", paramLabel = "OTHER.bvh",
+            description = "Take every offset from another BVH file with the same joint names (another character); --scale edits apply after it. e.g. --target-skeleton actor2.bvh")
+    Path targetSkeleton;
+
+    @Option(names = "--root-translation", paramLabel = "MODE", defaultValue = "copy",
+            converter = RootTranslationConverter.class,
+            description = "copy: the root's position channels unchanged (default); scale: multiplied by the ratio of target to source hip height (root height above the lowest point of the rest pose along --up-axis), vertical about 0, horizontal about frame 0. e.g. --root-translation scale")
+    RootTranslation rootTranslation;
+
+    @Option(names = "--up-axis", paramLabel = "AXIS", defaultValue = "y", converter = AxisConverter.class,
+            description = "The vertical axis for hip heights: x, y or z (default: y, as in CMU files). e.g. --up-axis z")
+    int upAxis;
 
     @Option(names = "--decimals", paramLabel = "N",
-            description = "Decimal places of written motion values (default: as many as the input used, at least 6).")
+            description = "Decimal places of written motion values, 0 to 15 (default: as many as the input used, at least 6, so unchanged values survive). e.g. --decimals 4")
     Integer decimals;
 
-    @Option(names = "--verbose", description = "Print stack traces of errors.")
+    @Mixin
+    DgpOptions dgpOptions;
+
+    @Option(names = "--verbose", description = "Print stack traces of errors and details of the run.")
     boolean verbose;
 
     @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors.")
@@ -59,18 +104,83 @@ public final class RetargetCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (AtomicFile.sameFile(input, output)) {
+        if (decimals != null) {
+            Arguments.between("--decimals", decimals, 0, BvhWriter.MAX_DECIMALS);
+        }
+        List<MorphologySpec> specs = parseScales(scales);
+        if (inputs.isEmpty()) {
+            throw new UserError(ExitCode.USAGE, "missing IN.bvh (see retarget --help)");
+        }
+        if (output == null) {
+            throw new UserError(ExitCode.USAGE, "missing -o OUT.bvh (see retarget --help)");
+        }
+        if (inputs.size() > 1) {
+            throw new UserError(ExitCode.USAGE, "-o takes exactly one input, got " + inputs.size());
+        }
+        Path input = inputs.get(0);
+        Retargeter retargeter = retargeter();
+        if (Files.exists(input) && AtomicFile.sameFile(input, output)) {
             throw new UserError(ExitCode.USAGE, "--output " + output + " is the input file; choose another name");
         }
         BvhFile file = Inputs.read(input);
         printWarnings(file);
-        Motion result = file.motion();
+        Motion source = file.motion();
+        Morphology morphology = morphology(source.skeleton(), specs);
+        Retargeted result;
+        try {
+            result = retargeter.retarget(source, morphology);
+        } catch (MorphologyException e) {
+            throw new UserError(ExitCode.USAGE, input + ": " + e.getMessage(), e);
+        }
         int places = decimals != null ? decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
-        Outputs.writeBvh(output, result, places);
+        Outputs.writeBvh(output, result.motion(), places);
         if (!quiet) {
-            spec.commandLine().getErr().printf("retarget: wrote %s (%d frames)%n", output, result.frameCount());
+            spec.commandLine().getErr().printf("retarget: wrote %s (%d frames, method %s)%n", output,
+                    result.motion().frameCount(), method);
         }
         return ExitCode.OK.code();
+    }
+
+    /** The method chosen by {@code --method}, configured by the options. */
+    Retargeter retargeter() {
+        return switch (method) {
+            case TRANSFER -> AngleTransfer.of(rootTranslation, upAxis);
+            case DGP -> throw new UserError(ExitCode.USAGE,
+                    "--method dgp is not available yet in this build; use --method transfer");
+        };
+    }
+
+    /** The target morphology: {@code --target-skeleton} first, then every {@code --scale} in order. */
+    Morphology morphology(Skeleton skeleton, List<MorphologySpec> specs) {
+        Morphology m = Morphology.identity(skeleton);
+        if (targetSkeleton != null) {
+            Skeleton other = Inputs.read(targetSkeleton).motion().skeleton();
+            try {
+                m = m.withOffsetsOf(other, targetSkeleton.toString());
+            } catch (MorphologyException e) {
+                throw new UserError(ExitCode.USAGE, "--target-skeleton: " + e.getMessage(), e);
+            }
+        }
+        for (MorphologySpec s : specs) {
+            try {
+                m = m.scaled(List.of(s));
+            } catch (MorphologyException e) {
+                throw new UserError(ExitCode.USAGE, "--scale " + s.name() + ": " + e.getMessage(), e);
+            }
+        }
+        return m;
+    }
+
+    static List<MorphologySpec> parseScales(List<String> texts) {
+        List<MorphologySpec> specs = new ArrayList<>();
+        for (String text : texts) {
+            try {
+                specs.add(MorphologySpec.parse(text));
+            } catch (MorphologyException e) {
+                throw new UserError(ExitCode.USAGE, "--scale: " + e.getMessage(), e);
+            }
+        }
+        return specs;
     }
 
     private void printWarnings(BvhFile file) {
@@ -83,8 +193,25 @@ public final class RetargetCommand implements Callable<Integer> {
     /** Builds the command line with its subcommands and error handling; used by main and tests. */
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new RetargetCommand());
+        Map<String, String> codes = new LinkedHashMap<>();
+        for (ExitCode c : ExitCode.values()) {
+            codes.put(Integer.toString(c.code()), c.meaning());
+        }
+        cl.getCommandSpec().usageMessage().exitCodeList(codes);
+        cl.setCaseInsensitiveEnumValuesAllowed(true);
+        cl.setParameterExceptionHandler((ex, args) -> {
+            CommandLine c = ex.getCommandLine();
+            PrintWriter err = c.getErr();
+            String message = ex.getMessage();
+            if (ex instanceof CommandLine.UnmatchedArgumentException u && !u.getSuggestions().isEmpty()) {
+                message += " (did you mean " + String.join(" or ", u.getSuggestions()) + "?)";
+            }
+            err.println("retarget: " + message.replace(System.lineSeparator(), " ").strip());
+            err.flush();
+            return ExitCode.USAGE.code();
+        });
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
-            boolean verbose = parseResult.hasMatchedOption("--verbose");
+            boolean verbose = matched(parseResult, "--verbose");
             PrintWriter err = commandLine.getErr();
             ExitCode code;
             String message;
@@ -94,6 +221,9 @@ public final class RetargetCommand implements Callable<Integer> {
             } else if (ex instanceof BvhFormatException b) {
                 code = ExitCode.BAD_INPUT;
                 message = b.getMessage();
+            } else if (ex instanceof MorphologyException m) {
+                code = ExitCode.USAGE;
+                message = m.getMessage();
             } else if (ex instanceof IOException || ex instanceof UncheckedIOException) {
                 code = ExitCode.IO_ERROR;
                 message = ex.getMessage();
@@ -111,9 +241,56 @@ public final class RetargetCommand implements Callable<Integer> {
         return cl;
     }
 
+    private static boolean matched(CommandLine.ParseResult result, String option) {
+        for (CommandLine.ParseResult r = result; r != null; r = r.subcommand()) {
+            if (r.hasMatchedOption(option)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     public static void main(String[] args) {
         System.setProperty("java.awt.headless", "true");
         System.exit(commandLine().execute(args));
+    }
+
+    /** {@code transfer} or {@code dgp}, case-insensitively. */
+    static final class MethodConverter implements CommandLine.ITypeConverter<Method> {
+        @Override
+        public Method convert(String value) {
+            for (Method m : Method.values()) {
+                if (m.toString().equalsIgnoreCase(value)) {
+                    return m;
+                }
+            }
+            throw new CommandLine.TypeConversionException("expected transfer or dgp, was '" + value + "'");
+        }
+    }
+
+    /** {@code copy} or {@code scale}, case-insensitively. */
+    static final class RootTranslationConverter implements CommandLine.ITypeConverter<RootTranslation> {
+        @Override
+        public RootTranslation convert(String value) {
+            for (RootTranslation r : RootTranslation.values()) {
+                if (r.name().equalsIgnoreCase(value)) {
+                    return r;
+                }
+            }
+            throw new CommandLine.TypeConversionException("expected copy or scale, was '" + value + "'");
+        }
+    }
+
+    /** {@code x}, {@code y} or {@code z} to 0, 1, 2. */
+    static final class AxisConverter implements CommandLine.ITypeConverter<Integer> {
+        @Override
+        public Integer convert(String value) {
+            int axis = "xyz".indexOf(value.toLowerCase(Locale.ROOT));
+            if (value.length() != 1 || axis < 0) {
+                throw new CommandLine.TypeConversionException("expected x, y or z, was '" + value + "'");
+            }
+            return axis;
+        }
     }
 
     /** Reading inputs with user-facing errors. */
@@ -129,14 +306,6 @@ public final class RetargetCommand implements Callable<Integer> {
                 throw new UserError(ExitCode.USAGE, path + ": is a folder, expected a .bvh file");
             }
             return BvhReader.read(path);
-        }
-
-        static List<String> names(List<Path> paths) {
-            List<String> names = new ArrayList<>();
-            for (Path p : paths) {
-                names.add(p.toString());
-            }
-            return names;
         }
     }
 

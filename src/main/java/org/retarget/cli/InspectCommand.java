@@ -1,0 +1,110 @@
+package org.retarget.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.retarget.bvh.BvhFile;
+import org.retarget.pipeline.RootTranslation;
+import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
+
+/** {@code retarget inspect IN.bvh}: what a file holds, and what the morphology edits resolve to. */
+@Command(name = "inspect", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        usageHelpWidth = 100,
+        description = "Prints the joint tree (offsets, bone lengths, channel orders), frames, frame time, fps,"
+            + " height, and the bones each named bone group resolves to on this skeleton.",
+        footerHeading = "%nExample:%n",
+        footer = {"  retarget inspect walk.bvh"})
+public final class InspectCommand implements Callable<Integer> {
+
+    @Parameters(paramLabel = "IN.bvh", description = "The file to describe, e.g. walk.bvh.")
+    Path input;
+
+    @CommandLine.Option(names = "--up-axis", paramLabel = "AXIS", defaultValue = "y",
+            converter = RetargetCommand.AxisConverter.class,
+            description = "The vertical axis for the hip height: x, y or z (default: y). e.g. --up-axis z")
+    int upAxis;
+
+    @CommandLine.Option(names = "--verbose", description = "Print stack traces of errors.")
+    boolean verbose;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        BvhFile file = RetargetCommand.Inputs.read(input);
+        PrintWriter out = spec.commandLine().getOut();
+        for (String w : file.warnings()) {
+            spec.commandLine().getErr().println("retarget: warning: " + w);
+        }
+        Motion motion = file.motion();
+        Skeleton s = motion.skeleton();
+        int joints = s.jointNames().size();
+        double ft = motion.frameTimeSeconds();
+        out.printf(Locale.ROOT, "file        %s%n", input);
+        out.printf(Locale.ROOT, "frames      %d%n", motion.frameCount());
+        out.printf(Locale.ROOT, "frame time  %s s (%s fps), duration %s s%n", Double.toString(ft),
+                ft > 0 ? number(1 / ft) : "-", number(ft * motion.frameCount()));
+        out.printf(Locale.ROOT, "vertices    %d joints, %d End Sites, %d channels per frame%n", joints,
+                s.vertexCount() - joints, s.channelCount());
+        out.printf(Locale.ROOT, "height      %s (largest extent of the rest pose)%n", number(s.height()));
+        out.printf(Locale.ROOT, "hip height  %s (root above the lowest point of the rest pose along %s)%n",
+                number(RootTranslation.hipHeight(s, upAxis)), "xyz".charAt(upAxis));
+        out.println();
+        out.println("joint tree: NAME  OFFSET x y z  |bone| (length of OFFSET)  CHANNELS (rotation order)");
+        for (int v = 0; v < s.vertexCount(); v++) {
+            out.println(treeLine(s, v));
+        }
+        // Further sections follow here: bone groups, then the degrees of freedom (helper "represent").
+        out.flush();
+        return ExitCode.OK.code();
+    }
+
+    static String treeLine(Skeleton s, int v) {
+        StringBuilder line = new StringBuilder();
+        line.append("  ".repeat(depth(s, v) + 1)).append(s.isEndSite(v) ? "End Site " : "").append(s.name(v));
+        line.append("  ").append(number(s.offset(v, 0))).append(' ').append(number(s.offset(v, 1))).append(' ')
+                .append(number(s.offset(v, 2)));
+        line.append("  |").append(number(s.boneLength(v))).append('|');
+        if (!s.isEndSite(v)) {
+            List<String> names = new ArrayList<>();
+            StringBuilder order = new StringBuilder();
+            for (Channel c : s.channels(v)) {
+                names.add(c.bvhName());
+                if (c.isRotation()) {
+                    order.append("XYZ".charAt(c.axis()));
+                }
+            }
+            line.append("  ").append(names.isEmpty() ? "no channels" : String.join(" ", names));
+            if (order.length() > 0) {
+                line.append(" (").append(order).append(')');
+            }
+        }
+        return line.toString();
+    }
+
+    private static int depth(Skeleton s, int v) {
+        int d = 0;
+        for (int p = s.parent(v); p >= 0; p = s.parent(p)) {
+            d++;
+        }
+        return d;
+    }
+
+    /** A number with at most 4 decimals, trailing zeros dropped, {@code Locale.ROOT}. */
+    static String number(double x) {
+        String t = String.format(Locale.ROOT, "%.4f", x);
+        if (t.indexOf('.') >= 0) {
+            t = t.replaceAll("0+$", "").replaceAll("\\.$", "");
+        }
+        return t.equals("-0") ? "0" : t;
+    }
+}

@@ -1,0 +1,74 @@
+package org.retarget.pipeline;
+
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The paper's baseline, <em>angle transfer</em> (Section V, the comparison of Figs. 3–5): the
+ * original Euler angles of every frame, unchanged, on the target skeleton. Contacts are not kept:
+ * that is what the distance-based method is for.
+ *
+ * <p>Two things besides the rotations move along:
+ * <ul>
+ * <li>the root's position channels, per {@link RootTranslation};</li>
+ * <li>position channels of <em>non-root</em> joints (6 channels on every joint: Perception Neuron,
+ *     mocopi, Blender exports). They replace the OFFSET (see {@code ForwardKinematics}), so they
+ *     are the bone; each is scaled by {@link Morphology#factor(int)} of its joint, the length ratio
+ *     of its bone, so that the edit shows in the output.</li>
+ * </ul>
+ * With the identity morphology and {@link RootTranslation#COPY} the output equals the input value
+ * for value.
+ */
+public final class AngleTransfer implements Retargeter {
+    private final RootTranslation rootTranslation;
+    private final int upAxis;
+
+    private AngleTransfer(RootTranslation rootTranslation, int upAxis) {
+        this.rootTranslation = rootTranslation;
+        this.upAxis = upAxis;
+    }
+
+    /** Angle transfer with the given root treatment; {@code upAxis} 0, 1, 2 for x, y, z. */
+    public static AngleTransfer of(RootTranslation rootTranslation, int upAxis) {
+        if (upAxis < 0 || upAxis > 2) {
+            throw new IllegalArgumentException("up axis must be 0, 1 or 2, was " + upAxis);
+        }
+        return new AngleTransfer(rootTranslation, upAxis);
+    }
+
+    @Override
+    public Retargeted retarget(Motion source, Morphology morphology) {
+        return Retargeted.of(transfer(source, morphology));
+    }
+
+    /** The motion with the source's channel values on {@code morphology.target()}. */
+    public Motion transfer(Motion source, Morphology morphology) {
+        Skeleton from = morphology.source();
+        Skeleton to = morphology.target();
+        if (!from.sameTopology(source.skeleton())) {
+            throw new IllegalArgumentException("the morphology was made for another skeleton");
+        }
+        double[] values = source.values();
+        int frames = source.frameCount();
+        int width = from.channelCount();
+        for (int v = 0; v < from.vertexCount(); v++) {
+            double f = morphology.factor(v);
+            if (from.parent(v) < 0 || f == 1.0) {
+                continue;
+            }
+            int start = from.channelStart(v);
+            for (int k = 0; k < from.channelCount(v); k++) {
+                if (from.channel(v, k).isRotation()) {
+                    continue;
+                }
+                for (int t = 0; t < frames; t++) {
+                    values[t * width + start + k] *= f;
+                }
+            }
+        }
+        RootTranslation.scaleRootChannels(from, values, frames, upAxis,
+                rootTranslation.factor(from, to, upAxis));
+        return Motion.ofOwned(to, source.frameTimeSeconds(), frames, values);
+    }
+}

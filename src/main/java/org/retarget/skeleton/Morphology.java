@@ -1,0 +1,209 @@
+package org.retarget.skeleton;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.regex.Pattern;
+
+/**
+ * A target morphology χ̂ for a source skeleton: the source tree with other offsets. A <em>bone</em> is
+ * identified by its child vertex {@code v}: the segment from {@code parent(v)} to {@code v}, whose
+ * vector is the OFFSET χ(v). Scaling a bone by {@code f} multiplies χ(v) by {@code f} (direction
+ * kept). The root's OFFSET is a placement, not a bone, and is never changed here.
+ *
+ * <p>Position channels replace the OFFSET (see {@link ForwardKinematics}); a non-root joint with
+ * position channels therefore carries its bone in the motion too. {@link #factor(int)} is the length
+ * ratio of each bone, by which such channel values are scaled when a motion is moved to the target
+ * (see {@code pipeline.AngleTransfer}).
+ *
+ * <p>Immutable; every edit returns a new instance.
+ */
+public final class Morphology {
+    private static final String JOINT_PREFIX = "joint:";
+
+    private final Skeleton source;
+    private final Skeleton target;
+    private final double[] factors;
+
+    private Morphology(Skeleton source, Skeleton target, double[] factors) {
+        this.source = source;
+        this.target = target;
+        this.factors = factors;
+    }
+
+    /** The unchanged morphology of {@code source}. */
+    public static Morphology identity(Skeleton source) {
+        double[] f = new double[source.vertexCount()];
+        Arrays.fill(f, 1.0);
+        return new Morphology(source, source, f);
+    }
+
+    public Skeleton source() {
+        return source;
+    }
+
+    /** The source tree with the target offsets. */
+    public Skeleton target() {
+        return target;
+    }
+
+    /**
+     * The length ratio ‖χ̂(v)‖ / ‖χ(v)‖ of the bone ending at {@code v}: the product of the applied
+     * factors for {@link #scaled} edits; for {@link #withOffsetsOf}, the ratio of lengths (1 where
+     * the source bone has length zero). 1 for a root.
+     */
+    public double factor(int v) {
+        return factors[v];
+    }
+
+    /** Whether any offset differs from the source's. */
+    public boolean changesAnything() {
+        return !Arrays.equals(source.offsets(), target.offsets());
+    }
+
+    /** Applies the edits in order; each multiplies the current length of its bones. */
+    public Morphology scaled(List<MorphologySpec> specs) {
+        double[] offsets = target.offsets();
+        double[] f = factors.clone();
+        for (MorphologySpec spec : specs) {
+            for (int v : bones(spec.name())) {
+                for (int a = 0; a < 3; a++) {
+                    offsets[3 * v + a] *= spec.factor();
+                }
+                f[v] *= spec.factor();
+            }
+        }
+        return new Morphology(source, target.withOffsets(offsets), f);
+    }
+
+    /**
+     * Takes every offset from {@code other}, matched by vertex name (End Sites by their generated
+     * names {@code <parent>_End}); {@code other} may have extra joints. Fails naming the vertices
+     * {@code other} lacks, or those whose parent differs.
+     */
+    public Morphology withOffsetsOf(Skeleton other, String otherName) {
+        List<String> missing = new ArrayList<>();
+        List<String> reparented = new ArrayList<>();
+        double[] offsets = target.offsets();
+        double[] f = factors.clone();
+        for (int v = 0; v < source.vertexCount(); v++) {
+            String name = source.name(v);
+            if (!other.contains(name)) {
+                missing.add(name);
+                continue;
+            }
+            int w = other.indexOf(name);
+            int p = source.parent(v);
+            int q = other.parent(w);
+            String parentHere = p < 0 ? "(root)" : source.name(p);
+            String parentThere = q < 0 ? "(root)" : other.name(q);
+            if (!parentHere.equals(parentThere)) {
+                reparented.add(name + " (parent " + parentHere + " here, " + parentThere + " there)");
+                continue;
+            }
+            if (p < 0) {
+                continue;
+            }
+            double before = source.boneLength(v);
+            for (int a = 0; a < 3; a++) {
+                offsets[3 * v + a] = other.offset(w, a);
+            }
+            double after = other.boneLength(w);
+            f[v] = before > 0 ? after / before : 1.0;
+        }
+        if (!missing.isEmpty()) {
+            throw new MorphologyException(otherName + " lacks " + missing.size() + " of the "
+                    + source.vertexCount() + " joints and End Sites: " + String.join(", ", missing));
+        }
+        if (!reparented.isEmpty()) {
+            throw new MorphologyException(otherName + " has another tree: " + String.join(", ", reparented));
+        }
+        return new Morphology(source, target.withOffsets(offsets), f);
+    }
+
+    /**
+     * The bones (child vertices) a NAME of a {@link MorphologySpec} denotes on the source skeleton, in
+     * vertex order; fails listing the joints and groups that exist.
+     */
+    public List<Integer> bones(String name) {
+        if (name.startsWith(JOINT_PREFIX) && source.contains(name.substring(JOINT_PREFIX.length()))) {
+            return bonesStartingAt(name.substring(JOINT_PREFIX.length()));
+        }
+        if (source.contains(name) && !source.isEndSite(source.indexOf(name))) {
+            return bonesStartingAt(name);
+        }
+        if (isGlob(name)) {
+            Pattern p = globPattern(name);
+            Set<Integer> bones = new LinkedHashSet<>();
+            for (int v = 0; v < source.vertexCount(); v++) {
+                if (!source.isEndSite(v) && p.matcher(source.name(v)).matches()) {
+                    bones.addAll(bonesStartingAt(source.name(v)));
+                }
+            }
+            if (bones.isEmpty()) {
+                throw unknown(name, "no joint matches the pattern");
+            }
+            List<Integer> sorted = new ArrayList<>(bones);
+            sorted.sort(null);
+            return sorted;
+        }
+        throw unknown(name, "no joint of that name");
+    }
+
+    private List<Integer> bonesStartingAt(String joint) {
+        int j = source.indexOf(joint);
+        List<Integer> bones = new ArrayList<>();
+        for (int k = 0; k < source.childCount(j); k++) {
+            bones.add(source.child(j, k));
+        }
+        return bones;
+    }
+
+    private MorphologyException unknown(String name, String why) {
+        return new MorphologyException("\"" + name + "\": " + why + "; joints are "
+                + String.join(", ", source.jointNames()));
+    }
+
+    static boolean isGlob(String name) {
+        return name.indexOf('*') >= 0 || name.indexOf('?') >= 0 || name.indexOf('[') >= 0;
+    }
+
+    /** {@code *} any run, {@code ?} one character, {@code [..]} a character class; the rest literal. */
+    static Pattern globPattern(String glob) {
+        StringBuilder re = new StringBuilder();
+        StringBuilder literal = new StringBuilder();
+        for (int i = 0; i < glob.length(); i++) {
+            char c = glob.charAt(i);
+            int close = c == '[' ? glob.indexOf(']', i + 2) : -1;
+            if (c == '*' || c == '?' || close > 0) {
+                if (literal.length() > 0) {
+                    re.append(Pattern.quote(literal.toString()));
+                    literal.setLength(0);
+                }
+                if (c == '*') {
+                    re.append(".*");
+                } else if (c == '?') {
+                    re.append('.');
+                } else {
+                    String body = glob.substring(i + 1, close);
+                    re.append('[');
+                    if (body.startsWith("!")) {
+                        re.append('^');
+                        body = body.substring(1);
+                    }
+                    re.append(body.replace("\\", "\\\\").replace("[", "\\["));
+                    re.append(']');
+                    i = close;
+                }
+            } else {
+                literal.append(c);
+            }
+        }
+        if (literal.length() > 0) {
+            re.append(Pattern.quote(literal.toString()));
+        }
+        return Pattern.compile(re.toString());
+    }
+}

@@ -1,0 +1,44 @@
+package org.retarget.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class InspectCommandTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void printsTreeFramesAndTiming() throws IOException {
+        Path in = Fixtures.write(dir, "small.bvh", Fixtures.SMALL);
+        CommandRun run = CommandRun.of("inspect", in.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        String out = run.out();
+        assertTrue(out.contains("frames      2\n"), out);
+        assertTrue(out.contains("frame time  0.0333333 s (30 fps), duration 0.0667 s\n"), out);
+        assertTrue(out.contains("vertices    6 joints, 3 End Sites, 21 channels per frame\n"), out);
+        assertTrue(out.contains("hip height  9 "), out);
+        assertTrue(out.contains("\n      LeftShoulder  1 1 0  |1.4142|  Zrotation Yrotation Xrotation (ZYX)\n"), out);
+        assertTrue(out.contains("\n          End Site LeftArm_End  3 0 0  |3|\n"), out);
+        assertTrue(out.contains("\n  Hips  0 0 0  |0|  Xposition Yposition Zposition Zrotation Yrotation Xrotation (ZYX)\n"),
+                out);
+    }
+
+    @Test
+    void errorsNameTheFile() throws IOException {
+        Path missing = dir.resolve("none.bvh");
+        CommandRun run = CommandRun.of("inspect", missing.toString());
+        assertEquals(4, run.exitCode());
+        assertEquals("retarget: " + missing + ": no such file\n", run.err());
+        Path bad = Fixtures.write(dir, "bad.bvh", "HIERARCHY\nROOT\n");
+        CommandRun badRun = CommandRun.of("inspect", bad.toString());
+        assertEquals(3, badRun.exitCode());
+        assertTrue(badRun.err().startsWith("retarget: " + bad + ":"), badRun.err());
+        CommandRun folder = CommandRun.of("inspect", dir.toString());
+        assertEquals(2, folder.exitCode());
+    }
+}

@@ -1,0 +1,219 @@
+package org.retarget.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+class RetargetCommandTest {
+    @TempDir
+    Path dir;
+
+    private Path small() throws IOException {
+        return Fixtures.write(dir, "small.bvh", Fixtures.SMALL);
+    }
+
+    @Test
+    void missingFileIsAnIoErrorNamingIt() {
+        Path missing = dir.resolve("nothere.bvh");
+        CommandRun run = CommandRun.of(missing.toString(), "-o", dir.resolve("out.bvh").toString());
+        assertEquals(4, run.exitCode());
+        assertEquals("retarget: " + missing + ": no such file\n", run.err());
+    }
+
+    @Test
+    void folderIsAUsageError() {
+        CommandRun run = CommandRun.of(dir.toString(), "-o", dir.resolve("out.bvh").toString());
+        assertEquals(2, run.exitCode());
+        assertEquals("retarget: " + dir + ": is a folder, expected a .bvh file\n", run.err());
+    }
+
+    @Test
+    void badBvhIsBadInputWithFileAndLineAndNoStackTrace() throws IOException {
+        Path bad = Fixtures.write(dir, "bad.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 zero 0\n");
+        CommandRun run = CommandRun.of(bad.toString(), "-o", dir.resolve("out.bvh").toString());
+        assertEquals(3, run.exitCode());
+        assertTrue(run.err().startsWith("retarget: " + bad + ":4: "), run.err());
+        assertEquals(1, run.err().lines().count(), run.err());
+        assertFalse(Files.exists(dir.resolve("out.bvh")));
+    }
+
+    @Test
+    void verboseAddsTheStackTrace() throws IOException {
+        Path bad = Fixtures.write(dir, "bad.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 zero 0\n");
+        CommandRun run = CommandRun.of(bad.toString(), "-o", dir.resolve("out.bvh").toString(), "--verbose");
+        assertEquals(3, run.exitCode());
+        assertTrue(run.err().contains("\tat org.retarget.bvh."), run.err());
+    }
+
+    @Test
+    void unknownScaleNameListsTheJoints() throws IOException {
+        CommandRun run = CommandRun.of(small().toString(), "--scale", "Shoulder=0.7", "-o",
+                dir.resolve("out.bvh").toString());
+        assertEquals(2, run.exitCode());
+        assertEquals("retarget: --scale Shoulder: \"Shoulder\": no joint of that name; joints are Hips, Chest,"
+                + " LeftShoulder, LeftArm, Head, LeftUpLeg\n", run.err());
+        assertEquals(1, run.err().lines().count());
+    }
+
+    @Test
+    void badFactorIsAUsageError() throws IOException {
+        CommandRun run = CommandRun.of(small().toString(), "--scale", "LeftShoulder=-2", "-o",
+                dir.resolve("out.bvh").toString());
+        assertEquals(2, run.exitCode());
+        assertEquals("retarget: --scale: the factor in \"LeftShoulder=-2\" must be a number > 0, was \"-2\"\n",
+                run.err());
+        CommandRun noEquals = CommandRun.of(small().toString(), "--scale", "LeftShoulder", "-o",
+                dir.resolve("out.bvh").toString());
+        assertEquals(2, noEquals.exitCode());
+        assertEquals("retarget: --scale: expected NAME=FACTOR (e.g. shoulders=0.7), was \"LeftShoulder\"\n",
+                noEquals.err());
+    }
+
+    @Test
+    void outputMayNotBeTheInput() throws IOException {
+        Path in = small();
+        byte[] before = Files.readAllBytes(in);
+        CommandRun run = CommandRun.of(in.toString(), "-o", in.toString());
+        assertEquals(2, run.exitCode());
+        assertEquals("retarget: --output " + in + " is the input file; choose another name\n", run.err());
+        assertArrayEquals(before, Files.readAllBytes(in));
+        CommandRun other = CommandRun.of(in.toString(), "-o", dir.resolve(".").resolve("small.bvh").toString());
+        assertEquals(2, other.exitCode());
+    }
+
+    @Test
+    void dgpIsNotFaked() throws IOException {
+        CommandRun run = CommandRun.of(small().toString(), "--method", "dgp", "-o", dir.resolve("o.bvh").toString());
+        assertEquals(2, run.exitCode());
+        assertEquals("retarget: --method dgp is not available yet in this build; use --method transfer\n",
+                run.err());
+    }
+
+    @Test
+    void badOptionValuesAreOneLineUsageErrors() throws IOException {
+        String in = small().toString();
+        String out = dir.resolve("o.bvh").toString();
+        CommandRun method = CommandRun.of(in, "--method", "magic", "-o", out);
+        assertEquals(2, method.exitCode());
+        assertEquals("retarget: Invalid value for option '--method': expected transfer or dgp, was 'magic'\n",
+                method.err());
+        CommandRun decimals = CommandRun.of(in, "--decimals", "16", "-o", out);
+        assertEquals(2, decimals.exitCode());
+        assertEquals("retarget: --decimals must be between 0 and 15, was 16\n", decimals.err());
+        CommandRun unknown = CommandRun.of(in, "--scal", "x=1", "-o", out);
+        assertEquals(2, unknown.exitCode());
+        assertEquals(1, unknown.err().lines().count(), unknown.err());
+        assertTrue(unknown.err().startsWith("retarget: Unknown option: '--scal'"), unknown.err());
+        CommandRun root = CommandRun.of(in, "--root-translation", "move", "-o", out);
+        assertEquals("retarget: Invalid value for option '--root-translation': expected copy or scale, was 'move'\n",
+                root.err());
+        CommandRun two = CommandRun.of(in, in, "-o", out);
+        assertEquals(2, two.exitCode());
+        assertEquals("retarget: -o takes exactly one input, got 2\n", two.err());
+        CommandRun none = CommandRun.of(in);
+        assertEquals(2, none.exitCode());
+        assertEquals("retarget: missing -o OUT.bvh (see retarget --help)\n", none.err());
+    }
+
+    @Test
+    void transferWithoutEditsKeepsEveryValue() throws IOException {
+        Path out = dir.resolve("sub/out.bvh");
+        CommandRun run = CommandRun.of(small().toString(), "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertEquals("retarget: wrote " + out + " (2 frames, method transfer)\n", run.err());
+        Motion a = BvhReader.read(small()).motion();
+        Motion b = BvhReader.read(out).motion();
+        assertArrayEquals(a.values(), b.values(), 0.0);
+        assertArrayEquals(a.skeleton().offsets(), b.skeleton().offsets(), 0.0);
+        assertEquals(a.frameTimeSeconds(), b.frameTimeSeconds(), 0.0);
+    }
+
+    @Test
+    void scalingAJointScalesTheBonesStartingThere() throws IOException {
+        Path out = dir.resolve("out.bvh");
+        CommandRun run = CommandRun.of(small().toString(), "--scale", "LeftShoulder=0.5", "--scale", "Chest=2",
+                "-q", "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertEquals("", run.err());
+        Skeleton a = BvhReader.read(small()).motion().skeleton();
+        Skeleton b = BvhReader.read(out).motion().skeleton();
+        for (int v = 0; v < a.vertexCount(); v++) {
+            double f = switch (a.name(v)) {
+                case "LeftArm" -> 0.5;
+                case "LeftShoulder", "Head" -> 2;
+                default -> 1;
+            };
+            for (int k = 0; k < 3; k++) {
+                assertEquals(f * a.offset(v, k), b.offset(v, k), 1e-12, a.name(v));
+            }
+        }
+        assertArrayEquals(BvhReader.read(small()).motion().values(), BvhReader.read(out).motion().values(), 0.0);
+    }
+
+    @Test
+    void rootTranslationScaleUsesTheHipHeightRatio() throws IOException {
+        Path out = dir.resolve("out.bvh");
+        // The rest pose's lowest point is the leg's End Site at y = -9: hip height 9; LeftUpLeg=0.5 halves
+        // the End Site's offset: lowest point -5, hip height 5.
+        CommandRun run = CommandRun.of(small().toString(), "--scale", "LeftUpLeg=0.5", "--root-translation", "scale",
+                "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        Motion b = BvhReader.read(out).motion();
+        double ratio = 5.0 / 9.0;
+        assertEquals(0.5, b.value(0, 0), 1e-9);
+        assertEquals(9 * ratio, b.value(0, 1), 1e-6);
+        assertEquals(-1.25, b.value(0, 2), 1e-9);
+        assertEquals(0.5 + 0.25 * ratio, b.value(1, 0), 1e-6);
+        assertEquals(9.5 * ratio, b.value(1, 1), 1e-6);
+        assertEquals(-1.25 - 0.25 * ratio, b.value(1, 2), 1e-6);
+    }
+
+    @Test
+    void targetSkeletonTakesOffsetsByName() throws IOException {
+        String other = Fixtures.SMALL.replace("OFFSET 2 0 0", "OFFSET 4 0 0").replace("OFFSET 0 -8 0", "OFFSET 0 -6 0");
+        Path otherFile = Fixtures.write(dir, "other.bvh", other);
+        Path out = dir.resolve("out.bvh");
+        CommandRun run = CommandRun.of(small().toString(), "--target-skeleton", otherFile.toString(), "-o",
+                out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertArrayEquals(BvhReader.read(otherFile).motion().skeleton().offsets(),
+                BvhReader.read(out).motion().skeleton().offsets(), 0.0);
+
+        Path lacking = Fixtures.write(dir, "lacking.bvh", Fixtures.SMALL.replace("JOINT Head", "JOINT Skull"));
+        CommandRun bad = CommandRun.of(small().toString(), "--target-skeleton", lacking.toString(), "-o",
+                out.toString());
+        assertEquals(2, bad.exitCode());
+        assertEquals("retarget: --target-skeleton: " + lacking
+                + " lacks 2 of the 9 joints and End Sites: Head, Head_End\n", bad.err());
+    }
+
+    @Test
+    void helpListsEveryOptionAndTheExitCodes() {
+        CommandRun run = CommandRun.of("--help");
+        assertEquals(0, run.exitCode());
+        for (String option : new String[] {"--output", "--method", "--scale", "--target-skeleton",
+            "--root-translation", "--up-axis", "--decimals", "--verbose", "--quiet", "--version", "inspect"}) {
+            assertTrue(run.out().contains(option), option);
+        }
+        for (ExitCode c : ExitCode.values()) {
+            assertTrue(run.out().contains("  " + c.code() + "   " + c.meaning()), c.name());
+        }
+    }
+
+    @Test
+    void versionPrintsOneLine() {
+        CommandRun run = CommandRun.of("--version");
+        assertEquals(0, run.exitCode());
+        assertTrue(run.out().startsWith("retarget "), run.out());
+    }
+}

@@ -1,13 +1,19 @@
 package org.retarget.bvh;
 
+import java.nio.charset.StandardCharsets;
+
 /**
- * Decimal numbers as BVH files write them: an optional sign, digits with an optional point
- * ({@code 1.}, {@code .5}), an optional exponent ({@code 1e-05}). No {@code NaN}, no
- * {@code Infinity}, no hexadecimal, no type suffix, no decimal comma.
+ * Decimal numbers as BVH files write them, read from ASCII bytes: an optional sign, digits with an
+ * optional point ({@code 1.}, {@code .5}), an optional exponent ({@code 1e-05}, {@code 1E+2}). No
+ * {@code NaN}, no {@code Infinity}, no hexadecimal, no type suffix ({@code 1.0f}), no decimal comma.
+ *
+ * <p>Not thread-safe: an instance keeps the decimal places of the last number parsed.
  */
 final class BvhNumbers {
     private static final double[] POWERS_OF_TEN = new double[23];
     private static final long MAX_EXACT = 1L << 53;
+    /** Exponents beyond this are clamped while reading (the value is 0 or infinite anyway). */
+    private static final int EXPONENT_CLAMP = 100_000;
 
     static {
         double p = 1;
@@ -17,30 +23,42 @@ final class BvhNumbers {
         }
     }
 
-    private BvhNumbers() {
+    /** Decimal places of the last number parsed: digits after the point minus the exponent, ≥ 0. */
+    private int places;
+
+    /** Decimal places needed to write the last parsed number back unchanged (0 if it was not one). */
+    int places() {
+        return places;
     }
 
     /**
-     * Parses {@code s[from, to)}; returns {@code NaN} when it is not a BVH number. Correctly rounded:
-     * Clinger's fast path (mantissa below 2^53, power of ten at most 22, both exact doubles, so one
-     * IEEE division or multiplication rounds once) and {@link Double#parseDouble} otherwise.
+     * Parses {@code s[from, to)}; returns {@code NaN} when it is not a BVH number (infinity when it
+     * overflows). Correctly rounded: Clinger's fast path (at most 18 significant digits, mantissa
+     * below 2^53, power of ten at most 22 in magnitude, so one IEEE division or multiplication of
+     * two exact doubles rounds once) and {@link Double#parseDouble} otherwise.
      */
-    static double parse(CharSequence s, int from, int to) {
+    double parse(byte[] s, int from, int to) {
+        places = 0;
         int i = from;
         boolean negative = false;
-        if (i < to && (s.charAt(i) == '-' || s.charAt(i) == '+')) {
-            negative = s.charAt(i) == '-';
+        if (i < to && (s[i] == '-' || s[i] == '+')) {
+            negative = s[i] == '-';
             i++;
         }
+        int unsignedFrom = i;
         long mantissa = 0;
         int digits = 0;
         int significant = 0;
         int scale = 0;
+        int afterPoint = 0;
         boolean point = false;
         for (; i < to; i++) {
-            char c = s.charAt(i);
+            int c = s[i];
             if (c >= '0' && c <= '9') {
                 digits++;
+                if (point) {
+                    afterPoint++;
+                }
                 if (significant > 0 || c != '0') {
                     significant++;
                 }
@@ -62,17 +80,17 @@ final class BvhNumbers {
             return Double.NaN;
         }
         int exponent = 0;
-        if (i < to && (s.charAt(i) == 'e' || s.charAt(i) == 'E')) {
+        if (i < to && (s[i] == 'e' || s[i] == 'E')) {
             i++;
             boolean expNegative = false;
-            if (i < to && (s.charAt(i) == '-' || s.charAt(i) == '+')) {
-                expNegative = s.charAt(i) == '-';
+            if (i < to && (s[i] == '-' || s[i] == '+')) {
+                expNegative = s[i] == '-';
                 i++;
             }
             int expDigits = 0;
-            for (; i < to && s.charAt(i) >= '0' && s.charAt(i) <= '9'; i++) {
-                if (exponent < 100000) {
-                    exponent = exponent * 10 + (s.charAt(i) - '0');
+            for (; i < to && s[i] >= '0' && s[i] <= '9'; i++) {
+                if (exponent < EXPONENT_CLAMP) {
+                    exponent = exponent * 10 + (s[i] - '0');
                 }
                 expDigits++;
             }
@@ -86,39 +104,17 @@ final class BvhNumbers {
         if (i != to) {
             return Double.NaN;
         }
+        places = Math.max(0, afterPoint - exponent);
         int power = scale + exponent;
         double value;
-        if (mantissa < MAX_EXACT && significant <= 18 && power >= -22 && power <= 22) {
+        if (significant <= 18 && mantissa < MAX_EXACT && power >= -22 && power <= 22) {
             value = power < 0 ? mantissa / POWERS_OF_TEN[-power] : mantissa * POWERS_OF_TEN[power];
+        } else if (mantissa == 0) {
+            value = 0;
         } else {
-            value = Double.parseDouble(s.subSequence(from, to).toString());
+            // the text is a valid decimal here; the sign is applied below
+            value = Double.parseDouble(new String(s, unsignedFrom, to - unsignedFrom, StandardCharsets.ISO_8859_1));
         }
         return negative ? -value : value;
-    }
-
-    /**
-     * Decimal places needed to write {@code s[from, to)} back unchanged: digits after the point,
-     * minus the exponent.
-     */
-    static int decimals(CharSequence s, int from, int to) {
-        int afterPoint = 0;
-        boolean point = false;
-        int exponentAt = -1;
-        for (int i = from; i < to; i++) {
-            char c = s.charAt(i);
-            if (c == '.') {
-                point = true;
-            } else if (c == 'e' || c == 'E') {
-                exponentAt = i;
-                break;
-            } else if (point && c >= '0' && c <= '9') {
-                afterPoint++;
-            }
-        }
-        if (exponentAt < 0) {
-            return afterPoint;
-        }
-        int exponent = (int) parse(s, exponentAt + 1, to);
-        return Math.max(0, afterPoint - exponent);
     }
 }

@@ -9,25 +9,37 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
+import java.util.Map;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /**
  * Reads BVH files (Meredith and Maddock 2001) as they occur in the wild: per-joint rotation orders,
- * any channel subset and order, End Sites, names with spaces, {@code :} and {@code .}, CR, LF and
- * CRLF line ends mixed, tabs, scientific notation.
+ * any channel subset and order, End Sites, names with spaces, {@code :} and {@code .}, a joint
+ * named {@code End}, CR, LF and CRLF line ends mixed, tabs, blank lines, scientific notation.
  *
- * <p>Decided outcomes for damaged files (see README, "What bad input gets"):
+ * <p>The hierarchy is read as a stream of tokens (braces are tokens even when written against a
+ * word), except that a joint's name is the rest of its line up to a brace, so that names may hold
+ * spaces, and that the channel names of a {@code CHANNELS} line must be on that line. The motion
+ * is read line by line: one frame per non-blank line. Keywords are matched ignoring ASCII case.
+ *
+ * <p>Every decided outcome for damaged input is listed in {@code docs/bad-input.md}. In short:
  * <ul>
- * <li>errors ({@link BvhFormatException}): no HIERARCHY, a second HIERARCHY block, unbalanced braces,
- *     a missing or malformed OFFSET or CHANNELS, an unknown channel name, a row with too few or too
- *     many values, a value that is not a number, no MOTION section;</li>
- * <li>warnings with a repair: {@code Frames:} disagreeing with the rows present (the rows win), a
- *     top-level {@code JOINT} (read as ROOT).</li>
+ * <li>errors ({@link BvhFormatException}, one line {@code FILE:LINE: expected ..., found ...}): no
+ *     HIERARCHY, a second HIERARCHY block, unbalanced braces, a missing or malformed OFFSET or
+ *     CHANNELS, an unknown or repeated channel name, a row with too few or too many values, a value
+ *     that is not a finite decimal number, no MOTION section, no {@code Frames:} or
+ *     {@code Frame Time:} line, a frame time that is not positive;</li>
+ * <li>warnings with a repair (in {@link BvhFile#warnings()}): {@code Frames:} disagreeing with the
+ *     rows present (the rows win), a top-level {@code JOINT} (read as ROOT), a named
+ *     {@code End Site NAME} (the name is dropped), joint names used more than once (kept).</li>
  * </ul>
- * Rotation values become radians.
+ * Rotation values become radians ({@link Math#toRadians}); nothing else is converted.
  */
 public final class BvhReader {
 
@@ -45,346 +57,573 @@ public final class BvhReader {
         return parse(file.toString(), bytes);
     }
 
-    /** Parses BVH content; {@code sourceName} is used in messages. */
+    /**
+     * Parses BVH content; {@code sourceName} is used in messages. Names are decoded as UTF-8 (a
+     * byte order mark is skipped), or as ISO-8859-1 where they are not valid UTF-8.
+     */
     public static BvhFile parse(String sourceName, byte[] bytes) {
-        return new Parser(sourceName, decode(bytes)).parse();
+        int start = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
+                && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
+        return new Parser(sourceName, bytes, start).parse();
     }
 
     /** Parses BVH text; {@code sourceName} is used in messages. */
     public static BvhFile parse(String sourceName, String text) {
-        return new Parser(sourceName, text).parse();
+        return parse(sourceName, text.getBytes(StandardCharsets.UTF_8));
     }
 
-    private static String decode(byte[] bytes) {
-        int start = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
-                && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
-        try {
-            return StandardCharsets.UTF_8.newDecoder()
-                    .onMalformedInput(CodingErrorAction.REPORT)
-                    .onUnmappableCharacter(CodingErrorAction.REPORT)
-                    .decode(ByteBuffer.wrap(bytes, start, bytes.length - start)).toString();
-        } catch (CharacterCodingException e) {
-            return new String(bytes, start, bytes.length - start, StandardCharsets.ISO_8859_1);
-        }
-    }
-
-    /** One pass over the text, line by line; not reusable. */
+    /** One pass over the bytes; not reusable. */
     private static final class Parser {
+        private static final int MAX_CHANNELS = 6;
+
         private final String source;
-        private final String text;
-        private final int length;
+        private final byte[] b;
+        private final int n;
         private final List<String> warnings = new ArrayList<>();
-        /** Start of the next unread line. */
-        private int position;
-        /** 1-based number of the line last read. */
-        private int lineNumber;
-        private int lineStart;
-        private int lineEnd;
+        private final BvhNumbers numbers = new BvhNumbers();
+        private final Skeleton.Builder builder = Skeleton.builder();
+        /** First line of each joint name, to report names used twice. */
+        private final Map<String, List<Integer>> nameLines = new LinkedHashMap<>();
 
-        Parser(String source, String text) {
+        /** Next unread byte. */
+        private int pos;
+        /** 1-based line of {@link #pos}. */
+        private int line = 1;
+        /** The current token: {@code b[tokStart, tokEnd)} on line {@code tokLine}. */
+        private int tokStart;
+        private int tokEnd;
+        private int tokLine;
+
+        Parser(String source, byte[] bytes, int start) {
             this.source = source;
-            this.text = text;
-            this.length = text.length();
+            this.b = bytes;
+            this.n = bytes.length;
+            this.pos = start;
         }
 
-        private BvhFormatException error(int line, String message) {
-            return new BvhFormatException(source, line, message);
+        // ---------------------------------------------------------------- messages
+
+        private BvhFormatException error(int atLine, String message) {
+            return new BvhFormatException(source, atLine, message);
         }
 
-        private void warn(int line, String message) {
-            warnings.add(source + ":" + line + ": " + message);
+        private void warn(int atLine, String message) {
+            warnings.add(source + ":" + atLine + ": " + message);
         }
 
-        /** Advances to the next line; false at the end of the text. */
-        private boolean nextLine() {
-            if (position >= length) {
+        /** The current token quoted for a message, or "the end of the file". */
+        private String found(boolean present) {
+            return present ? quote(text(tokStart, tokEnd)) : "the end of the file";
+        }
+
+        private static String quote(String s) {
+            StringBuilder q = new StringBuilder("\"");
+            int count = 0;
+            for (int i = 0; i < s.length(); i = s.offsetByCodePoints(i, 1)) {
+                if (count++ == 40) {
+                    q.append('…');
+                    break;
+                }
+                int c = s.codePointAt(i);
+                if (c < 0x20 || c == 0x7F || (c >= 0x80 && c < 0xA0) || c == 0xFFFD) {
+                    q.append(String.format(Locale.ROOT, "\\x%02X", c & 0xFF));
+                } else {
+                    q.appendCodePoint(c);
+                }
+            }
+            return q.append('"').toString();
+        }
+
+        /** Decodes {@code b[from, to)} as UTF-8, or ISO-8859-1 where it is not valid UTF-8. */
+        private String text(int from, int to) {
+            try {
+                return StandardCharsets.UTF_8.newDecoder()
+                        .onMalformedInput(CodingErrorAction.REPORT)
+                        .onUnmappableCharacter(CodingErrorAction.REPORT)
+                        .decode(ByteBuffer.wrap(b, from, to - from)).toString();
+            } catch (CharacterCodingException e) {
+                return new String(b, from, to - from, StandardCharsets.ISO_8859_1);
+            }
+        }
+
+        // ---------------------------------------------------------------- tokens
+
+        private static boolean isSpace(int c) {
+            return c == ' ' || c == '\t' || c == '\f' || c == 0x0B;
+        }
+
+        private static boolean isBreak(int c) {
+            return c == '\n' || c == '\r';
+        }
+
+        /** Steps over one line break at {@link #pos} (CR, LF or CRLF). */
+        private void skipBreak() {
+            if (b[pos] == '\r' && pos + 1 < n && b[pos + 1] == '\n') {
+                pos++;
+            }
+            pos++;
+            line++;
+        }
+
+        /** Advances to the next token; false at the end of the file. */
+        private boolean next() {
+            while (pos < n) {
+                int c = b[pos];
+                if (isSpace(c)) {
+                    pos++;
+                } else if (isBreak(c)) {
+                    skipBreak();
+                } else {
+                    break;
+                }
+            }
+            if (pos >= n) {
+                tokStart = tokEnd = n;
+                // the last line of the file, not the empty one after its final line break
+                tokLine = n > 0 && isBreak(b[n - 1]) && line > 1 ? line - 1 : line;
                 return false;
             }
-            lineStart = position;
-            int i = position;
-            while (i < length && text.charAt(i) != '\n' && text.charAt(i) != '\r') {
-                i++;
+            tokStart = pos;
+            tokLine = line;
+            if (b[pos] == '{' || b[pos] == '}') {
+                pos++;
+            } else {
+                while (pos < n && !isSpace(b[pos]) && !isBreak(b[pos]) && b[pos] != '{' && b[pos] != '}') {
+                    pos++;
+                }
             }
-            lineEnd = i;
-            if (i < length && text.charAt(i) == '\r') {
-                i++;
-            }
-            if (i < length && text.charAt(i) == '\n') {
-                i++;
-            }
-            position = i;
-            lineNumber++;
+            tokEnd = pos;
             return true;
         }
 
-        /** Advances to the next line that is not blank and returns its tokens; null at the end. */
-        private String[] nextTokens() {
-            while (nextLine()) {
-                String line = text.substring(lineStart, lineEnd).strip();
-                if (!line.isEmpty()) {
-                    return tokens(line);
+        /** Whether the current token is {@code word}, ignoring ASCII case. */
+        private boolean is(String word) {
+            if (tokEnd - tokStart != word.length()) {
+                return false;
+            }
+            for (int i = 0; i < word.length(); i++) {
+                int c = b[tokStart + i];
+                int w = word.charAt(i);
+                if (c != w) {
+                    int lower = c | 0x20;
+                    if (lower != (w | 0x20) || lower < 'a' || lower > 'z') {
+                        return false;
+                    }
+                }
+            }
+            return true;
+        }
+
+        /** Whether the next token is on the current line (peeks without consuming). */
+        private boolean moreOnLine() {
+            int i = pos;
+            while (i < n && isSpace(b[i])) {
+                i++;
+            }
+            return i < n && !isBreak(b[i]);
+        }
+
+        /**
+         * The rest of the current line after the last token, up to a brace or the line end, with
+         * surrounding blanks removed; the brace is left unread.
+         */
+        private String restOfLine() {
+            while (pos < n && isSpace(b[pos])) {
+                pos++;
+            }
+            int from = pos;
+            while (pos < n && !isBreak(b[pos]) && b[pos] != '{' && b[pos] != '}') {
+                pos++;
+            }
+            int to = pos;
+            while (to > from && isSpace(b[to - 1])) {
+                to--;
+            }
+            return text(from, to);
+        }
+
+        // ---------------------------------------------------------------- hierarchy
+
+        BvhFile parse() {
+            if (!next()) {
+                throw error(tokLine, "expected HIERARCHY, found the end of the file"
+                        + (n == 0 ? " (the file is empty)" : " (the file holds only blanks)"));
+            }
+            if (!is("HIERARCHY")) {
+                throw error(tokLine, "expected HIERARCHY, found " + found(true));
+            }
+            int roots = 0;
+            while (true) {
+                boolean present = next();
+                if (present && (is("ROOT") || is("JOINT"))) {
+                    if (is("JOINT")) {
+                        warn(tokLine, "expected ROOT, found \"JOINT\"; read as ROOT");
+                    }
+                    readTree();
+                    roots++;
+                } else if (present && is("MOTION") && roots > 0) {
+                    break;
+                } else if (present && is("HIERARCHY") && roots > 0) {
+                    throw error(tokLine, "expected MOTION, found a second \"HIERARCHY\" "
+                            + "(one skeleton per file is supported)");
+                } else if (roots == 0) {
+                    throw error(tokLine, "expected ROOT, found " + found(present));
+                } else {
+                    throw error(tokLine, "expected ROOT or MOTION after the hierarchy, found " + found(present));
+                }
+            }
+            reportDuplicateNames();
+            return readMotion(builder.build());
+        }
+
+        /** An open joint while reading the tree. */
+        private record Open(int vertex, String name, int line) {
+        }
+
+        /** Reads a ROOT (the keyword is the current token) and everything inside it. */
+        private void readTree() {
+            List<Open> stack = new ArrayList<>();
+            stack.add(readJointHead(-1));
+            while (!stack.isEmpty()) {
+                Open top = stack.get(stack.size() - 1);
+                boolean present = next();
+                if (present && is("}")) {
+                    stack.remove(stack.size() - 1);
+                } else if (present && is("JOINT")) {
+                    stack.add(readJointHead(top.vertex()));
+                } else if (present && is("End")) {
+                    readEndSite(top);
+                } else if (!present) {
+                    throw error(tokLine, "expected } closing joint \"" + top.name() + "\" (opened at line "
+                            + top.line() + "), found the end of the file");
+                } else {
+                    throw error(tokLine, "expected JOINT, End Site or } in joint \"" + top.name()
+                            + "\", found " + found(true));
+                }
+            }
+        }
+
+        /** After ROOT or JOINT: name, {, OFFSET, CHANNELS; adds the joint. */
+        private Open readJointHead(int parent) {
+            String keyword = text(tokStart, tokEnd);
+            int headLine = tokLine;
+            String name = restOfLine();
+            if (name.isEmpty()) {
+                boolean present = next();
+                throw error(headLine, "expected a joint name after " + keyword + ", found " + found(present));
+            }
+            expectOpenBrace(keyword + " " + name);
+            double[] offset = readOffset("\"" + name + "\"");
+            boolean present = next();
+            if (!present || !is("CHANNELS")) {
+                throw error(tokLine, "expected CHANNELS of \"" + name + "\", found " + found(present));
+            }
+            List<Channel> channels = readChannels(name);
+            int v = builder.addJoint(name, parent, offset[0], offset[1], offset[2], channels);
+            nameLines.computeIfAbsent(name, k -> new ArrayList<>()).add(headLine);
+            return new Open(v, name, headLine);
+        }
+
+        private void expectOpenBrace(String what) {
+            boolean present = next();
+            if (!present || !is("{")) {
+                throw error(tokLine, "expected { after " + what + ", found " + found(present));
+            }
+        }
+
+        private double[] readOffset(String of) {
+            boolean present = next();
+            if (!present || !is("OFFSET")) {
+                throw error(tokLine, "expected OFFSET of " + of + ", found " + found(present));
+            }
+            double[] offset = new double[3];
+            for (int a = 0; a < 3; a++) {
+                present = next();
+                double v = present ? numbers.parse(b, tokStart, tokEnd) : Double.NaN;
+                if (!Double.isFinite(v)) {
+                    throw error(tokLine, "expected 3 numbers after OFFSET of " + of + ", found "
+                            + (a == 0 ? "" : a + (a == 1 ? " number" : " numbers") + " and then ") + found(present));
+                }
+                offset[a] = v;
+            }
+            return offset;
+        }
+
+        /**
+         * After CHANNELS: the count and that many channel names (normally on the CHANNELS line);
+         * a further channel name on the same line is an error.
+         */
+        private List<Channel> readChannels(String name) {
+            int channelsLine = tokLine;
+            boolean present = next();
+            int count = present ? smallCount() : -1;
+            if (count < 0) {
+                throw error(present ? tokLine : channelsLine, "expected a channel count (0 to " + MAX_CHANNELS
+                        + ") after CHANNELS of \"" + name + "\", found " + found(present));
+            }
+            List<Channel> channels = new ArrayList<>(count);
+            for (int k = 0; k < count; k++) {
+                present = next();
+                Channel c = present ? channel() : null;
+                if (c == null) {
+                    if (!present || isStructure()) {
+                        throw error(channelsLine, "expected " + count + " channel names after CHANNELS "
+                                + count + " of \"" + name + "\", found " + k);
+                    }
+                    throw error(tokLine, "expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
+                            + "Yrotation, Zrotation) in CHANNELS of \"" + name + "\", found " + found(true));
+                }
+                if (channels.contains(c)) {
+                    throw error(tokLine, "expected each channel once in CHANNELS of \"" + name + "\", found "
+                            + c.bvhName() + " twice");
+                }
+                channels.add(c);
+            }
+            if (moreOnLine()) {
+                int lastLine = tokLine;
+                int unread = pos;
+                next();
+                if (tokLine == lastLine && channel() != null) {
+                    int more = count + 1;
+                    while (moreOnLine()) {
+                        next();
+                        if (channel() == null) {
+                            break;
+                        }
+                        more++;
+                    }
+                    throw error(channelsLine, "expected " + count + " channel names after CHANNELS " + count
+                            + " of \"" + name + "\", found " + more);
+                }
+                pos = unread;
+            }
+            return channels;
+        }
+
+        /** Whether the current token is a brace or a hierarchy keyword. */
+        private boolean isStructure() {
+            return is("{") || is("}") || is("JOINT") || is("End") || is("ROOT") || is("OFFSET")
+                    || is("CHANNELS") || is("MOTION") || is("HIERARCHY");
+        }
+
+        /** The current token as a count 0..6, or -1. */
+        private int smallCount() {
+            if (tokEnd - tokStart != 1 || b[tokStart] < '0' || b[tokStart] > '0' + MAX_CHANNELS) {
+                return -1;
+            }
+            return b[tokStart] - '0';
+        }
+
+        private Channel channel() {
+            for (Channel c : CHANNELS) {
+                if (is(c.bvhName())) {
+                    return c;
                 }
             }
             return null;
         }
 
-        private static String[] tokens(String line) {
-            // braces are tokens of their own even when written against a word
-            String spaced = line.replace("{", " { ").replace("}", " } ").strip();
-            return spaced.split("\\s+");
-        }
+        private static final Channel[] CHANNELS = Channel.values();
 
-        private String currentLine() {
-            return text.substring(lineStart, lineEnd).strip();
-        }
-
-        private static String quote(String s) {
-            return "\"" + (s.length() > 40 ? s.substring(0, 40) + "…" : s) + "\"";
-        }
-
-        BvhFile parse() {
-            String[] t = nextTokens();
-            if (t == null) {
-                throw error(0, "expected HIERARCHY, found an empty file");
+        /** After End: Site [name] { OFFSET x y z [CHANNELS 0] }. */
+        private void readEndSite(Open parent) {
+            int endLine = tokLine;
+            boolean present = next();
+            if (!present || tokLine != endLine || !is("Site")) {
+                throw error(endLine, "expected Site after End in joint \"" + parent.name() + "\", found "
+                        + (present && tokLine == endLine ? found(true) : "the end of the line"));
             }
-            if (!t[0].equals("HIERARCHY")) {
-                throw error(lineNumber, "expected HIERARCHY, found " + quote(currentLine()));
+            String name = restOfLine();
+            if (!name.isEmpty()) {
+                warn(endLine, "expected { after End Site, found the name " + quote(name)
+                        + "; the name is dropped");
             }
-            Skeleton.Builder builder = Skeleton.builder();
-            t = nextTokens();
-            int roots = 0;
-            while (t != null && (t[0].equals("ROOT") || t[0].equals("JOINT"))) {
-                if (t[0].equals("JOINT")) {
-                    warn(lineNumber, "top-level JOINT read as ROOT");
+            expectOpenBrace("End Site");
+            String of = "the End Site of \"" + parent.name() + "\"";
+            double[] offset = readOffset(of);
+            present = next();
+            if (present && is("CHANNELS")) {
+                int channelsLine = tokLine;
+                boolean count = next() && tokLine == channelsLine;
+                if (!count || !is("0") || moreOnLine() && !peekBrace()) {
+                    throw error(channelsLine, "expected CHANNELS 0 in " + of + " (an End Site has no channels), found "
+                            + (count ? found(true) : "nothing"));
                 }
-                readJoint(builder, -1, t);
-                roots++;
-                t = nextTokens();
+                present = next();
             }
-            if (roots == 0) {
-                throw error(lineNumber, "expected ROOT, found " + (t == null ? "the end of the file" : quote(currentLine())));
+            if (!present || !is("}")) {
+                throw error(tokLine, "expected } closing " + of + ", found " + found(present));
             }
-            if (t == null) {
-                throw error(lineNumber, "expected MOTION after the hierarchy, found the end of the file");
-            }
-            if (t[0].equals("HIERARCHY")) {
-                throw error(lineNumber, "found a second HIERARCHY block; one skeleton per file is supported");
-            }
-            if (!t[0].equals("MOTION")) {
-                throw error(lineNumber, "expected MOTION, found " + quote(currentLine()));
-            }
-            Skeleton skeleton = builder.build();
-            return readMotion(skeleton);
+            builder.addEndSite(parent.vertex(), offset[0], offset[1], offset[2]);
         }
 
-        private void readJoint(Skeleton.Builder builder, int parent, String[] header) {
-            int headerLine = lineNumber;
-            String name = jointName(header);
-            if (name.isEmpty()) {
-                throw error(headerLine, "expected a joint name after " + header[0] + ", found nothing");
+        private boolean peekBrace() {
+            int i = pos;
+            while (i < n && isSpace(b[i])) {
+                i++;
             }
-            String[] t = nextTokens();
-            expectOpenBrace(t, header[0] + " " + name);
-            double[] offset = readOffset(nextTokens(), name);
-            t = nextTokens();
-            List<Channel> channels = new ArrayList<>();
-            if (t != null && t[0].equals("CHANNELS")) {
-                channels = readChannels(t, name);
-                t = nextTokens();
+            return i < n && (b[i] == '{' || b[i] == '}');
+        }
+
+        private void reportDuplicateNames() {
+            for (Map.Entry<String, List<Integer>> e : nameLines.entrySet()) {
+                List<Integer> lines = e.getValue();
+                if (lines.size() > 1) {
+                    warn(lines.get(1), "expected unique joint names, found " + quote(e.getKey()) + " "
+                            + lines.size() + " times (first at line " + lines.get(0)
+                            + "); kept, a name selects the first of them");
+                }
+            }
+        }
+
+        // ---------------------------------------------------------------- motion
+
+        private BvhFile readMotion(Skeleton skeleton) {
+            int motionLine = tokLine;
+            // Frames: N
+            boolean present = next();
+            if (!present || !startsWithIgnoreCase("Frames")) {
+                throw error(present ? tokLine : motionLine, "expected Frames: after MOTION, found " + found(present));
+            }
+            int framesLine = tokLine;
+            int colon = tokStart + "Frames".length();
+            int countFrom;
+            int countTo;
+            if (colon < tokEnd && b[colon] == ':' && colon + 1 < tokEnd) {
+                countFrom = colon + 1;
+                countTo = tokEnd;
+            } else if (colon + 1 == tokEnd && b[colon] == ':') {
+                if (!moreOnLine()) {
+                    throw error(framesLine, "expected a frame count after Frames:, found nothing");
+                }
+                next();
+                countFrom = tokStart;
+                countTo = tokEnd;
             } else {
-                throw error(lineNumber, "expected CHANNELS of joint \"" + name + "\", found "
-                        + (t == null ? "the end of the file" : quote(currentLine())));
+                throw error(framesLine, "expected Frames: after MOTION, found " + found(true));
             }
-            int self = builder.addJoint(name, parent, offset[0], offset[1], offset[2], channels);
-            while (true) {
-                if (t == null) {
-                    throw error(lineNumber, "expected } closing joint \"" + name + "\" (opened at line "
-                            + headerLine + "), found the end of the file");
+            long declared = wholeNumber(countFrom, countTo);
+            if (declared < 0) {
+                throw error(framesLine, "expected a frame count (a whole number >= 0) after Frames:, found "
+                        + quote(text(countFrom, countTo)));
+            }
+            endOfLine(framesLine, "after the frame count");
+            // Frame Time: T
+            present = next();
+            int timeLine = tokLine;
+            if (!present || !is("Frame") || !moreOnLine()) {
+                throw error(present ? timeLine : framesLine, "expected Frame Time: after Frames:, found "
+                        + found(present));
+            }
+            next();
+            int timeFrom;
+            if (startsWithIgnoreCase("Time:") && tokEnd > tokStart + 5) {
+                timeFrom = tokStart + 5;
+            } else if (is("Time:") && moreOnLine()) {
+                next();
+                timeFrom = tokStart;
+            } else {
+                throw error(timeLine, "expected Frame Time: after Frames:, found \"Frame " + text(tokStart, tokEnd) + "\"");
+            }
+            double frameTime = numbers.parse(b, timeFrom, tokEnd);
+            if (!Double.isFinite(frameTime) || frameTime <= 0) {
+                throw error(timeLine, "expected a frame time in seconds (a number > 0) after Frame Time:, found "
+                        + quote(text(timeFrom, tokEnd)));
+            }
+            endOfLine(timeLine, "after the frame time");
+            return readRows(skeleton, frameTime, declared, framesLine);
+        }
+
+        private boolean startsWithIgnoreCase(String prefix) {
+            if (tokEnd - tokStart < prefix.length()) {
+                return false;
+            }
+            int saved = tokEnd;
+            tokEnd = tokStart + prefix.length();
+            boolean match = is(prefix);
+            tokEnd = saved;
+            return match;
+        }
+
+        /** Digits only, saturating at Long.MAX_VALUE; -1 when not a whole number. */
+        private long wholeNumber(int from, int to) {
+            int i = from;
+            if (i < to && b[i] == '+') {
+                i++;
+            }
+            if (i == to) {
+                return -1;
+            }
+            long v = 0;
+            for (; i < to; i++) {
+                if (b[i] < '0' || b[i] > '9') {
+                    return -1;
                 }
-                if (t[0].equals("}")) {
-                    if (t.length > 1) {
-                        throw error(lineNumber, "expected a line break after }, found " + quote(currentLine()));
-                    }
-                    return;
-                } else if (t[0].equals("JOINT") || t[0].equals("ROOT")) {
-                    readJoint(builder, self, t);
-                } else if (t[0].equals("End") && t.length > 1 && t[1].equalsIgnoreCase("Site")) {
-                    readEndSite(builder, self, t);
-                } else {
-                    throw error(lineNumber, "expected JOINT, End Site or } in joint \"" + name + "\", found "
-                            + quote(currentLine()));
-                }
-                t = nextTokens();
-            }
-        }
-
-        /** The rest of the header line after the keyword, a trailing brace removed. */
-        private String jointName(String[] header) {
-            String line = currentLine();
-            String rest = line.substring(header[0].length()).strip();
-            if (rest.endsWith("{")) {
-                rest = rest.substring(0, rest.length() - 1).strip();
-                position = lineStart + text.substring(lineStart, lineEnd).lastIndexOf('{');
-                // re-read the brace as the next line's token
-                lineNumber--;
-            }
-            return rest;
-        }
-
-        private void expectOpenBrace(String[] t, String what) {
-            if (t == null || !t[0].equals("{")) {
-                throw error(lineNumber, "expected { after " + what + ", found "
-                        + (t == null ? "the end of the file" : quote(currentLine())));
-            }
-            if (t.length > 1) {
-                // content after the brace on the same line: re-read the line after the brace
-                position = lineStart + text.substring(lineStart, lineEnd).indexOf('{') + 1;
-                lineNumber--;
-            }
-        }
-
-        private double[] readOffset(String[] t, String name) {
-            if (t == null || !t[0].equals("OFFSET")) {
-                throw error(lineNumber, "expected OFFSET of \"" + name + "\", found "
-                        + (t == null ? "the end of the file" : quote(currentLine())));
-            }
-            if (t.length != 4) {
-                throw error(lineNumber, "expected OFFSET with 3 numbers for \"" + name + "\", found "
-                        + (t.length - 1));
-            }
-            double[] offset = new double[3];
-            for (int a = 0; a < 3; a++) {
-                offset[a] = number(t[a + 1], "an OFFSET number");
-            }
-            return offset;
-        }
-
-        private List<Channel> readChannels(String[] t, String name) {
-            if (t.length < 2) {
-                throw error(lineNumber, "expected a channel count after CHANNELS of \"" + name + "\", found nothing");
-            }
-            int count;
-            try {
-                count = Integer.parseInt(t[1]);
-            } catch (NumberFormatException e) {
-                throw error(lineNumber, "expected a channel count after CHANNELS, found " + quote(t[1]));
-            }
-            if (count < 0 || count > 6) {
-                throw error(lineNumber, "expected 0 to 6 channels for \"" + name + "\", found " + count);
-            }
-            if (t.length - 2 != count) {
-                throw error(lineNumber, "CHANNELS " + count + " of \"" + name + "\" lists " + (t.length - 2)
-                        + " channel names");
-            }
-            List<Channel> channels = new ArrayList<>(count);
-            for (int k = 0; k < count; k++) {
-                Channel c;
-                try {
-                    c = Channel.fromBvhName(t[k + 2]);
-                } catch (IllegalArgumentException e) {
-                    throw error(lineNumber, e.getMessage());
-                }
-                if (channels.contains(c)) {
-                    throw error(lineNumber, "channel " + c.bvhName() + " of \"" + name + "\" is listed twice");
-                }
-                channels.add(c);
-            }
-            return channels;
-        }
-
-        private void readEndSite(Skeleton.Builder builder, int parent, String[] t) {
-            if (t.length < 2 || !t[1].equalsIgnoreCase("Site")) {
-                throw error(lineNumber, "expected End Site, found " + quote(currentLine()));
-            }
-            // "End Site {", and the named "End Site Head_end" of some exporters (the name is dropped)
-            if (t[t.length - 1].equals("{")) {
-                position = lineStart + text.substring(lineStart, lineEnd).lastIndexOf('{');
-                lineNumber--;
-            }
-            String[] next = nextTokens();
-            expectOpenBrace(next, "End Site");
-            double[] offset = readOffset(nextTokens(), builder.name(parent) + " End Site");
-            next = nextTokens();
-            if (next != null && next[0].equals("CHANNELS") && next.length == 2 && next[1].equals("0")) {
-                next = nextTokens();
-            }
-            if (next == null || !next[0].equals("}")) {
-                throw error(lineNumber, "expected } closing the End Site of \"" + builder.name(parent) + "\", found "
-                        + (next == null ? "the end of the file" : quote(currentLine())));
-            }
-            builder.addEndSite(parent, offset[0], offset[1], offset[2]);
-        }
-
-        private double number(String token, String what) {
-            double v = BvhNumbers.parse(token, 0, token.length());
-            if (Double.isNaN(v) || Double.isInfinite(v)) {
-                throw error(lineNumber, "expected " + what + ", found " + quote(token));
+                v = v > (Long.MAX_VALUE - 9) / 10 ? Long.MAX_VALUE : v * 10 + (b[i] - '0');
             }
             return v;
         }
 
-        private BvhFile readMotion(Skeleton skeleton) {
-            int motionLine = lineNumber;
-            String[] t = nextTokens();
-            if (t == null || !t[0].startsWith("Frames:")) {
-                throw error(t == null ? motionLine : lineNumber, "expected Frames: after MOTION, found "
-                        + (t == null ? "the end of the file" : quote(currentLine())));
+        private void endOfLine(int atLine, String where) {
+            if (moreOnLine()) {
+                next();
+                throw error(atLine, "expected the end of the line " + where + ", found " + found(true));
             }
-            String framesText = t[0].length() > "Frames:".length() ? t[0].substring(7) : (t.length > 1 ? t[1] : "");
-            int declared;
-            try {
-                declared = Integer.parseInt(framesText);
-            } catch (NumberFormatException e) {
-                throw error(lineNumber, "expected a whole number after Frames:, found " + quote(framesText));
-            }
-            if (declared < 0) {
-                throw error(lineNumber, "expected a frame count >= 0 after Frames:, found " + declared);
-            }
-            int framesLine = lineNumber;
-            t = nextTokens();
-            String line = t == null ? "" : currentLine();
-            if (t == null || !line.startsWith("Frame Time:")) {
-                throw error(t == null ? framesLine : lineNumber, "expected Frame Time: after Frames:, found "
-                        + (t == null ? "the end of the file" : quote(line)));
-            }
-            String timeText = line.substring("Frame Time:".length()).strip();
-            double frameTime = number(timeText, "a frame time in seconds");
-            if (frameTime <= 0) {
-                throw error(lineNumber, "expected a frame time > 0 seconds, found " + quote(timeText));
-            }
+        }
+
+        private BvhFile readRows(Skeleton skeleton, double frameTime, long declared, int framesLine) {
             int columns = skeleton.channelCount();
-            double[] values = new double[Math.max(16, Math.min(declared, 1 << 20)) * Math.max(columns, 1)];
+            // every value takes at least two bytes (a digit and a separator): this bounds the rows
+            long possibleRows = columns == 0 ? 0 : (n - pos) / (2L * columns) + 1;
+            long capacityRows = Math.max(1, Math.min(Math.min(declared, possibleRows), 1 << 16));
+            double[] values = new double[(int) (capacityRows * Math.max(columns, 1))];
             int rows = 0;
             int decimals = 0;
             int firstRowLine = 0;
-            while (nextLine()) {
-                int i = lineStart;
-                int end = lineEnd;
-                int count = 0;
-                int base = rows * columns;
-                if (base + columns > values.length) {
-                    values = java.util.Arrays.copyOf(values, Math.max(values.length * 2, base + columns));
-                }
-                while (true) {
-                    while (i < end && (text.charAt(i) == ' ' || text.charAt(i) == '\t')) {
-                        i++;
+            final byte[] s = b;
+            final BvhNumbers num = numbers;
+            int p = pos;
+            int ln = line;
+            // pos is at the line break ending the Frame Time line (or at the end)
+            while (p < n) {
+                // step over the line break that ends the previous line
+                if (s[p] == '\r') {
+                    p++;
+                    if (p < n && s[p] == '\n') {
+                        p++;
                     }
-                    if (i >= end) {
+                    ln++;
+                } else if (s[p] == '\n') {
+                    p++;
+                    ln++;
+                }
+                int base = rows * columns;
+                int count = 0;
+                while (true) {
+                    while (p < n && isSpace(s[p])) {
+                        p++;
+                    }
+                    if (p >= n || s[p] == '\n' || s[p] == '\r') {
                         break;
                     }
-                    int tokenStart = i;
-                    while (i < end && text.charAt(i) != ' ' && text.charAt(i) != '\t') {
-                        i++;
+                    int start = p;
+                    // at least one byte: s[start] is neither a blank nor a line break
+                    while (p < n && !isSpace(s[p]) && s[p] != '\n' && s[p] != '\r') {
+                        p++;
                     }
                     if (count < columns) {
-                        double v = BvhNumbers.parse(text, tokenStart, i);
-                        if (Double.isNaN(v) || Double.isInfinite(v)) {
-                            throw error(lineNumber, "frame " + (rows + 1) + " value " + (count + 1)
-                                    + ": expected a number, found " + quote(text.substring(tokenStart, i)));
+                        if (base + columns > values.length) {
+                            values = Arrays.copyOf(values, grow(values.length, base + columns));
+                        }
+                        double v = num.parse(s, start, p);
+                        if (!Double.isFinite(v)) {
+                            throw error(ln, "frame " + (rows + 1) + ", value " + (count + 1)
+                                    + ": expected a finite decimal number, found " + quote(text(start, p)));
                         }
                         values[base + count] = v;
-                        if (decimals < BvhWriter.MAX_DECIMALS) {
-                            decimals = Math.max(decimals, BvhNumbers.decimals(text, tokenStart, i));
+                        int places = num.places();
+                        if (places > decimals) {
+                            decimals = places;
                         }
                     }
                     count++;
@@ -393,17 +632,17 @@ public final class BvhReader {
                     continue;
                 }
                 if (count != columns) {
-                    throw error(lineNumber, "frame " + (rows + 1) + " has " + count + " values, expected "
+                    throw error(ln, "frame " + (rows + 1) + " has " + count + " values, expected "
                             + columns + " (sum of CHANNELS)");
                 }
                 if (rows == 0) {
-                    firstRowLine = lineNumber;
+                    firstRowLine = ln;
                 }
                 rows++;
             }
             if (rows != declared) {
-                warn(rows == 0 ? framesLine : firstRowLine, "Frames: " + declared + " declared but "
-                        + rows + " rows found; the " + rows + " rows are used");
+                warn(rows == 0 ? framesLine : firstRowLine, "expected " + rowsText(declared) + " (Frames: " + declared
+                        + "), found " + rows + "; the " + rowsText(rows) + " found are used");
             }
             for (int v = 0; v < skeleton.vertexCount(); v++) {
                 for (int k = 0; k < skeleton.channelCount(v); k++) {
@@ -415,9 +654,24 @@ public final class BvhReader {
                     }
                 }
             }
-            double[] exact = values.length == rows * columns ? values : java.util.Arrays.copyOf(values, rows * columns);
+            double[] exact = values.length == rows * columns ? values : Arrays.copyOf(values, rows * columns);
             Motion motion = Motion.ofOwned(skeleton, frameTime, rows, exact);
             return new BvhFile(motion, Math.min(decimals, BvhWriter.MAX_DECIMALS), warnings);
+        }
+
+        private static String rowsText(long count) {
+            return count + (count == 1 ? " row" : " rows");
+        }
+
+        private static int grow(int length, int needed) {
+            long doubled = Math.max(2L * length, needed);
+            if (doubled > Integer.MAX_VALUE - 16) {
+                if (needed > Integer.MAX_VALUE - 16) {
+                    throw new IllegalStateException("more than 2^31 motion values");
+                }
+                return Integer.MAX_VALUE - 16;
+            }
+            return (int) doubled;
         }
     }
 }

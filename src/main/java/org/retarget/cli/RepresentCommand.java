@@ -1,0 +1,114 @@
+package org.retarget.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.retarget.bvh.BvhFile;
+import org.retarget.files.AtomicFile;
+import org.retarget.represent.AncestorChains;
+import org.retarget.represent.AncestorRule;
+import org.retarget.represent.BoneLengths;
+import org.retarget.represent.MixedRepresentation;
+import org.retarget.represent.RepresentationCsv;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code retarget represent IN.bvh -o OUT.csv}: writes the mixed Euler / vector–torsion representation ρ′. */
+@Command(name = "represent", mixinStandardHelpOptions = true, sortOptions = false, usageHelpAutoWidth = true,
+        description = {"Writes the mixed representation rho' of a motion (Section III of the paper) as CSV:",
+            "frame,joint,representation,v1,v2,v3, a row per frame (from 0) and vertex (joints and End Sites).",
+            "euler: v1..v3 the joint's rotation channels in its channel order, degrees (empty cells where",
+            "  it has fewer than 3), for the vertices with fewer than three ancestors (the set R);",
+            "position: the position channels of a vertex in R that has them (the root's global placement);",
+            "vector-torsion: v1 = zeta in [0,180], v2 = omega in [0,360), degrees, for all others."})
+public final class RepresentCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", paramLabel = "IN.bvh", description = "The motion.")
+    Path input;
+
+    @Option(names = {"-o", "--output"}, paramLabel = "OUT.csv", required = true,
+            description = "Where to write the CSV (written to a temporary file, then moved).")
+    Path output;
+
+    @Option(names = "--ancestors", paramLabel = "RULE", defaultValue = "skip-zero-length",
+            description = {"skip-zero-length: ancestors walk past zero-length bones (default);",
+                "literal: the tree parents, coincident or not (angles may be undefined: written as 0)."})
+    String ancestors;
+
+    @Option(names = "--no-end-sites", description = "Leave the End Site rows out.")
+    boolean noEndSites;
+
+    @Option(names = "--decimals", paramLabel = "N", defaultValue = "9",
+            description = "Decimal places of the values (default: ${DEFAULT-VALUE}).")
+    int decimals;
+
+    @Option(names = "--verbose", description = "Print stack traces of errors.")
+    boolean verbose;
+
+    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors.")
+    boolean quiet;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        AncestorRule rule = parseRule(ancestors);
+        if (decimals < 0 || decimals > 17) {
+            throw new UserError(ExitCode.USAGE, "--decimals must be in 0..17, was " + decimals);
+        }
+        if (AtomicFile.sameFile(input, output)) {
+            throw new UserError(ExitCode.USAGE, "--output " + output + " is the input file; choose another name");
+        }
+        BvhFile file = RetargetCommand.Inputs.read(input);
+        PrintWriter err = spec.commandLine().getErr();
+        for (String w : file.warnings()) {
+            err.println("retarget: warning: " + w);
+        }
+        Motion motion = file.motion();
+        BoneLengths lengths = BoneLengths.of(motion);
+        if (lengths.problem().isPresent()) {
+            err.println("retarget: warning: " + input + ": " + lengths.problem().get()
+                    + "; rho' assumes constant bone lengths and will not rebuild these positions exactly");
+        }
+        MixedRepresentation rep = MixedRepresentation.of(motion, rule);
+        int undefined = undefinedVertices(rep.chains());
+        if (undefined > 0) {
+            err.println("retarget: warning: " + undefined + " vertices have coincident ancestors under --ancestors "
+                    + rule + "; their angles are written as 0 and do not determine positions");
+        }
+        long[] rows = new long[1];
+        AtomicFile.writeText(output, out -> rows[0] = RepresentationCsv.withDecimals(decimals)
+                .write(rep, !noEndSites, out));
+        if (!quiet) {
+            err.printf("retarget: wrote %s (%d frames, %d rows; %d of %d vertices in R)%n", output,
+                    rep.frameCount(), rows[0], rep.chains().sizeOfR(), rep.skeleton().vertexCount());
+        }
+        return ExitCode.OK.code();
+    }
+
+    /** The rule named on the command line, or a usage error naming the accepted values. */
+    static AncestorRule parseRule(String name) {
+        try {
+            return AncestorRule.fromOptionName(name);
+        } catch (IllegalArgumentException e) {
+            throw new UserError(ExitCode.USAGE, "--ancestors: " + e.getMessage());
+        }
+    }
+
+    private static int undefinedVertices(AncestorChains chains) {
+        Skeleton s = chains.skeleton();
+        int count = 0;
+        for (int v = 0; v < s.vertexCount(); v++) {
+            if (!chains.inR(v) && !chains.zeroLength(v) && !chains.anglesDefined(v)) {
+                count++;
+            }
+        }
+        return count;
+    }
+}

@@ -1,0 +1,78 @@
+package org.retarget.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+
+class RepresentCommandTest {
+    private static final Path CMU_25 = Path.of("../shared/data/bvh/cmu/01_02_25frames.bvh");
+
+    static int run(StringWriter err, Object command, String... args) {
+        CommandLine cl = new CommandLine(command);
+        cl.setErr(new PrintWriter(err, true));
+        cl.setOut(new PrintWriter(new StringWriter(), true));
+        return cl.execute(args);
+    }
+
+    @Test
+    void writesARowPerFrameAndVertex(@TempDir Path dir) throws Exception {
+        Assumptions.assumeTrue(Files.isRegularFile(CMU_25), "shared test data not found: " + CMU_25.toAbsolutePath());
+        Path out = dir.resolve("rep.csv");
+        StringWriter err = new StringWriter();
+        assertEquals(0, run(err, new RepresentCommand(), CMU_25.toString(), "-o", out.toString()), err.toString());
+        List<String> lines = Files.readAllLines(out);
+        assertEquals("frame,joint,representation,v1,v2,v3", lines.get(0));
+        // 25 frames × (38 vertices + 1 position row for Hips)
+        assertEquals(1 + 25 * 39, lines.size());
+        assertTrue(lines.get(1).startsWith("0,Hips,position,"), lines.get(1));
+        assertTrue(lines.get(2).startsWith("0,Hips,euler,"), lines.get(2));
+        long vt = lines.stream().filter(l -> l.contains(",vector-torsion,")).count();
+        assertEquals(25 * 28, vt, "38 vertices, 10 in R");
+        for (String l : lines.subList(1, lines.size())) {
+            String[] f = l.split(",", -1);
+            assertEquals(6, f.length, l);
+            if (f[2].equals("vector-torsion")) {
+                double zeta = Double.parseDouble(f[3]);
+                double omega = Double.parseDouble(f[4]);
+                assertTrue(zeta >= 0 && zeta <= 180, l);
+                assertTrue(omega >= 0 && omega < 360, l);
+                assertEquals("", f[5]);
+            }
+        }
+        assertTrue(lines.get(lines.size() - 1).startsWith("24,RThumb_End,vector-torsion,"));
+        assertTrue(err.toString().contains("10 of 38 vertices in R"), err.toString());
+    }
+
+    @Test
+    void endSitesCanBeLeftOut(@TempDir Path dir) throws Exception {
+        Assumptions.assumeTrue(Files.isRegularFile(CMU_25), "shared test data not found");
+        Path out = dir.resolve("rep.csv");
+        StringWriter err = new StringWriter();
+        assertEquals(0, run(err, new RepresentCommand(), CMU_25.toString(), "-o", out.toString(), "--no-end-sites",
+                "--ancestors", "literal", "-q"));
+        List<String> lines = Files.readAllLines(out);
+        assertEquals(1 + 25 * 32, lines.size());
+        assertTrue(lines.stream().noneMatch(l -> l.contains("_End,")));
+        assertTrue(err.toString().contains("coincident ancestors"), err.toString());
+    }
+
+    @Test
+    void anUnknownRuleIsAUsageError() {
+        StringWriter err = new StringWriter();
+        CommandLine cl = RetargetCommand.commandLine();
+        cl.setErr(new PrintWriter(err, true));
+        UserError e = org.junit.jupiter.api.Assertions.assertThrows(UserError.class,
+                () -> RepresentCommand.parseRule("parents"));
+        assertEquals(ExitCode.USAGE, e.exitCode());
+        assertTrue(e.getMessage().contains("skip-zero-length or literal"), e.getMessage());
+    }
+}

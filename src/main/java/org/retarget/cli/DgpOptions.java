@@ -1,14 +1,221 @@
 package org.retarget.cli;
 
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.OptionalDouble;
+import java.util.function.IntConsumer;
+import me.tongfei.progressbar.ConsoleProgressBarConsumer;
+import me.tongfei.progressbar.ProgressBar;
+import me.tongfei.progressbar.ProgressBarBuilder;
+import me.tongfei.progressbar.ProgressBarStyle;
+import org.retarget.analysis.ContactOptions;
+import org.retarget.dgp.InterFrame;
+import org.retarget.pipeline.AngleTransfer;
+import org.retarget.pipeline.ContactKept;
+import org.retarget.pipeline.DgpRun;
+import org.retarget.pipeline.DgpSettings;
+import org.retarget.pipeline.DistanceRetargeting;
+import org.retarget.pipeline.Retargeted;
+import org.retarget.pipeline.Retargeter;
+import org.retarget.pipeline.RootTranslation;
+import org.retarget.pipeline.RunReport;
+import org.retarget.pipeline.WarmStart;
+import org.retarget.solve.NonMonotoneRule;
+import org.retarget.solve.SpgOptions;
+import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
 
 /**
  * The options that only {@code --method dgp} uses (the distance-based method: solver, stop rule,
  * warm start, intermediate skeletons, run report), mixed into {@link RetargetCommand} with
- * {@code @Mixin} so that they can be added here without editing the command. (The bare
- * {@code @Command} lets picocli accept the mixin while it has no options.)
+ * {@code @Mixin}. Defaults are the measured best (see the README and issue 3's closing note); the
+ * paper's literal choices stay available ({@code --inter-frame distance-unscaled},
+ * {@code --warm-start plain}, {@code --nonmonotone zh}, {@code --fresh-spectral-step}).
  */
 @Command
 public final class DgpOptions {
-    // Placeholder: the dgp method adds its @Option fields here (none exist until it does).
+    /** Runs with at least this many frame solves show a progress bar (on a terminal). */
+    static final int PROGRESS_MIN_SOLVES = 2000;
+
+    @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
+            description = "dgp: reach the target in K stages of linearly interpolated bone lengths, each retargeting the previous stage's output (the paper: 5 steps for -50%%). Default: ${DEFAULT-VALUE}. e.g. --steps 5")
+    int steps;
+
+    @Option(names = "--delta", paramLabel = "UNITS",
+            description = "dgp: interaction threshold: pairs whose interaction distance (closest approach if the motion continues) is below it get priority 1. Default: 0.1 x the skeleton height, in file units. e.g. --delta 2.5")
+    Double delta;
+
+    @Option(names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",
+            converter = InterFrameConverter.class,
+            description = "dgp: inter-frame terms: position (distance 0 to the previous solved position moved by the scaled source displacement; default), distance (the paper's inter-frame distance, scaled to the target body), distance-unscaled (the paper's literal, unscaled reading). e.g. --inter-frame distance")
+    InterFrame interFrame;
+
+    @Option(names = "--warm-start", paramLabel = "MODE", defaultValue = "predicted",
+            converter = WarmStartConverter.class,
+            description = "dgp: start of frame t: predicted (previous solution plus the source's change of angles; default) or plain (the previous solution, as in the paper). e.g. --warm-start plain")
+    WarmStart warmStart;
+
+    @Option(names = "--nonmonotone", paramLabel = "RULE", defaultValue = "gll",
+            converter = RuleConverter.class,
+            description = "dgp: non-monotone line search of SPG: gll (Grippo-Lampariello-Lucidi, M = --memory; default) or zh (Zhang-Hager, eta 0.99, as in MDjeep). e.g. --nonmonotone zh")
+    NonMonotoneRule rule;
+
+    @Option(names = "--memory", paramLabel = "M", defaultValue = "10",
+            description = "dgp: SPG memory M: the GLL window and the window of the relative stop. Default: ${DEFAULT-VALUE}.")
+    int memory;
+
+    @Option(names = "--tolerance", paramLabel = "REL",
+            description = "dgp: stop a frame when the best stress fell by less than this fraction over the last M iterations (0: off). Default: " + DgpSettings.DEFAULT_RELATIVE_TOLERANCE + ". e.g. --tolerance 1e-4")
+    Double tolerance;
+
+    @Option(names = "--gradient-tolerance", paramLabel = "EPS",
+            description = "dgp: also stop when the projected gradient's largest component is <= EPS. Default: " + DgpSettings.DEFAULT_GRADIENT_TOLERANCE + ".")
+    Double gradientTolerance;
+
+    @Option(names = "--max-iterations", paramLabel = "N",
+            description = "dgp: SPG iterations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_ITERATIONS + ".")
+    Integer maxIterations;
+
+    @Option(names = "--max-evaluations", paramLabel = "N",
+            description = "dgp: stress evaluations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_EVALUATIONS + ".")
+    Integer maxEvaluations;
+
+    @Option(names = "--fresh-spectral-step",
+            description = "dgp: restart SPG's spectral step on every frame instead of carrying it over from the previous frame.")
+    boolean freshSpectralStep;
+
+    @Option(names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
+            description = "dgp report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}.")
+    double contactThreshold;
+
+    @Option(names = "--report", paramLabel = "FILE.json",
+            description = "dgp: write a JSON run report: summary, contacts (source, transfer and dgp distances), and per frame stress, residual, iterations, evaluations, stop reason. e.g. --report run.json")
+    Path report;
+
+    /** The settings these options describe. */
+    DgpSettings settings() {
+        Arguments.atLeast("--steps", steps, 1);
+        Arguments.atLeast("--memory", memory, 1);
+        DgpSettings d = DgpSettings.defaults();
+        SpgOptions spg = d.spg().withRule(rule).withMemory(memory);
+        if (tolerance != null) {
+            nonNegative("--tolerance", tolerance);
+            spg = spg.withRelativeDecreaseTolerance(tolerance);
+        }
+        if (gradientTolerance != null) {
+            nonNegative("--gradient-tolerance", gradientTolerance);
+            spg = spg.withProjectedGradientTolerance(gradientTolerance);
+        }
+        if (maxIterations != null) {
+            spg = spg.withMaxIterations(Arguments.atLeast("--max-iterations", maxIterations, 1));
+        }
+        if (maxEvaluations != null) {
+            spg = spg.withMaxEvaluations(Arguments.atLeast("--max-evaluations", maxEvaluations, 1));
+        }
+        DgpSettings s = d.withSpg(spg).withSteps(steps).withInterFrame(interFrame).withWarmStart(warmStart)
+                .withCarrySpectralStep(!freshSpectralStep);
+        if (delta != null) {
+            nonNegative("--delta", delta);
+            s = s.withDeltaUnits(delta);
+        }
+        Arguments.positive("--contact-threshold", contactThreshold);
+        return s;
+    }
+
+    private static void nonNegative(String option, double value) {
+        if (!(value >= 0) || Double.isInfinite(value)) {
+            throw new UserError(ExitCode.USAGE, option + " must be a number >= 0, was " + value);
+        }
+    }
+
+    /**
+     * The distance-based retargeter of {@code --method dgp}: runs, prints the summary and the
+     * contacts table on {@code err} unless {@code quiet}, writes {@code --report}.
+     */
+    Retargeter retargeter(RootTranslation rootTranslation, int upAxis, PrintWriter err, boolean quiet) {
+        DistanceRetargeting dgp = DistanceRetargeting.of(settings(), AngleTransfer.of(rootTranslation, upAxis));
+        ContactOptions contactOptions = ContactOptions.defaults().withThresholdFraction(contactThreshold);
+        return (source, morphology) -> {
+            DgpRun run;
+            int solves = source.frameCount() * steps;
+            if (!quiet && System.console() != null && solves >= PROGRESS_MIN_SOLVES) {
+                try (ProgressBar bar = new ProgressBarBuilder().setTaskName("dgp").setInitialMax(solves)
+                        .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
+                        .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()) {
+                    IntConsumer progress = done -> {
+                        if ((done & 63) == 0 || done == solves) {
+                            bar.stepTo(done);
+                        }
+                    };
+                    run = dgp.run(source, morphology, progress);
+                }
+            } else {
+                run = dgp.run(source, morphology, done -> { });
+            }
+            double height = source.skeleton().height();
+            List<ContactKept> contacts = !quiet || report != null
+                    ? RunReport.contacts(source, run, contactOptions) : List.of();
+            if (!quiet) {
+                RunReport.printSummary(err, run, contacts, height, 8);
+            }
+            if (report != null) {
+                try {
+                    RunReport.writeJson(report, run, contacts, height);
+                } catch (IOException e) {
+                    throw new UncheckedIOException(report + ": " + e.getMessage(), e);
+                }
+            }
+            return new Retargeted(run.output(), OptionalDouble.of(run.summary().residual()),
+                    OptionalDouble.of(run.summary().transferResidual()));
+        };
+    }
+
+    /** Lower-case, hyphenated enum names. */
+    static String cliName(Enum<?> e) {
+        return e.name().toLowerCase(Locale.ROOT).replace('_', '-');
+    }
+
+    static <E extends Enum<E>> E parse(Class<E> type, String value, String expected) {
+        for (E e : type.getEnumConstants()) {
+            if (cliName(e).equalsIgnoreCase(value)) {
+                return e;
+            }
+        }
+        throw new CommandLine.TypeConversionException("expected " + expected + ", was '" + value + "'");
+    }
+
+    /** {@code position}, {@code distance}, {@code distance-unscaled}. */
+    static final class InterFrameConverter implements CommandLine.ITypeConverter<InterFrame> {
+        @Override
+        public InterFrame convert(String value) {
+            return parse(InterFrame.class, value, "position, distance or distance-unscaled");
+        }
+    }
+
+    /** {@code plain}, {@code predicted}. */
+    static final class WarmStartConverter implements CommandLine.ITypeConverter<WarmStart> {
+        @Override
+        public WarmStart convert(String value) {
+            return parse(WarmStart.class, value, "predicted or plain");
+        }
+    }
+
+    /** {@code gll}, {@code zh}. */
+    static final class RuleConverter implements CommandLine.ITypeConverter<NonMonotoneRule> {
+        @Override
+        public NonMonotoneRule convert(String value) {
+            if (value.equalsIgnoreCase("gll")) {
+                return NonMonotoneRule.GLL;
+            }
+            if (value.equalsIgnoreCase("zh") || value.equalsIgnoreCase("zhang-hager")) {
+                return NonMonotoneRule.ZHANG_HAGER;
+            }
+            throw new CommandLine.TypeConversionException("expected gll or zh, was '" + value + "'");
+        }
+    }
 }

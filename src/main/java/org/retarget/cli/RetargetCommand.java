@@ -64,7 +64,7 @@ public final class RetargetCommand implements Callable<Integer> {
             description = "Where to write the result, e.g. -o out/walk_retargeted.bvh. Never the input; written to a temporary file, then moved into place (parent folders are created).")
     Path output;
 
-    @Option(names = "--method", paramLabel = "METHOD", defaultValue = "transfer",
+    @Option(names = "--method", paramLabel = "METHOD", defaultValue = "dgp",
             converter = MethodConverter.class,
             description = "transfer: the original Euler angles on the new skeleton (the paper's baseline); dgp: distance-based retargeting that keeps contacts. Default: ${DEFAULT-VALUE}. e.g. --method transfer")
     Method method;
@@ -145,8 +145,7 @@ public final class RetargetCommand implements Callable<Integer> {
     Retargeter retargeter() {
         return switch (method) {
             case TRANSFER -> AngleTransfer.of(rootTranslation, upAxis);
-            case DGP -> throw new UserError(ExitCode.USAGE,
-                    "--method dgp is not available yet in this build; use --method transfer");
+            case DGP -> dgpOptions.retargeter(rootTranslation, upAxis, spec.commandLine().getErr(), quiet);
         };
     }
 

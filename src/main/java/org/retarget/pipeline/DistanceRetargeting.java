@@ -1,11 +1,13 @@
 package org.retarget.pipeline;
 
+import java.util.OptionalDouble;
 import java.util.function.BiFunction;
 import java.util.function.IntConsumer;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.dgp.Stress;
 import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 import org.retarget.solve.BoxProjection;
@@ -36,7 +38,7 @@ import org.retarget.solve.SpgSolver;
  * <p>Memory: the instance is built one frame at a time; beyond the motions themselves the run keeps
  * a few numbers per frame ({@link FrameLog}). This is the one stateful place of the method.
  */
-public final class DistanceRetargeting {
+public final class DistanceRetargeting implements Retargeter {
     private final DgpSettings settings;
     private final BiFunction<Motion, Skeleton, Motion> transfer;
 
@@ -53,6 +55,31 @@ public final class DistanceRetargeting {
      */
     public static DistanceRetargeting of(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
         return new DistanceRetargeting(settings, transfer);
+    }
+
+    /**
+     * A retargeter whose position channels follow {@code transfer}: the root translation copied or
+     * scaled, non-root position channels scaled with their bones, as {@link AngleTransfer} does.
+     */
+    public static DistanceRetargeting of(DgpSettings settings, AngleTransfer transfer) {
+        return new DistanceRetargeting(settings, (motion, skeleton) -> transfer.transfer(motion,
+                Morphology.identity(motion.skeleton()).withOffsetsOf(skeleton, "the target skeleton")));
+    }
+
+    /** {@link #retarget(Motion, Skeleton, IntConsumer)} as a {@link Retargeter}, with the residuals. */
+    @Override
+    public Retargeted retarget(Motion source, Morphology morphology) {
+        DgpRun run = run(source, morphology, done -> { });
+        return new Retargeted(run.output(), OptionalDouble.of(run.summary().residual()),
+                OptionalDouble.of(run.summary().transferResidual()));
+    }
+
+    /** Retargets {@code source} to {@code morphology.target()}. */
+    public DgpRun run(Motion source, Morphology morphology, IntConsumer progress) {
+        if (!morphology.source().sameTopology(source.skeleton())) {
+            throw new IllegalArgumentException("the morphology was made for another skeleton");
+        }
+        return retarget(source, morphology.target(), progress);
     }
 
     public DgpSettings settings() {

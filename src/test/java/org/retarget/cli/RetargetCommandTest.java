@@ -92,11 +92,12 @@ class RetargetCommandTest {
     }
 
     @Test
-    void dgpIsNotFaked() throws IOException {
-        CommandRun run = CommandRun.of(small().toString(), "--method", "dgp", "-o", dir.resolve("o.bvh").toString());
-        assertEquals(2, run.exitCode());
-        assertEquals("retarget: --method dgp is not available yet in this build; use --method transfer\n",
-                run.err());
+    void dgpIsTheDefaultMethod() throws IOException {
+        Path out = dir.resolve("o.bvh");
+        CommandRun run = CommandRun.of(small().toString(), "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.err().contains("dgp: relative residual"), run.err());
+        assertTrue(run.err().endsWith("retarget: wrote " + out + " (2 frames, method dgp)\n"), run.err());
     }
 
     @Test
@@ -128,7 +129,7 @@ class RetargetCommandTest {
     @Test
     void transferWithoutEditsKeepsEveryValue() throws IOException {
         Path out = dir.resolve("sub/out.bvh");
-        CommandRun run = CommandRun.of(small().toString(), "-o", out.toString());
+        CommandRun run = CommandRun.of(small().toString(), "--method", "transfer", "-o", out.toString());
         assertEquals(0, run.exitCode(), run.err());
         assertEquals("retarget: wrote " + out + " (2 frames, method transfer)\n", run.err());
         Motion a = BvhReader.read(small()).motion();
@@ -141,8 +142,8 @@ class RetargetCommandTest {
     @Test
     void scalingAJointScalesTheBonesStartingThere() throws IOException {
         Path out = dir.resolve("out.bvh");
-        CommandRun run = CommandRun.of(small().toString(), "--scale", "LeftShoulder=0.5", "--scale", "Chest=2",
-                "-q", "-o", out.toString());
+        CommandRun run = CommandRun.of(small().toString(), "--method", "transfer", "--scale", "LeftShoulder=0.5",
+                "--scale", "Chest=2", "-q", "-o", out.toString());
         assertEquals(0, run.exitCode(), run.err());
         assertEquals("", run.err());
         Skeleton a = BvhReader.read(small()).motion().skeleton();

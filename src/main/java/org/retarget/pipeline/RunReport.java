@@ -1,0 +1,139 @@
+package org.retarget.pipeline;
+
+import com.fasterxml.jackson.core.JsonEncoding;
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.retarget.analysis.ContactOptions;
+import org.retarget.analysis.ContactSpan;
+import org.retarget.analysis.Contacts;
+import org.retarget.analysis.PairDistance;
+import org.retarget.files.AtomicFile;
+import org.retarget.skeleton.Motion;
+
+/**
+ * The run report of {@code --method dgp}: a short summary on stderr and, with {@code --report},
+ * a JSON file {@code {"summary": {...}, "contacts": [...], "frames": [...]}} written with Jackson
+ * (frames streamed, so a long clip does not build a tree in memory). {@code summary} holds the
+ * fields of {@link RunSummary} (among them {@code frames}, {@code iterations}, {@code evaluations},
+ * {@code solveSeconds}) plus {@code microsecondsPerEvaluation}, {@code height}, {@code contacts}
+ * and the mean contact errors; each frame has {@code frame} (from 0), {@code stress},
+ * {@code residual}, {@code transferResidual}, {@code iterations}, {@code evaluations} and
+ * {@code stopReason}.
+ */
+public final class RunReport {
+
+    private RunReport() {
+    }
+
+    /**
+     * The source's contacts ({@link Contacts#detect}) and the pair's distance over each span in
+     * the source, the transfer and the dgp result.
+     */
+    public static List<ContactKept> contacts(Motion source, DgpRun run, ContactOptions options) {
+        List<ContactSpan> spans = Contacts.detect(source, options);
+        List<ContactKept> rows = new ArrayList<>(spans.size());
+        for (ContactSpan span : spans) {
+            PairDistance s = Contacts.measure(span, source);
+            PairDistance t = Contacts.measure(span, run.transfer());
+            PairDistance d = Contacts.measure(span, run.output());
+            rows.add(new ContactKept(span.nameA(), span.nameB(), span.firstFrame(), span.lastFrame(), s.mean(),
+                    t.mean(), d.mean(), s.min(), t.min(), d.min()));
+        }
+        return rows;
+    }
+
+    /** Mean of |dgp − source| (or |transfer − source| when {@code transfer}) over the contacts; 0 if none. */
+    public static double meanContactError(List<ContactKept> contacts, boolean transfer) {
+        double sum = 0;
+        for (ContactKept c : contacts) {
+            sum += transfer ? c.transferError() : c.dgpError();
+        }
+        return contacts.isEmpty() ? 0 : sum / contacts.size();
+    }
+
+    /** The stderr summary; with {@code contactRows} > 0 also a table of the first contacts. */
+    public static void printSummary(PrintWriter err, DgpRun run, List<ContactKept> contacts, double height,
+            int contactRows) {
+        RunSummary s = run.summary();
+        err.printf(Locale.ROOT, "dgp: %d frames, %d stage%s, %d pairs + %d inter-frame terms per frame, delta %.4g%n",
+                s.frames(), s.stages(), s.stages() == 1 ? "" : "s", s.pairs(), s.anchors(), s.delta());
+        err.printf(Locale.ROOT, "dgp: iterations/frame mean %.1f max %d; evaluations/frame mean %.1f max %d%n",
+                s.meanIterations(), s.maxIterations(), s.meanEvaluations(), s.maxEvaluations());
+        err.printf(Locale.ROOT, "dgp: relative residual %.5f (angle transfer %.5f); largest bone-length error %.2e%n",
+                s.residual(), s.transferResidual(), s.maxBoneLengthError());
+        err.printf(Locale.ROOT, "dgp: mean acceleration %.3fx the source's (transfer %.3fx); %.2f s, %.0f frames/s%n",
+                s.accelerationRatio(), s.transferAccelerationRatio(), s.solveSeconds(), s.framesPerSecond());
+        if (!contacts.isEmpty()) {
+            double dgp = meanContactError(contacts, false);
+            double tr = meanContactError(contacts, true);
+            err.printf(Locale.ROOT, "dgp: %d source contacts; mean |distance - source| dgp %.3f (%.2f%% of height),"
+                    + " transfer %.3f (%.2f%%)%n", contacts.size(), dgp, 100 * dgp / height, tr, 100 * tr / height);
+            int shown = Math.min(contactRows, contacts.size());
+            if (shown > 0) {
+                err.printf(Locale.ROOT, "  %-34s %13s %9s %9s %9s%n", "contact", "frames", "source", "transfer",
+                        "dgp");
+                for (int i = 0; i < shown; i++) {
+                    ContactKept c = contacts.get(i);
+                    err.printf(Locale.ROOT, "  %-34s %6d-%-6d %9.3f %9.3f %9.3f%n",
+                            shorten(c.vertexA() + "-" + c.vertexB(), 34), c.firstFrame(), c.lastFrame(),
+                            c.sourceDistance(), c.transferDistance(), c.dgpDistance());
+                }
+                if (shown < contacts.size()) {
+                    err.printf(Locale.ROOT, "  ... %d more (see --report)%n", contacts.size() - shown);
+                }
+            }
+        } else {
+            err.println("dgp: no contacts in the source");
+        }
+        err.flush();
+    }
+
+    private static String shorten(String s, int width) {
+        return s.length() <= width ? s : s.substring(0, width - 1) + "~";
+    }
+
+    /** Writes the JSON report atomically. */
+    public static void writeJson(Path file, DgpRun run, List<ContactKept> contacts, double height) throws IOException {
+        ObjectMapper mapper = new ObjectMapper().disable(SerializationFeature.FLUSH_AFTER_WRITE_VALUE);
+        mapper.getFactory().disable(JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+        AtomicFile.writeBytes(file, out -> {
+            try (JsonGenerator g = mapper.getFactory().createGenerator(out, JsonEncoding.UTF8)) {
+                g.useDefaultPrettyPrinter();
+                g.writeStartObject();
+                ObjectNode summary = mapper.valueToTree(run.summary());
+                summary.put("microsecondsPerEvaluation", run.summary().microsecondsPerEvaluation());
+                summary.put("height", height);
+                summary.put("contacts", contacts.size());
+                summary.put("contactErrorDgp", meanContactError(contacts, false));
+                summary.put("contactErrorTransfer", meanContactError(contacts, true));
+                g.writeFieldName("summary");
+                mapper.writeTree(g, summary);
+                g.writeFieldName("contacts");
+                mapper.writeValue(g, contacts);
+                g.writeArrayFieldStart("frames");
+                FrameLog log = run.frames();
+                for (int t = 0; t < log.frameCount(); t++) {
+                    g.writeStartObject();
+                    g.writeNumberField("frame", t);
+                    g.writeNumberField("stress", log.stress(t));
+                    g.writeNumberField("residual", log.residual(t));
+                    g.writeNumberField("transferResidual", log.transferResidual(t));
+                    g.writeNumberField("iterations", log.iterations(t));
+                    g.writeNumberField("evaluations", log.evaluations(t));
+                    g.writeStringField("stopReason", String.valueOf(log.stopReason(t)));
+                    g.writeEndObject();
+                }
+                g.writeEndArray();
+                g.writeEndObject();
+            }
+        });
+    }
+}

@@ -1,0 +1,97 @@
+package org.retarget.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.retarget.dgp.InterFrame;
+import org.retarget.pipeline.WarmStart;
+import org.retarget.solve.NonMonotoneRule;
+import picocli.CommandLine;
+
+class DgpOptionsTest {
+    @TempDir
+    Path dir;
+
+    private Path small() throws IOException {
+        return Fixtures.write(dir, "small.bvh", Fixtures.SMALL);
+    }
+
+    @Test
+    void reportHoldsTheSummaryAndEveryFrame() throws IOException {
+        Path out = dir.resolve("o.bvh");
+        Path report = dir.resolve("r/run.json");
+        CommandRun run = CommandRun.of(small().toString(), "--scale", "LeftShoulder=0.7", "--steps", "2",
+                "--report", report.toString(), "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        JsonNode json = new ObjectMapper().readTree(report.toFile());
+        JsonNode summary = json.get("summary");
+        assertEquals(2, summary.get("frames").asInt());
+        assertEquals(2, summary.get("stages").asInt());
+        assertTrue(summary.get("iterations").asLong() >= 0);
+        assertTrue(summary.get("evaluations").asLong() >= 4, summary.toString());
+        assertTrue(summary.has("solveSeconds"));
+        JsonNode frames = json.get("frames");
+        assertEquals(2, frames.size());
+        long evaluations = 0;
+        for (JsonNode f : frames) {
+            evaluations += f.get("evaluations").asLong();
+            assertTrue(f.has("stress") && f.has("residual") && f.has("iterations") && f.has("stopReason"), f.toString());
+        }
+        assertEquals(summary.get("evaluations").asLong(), evaluations);
+        assertTrue(json.get("contacts").isArray());
+        assertTrue(Files.exists(out));
+    }
+
+    @Test
+    void quietPrintsNothing() throws IOException {
+        CommandRun run = CommandRun.of(small().toString(), "-q", "-o", dir.resolve("o.bvh").toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertEquals("", run.err());
+    }
+
+    @Test
+    void badValuesAreUsageErrorsWithTheValue() throws IOException {
+        String in = small().toString();
+        String out = dir.resolve("o.bvh").toString();
+        CommandRun steps = CommandRun.of(in, "--steps", "0", "-o", out);
+        assertEquals(2, steps.exitCode());
+        assertEquals("retarget: --steps must be >= 1, was 0\n", steps.err());
+        CommandRun form = CommandRun.of(in, "--inter-frame", "sphere", "-o", out);
+        assertEquals(2, form.exitCode());
+        assertEquals("retarget: Invalid value for option '--inter-frame': expected position, distance or"
+                + " distance-unscaled, was 'sphere'\n", form.err());
+        CommandRun tol = CommandRun.of(in, "--tolerance", "-1", "-o", out);
+        assertEquals("retarget: --tolerance must be a number >= 0, was -1.0\n", tol.err());
+        CommandRun rule = CommandRun.of(in, "--nonmonotone", "armijo", "-o", out);
+        assertEquals("retarget: Invalid value for option '--nonmonotone': expected gll or zh, was 'armijo'\n",
+                rule.err());
+        assertFalse(Files.exists(dir.resolve("o.bvh")));
+    }
+
+    @Test
+    void optionsReachTheSettings() {
+        RetargetCommand command = new RetargetCommand();
+        new CommandLine(command).parseArgs("in.bvh", "-o", "x.bvh", "--inter-frame", "distance-unscaled",
+                "--warm-start", "plain", "--nonmonotone", "zh", "--tolerance", "1e-4", "--max-iterations", "50",
+                "--max-evaluations", "70", "--delta", "3", "--fresh-spectral-step", "--steps", "5", "--memory", "5");
+        var s = command.dgpOptions.settings();
+        assertEquals(InterFrame.DISTANCE_UNSCALED, s.interFrame());
+        assertEquals(WarmStart.PLAIN, s.warmStart());
+        assertEquals(NonMonotoneRule.ZHANG_HAGER, s.spg().rule());
+        assertEquals(1e-4, s.spg().relativeDecreaseTolerance());
+        assertEquals(50, s.spg().maxIterations());
+        assertEquals(70, s.spg().maxEvaluations());
+        assertEquals(5, s.spg().memory());
+        assertEquals(3, s.delta(100));
+        assertFalse(s.carrySpectralStep());
+        assertEquals(5, s.steps());
+    }
+}

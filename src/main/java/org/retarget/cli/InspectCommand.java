@@ -64,6 +64,7 @@ public final class InspectCommand implements Callable<Integer> {
             out.println(treeLine(s, v));
         }
         // Further sections follow here: bone groups, then the degrees of freedom (helper "represent").
+        RepresentCommand.printDegreesOfFreedom(out, s);
         out.flush();
         return ExitCode.OK.code();
     }

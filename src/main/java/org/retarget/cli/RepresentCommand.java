@@ -3,12 +3,14 @@ package org.retarget.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.bvh.BvhFile;
 import org.retarget.files.AtomicFile;
 import org.retarget.represent.AncestorChains;
 import org.retarget.represent.AncestorRule;
 import org.retarget.represent.BoneLengths;
+import org.retarget.represent.DegreesOfFreedom;
 import org.retarget.represent.MixedRepresentation;
 import org.retarget.represent.RepresentationCsv;
 import org.retarget.skeleton.Motion;
@@ -90,6 +92,24 @@ public final class RepresentCommand implements Callable<Integer> {
                     rep.frameCount(), rows[0], rep.chains().sizeOfR(), rep.skeleton().vertexCount());
         }
         return ExitCode.OK.code();
+    }
+
+    /** The degree-of-freedom lines of {@code retarget inspect}: x, ρ and ρ′ under both ancestor readings. */
+    static void printDegreesOfFreedom(PrintWriter out, Skeleton skeleton) {
+        DegreesOfFreedom skip = DegreesOfFreedom.of(skeleton, AncestorRule.SKIP_ZERO_LENGTH);
+        DegreesOfFreedom literal = DegreesOfFreedom.of(skeleton, AncestorRule.LITERAL);
+        out.println();
+        out.printf(Locale.ROOT, "degrees of freedom, counted as the paper does (|V| = %d joints + the fictive root v0;"
+                + " End Sites not counted):%n", skip.joints());
+        out.printf(Locale.ROOT, "  %-34s %4d = 3|V|%n", "x (positions)", skip.x());
+        out.printf(Locale.ROOT, "  %-34s %4d = 3(|V| - 1)%n", "rho (Euler angles)", skip.rho());
+        for (DegreesOfFreedom d : new DegreesOfFreedom[] {skip, literal}) {
+            out.printf(Locale.ROOT, "  %-34s %4d = 3(|R| - 1) + 2(|V| - |R|), R = %d joints + v0;"
+                    + " %d if v0 counts as an ancestor%n", "rho' --ancestors " + d.rule(), d.rhoPrime(), d.jointsInR(),
+                    d.rhoPrimeWithRootAncestor());
+        }
+        out.printf(Locale.ROOT, "  rho' on every vertex of G (End Sites too, as 'retarget represent' writes it): %d%n",
+                skip.rhoPrimeAllVertices());
     }
 
     /** The rule named on the command line, or a usage error naming the accepted values. */

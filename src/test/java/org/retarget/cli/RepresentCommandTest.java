@@ -66,10 +66,21 @@ class RepresentCommandTest {
     }
 
     @Test
-    void anUnknownRuleIsAUsageError() {
-        StringWriter err = new StringWriter();
+    void inspectPrintsTheDegreesOfFreedom() {
+        Assumptions.assumeTrue(Files.isRegularFile(CMU_25), "shared test data not found");
         CommandLine cl = RetargetCommand.commandLine();
-        cl.setErr(new PrintWriter(err, true));
+        StringWriter out = new StringWriter();
+        cl.setOut(new PrintWriter(out, true));
+        cl.setErr(new PrintWriter(new StringWriter(), true));
+        assertEquals(0, cl.execute("inspect", CMU_25.toString()));
+        String text = out.toString();
+        assertTrue(text.matches("(?s).*rho \\(Euler angles\\) +93 .*"), text);
+        assertTrue(text.matches("(?s).*rho' --ancestors literal +69 .* 66 if v0 counts as an ancestor.*"), text);
+        assertTrue(text.matches("(?s).*rho' --ancestors skip-zero-length +72 .*R = 10 joints.*"), text);
+    }
+
+    @Test
+    void anUnknownRuleIsAUsageError() {
         UserError e = org.junit.jupiter.api.Assertions.assertThrows(UserError.class,
                 () -> RepresentCommand.parseRule("parents"));
         assertEquals(ExitCode.USAGE, e.exitCode());

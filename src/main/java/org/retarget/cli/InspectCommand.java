@@ -8,6 +8,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.bvh.BvhFile;
 import org.retarget.pipeline.RootTranslation;
+import org.retarget.skeleton.BoneGroups;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -63,10 +64,38 @@ public final class InspectCommand implements Callable<Integer> {
         for (int v = 0; v < s.vertexCount(); v++) {
             out.println(treeLine(s, v));
         }
-        // Further sections follow here: bone groups, then the degrees of freedom (helper "represent").
+        out.println();
+        printBoneGroups(out, s);
+        // Degrees of freedom (helper "represent"):
         RepresentCommand.printDegreesOfFreedom(out, s);
         out.flush();
         return ExitCode.OK.code();
+    }
+
+    /** One line per group: its bones as {@code Parent→Child}, or that it does not resolve here. */
+    static void printBoneGroups(PrintWriter out, Skeleton s) {
+        BoneGroups groups = BoneGroups.of(s);
+        out.println("bone groups (for --scale GROUP=FACTOR; a bone Parent→Joint is the OFFSET of Joint):");
+        int width = 0;
+        for (String g : BoneGroups.GROUP_NAMES) {
+            width = Math.max(width, g.length());
+        }
+        for (String g : BoneGroups.GROUP_NAMES) {
+            List<Integer> bones = groups.bones(g);
+            String list;
+            if (bones.isEmpty()) {
+                list = "(does not resolve on this skeleton)";
+            } else if (g.equals("all")) {
+                list = bones.size() + " bones: every OFFSET but the root's";
+            } else {
+                List<String> names = new ArrayList<>();
+                for (int b : bones) {
+                    names.add(groups.describe(b));
+                }
+                list = String.join(", ", names);
+            }
+            out.printf(Locale.ROOT, "  %-" + width + "s  %s%n", g, list);
+        }
     }
 
     static String treeLine(Skeleton s, int v) {

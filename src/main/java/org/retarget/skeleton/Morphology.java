@@ -22,6 +22,7 @@ import java.util.regex.Pattern;
  */
 public final class Morphology {
     private static final String JOINT_PREFIX = "joint:";
+    private static final String GROUP_PREFIX = "group:";
 
     private final Skeleton source;
     private final Skeleton target;
@@ -128,11 +129,27 @@ public final class Morphology {
      * vertex order; fails listing the joints and groups that exist.
      */
     public List<Integer> bones(String name) {
-        if (name.startsWith(JOINT_PREFIX) && source.contains(name.substring(JOINT_PREFIX.length()))) {
+        if (name.startsWith(JOINT_PREFIX) && isJoint(name.substring(JOINT_PREFIX.length()))) {
             return bonesStartingAt(name.substring(JOINT_PREFIX.length()));
         }
-        if (source.contains(name) && !source.isEndSite(source.indexOf(name))) {
+        if (name.startsWith(GROUP_PREFIX) && BoneGroups.GROUP_NAMES.contains(name.substring(GROUP_PREFIX.length()))) {
+            return groupBones(name.substring(GROUP_PREFIX.length()));
+        }
+        boolean isJoint = isJoint(name);
+        boolean isGroup = BoneGroups.GROUP_NAMES.contains(name);
+        if (isJoint && isGroup) {
+            List<Integer> asJoint = bonesStartingAt(name);
+            if (!asJoint.equals(BoneGroups.of(source).bones(name))) {
+                throw new MorphologyException("\"" + name + "\" is both a joint and a bone group; write "
+                        + JOINT_PREFIX + name + " or " + GROUP_PREFIX + name);
+            }
+            return asJoint;
+        }
+        if (isJoint) {
             return bonesStartingAt(name);
+        }
+        if (isGroup) {
+            return groupBones(name);
         }
         if (isGlob(name)) {
             Pattern p = globPattern(name);
@@ -149,7 +166,11 @@ public final class Morphology {
             sorted.sort(null);
             return sorted;
         }
-        throw unknown(name, "no joint of that name");
+        throw unknown(name, "no joint or bone group of that name");
+    }
+
+    private boolean isJoint(String name) {
+        return source.contains(name) && !source.isEndSite(source.indexOf(name));
     }
 
     private List<Integer> bonesStartingAt(String joint) {
@@ -161,9 +182,22 @@ public final class Morphology {
         return bones;
     }
 
+    private List<Integer> groupBones(String group) {
+        BoneGroups groups = BoneGroups.of(source);
+        List<Integer> bones = groups.bones(group);
+        if (bones.isEmpty()) {
+            throw new MorphologyException("the bone group \"" + group + "\" does not resolve on this skeleton;"
+                    + " groups that do: " + String.join(", ", groups.resolvedNames()) + "; joints are "
+                    + String.join(", ", source.jointNames()));
+        }
+        return bones;
+    }
+
     private MorphologyException unknown(String name, String why) {
         return new MorphologyException("\"" + name + "\": " + why + "; joints are "
-                + String.join(", ", source.jointNames()));
+                + String.join(", ", source.jointNames()) + "; bone groups are "
+                + String.join(", ", BoneGroups.GROUP_NAMES) + " (resolving here: "
+                + String.join(", ", BoneGroups.of(source).resolvedNames()) + ")");
     }
 
     static boolean isGlob(String name) {

@@ -6,7 +6,7 @@ import java.util.Locale;
  * One morphology edit, {@code NAME=FACTOR}: multiply the lengths of the bones named by {@code name}
  * by {@code factor}. {@code name} is a joint name (the bones <em>starting</em> at that joint, i.e. the
  * offsets of its children), a glob over joint names ({@code Left*}, {@code ?}, {@code [..]}), or a bone
- * group of {@code BoneGroups} ({@code shoulders}, {@code forearms}, …). The prefixes {@code joint:} and
+ * group of {@link BoneGroups} ({@code shoulders}, {@code forearms}, …). The prefixes {@code joint:} and
  * {@code group:} force one reading when a name is both.
  *
  * @param name   what to scale, as written by the user

@@ -60,8 +60,10 @@ class RetargetCommandTest {
         CommandRun run = CommandRun.of(small().toString(), "--scale", "Shoulder=0.7", "-o",
                 dir.resolve("out.bvh").toString());
         assertEquals(2, run.exitCode());
-        assertEquals("retarget: --scale Shoulder: \"Shoulder\": no joint of that name; joints are Hips, Chest,"
-                + " LeftShoulder, LeftArm, Head, LeftUpLeg\n", run.err());
+        assertEquals("retarget: --scale Shoulder: \"Shoulder\": no joint or bone group of that name; joints are"
+                + " Hips, Chest, LeftShoulder, LeftArm, Head, LeftUpLeg; bone groups are shoulders, upper-arms,"
+                + " forearms, hands, arms, thighs, shins, feet, legs, spine, neck, head, all (resolving here: head,"
+                + " all)\n", run.err());
         assertEquals(1, run.err().lines().count());
     }
 

@@ -9,24 +9,48 @@ import org.retarget.skeleton.Skeleton;
 
 /**
  * Writes a motion as BVH: hierarchy, names, vertex order, channel lists and frame time as they are
- * in the model, tab-indented, LF line ends, numbers with a point ({@code Locale.ROOT}) and never in
- * exponent form. Rotations are written in degrees with {@code decimals} places, trailing zeros
- * dropped; offsets and the frame time with the fewest digits that read back to the same double.
+ * in the model, tab-indented, LF line ends, numbers with a point and never in exponent form
+ * (independent of the default locale, as {@link java.util.Locale#ROOT} would write them).
+ *
+ * <p>Motion values (rotations in degrees) are written rounded to at most {@code decimals} places,
+ * trailing zeros dropped, and never with more digits than the shortest decimal that reads back as
+ * the same double. With the reader's {@link BvhFile#valueDecimals()} (or more) every value read
+ * from a file reads back as the identical double, rotations included: a rotation is stored in
+ * radians, and the writer picks, among the few doubles next to {@code toDegrees(r)}, one whose
+ * {@code Math.toRadians} is exactly {@code r} again (the reader's conversion), preferring the
+ * shortest text. Offsets and the frame time are written with the shortest decimal that reads back
+ * as the same double. Negative zero is written {@code -0}.
  */
 public final class BvhWriter {
-    /** The most decimal places a value is written with. */
-    public static final int MAX_DECIMALS = 15;
+    /**
+     * The most decimal places a value is written with: enough for every double in plain notation
+     * (the smallest subnormal, 4.9e-324, has 324 zeros after the point and 17 significant digits).
+     */
+    public static final int MAX_DECIMALS = 340;
     /** Decimal places used when nothing better is known (CMU files carry 4 to 6). */
     public static final int DEFAULT_DECIMALS = 6;
 
-    private static final long[] POWERS = new long[MAX_DECIMALS + 1];
-    private static final double EXACT_LIMIT = 9.0e15;
+    private static final long[] POWERS = new long[19];
+    private static final double[] POWERS_OF_TEN = new double[23];
+    /**
+     * Below this many units of the last place a value is written by rounding {@code |x|·10^p}
+     * to a long: the p-place grid is then coarser than 8 ulps of x, so the rounding absorbs the
+     * error of the degree conversion and of the multiplication.
+     */
+    private static final double CLEAN_LIMIT = 0x1p49;
+    /** Below this a long count of units is an exact double. */
+    private static final double EXACT_LIMIT = 0x1p53;
 
     static {
         long p = 1;
-        for (int i = 0; i <= MAX_DECIMALS; i++) {
+        for (int i = 0; i < POWERS.length; i++) {
             POWERS[i] = p;
             p *= 10;
+        }
+        double d = 1;
+        for (int i = 0; i < POWERS_OF_TEN.length; i++) {
+            POWERS_OF_TEN[i] = d;
+            d *= 10;
         }
     }
 
@@ -55,7 +79,7 @@ public final class BvhWriter {
         b.append("HIERARCHY\n");
         for (int v = 0; v < s.vertexCount(); v++) {
             if (s.parent(v) < 0) {
-                writeVertex(s, v, 0, b);
+                writeVertex(s, v, b);
             }
         }
         b.append("MOTION\n");
@@ -77,7 +101,7 @@ public final class BvhWriter {
                 if (c > 0) {
                     b.append(' ');
                 }
-                appendFixed(b, rotation[c] ? Math.toDegrees(row[c]) : row[c], decimals);
+                appendValue(b, row[c], rotation[c], decimals);
             }
             b.append('\n');
             if (b.length() > (1 << 16)) {
@@ -88,66 +112,186 @@ public final class BvhWriter {
         out.append(b);
     }
 
-    private static void writeVertex(Skeleton s, int v, int depth, StringBuilder b) {
-        String indent = "\t".repeat(depth);
-        if (s.isEndSite(v)) {
-            b.append(indent).append("End Site\n");
-        } else {
-            b.append(indent).append(s.parent(v) < 0 ? "ROOT " : "JOINT ").append(s.name(v)).append('\n');
+    /** Writes the tree under root {@code root} depth-first, without recursion. */
+    private static void writeVertex(Skeleton s, int root, StringBuilder b) {
+        // a stack of (vertex, next child to visit)
+        int[] vertex = new int[s.vertexCount() + 1];
+        int[] nextChild = new int[s.vertexCount() + 1];
+        int depth = 0;
+        vertex[0] = root;
+        nextChild[0] = -1;
+        while (depth >= 0) {
+            int v = vertex[depth];
+            if (nextChild[depth] == -1) {
+                openVertex(s, v, depth, b);
+                nextChild[depth] = 0;
+            }
+            if (nextChild[depth] < s.childCount(v)) {
+                int child = s.child(v, nextChild[depth]++);
+                depth++;
+                vertex[depth] = child;
+                nextChild[depth] = -1;
+            } else {
+                indent(b, depth).append("}\n");
+                depth--;
+            }
         }
-        b.append(indent).append("{\n");
-        b.append(indent).append("\tOFFSET ").append(plain(s.offset(v, 0))).append(' ')
+    }
+
+    private static void openVertex(Skeleton s, int v, int depth, StringBuilder b) {
+        if (s.isEndSite(v)) {
+            indent(b, depth).append("End Site\n");
+        } else {
+            indent(b, depth).append(s.parent(v) < 0 ? "ROOT " : "JOINT ").append(s.name(v)).append('\n');
+        }
+        indent(b, depth).append("{\n");
+        indent(b, depth + 1).append("OFFSET ").append(plain(s.offset(v, 0))).append(' ')
                 .append(plain(s.offset(v, 1))).append(' ').append(plain(s.offset(v, 2))).append('\n');
         if (!s.isEndSite(v)) {
-            b.append(indent).append("\tCHANNELS ").append(s.channelCount(v));
+            indent(b, depth + 1).append("CHANNELS ").append(s.channelCount(v));
             for (int k = 0; k < s.channelCount(v); k++) {
                 b.append(' ').append(s.channel(v, k).bvhName());
             }
             b.append('\n');
         }
-        for (int k = 0; k < s.childCount(v); k++) {
-            writeVertex(s, s.child(v, k), depth + 1, b);
+    }
+
+    private static StringBuilder indent(StringBuilder b, int depth) {
+        for (int i = 0; i < depth; i++) {
+            b.append('\t');
         }
-        b.append(indent).append("}\n");
+        return b;
     }
 
     /** The shortest decimal that reads back as {@code x}, without exponent and without ".0". */
     static String plain(double x) {
         if (x == 0) {
-            return "0";
+            return isNegativeZero(x) ? "-0" : "0";
         }
-        String s = BigDecimal.valueOf(x).toPlainString();
-        if (s.indexOf('.') >= 0) {
-            int end = s.length();
-            while (s.charAt(end - 1) == '0') {
-                end--;
-            }
-            if (s.charAt(end - 1) == '.') {
-                end--;
-            }
-            s = s.substring(0, end);
-        }
-        return s;
+        return stripZeros(BigDecimal.valueOf(x).toPlainString());
     }
 
-    /** Appends {@code x} rounded half-up to {@code decimals} places, trailing zeros dropped. */
-    static void appendFixed(StringBuilder b, double x, int decimals) {
-        double scaled = Math.abs(x) * POWERS[decimals];
-        if (!(scaled < EXACT_LIMIT)) {
-            String s = new BigDecimal(x).setScale(decimals, RoundingMode.HALF_EVEN).stripTrailingZeros().toPlainString();
-            b.append(s.equals("-0") ? "0" : s);
+    private static boolean isNegativeZero(double x) {
+        return Double.doubleToRawLongBits(x) == Long.MIN_VALUE;
+    }
+
+    private static String stripZeros(String s) {
+        if (s.indexOf('.') < 0) {
+            return s;
+        }
+        int end = s.length();
+        while (s.charAt(end - 1) == '0') {
+            end--;
+        }
+        if (s.charAt(end - 1) == '.') {
+            end--;
+        }
+        return s.substring(0, end);
+    }
+
+    /**
+     * Appends one motion value: {@code stored} is in radians for a rotation (written in degrees),
+     * in file units otherwise.
+     *
+     * <p>Fast path: {@code |x|} rounded to {@code units} of the finest grid {@code 10^-q} (q at
+     * most {@code decimals} and 22) on which {@code units < 2^53}. Then {@code units / 10^q} is
+     * exactly the correctly rounded double the reader makes of that text (Clinger's fast path), so
+     * whether the text reads back as {@code stored} is checked without parsing. If the requested
+     * grid itself is coarser than 8 ulps of x ({@code units < 2^49}) no check is needed: rounding
+     * to it recovers any decimal of at most {@code decimals} places that x was read from (the
+     * degree conversion moves x by at most one ulp). Otherwise, when no neighbour of {@code units}
+     * reads back, the shortest decimal of the right double is written (slow, rare: values with 16
+     * or more significant digits, or beyond 10^-22).
+     */
+    static void appendValue(StringBuilder b, double stored, boolean rotation, int decimals) {
+        if (stored == 0) {
+            b.append(isNegativeZero(stored) ? "-0" : "0");
             return;
         }
-        long units = Math.round(scaled);
+        double x = rotation ? Math.toDegrees(stored) : stored;
+        double magnitude = Math.abs(x);
+        int q = Math.min(decimals, POWERS_OF_TEN.length - 1);
+        while (q > 0 && magnitude * POWERS_OF_TEN[q] >= EXACT_LIMIT) {
+            q--;
+        }
+        double scaled = magnitude * POWERS_OF_TEN[q];
+        if (scaled < EXACT_LIMIT) {
+            long units = Math.round(scaled);
+            if (q == decimals && scaled < CLEAN_LIMIT) {
+                appendUnits(b, x < 0, units, q);
+                return;
+            }
+            for (long u = units - 1; u <= units + 1; u++) {
+                if (u >= 0 && readsBackAs(u, q, x < 0, stored, rotation)) {
+                    appendUnits(b, x < 0, u, q);
+                    return;
+                }
+            }
+        }
+        if (!Double.isFinite(x)) {
+            throw new IllegalArgumentException("cannot write a motion value of " + x);
+        }
+        if (rotation) {
+            x = degreesReadingBackAs(stored, x);
+        }
+        String shortest = plain(x);
+        int point = shortest.indexOf('.');
+        if (point >= 0 && shortest.length() - point - 1 > decimals) {
+            // fewer places than the value needs were asked for
+            String rounded = stripZeros(new BigDecimal(x).setScale(decimals, RoundingMode.HALF_EVEN).toPlainString());
+            b.append(rounded.equals("-0") ? "0" : rounded);
+        } else {
+            b.append(shortest);
+        }
+    }
+
+    /** Whether the text {@code ±units·10^-q} reads back (in radians for a rotation) as {@code stored}. */
+    private static boolean readsBackAs(long units, int q, boolean negative, double stored, boolean rotation) {
+        double v = units / POWERS_OF_TEN[q];
+        if (negative) {
+            v = -v;
+        }
+        return (rotation ? Math.toRadians(v) : v) == stored;
+    }
+
+    /**
+     * Among {@code degrees} and its neighbours up to three ulps away, the double whose
+     * {@code Math.toRadians} is exactly {@code radians} and whose shortest decimal is shortest;
+     * {@code degrees} itself when none is (the value was not read from a file).
+     */
+    static double degreesReadingBackAs(double radians, double degrees) {
+        double best = degrees;
+        int bestLength = Math.toRadians(degrees) == radians ? plain(degrees).length() : Integer.MAX_VALUE;
+        double up = degrees;
+        double down = degrees;
+        for (int k = 1; k <= 3; k++) {
+            up = Math.nextUp(up);
+            down = Math.nextDown(down);
+            for (double c : new double[] {up, down}) {
+                if (Math.toRadians(c) == radians) {
+                    int length = plain(c).length();
+                    if (length < bestLength) {
+                        best = c;
+                        bestLength = length;
+                    }
+                }
+            }
+        }
+        return best;
+    }
+
+    /** Appends {@code ±units·10^-decimals}, trailing zeros dropped; {@code units < 2^53}. */
+    private static void appendUnits(StringBuilder b, boolean negative, long units, int decimals) {
         if (units == 0) {
             b.append('0');
             return;
         }
-        if (x < 0) {
+        if (negative) {
             b.append('-');
         }
-        long whole = units / POWERS[decimals];
-        long fraction = units % POWERS[decimals];
+        // units < 2^53 < 10^16: with more places than 18 there is no whole part
+        long whole = decimals < POWERS.length ? units / POWERS[decimals] : 0;
+        long fraction = decimals < POWERS.length ? units % POWERS[decimals] : units;
         b.append(whole);
         if (fraction != 0) {
             int places = decimals;
@@ -156,11 +300,14 @@ public final class BvhWriter {
                 places--;
             }
             b.append('.');
-            String digits = Long.toString(fraction);
-            for (int k = digits.length(); k < places; k++) {
+            int digits = 1;
+            for (long f = fraction; f >= 10; f /= 10) {
+                digits++;
+            }
+            for (int k = digits; k < places; k++) {
                 b.append('0');
             }
-            b.append(digits);
+            b.append(fraction);
         }
     }
 }

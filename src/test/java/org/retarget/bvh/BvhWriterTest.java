@@ -1,0 +1,106 @@
+package org.retarget.bvh;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.io.IOException;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.util.Locale;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.DoubleRange;
+import net.jqwik.api.constraints.IntRange;
+import org.junit.jupiter.api.Test;
+import org.retarget.skeleton.Motion;
+
+/**
+ * Golden files for the writer (hierarchy, names, order, channel lists, frame time; values with the
+ * file's precision and with 2 places) and properties of value formatting.
+ */
+class BvhWriterTest {
+
+    private static String golden(String name) {
+        return new String(BvhReaderMalformedTest.resource("/bvh/golden/" + name), StandardCharsets.UTF_8);
+    }
+
+    private static String write(Motion motion, int decimals) throws IOException {
+        StringWriter out = new StringWriter();
+        BvhWriter.withDecimals(decimals).write(motion, out);
+        return out.toString();
+    }
+
+    @Test
+    void writesTheGoldenFileWithTheFilesPrecision() throws IOException {
+        BvhFile in = BvhReader.parse("input.bvh", BvhReaderMalformedTest.resource("/bvh/golden/input.bvh"));
+        assertEquals(6, in.valueDecimals());
+        assertEquals(golden("expected-6-decimals.bvh"), write(in.motion(), in.valueDecimals()));
+    }
+
+    @Test
+    void roundsToFewerPlacesWhenAsked() throws IOException {
+        BvhFile in = BvhReader.parse("input.bvh", BvhReaderMalformedTest.resource("/bvh/golden/input.bvh"));
+        assertEquals(golden("expected-2-decimals.bvh"), write(in.motion(), 2));
+    }
+
+    @Test
+    void ignoresTheDefaultLocale() throws IOException {
+        Locale saved = Locale.getDefault();
+        try {
+            Locale.setDefault(Locale.GERMANY);
+            BvhFile in = BvhReader.parse("input.bvh", BvhReaderMalformedTest.resource("/bvh/golden/input.bvh"));
+            assertEquals(golden("expected-6-decimals.bvh"), write(in.motion(), 6));
+        } finally {
+            Locale.setDefault(saved);
+        }
+    }
+
+    @Test
+    void rejectsAPrecisionOutOfRange() {
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> BvhWriter.withDecimals(-1));
+        assertEquals("decimals must be in 0..340, was -1", e.getMessage());
+    }
+
+    @Test
+    void writesTinyAndNegativeZeroValuesInPlainNotation() {
+        StringBuilder b = new StringBuilder();
+        BvhWriter.appendValue(b, 1.55301e-18, false, 23);
+        b.append(' ');
+        BvhWriter.appendValue(b, -0.0, true, 6);
+        b.append(' ');
+        BvhWriter.appendValue(b, Double.MIN_VALUE, false, BvhWriter.MAX_DECIMALS);
+        String[] parts = b.toString().split(" ");
+        assertEquals("0.00000000000000000155301", parts[0]);
+        assertEquals("-0", parts[1]);
+        assertEquals(Double.MIN_VALUE, Double.parseDouble(parts[2]));
+        assertEquals(-1, parts[2].indexOf('E'));
+    }
+
+    /** A decimal with at most {@code places} places reads back bit-identically, as a rotation too. */
+    @Property(tries = 3000)
+    void aValueWithAtMostThePlacesSurvives(@ForAll @DoubleRange(min = -1e5, max = 1e5) double raw,
+            @ForAll @IntRange(min = 0, max = 17) int places, @ForAll @IntRange(min = 0, max = 4) int extra) {
+        String text = new java.math.BigDecimal(raw).setScale(places, java.math.RoundingMode.HALF_EVEN).toPlainString();
+        double read = Double.parseDouble(text);
+        for (boolean rotation : new boolean[] {false, true}) {
+            double stored = rotation ? Math.toRadians(read) : read;
+            StringBuilder b = new StringBuilder();
+            BvhWriter.appendValue(b, stored, rotation, places + extra);
+            double back = Double.parseDouble(b.toString());
+            assertEquals(Double.doubleToRawLongBits(stored),
+                    Double.doubleToRawLongBits(rotation ? Math.toRadians(back) : back), text + " written as " + b);
+        }
+    }
+
+    /** With fewer places the value is rounded to that grid (within half a unit of the last place). */
+    @Property(tries = 1000)
+    void roundsToTheRequestedPlaces(@ForAll @DoubleRange(min = -1e4, max = 1e4) double x,
+            @ForAll @IntRange(min = 0, max = 8) int places) {
+        StringBuilder b = new StringBuilder();
+        BvhWriter.appendValue(b, x, false, places);
+        String s = b.toString();
+        int point = s.indexOf('.');
+        assertEquals(true, point < 0 || s.length() - point - 1 <= places, s);
+        assertEquals(true, Math.abs(Double.parseDouble(s) - x) <= 0.5 * Math.pow(10, -places) * (1 + 1e-9), s);
+    }
+}

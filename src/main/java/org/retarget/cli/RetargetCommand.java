@@ -87,7 +87,7 @@ public final class RetargetCommand implements Callable<Integer> {
     int upAxis;
 
     @Option(names = "--decimals", paramLabel = "N",
-            description = "Decimal places of written motion values, 0 to 15 (default: as many as the input used, at least 6, so unchanged values survive). e.g. --decimals 4")
+            description = "Decimal places of written motion values, 0 to " + BvhWriter.MAX_DECIMALS + " (default: as many as the input used, at least 6, so unchanged values survive). e.g. --decimals 4")
     Integer decimals;
 
     @Mixin

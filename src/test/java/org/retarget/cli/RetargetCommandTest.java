@@ -110,9 +110,9 @@ class RetargetCommandTest {
         assertEquals(2, method.exitCode());
         assertEquals("retarget: Invalid value for option '--method': expected transfer or dgp, was 'magic'\n",
                 method.err());
-        CommandRun decimals = CommandRun.of(in, "--decimals", "16", "-o", out);
+        CommandRun decimals = CommandRun.of(in, "--decimals", "341", "-o", out);
         assertEquals(2, decimals.exitCode());
-        assertEquals("retarget: --decimals must be between 0 and 15, was 16\n", decimals.err());
+        assertEquals("retarget: --decimals must be between 0 and 340, was 341\n", decimals.err());
         CommandRun unknown = CommandRun.of(in, "--scal", "x=1", "-o", out);
         assertEquals(2, unknown.exitCode());
         assertEquals(1, unknown.err().lines().count(), unknown.err());

@@ -116,4 +116,28 @@ class BoneGroupsRealFilesTest {
             assertEquals(e.getValue(), names, e.getKey());
         }
     }
+
+    /** Mixamo names are the Rokoko/MotionBuilder names in a {@code mixamorig:} namespace: same bones. */
+    @Test
+    void mixamoNamespaceResolvesLikeThePlainNames() throws IOException {
+        files();
+        Skeleton plain = BvhReader.read(DATA.resolve("other/rokoko/animdrawings_rokoko_jesse_dance.bvh")).motion()
+                .skeleton();
+        Skeleton.Builder b = Skeleton.builder();
+        for (int v = 0; v < plain.vertexCount(); v++) {
+            if (plain.isEndSite(v)) {
+                b.addEndSite(plain.parent(v), plain.offset(v, 0), plain.offset(v, 1), plain.offset(v, 2));
+            } else {
+                b.addJoint("mixamorig:" + plain.name(v), plain.parent(v), plain.offset(v, 0), plain.offset(v, 1),
+                        plain.offset(v, 2), plain.channels(v));
+            }
+        }
+        Skeleton mixamo = b.build();
+        BoneGroups a = BoneGroups.of(plain);
+        BoneGroups m = BoneGroups.of(mixamo);
+        for (String g : BoneGroups.GROUP_NAMES) {
+            assertEquals(a.bones(g), m.bones(g), g);
+        }
+        assertEquals("mixamorig:LeftShoulder→mixamorig:LeftArm", m.describe(m.bones("shoulders").get(0)));
+    }
 }

@@ -1,0 +1,99 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologyException;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+class AngleTransferTest {
+    private static final List<Channel> SIX = List.of(Channel.X_POSITION, Channel.Y_POSITION, Channel.Z_POSITION,
+            Channel.Z_ROTATION, Channel.X_ROTATION, Channel.Y_ROTATION);
+
+    /** Root → Mid (6 channels, position channels carry its bone) → End Site. */
+    private static Motion sixChannelChain() {
+        Skeleton.Builder b = Skeleton.builder();
+        int root = b.addJoint("Root", -1, 0, 0, 0, SIX);
+        int mid = b.addJoint("Mid", root, 0, 2, 0, SIX);
+        b.addEndSite(mid, 0, 3, 0);
+        Skeleton s = b.build();
+        double[] values = {
+            1, 10, 2, 0.1, 0.2, 0.3, 0, 2, 0, 0.4, 0.5, 0.6,
+            3, 11, 4, 0.2, 0.3, 0.4, 0, 2.5, 0, 0.5, 0.6, 0.7};
+        return Motion.ofOwned(s, 0.01, 2, values);
+    }
+
+    @Test
+    void identityCopiesEveryValue() {
+        Motion m = sixChannelChain();
+        Motion out = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, Morphology.identity(m.skeleton()));
+        assertArrayEquals(m.values(), out.values(), 0.0);
+        assertEquals(m.frameTimeSeconds(), out.frameTimeSeconds(), 0.0);
+    }
+
+    @Test
+    void positionChannelsOfNonRootJointsScaleWithTheirBone() {
+        Motion m = sixChannelChain();
+        Morphology half = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("Root=0.5")));
+        Motion out = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, half);
+        double[] expected = m.values();
+        for (int t = 0; t < 2; t++) {
+            for (int k = 6; k < 9; k++) {
+                expected[12 * t + k] *= 0.5;
+            }
+        }
+        assertArrayEquals(expected, out.values(), 1e-15);
+        assertEquals(1.0, out.skeleton().offset(1, 1), 0.0);
+    }
+
+    @Test
+    void rootTranslationScaleNeedsAPositiveHipHeight() {
+        Motion m = sixChannelChain();
+        // Rest pose along y: root 0, Mid 2, End 5: the root is the lowest point, hip height 0.
+        MorphologyException e = assertThrows(MorphologyException.class,
+                () -> AngleTransfer.of(RootTranslation.SCALE, 1).transfer(m, Morphology.identity(m.skeleton())));
+        assertEquals("--root-translation scale: the root is not above the lowest point of the rest pose along y"
+                + " (hip height 0.0); try another --up-axis", e.getMessage());
+    }
+
+    /**
+     * The oracle for a real clip: scale every bone by s with the root translation scaled too, and the
+     * world positions of every vertex on every frame are s times the original ones, shifted by
+     * (1 − s) times frame 0's horizontal root position.
+     */
+    @Test
+    void uniformScalingWithScaledRootScalesEveryPosition() {
+        Path file = Path.of("../shared/data/bvh/cmu/02_02_javabvhparser.bvh");
+        Assumptions.assumeTrue(Files.exists(file), "skipped: shared test data absent: " + file);
+        Motion m = BvhReader.read(file).motion();
+        double s = 1.3;
+        Morphology big = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("all=" + s)));
+        Motion out = AngleTransfer.of(RootTranslation.SCALE, 1).transfer(m, big);
+        ForwardKinematics a = new ForwardKinematics(m.skeleton());
+        ForwardKinematics b = new ForwardKinematics(out.skeleton());
+        double x0 = m.value(0, 0);
+        double z0 = m.value(0, 2);
+        double tolerance = 1e-9 * m.skeleton().height();
+        for (int t = 0; t < m.frameCount(); t++) {
+            double[] p = a.compute(m.frame(t)).positions();
+            double[] q = b.compute(out.frame(t)).positions();
+            for (int v = 0; v < m.skeleton().vertexCount(); v++) {
+                assertEquals(s * p[3 * v] + (1 - s) * x0, q[3 * v], tolerance);
+                assertEquals(s * p[3 * v + 1], q[3 * v + 1], tolerance);
+                assertEquals(s * p[3 * v + 2] + (1 - s) * z0, q[3 * v + 2], tolerance);
+            }
+        }
+    }
+}

@@ -21,8 +21,13 @@ import org.retarget.solve.SpgOptions;
 public record DgpSettings(double deltaHeightFraction, double deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, int steps, SpgOptions spg) {
 
-    /** Default relative-decrease tolerance over the last M = 10 iterations (chosen from the measured curve). */
-    public static final double DEFAULT_RELATIVE_TOLERANCE = 1e-3;
+    /**
+     * Default relative-decrease tolerance over the last M = 10 iterations, the knee of the measured
+     * curve (ToleranceCurveBenchmark): on cmu/01_03, 05_20 and 13_26 with clavicles × 0.7 the residual
+     * is within 1 % of the 1e-4 figure, the acceleration ratio ≤ 1.09, at 22–36 evaluations per
+     * frame (1e-3: 33–53 evaluations, acceleration ≤ 1.06; 1e-2: 17–21, ≤ 1.12).
+     */
+    public static final double DEFAULT_RELATIVE_TOLERANCE = 3e-3;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
     public static final double DEFAULT_GRADIENT_TOLERANCE = 1e-8;
     /** Default iteration limit per frame and stage. */

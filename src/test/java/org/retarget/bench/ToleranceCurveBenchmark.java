@@ -1,0 +1,56 @@
+package org.retarget.bench;
+
+import java.util.List;
+import org.retarget.dgp.InterFrame;
+import org.retarget.pipeline.DgpSettings;
+import org.retarget.pipeline.RootTranslation;
+import org.retarget.pipeline.WarmStart;
+import org.retarget.skeleton.Morphology;
+import org.retarget.solve.NonMonotoneRule;
+
+/**
+ * The quality-versus-speed curve behind the dgp defaults: {@code scripts/bench ToleranceCurve}.
+ * On cmu/01_03, cmu/05_20 and cmu/13_26 (clavicles × 0.7) and the demo clip if present, for
+ * relative tolerances 3e-2 … 1e-4 (the other settings at their defaults) and then the paper's
+ * literal choices one at a time at the default tolerance: residual (dgp, transfer), acceleration
+ * ratio (output and transfer over source), evaluations and iterations per frame, contacts (count,
+ * mean |distance − source| in % of height for dgp and transfer), frames/s of thread CPU time.
+ * Figures are machine-independent except frames/s.
+ */
+public final class ToleranceCurveBenchmark {
+
+    private ToleranceCurveBenchmark() {
+    }
+
+    public static void main(String[] args) {
+        List<DgpCases.Clip> clips = DgpCases.clips("testdata/demo_contact.bvh", "cmu/01_03.bvh", "cmu/05_20.bvh",
+                "cmu/13_26_gzcommon.bvh");
+        double[] tolerances = {3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4};
+        DgpSettings d = DgpSettings.defaults();
+        System.out.println(DgpCases.Figures.header());
+        for (DgpCases.Clip clip : clips) {
+            Morphology m = DgpCases.shoulders(clip.motion(), 0.7);
+            // warm the JIT once per clip so the first row's frames/s is comparable
+            DgpCases.run(clip.motion().frames(0, Math.min(300, clip.motion().frameCount())),
+                    DgpCases.shoulders(clip.motion().frames(0, 1), 0.7), d, RootTranslation.COPY);
+            for (double tol : tolerances) {
+                DgpSettings s = d.withSpg(d.spg().withRelativeDecreaseTolerance(tol));
+                System.out.println(DgpCases.run(clip.motion(), m, s, RootTranslation.COPY)
+                        .row(clip.label(), "tol " + tol + (tol == d.spg().relativeDecreaseTolerance() ? " (default)" : "")));
+            }
+            List<Object[]> variants = List.of(
+                    new Object[] {"inter-frame distance", d.withInterFrame(InterFrame.DISTANCE)},
+                    new Object[] {"inter-frame distance-unscaled", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)},
+                    new Object[] {"warm-start plain", d.withWarmStart(WarmStart.PLAIN)},
+                    new Object[] {"fresh spectral step", d.withCarrySpectralStep(false)},
+                    new Object[] {"nonmonotone zh", d.withSpg(d.spg().withRule(NonMonotoneRule.ZHANG_HAGER))},
+                    new Object[] {"paper literal (3 above)", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)
+                            .withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)});
+            for (Object[] v : variants) {
+                System.out.println(DgpCases.run(clip.motion(), m, (DgpSettings) v[1], RootTranslation.COPY)
+                        .row(clip.label(), (String) v[0]));
+            }
+            System.out.flush();
+        }
+    }
+}

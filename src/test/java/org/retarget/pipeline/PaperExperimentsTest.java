@@ -1,0 +1,40 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+
+/**
+ * The paper's experiments as checks, on the first 400 frames of each clip to stay fast (the full
+ * clips are in scripts/experiments): the residual of dgp below transfer's and the mean joint
+ * acceleration of the output within 1.25× of the source's, at the default settings.
+ */
+class PaperExperimentsTest {
+
+    @ParameterizedTest(name = "{0} shoulders {1} steps {2}")
+    @CsvSource({
+        "cmu/13_26_gzcommon.bvh, 0.7, 1", "cmu/13_26_gzcommon.bvh, 1.3, 1", "cmu/13_26_gzcommon.bvh, 0.5, 5",
+        "cmu/05_20.bvh, 0.7, 1", "cmu/05_20.bvh, 1.3, 1", "cmu/05_20.bvh, 0.5, 5"})
+    void residualBelowTransferAndNoJitter(String file, double factor, int steps) {
+        Path p = Path.of("../shared/data/bvh").resolve(file);
+        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+        Motion m = BvhReader.read(p).motion().frames(0, 400);
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(
+                new MorphologySpec("LeftShoulder", factor), new MorphologySpec("RightShoulder", factor)));
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withSteps(steps),
+                AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
+        RunSummary s = run.summary();
+        assertTrue(s.residual() < s.transferResidual(), s.toString());
+        assertTrue(s.accelerationRatio() <= 1.25, s.toString());
+        assertTrue(s.maxBoneLengthError() <= 1e-9 * m.skeleton().height(), s.toString());
+    }
+}

@@ -42,6 +42,7 @@ import picocli.CommandLine.Parameters;
         footer = {"  retarget walk.bvh --scale shoulders=0.7 -o walk_short_clavicles.bvh",
             "  retarget walk.bvh --scale Left*=1.1 --scale forearms=0.9 -o walk_edit.bvh",
             "  retarget walk.bvh --target-skeleton other_actor.bvh --root-translation scale -o walk_other.bvh",
+            "  retarget ../mocap/cmu -d out/cmu_short --scale shoulders=0.7 --jobs 2 --skip-existing",
             "  retarget inspect walk.bvh"},
         exitCodeListHeading = "%nExit codes:%n")
 public final class RetargetCommand implements Callable<Integer> {
@@ -63,6 +64,22 @@ public final class RetargetCommand implements Callable<Integer> {
     @Option(names = {"-o", "--output"}, paramLabel = "OUT.bvh",
             description = "Where to write the result, e.g. -o out/walk_retargeted.bvh. Never the input; written to a temporary file, then moved into place (parent folders are created).")
     Path output;
+
+    @Option(names = {"-d", "--output-dir"}, paramLabel = "OUTDIR",
+            description = "Batch: retarget every IN (files, and folders searched recursively for *.bvh) into OUTDIR, mirroring the paths below each input folder; one failing file does not stop the others (exit code 5); a summary table is printed and written to OUTDIR/summary.csv and .json. Exclusive with -o. e.g. -d out/cmu_short ../mocap/cmu")
+    Path outputDir;
+
+    @Option(names = "--jobs", paramLabel = "N",
+            description = "Batch: files retargeted in parallel (default: the number of cores). e.g. --jobs 2")
+    Integer jobs;
+
+    @Option(names = "--skip-existing",
+            description = "Batch: skip files whose output exists (outputs are written atomically, so an existing one is complete): resumes an interrupted run. e.g. --skip-existing")
+    boolean skipExisting;
+
+    @Option(names = "--shard", paramLabel = "I/N",
+            description = "Batch: do only shard I of N (1-based; files I, I+N, I+2N, ... of the sorted list), to split a library over machines; the summary is then OUTDIR/summary-shard-I-of-N.*. e.g. --shard 2/8")
+    String shard;
 
     @Option(names = "--method", paramLabel = "METHOD", defaultValue = "dgp",
             converter = MethodConverter.class,
@@ -102,6 +119,11 @@ public final class RetargetCommand implements Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
+    /** Whether stderr is (probably) a terminal: set by {@link #main} only, so tests never see progress bars. */
+    boolean terminal;
+
+    private Skeleton otherSkeleton;
+
     @Override
     public Integer call() throws IOException {
         if (decimals != null) {
@@ -111,8 +133,17 @@ public final class RetargetCommand implements Callable<Integer> {
         if (inputs.isEmpty()) {
             throw new UserError(ExitCode.USAGE, "missing IN.bvh (see retarget --help)");
         }
+        if (output != null && outputDir != null) {
+            throw new UserError(ExitCode.USAGE, "-o and -d are exclusive: -o OUT.bvh for one file, -d OUTDIR for a batch");
+        }
+        if (outputDir != null) {
+            return BatchRun.run(this, specs);
+        }
+        if (jobs != null || skipExisting || shard != null) {
+            throw new UserError(ExitCode.USAGE, "--jobs, --skip-existing and --shard need -d OUTDIR");
+        }
         if (output == null) {
-            throw new UserError(ExitCode.USAGE, "missing -o OUT.bvh (see retarget --help)");
+            throw new UserError(ExitCode.USAGE, "missing -o OUT.bvh or -d OUTDIR (see retarget --help)");
         }
         if (inputs.size() > 1) {
             throw new UserError(ExitCode.USAGE, "-o takes exactly one input, got " + inputs.size());
@@ -143,9 +174,14 @@ public final class RetargetCommand implements Callable<Integer> {
 
     /** The method chosen by {@code --method}, configured by the options. */
     Retargeter retargeter() {
+        return retargeter(quiet);
+    }
+
+    /** The method; {@code quietRun} silences per-run reports (a batch prints its own summary). */
+    Retargeter retargeter(boolean quietRun) {
         return switch (method) {
             case TRANSFER -> AngleTransfer.of(rootTranslation, upAxis);
-            case DGP -> dgpOptions.retargeter(rootTranslation, upAxis, spec.commandLine().getErr(), quiet);
+            case DGP -> dgpOptions.retargeter(rootTranslation, upAxis, spec.commandLine().getErr(), quietRun);
         };
     }
 
@@ -153,7 +189,7 @@ public final class RetargetCommand implements Callable<Integer> {
     Morphology morphology(Skeleton skeleton, List<MorphologySpec> specs) {
         Morphology m = Morphology.identity(skeleton);
         if (targetSkeleton != null) {
-            Skeleton other = Inputs.read(targetSkeleton).motion().skeleton();
+            Skeleton other = otherSkeleton();
             try {
                 m = m.withOffsetsOf(other, targetSkeleton.toString());
             } catch (MorphologyException e) {
@@ -168,6 +204,14 @@ public final class RetargetCommand implements Callable<Integer> {
             }
         }
         return m;
+    }
+
+    /** The skeleton of {@code --target-skeleton}, read once. */
+    synchronized Skeleton otherSkeleton() {
+        if (otherSkeleton == null) {
+            otherSkeleton = Inputs.read(targetSkeleton).motion().skeleton();
+        }
+        return otherSkeleton;
     }
 
     static List<MorphologySpec> parseScales(List<String> texts) {
@@ -251,7 +295,9 @@ public final class RetargetCommand implements Callable<Integer> {
 
     public static void main(String[] args) {
         System.setProperty("java.awt.headless", "true");
-        System.exit(commandLine().execute(args));
+        CommandLine cl = commandLine();
+        ((RetargetCommand) cl.getCommand()).terminal = System.console() != null;
+        System.exit(cl.execute(args));
     }
 
     /** {@code transfer} or {@code dgp}, case-insensitively. */

@@ -125,7 +125,7 @@ class RetargetCommandTest {
         assertEquals("retarget: -o takes exactly one input, got 2\n", two.err());
         CommandRun none = CommandRun.of(in);
         assertEquals(2, none.exitCode());
-        assertEquals("retarget: missing -o OUT.bvh (see retarget --help)\n", none.err());
+        assertEquals("retarget: missing -o OUT.bvh or -d OUTDIR (see retarget --help)\n", none.err());
     }
 
     @Test

@@ -1,0 +1,125 @@
+package org.retarget.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.function.Consumer;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import me.tongfei.progressbar.ConsoleProgressBarConsumer;
+import me.tongfei.progressbar.ProgressBar;
+import me.tongfei.progressbar.ProgressBarBuilder;
+import me.tongfei.progressbar.ProgressBarStyle;
+import org.retarget.bvh.BvhFile;
+import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.BvhWriter;
+import org.retarget.pipeline.BatchRunner;
+import org.retarget.pipeline.Retargeted;
+import org.retarget.pipeline.Retargeter;
+import org.retarget.skeleton.MorphologySpec;
+
+/** {@code retarget IN... -d OUTDIR}: the batch mode of {@link RetargetCommand}. */
+final class BatchRun {
+    private static final Pattern SHARD = Pattern.compile("(\\d+)/(\\d+)");
+
+    private BatchRun() {
+    }
+
+    static int run(RetargetCommand c, List<MorphologySpec> specs) throws IOException {
+        PrintWriter out = c.spec.commandLine().getOut();
+        PrintWriter err = c.spec.commandLine().getErr();
+        int threads = c.jobs != null ? Arguments.atLeast("--jobs", c.jobs, 1) : Runtime.getRuntime().availableProcessors();
+        int[] shard = c.shard == null ? null : parseShard(c.shard);
+        if (c.method == RetargetCommand.Method.DGP && c.dgpOptions.report != null) {
+            throw new UserError(ExitCode.USAGE, "--report is for one file; a batch writes its summary to "
+                    + c.outputDir.resolve("summary.json"));
+        }
+        Retargeter retargeter = c.retargeter(true);
+        if (c.targetSkeleton != null) {
+            c.otherSkeleton();
+        }
+        List<BatchRunner.Job> jobs;
+        try {
+            jobs = BatchRunner.plan(c.inputs, c.outputDir);
+        } catch (NoSuchFileException e) {
+            throw new UserError(ExitCode.IO_ERROR, e.getMessage(), e);
+        } catch (IllegalArgumentException e) {
+            throw new UserError(ExitCode.USAGE, e.getMessage(), e);
+        }
+        if (jobs.isEmpty()) {
+            throw new UserError(ExitCode.USAGE, "no .bvh files in " + String.join(", ",
+                    c.inputs.stream().map(Path::toString).toList()));
+        }
+        int total = jobs.size();
+        if (shard != null) {
+            jobs = BatchRunner.shard(jobs, shard[0], shard[1]);
+        }
+
+        BatchRunner.FileJob work = (in, outPath) -> {
+            BvhFile file = BvhReader.read(in);
+            if (!c.quiet) {
+                synchronized (err) {
+                    for (String w : file.warnings()) {
+                        err.println("retarget: warning: " + w);
+                    }
+                }
+            }
+            Retargeted r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
+            int places = c.decimals != null ? c.decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
+            RetargetCommand.Outputs.writeBvh(outPath, r.motion(), places);
+            return new BatchRunner.Outcome(r.motion().frameCount(), r.residual(), r.transferResidual());
+        };
+        Consumer<BatchRunner.FileResult> report = r -> {
+            if (r.status() == BatchRunner.Status.FAILED) {
+                synchronized (err) {
+                    String m = r.message();
+                    err.println("retarget: failed: " + (m.startsWith(r.file() + ":") ? m : r.file() + ": " + m));
+                    err.flush();
+                }
+            }
+        };
+        BatchRunner.Summary summary;
+        if (c.terminal && !c.quiet) {
+            try (ProgressBar bar = new ProgressBarBuilder().setTaskName("files").setInitialMax(jobs.size())
+                    .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(500)
+                    .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()) {
+                summary = BatchRunner.run(jobs, threads, c.skipExisting, work, r -> {
+                    report.accept(r);
+                    bar.step();
+                });
+            }
+        } else {
+            summary = BatchRunner.run(jobs, threads, c.skipExisting, work, report);
+        }
+        String base = shard == null ? "summary" : "summary-shard-" + shard[0] + "-of-" + shard[1];
+        BatchRunner.writeSummary(summary, c.outputDir, base);
+        if (!c.quiet) {
+            out.print(BatchRunner.table(summary));
+            if (shard != null) {
+                out.printf("shard %d/%d: %d of %d files%n", shard[0], shard[1], jobs.size(), total);
+            }
+            out.println("summary: " + c.outputDir.resolve(base + ".csv") + ", " + c.outputDir.resolve(base + ".json"));
+            out.flush();
+        }
+        return summary.count(BatchRunner.Status.FAILED) > 0 ? ExitCode.SOME_FAILED.code() : ExitCode.OK.code();
+    }
+
+    /** {@code I/N} with {@code 1 <= I <= N}. */
+    static int[] parseShard(String text) {
+        Matcher m = SHARD.matcher(text.trim());
+        if (m.matches()) {
+            try {
+                int i = Integer.parseInt(m.group(1));
+                int n = Integer.parseInt(m.group(2));
+                if (n >= 1 && i >= 1 && i <= n) {
+                    return new int[] {i, n};
+                }
+            } catch (NumberFormatException e) {
+                // too many digits: reported below
+            }
+        }
+        throw new UserError(ExitCode.USAGE, "--shard must be I/N with 1 <= I <= N, e.g. 2/8, was '" + text + "'");
+    }
+}

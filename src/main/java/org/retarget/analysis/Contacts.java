@@ -120,17 +120,29 @@ public final class Contacts {
     }
 
     /**
+     * The part instance of every vertex: vertices of one part connected through parent links (one
+     * hand with its fingers) share the number, the smallest vertex index among them; a vertex of no
+     * part is its own instance.
+     */
+    public static int[] partInstances(Skeleton s) {
+        ContactPart[] parts = parts(s);
+        int n = s.vertexCount();
+        int[] component = new int[n];
+        for (int v = 0; v < n; v++) {
+            int p = s.parent(v);
+            component[v] = p >= 0 && parts[v] != ContactPart.NONE && parts[p] == parts[v] ? component[p] : v;
+        }
+        return component;
+    }
+
+    /**
      * The candidate pairs {@code {a, b}} with {@code a < b}: both contact-prone, of different part
      * instances, at least {@code minBonesApart} edges apart.
      */
     public static List<int[]> candidatePairs(Skeleton s, int minBonesApart) {
         ContactPart[] parts = parts(s);
         int n = s.vertexCount();
-        int[] component = new int[n];
-        for (int v = 0; v < n; v++) {
-            int p = s.parent(v);
-            component[v] = p >= 0 && parts[p] == parts[v] ? component[p] : v;
-        }
+        int[] component = partInstances(s);
         List<int[]> pairs = new ArrayList<>();
         for (int a = 0; a < n; a++) {
             if (parts[a] == ContactPart.NONE) {
@@ -250,6 +262,50 @@ public final class Contacts {
             result.add(measure(span, other));
         }
         return result;
+    }
+
+    /**
+     * One span per contact episode: spans whose vertices belong to the same two part instances (say
+     * the left hand and the head) and whose frames overlap or touch are one episode; it is reported
+     * by the span of its closest pair, widened to the episode's first and last frame. Sorted by first
+     * frame.
+     */
+    public static List<ContactSpan> episodes(List<ContactSpan> spans, Skeleton s) {
+        int[] instance = partInstances(s);
+        List<ContactSpan> sorted = new ArrayList<>(spans);
+        sorted.sort(Comparator.comparingInt(ContactSpan::firstFrame));
+        List<ContactSpan> result = new ArrayList<>();
+        boolean[] used = new boolean[sorted.size()];
+        for (int i = 0; i < sorted.size(); i++) {
+            if (used[i]) {
+                continue;
+            }
+            ContactSpan best = sorted.get(i);
+            int first = best.firstFrame();
+            int last = best.lastFrame();
+            long key = instancePair(instance, best);
+            used[i] = true;
+            for (int j = i + 1; j < sorted.size(); j++) {
+                ContactSpan c = sorted.get(j);
+                if (used[j] || instancePair(instance, c) != key || c.firstFrame() > last + 1) {
+                    continue;
+                }
+                used[j] = true;
+                last = Math.max(last, c.lastFrame());
+                if (c.minDistance() < best.minDistance()) {
+                    best = c;
+                }
+            }
+            result.add(new ContactSpan(best.vertexA(), best.vertexB(), best.nameA(), best.nameB(), first, last,
+                    best.minDistance(), best.minFrame()));
+        }
+        return List.copyOf(result);
+    }
+
+    private static long instancePair(int[] instance, ContactSpan c) {
+        int a = instance[c.vertexA()];
+        int b = instance[c.vertexB()];
+        return ((long) Math.min(a, b) << 32) | Math.max(a, b);
     }
 
     /**

@@ -94,6 +94,25 @@ class DemoClipTest {
         assertTrue(head.min() > limit, head.toString());
     }
 
+    /** Episodes: one per pair of part instances and overlapping frames — hands together, each hand on the head. */
+    @Test
+    void episodesGroupThePairsOfOneContact() {
+        Skeleton s = motion.skeleton();
+        ContactPart[] parts = Contacts.parts(s);
+        List<ContactSpan> episodes = Contacts.episodes(spans, s);
+        long handHand = episodes.stream().filter(e -> parts[e.vertexA()] == ContactPart.HAND
+                && parts[e.vertexB()] == ContactPart.HAND && e.frameCount() >= 120).count();
+        long headHand = episodes.stream().filter(e -> parts[e.vertexA()] == ContactPart.HEAD
+                && parts[e.vertexB()] == ContactPart.HAND).count();
+        assertEquals(1, handHand, episodes.toString());
+        assertEquals(2, headHand, episodes.toString());
+        assertTrue(episodes.size() < spans.size());
+        int[] keys = Contacts.keyFrames(episodes);
+        for (ContactSpan e : episodes) {
+            assertTrue(java.util.Arrays.stream(keys).anyMatch(k -> k == e.minFrame()), e.toString());
+        }
+    }
+
     private static ContactSpan longest(ContactPart a, ContactPart b) {
         ContactPart[] parts = Contacts.parts(motion.skeleton());
         return spans.stream().filter(x -> parts[x.vertexA()] == a && parts[x.vertexB()] == b)

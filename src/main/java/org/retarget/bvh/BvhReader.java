@@ -613,6 +613,10 @@ public final class BvhReader {
                     }
                     if (count < columns) {
                         if (base + columns > values.length) {
+                            if ((long) base + columns > Integer.MAX_VALUE - 16) {
+                                throw error(ln, "expected at most " + (Integer.MAX_VALUE - 16)
+                                        + " motion values, found more");
+                            }
                             values = Arrays.copyOf(values, grow(values.length, base + columns));
                         }
                         double v = num.parse(s, start, p);
@@ -666,9 +670,6 @@ public final class BvhReader {
         private static int grow(int length, int needed) {
             long doubled = Math.max(2L * length, needed);
             if (doubled > Integer.MAX_VALUE - 16) {
-                if (needed > Integer.MAX_VALUE - 16) {
-                    throw new IllegalStateException("more than 2^31 motion values");
-                }
                 return Integer.MAX_VALUE - 16;
             }
             return (int) doubled;

@@ -144,8 +144,15 @@ public final class DemoClipGenerator {
                         arms[side].setAngles(row, start);
                     }
                     arms[side].solve(row, hands[side].at(time, fk), reference);
+                } else if (seg.from() == Schedule.Pose.REST && seg.to() == Schedule.Pose.CLAP) {
+                    // the approach to the clap: IK on the eased targets (the hands travel straight to
+                    // each other instead of passing through), from and toward the eased key postures;
+                    // elsewhere this would pass the upper arm through gimbal lock
+                    double[] guess = lerp(from, to, u);
+                    arms[side].setAngles(row, guess);
+                    arms[side].solve(row, hands[side].at(time, fk), guess);
                 } else {
-                    // transitions: eased interpolation of the key postures' angles
+                    // other transitions: eased interpolation of the key postures' angles
                     arms[side].setAngles(row, lerp(from, to, u));
                 }
             }

@@ -26,8 +26,8 @@ import org.retarget.skeleton.Skeleton;
  * T_j = Σ x_m × f_m over the subtree of j, and for rotation channel k of joint j, with world axis
  * w_jk = Rg_p·R_c1⋯R_c(k−1)·e_axis(k),
  * <pre>  ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j).</pre>
- * Forward kinematics is fused into the evaluation (one cos and one sin per variable, rotations kept
- * column-major). An instance holds preallocated buffers and is not thread-safe.
+ * Forward kinematics is fused into the evaluation (one cos and one sin per variable, all computed
+ * first in one loop by {@link SineCosine}; rotations kept column-major). An instance holds preallocated buffers and is not thread-safe.
  */
 public final class Stress {
     private final int vertexCount;
@@ -47,6 +47,9 @@ public final class Stress {
     /** World rotation per vertex, column-major (columns 0, 1, 2 at 9v, 9v + 3, 9v + 6). */
     private final double[] rotations;
     private final double[] axes;
+    private final double[] cosines;
+    private final double[] sines;
+    private final SineCosine trigonometry;
     private final double[] force;
     private final double[] subtreeForce;
     private final double[] subtreeMoment;
@@ -106,6 +109,9 @@ public final class Stress {
         this.positions = new double[3 * vertexCount];
         this.rotations = new double[9 * vertexCount];
         this.axes = new double[3 * rotationCount];
+        this.cosines = new double[rotationCount];
+        this.sines = new double[rotationCount];
+        this.trigonometry = new SineCosine(rotationCount);
         this.force = new double[3 * vertexCount];
         this.subtreeForce = new double[3 * vertexCount];
         this.subtreeMoment = new double[3 * vertexCount];
@@ -202,12 +208,35 @@ public final class Stress {
         final int[] b = pairB;
         final double[] target = pairTarget;
         final double[] priority = pairPriority;
+        // The force on a is summed in registers while a stays the same (pairs usually come sorted
+        // by a): a chain of read-modify-writes of f[a] through memory would cost ~10 cycles per pair.
+        int current = -1;
+        double cx = 0;
+        double cy = 0;
+        double cz = 0;
+        double sx = 0;
+        double sy = 0;
+        double sz = 0;
         for (int e = 0; e < a.length; e++) {
-            int ia = 3 * a[e];
+            int va = a[e];
+            if (va != current) {
+                if (current >= 0) {
+                    f[3 * current] += sx;
+                    f[3 * current + 1] += sy;
+                    f[3 * current + 2] += sz;
+                }
+                current = va;
+                cx = x[3 * va];
+                cy = x[3 * va + 1];
+                cz = x[3 * va + 2];
+                sx = 0;
+                sy = 0;
+                sz = 0;
+            }
             int ib = 3 * b[e];
-            double rx = x[ia] - x[ib];
-            double ry = x[ia + 1] - x[ib + 1];
-            double rz = x[ia + 2] - x[ib + 2];
+            double rx = cx - x[ib];
+            double ry = cy - x[ib + 1];
+            double rz = cz - x[ib + 2];
             double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
             double residual = d - target[e];
             double pr = priority[e] * residual;
@@ -216,12 +245,17 @@ public final class Stress {
             rx *= c;
             ry *= c;
             rz *= c;
-            f[ia] += rx;
-            f[ia + 1] += ry;
-            f[ia + 2] += rz;
+            sx += rx;
+            sy += ry;
+            sz += rz;
             f[ib] -= rx;
             f[ib + 1] -= ry;
             f[ib + 2] -= rz;
+        }
+        if (current >= 0) {
+            f[3 * current] += sx;
+            f[3 * current + 1] += sy;
+            f[3 * current + 2] += sz;
         }
         final int[] u = anchorVertex;
         final double[] y = anchorPosition;
@@ -315,6 +349,9 @@ public final class Stress {
         final double[] t = translation;
         final double[] w = axes;
         final int[] axis = variableAxis;
+        final double[] cs = cosines;
+        final double[] sn = sines;
+        trigonometry.compute(theta, theta.length, cs, sn);
         for (int v = 0; v < vertexCount; v++) {
             int p = parent[v];
             double m00;
@@ -365,9 +402,8 @@ public final class Stress {
             x[i + 1] = by + m10 * tx + m11 * ty + m12 * tz;
             x[i + 2] = bz + m20 * tx + m21 * ty + m22 * tz;
             for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
-                double angle = theta[k];
-                double c = Math.cos(angle);
-                double s = Math.sin(angle);
+                double c = cs[k];
+                double s = sn[k];
                 int j = 3 * k;
                 switch (axis[k]) {
                     case 0 -> {

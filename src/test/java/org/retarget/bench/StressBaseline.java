@@ -1,0 +1,480 @@
+package org.retarget.bench;
+
+import org.retarget.dgp.FrameInstance;
+import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The first, straightforward version of {@link org.retarget.dgp.Stress} (commit c62b64a), kept
+ * unchanged for {@link StressBenchmark} to measure the optimised one against it side by side in one
+ * run. Not used by the product.
+ *
+ * <p>Original documentation follows.
+ *
+ * The priority-weighted raw stress σ_t of one frame (Section IV; METHOD.md §3) as a function of the
+ * frame's rotation channels θ, with its analytic gradient:
+ * <pre>
+ *   σ_t(θ) = Σ_e π_e (‖x_a(θ) − x_b(θ)‖ − δ_e)²  +  Σ_k w_k (‖x_{u_k}(θ) − y_k‖ − d_k)²
+ * </pre>
+ * where x(θ) is forward kinematics on the <b>target</b> skeleton (so bone lengths are exact by
+ * construction) and the terms come from a {@link FrameInstance}. Conventions are those of
+ * {@link org.retarget.skeleton.ForwardKinematics}: R_j = R_c1(θ_1)·R_c2(θ_2)·… in the joint's
+ * listed channel order (intrinsic), Rg_j = Rg_p·R_j, x_j = x_p + Rg_p·t_j with t_j the OFFSET whose
+ * components are replaced by the joint's position channels, a root's parent being the origin with
+ * identity rotation; angles in radians.
+ *
+ * <p>Variables: every rotation channel of every joint, the root's included, in ascending frame-row
+ * column ({@link #variableColumns()}). Position channels are not variables: they are read from the
+ * {@code baseRow} given to {@link #setFrame}.
+ *
+ * <p>Gradient in O(pairs + joints): each term adds a force c·(x_a − x_b) to a and its opposite to b,
+ * c = 2π(d − δ)/d (c = 0 when d = 0, where the term is not differentiable; for an anchor the fixed
+ * point takes the opposite force), then one post-order pass sums forces F_j = Σ f_m and moments
+ * T_j = Σ x_m × f_m over the subtree of j, and for rotation channel k of joint j, with world axis
+ * w_jk = Rg_p·R_c1⋯R_c(k−1)·e_axis(k),
+ * <pre>  ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j).</pre>
+ * Forward kinematics is fused into the evaluation (one cos and one sin per variable, rotations kept
+ * column-major). An instance holds preallocated buffers and is not thread-safe.
+ */
+final class StressBaseline {
+    private final int vertexCount;
+    private final int channelCount;
+    private final int[] parent;
+    private final double[] offsets;
+    /** Position channels: column and (vertex, axis) they replace. */
+    private final int[] positionColumn;
+    private final int[] positionTarget;
+    private final int[] variableColumn;
+    private final int[] variableAxis;
+    /** Variables of vertex v are [variableStart[v], variableStart[v + 1]). */
+    private final int[] variableStart;
+
+    private final double[] translation;
+    private final double[] positions;
+    /** World rotation per vertex, column-major (columns 0, 1, 2 at 9v, 9v + 3, 9v + 6). */
+    private final double[] rotations;
+    private final double[] axes;
+    private final double[] force;
+    private final double[] subtreeForce;
+    private final double[] subtreeMoment;
+
+    private int[] pairA = new int[0];
+    private int[] pairB = new int[0];
+    private double[] pairTarget = new double[0];
+    private double[] pairPriority = new double[0];
+    private int[] anchorVertex = new int[0];
+    private double[] anchorPosition = new double[0];
+    private double[] anchorTarget = new double[0];
+    private double[] anchorPriority = new double[0];
+    private boolean frameSet;
+
+    StressBaseline(Skeleton target) {
+        this.vertexCount = target.vertexCount();
+        this.channelCount = target.channelCount();
+        this.parent = new int[vertexCount];
+        this.offsets = target.offsets();
+        this.variableStart = new int[vertexCount + 1];
+        int rotationCount = 0;
+        int positionCount = 0;
+        for (int v = 0; v < vertexCount; v++) {
+            parent[v] = target.parent(v);
+            for (int k = 0; k < target.channelCount(v); k++) {
+                if (target.channel(v, k).isRotation()) {
+                    rotationCount++;
+                } else {
+                    positionCount++;
+                }
+            }
+        }
+        this.variableColumn = new int[rotationCount];
+        this.variableAxis = new int[rotationCount];
+        this.positionColumn = new int[positionCount];
+        this.positionTarget = new int[positionCount];
+        int r = 0;
+        int q = 0;
+        for (int v = 0; v < vertexCount; v++) {
+            variableStart[v] = r;
+            int start = target.channelStart(v);
+            for (int k = 0; k < target.channelCount(v); k++) {
+                Channel c = target.channel(v, k);
+                if (c.isRotation()) {
+                    variableColumn[r] = start + k;
+                    variableAxis[r] = c.axis();
+                    r++;
+                } else {
+                    positionColumn[q] = start + k;
+                    positionTarget[q] = 3 * v + c.axis();
+                    q++;
+                }
+            }
+        }
+        variableStart[vertexCount] = r;
+        this.translation = offsets.clone();
+        this.positions = new double[3 * vertexCount];
+        this.rotations = new double[9 * vertexCount];
+        this.axes = new double[3 * rotationCount];
+        this.force = new double[3 * vertexCount];
+        this.subtreeForce = new double[3 * vertexCount];
+        this.subtreeMoment = new double[3 * vertexCount];
+    }
+
+    /** Number of variables (rotation channels). */
+    public int variableCount() {
+        return variableColumn.length;
+    }
+
+    /** Frame-row columns of the variables (all rotation channels, root included), ascending; a copy. */
+    public int[] variableColumns() {
+        return variableColumn.clone();
+    }
+
+    /** Copies the variables out of a full frame row into {@code theta} and returns it. */
+    public double[] variablesOf(double[] row, double[] theta) {
+        for (int k = 0; k < variableColumn.length; k++) {
+            theta[k] = row[variableColumn[k]];
+        }
+        return theta;
+    }
+
+    /** Writes {@code theta} into the rotation columns of {@code row} (other columns untouched); returns it. */
+    public double[] writeVariables(double[] theta, double[] row) {
+        for (int k = 0; k < variableColumn.length; k++) {
+            row[variableColumn[k]] = theta[k];
+        }
+        return row;
+    }
+
+    /**
+     * Sets the terms of the frame and the non-variable channels. {@code baseRow} is a full frame
+     * row; only its position channels are read (now; the array is not kept). The arrays of
+     * {@code terms} are kept, not copied.
+     */
+    public void setFrame(FrameInstance terms, double[] baseRow) {
+        if (baseRow.length != channelCount) {
+            throw new IllegalArgumentException("baseRow has " + baseRow.length + " values, the skeleton "
+                    + channelCount + " channels");
+        }
+        checkVertices(terms.pairA(), "pairA");
+        checkVertices(terms.pairB(), "pairB");
+        checkVertices(terms.anchorVertex(), "anchorVertex");
+        int pairs = terms.pairCount();
+        int anchors = terms.anchorCount();
+        if (terms.pairB().length != pairs || terms.pairTarget().length != pairs
+                || terms.pairPriority().length != pairs) {
+            throw new IllegalArgumentException("pair arrays differ in length");
+        }
+        if (terms.anchorPosition().length != 3 * anchors || terms.anchorTarget().length != anchors
+                || terms.anchorPriority().length != anchors) {
+            throw new IllegalArgumentException("anchor arrays differ in length");
+        }
+        System.arraycopy(offsets, 0, translation, 0, offsets.length);
+        for (int q = 0; q < positionColumn.length; q++) {
+            translation[positionTarget[q]] = baseRow[positionColumn[q]];
+        }
+        pairA = terms.pairA();
+        pairB = terms.pairB();
+        pairTarget = terms.pairTarget();
+        pairPriority = terms.pairPriority();
+        anchorVertex = terms.anchorVertex();
+        anchorPosition = terms.anchorPosition();
+        anchorTarget = terms.anchorTarget();
+        anchorPriority = terms.anchorPriority();
+        frameSet = true;
+    }
+
+    private void checkVertices(int[] vertices, String name) {
+        for (int v : vertices) {
+            if (v < 0 || v >= vertexCount) {
+                throw new IllegalArgumentException(name + " holds vertex " + v + ", the skeleton has "
+                        + vertexCount);
+            }
+        }
+    }
+
+    /**
+     * σ_t(θ), writing ∂σ/∂θ into {@code gradient}; the shape of
+     * {@link org.retarget.solve.Objective} ({@code stress::valueAndGradient}).
+     */
+    public double valueAndGradient(double[] theta, double[] gradient) {
+        if (gradient.length != variableColumn.length) {
+            throw new IllegalArgumentException("gradient has " + gradient.length + " components, expected "
+                    + variableColumn.length);
+        }
+        forwardKinematics(theta);
+        final double[] x = positions;
+        final double[] f = force;
+        java.util.Arrays.fill(f, 0);
+        double value = 0;
+        final int[] a = pairA;
+        final int[] b = pairB;
+        final double[] target = pairTarget;
+        final double[] priority = pairPriority;
+        for (int e = 0; e < a.length; e++) {
+            int ia = 3 * a[e];
+            int ib = 3 * b[e];
+            double rx = x[ia] - x[ib];
+            double ry = x[ia + 1] - x[ib + 1];
+            double rz = x[ia + 2] - x[ib + 2];
+            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            double residual = d - target[e];
+            double pr = priority[e] * residual;
+            value += pr * residual;
+            double c = d > 0 ? 2 * pr / d : 0;
+            rx *= c;
+            ry *= c;
+            rz *= c;
+            f[ia] += rx;
+            f[ia + 1] += ry;
+            f[ia + 2] += rz;
+            f[ib] -= rx;
+            f[ib + 1] -= ry;
+            f[ib + 2] -= rz;
+        }
+        final int[] u = anchorVertex;
+        final double[] y = anchorPosition;
+        final double[] at = anchorTarget;
+        final double[] aw = anchorPriority;
+        for (int k = 0; k < u.length; k++) {
+            int iu = 3 * u[k];
+            double rx = x[iu] - y[3 * k];
+            double ry = x[iu + 1] - y[3 * k + 1];
+            double rz = x[iu + 2] - y[3 * k + 2];
+            double d2 = rx * rx + ry * ry + rz * rz;
+            double c;
+            if (at[k] == 0) {
+                value += aw[k] * d2;
+                c = 2 * aw[k];
+            } else {
+                double d = Math.sqrt(d2);
+                double residual = d - at[k];
+                double pr = aw[k] * residual;
+                value += pr * residual;
+                c = d > 0 ? 2 * pr / d : 0;
+            }
+            f[iu] += c * rx;
+            f[iu + 1] += c * ry;
+            f[iu + 2] += c * rz;
+        }
+        backPropagate(gradient);
+        return value;
+    }
+
+    /**
+     * Post-order pass: F and T of each subtree, without the vertex's own force (whose moment about
+     * the vertex is zero), then ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j).
+     */
+    private void backPropagate(double[] gradient) {
+        final double[] x = positions;
+        final double[] f = force;
+        final double[] sf = subtreeForce;
+        final double[] sm = subtreeMoment;
+        final double[] w = axes;
+        java.util.Arrays.fill(sf, 0);
+        java.util.Arrays.fill(sm, 0);
+        for (int v = vertexCount - 1; v >= 0; v--) {
+            int i = 3 * v;
+            double px = x[i];
+            double py = x[i + 1];
+            double pz = x[i + 2];
+            double fx = sf[i];
+            double fy = sf[i + 1];
+            double fz = sf[i + 2];
+            double tx = sm[i];
+            double ty = sm[i + 1];
+            double tz = sm[i + 2];
+            int first = variableStart[v];
+            int end = variableStart[v + 1];
+            if (first < end) {
+                double mx = tx - (py * fz - pz * fy);
+                double my = ty - (pz * fx - px * fz);
+                double mz = tz - (px * fy - py * fx);
+                for (int k = first; k < end; k++) {
+                    gradient[k] = w[3 * k] * mx + w[3 * k + 1] * my + w[3 * k + 2] * mz;
+                }
+            }
+            int p = parent[v];
+            if (p >= 0) {
+                double ox = f[i];
+                double oy = f[i + 1];
+                double oz = f[i + 2];
+                int j = 3 * p;
+                sf[j] += fx + ox;
+                sf[j + 1] += fy + oy;
+                sf[j + 2] += fz + oz;
+                sm[j] += tx + (py * oz - pz * oy);
+                sm[j + 1] += ty + (pz * ox - px * oz);
+                sm[j + 2] += tz + (px * oy - py * ox);
+            }
+        }
+    }
+
+    /** Positions and world rotations of every vertex, and the world axis of every variable. */
+    private void forwardKinematics(double[] theta) {
+        if (!frameSet) {
+            throw new IllegalStateException("setFrame must be called before evaluating");
+        }
+        if (theta.length != variableColumn.length) {
+            throw new IllegalArgumentException("theta has " + theta.length + " components, expected "
+                    + variableColumn.length);
+        }
+        final double[] x = positions;
+        final double[] rot = rotations;
+        final double[] t = translation;
+        final double[] w = axes;
+        final int[] axis = variableAxis;
+        for (int v = 0; v < vertexCount; v++) {
+            int p = parent[v];
+            double m00;
+            double m10;
+            double m20;
+            double m01;
+            double m11;
+            double m21;
+            double m02;
+            double m12;
+            double m22;
+            double bx;
+            double by;
+            double bz;
+            if (p >= 0) {
+                int r = 9 * p;
+                m00 = rot[r];
+                m10 = rot[r + 1];
+                m20 = rot[r + 2];
+                m01 = rot[r + 3];
+                m11 = rot[r + 4];
+                m21 = rot[r + 5];
+                m02 = rot[r + 6];
+                m12 = rot[r + 7];
+                m22 = rot[r + 8];
+                bx = x[3 * p];
+                by = x[3 * p + 1];
+                bz = x[3 * p + 2];
+            } else {
+                m00 = 1;
+                m10 = 0;
+                m20 = 0;
+                m01 = 0;
+                m11 = 1;
+                m21 = 0;
+                m02 = 0;
+                m12 = 0;
+                m22 = 1;
+                bx = 0;
+                by = 0;
+                bz = 0;
+            }
+            int i = 3 * v;
+            double tx = t[i];
+            double ty = t[i + 1];
+            double tz = t[i + 2];
+            x[i] = bx + m00 * tx + m01 * ty + m02 * tz;
+            x[i + 1] = by + m10 * tx + m11 * ty + m12 * tz;
+            x[i + 2] = bz + m20 * tx + m21 * ty + m22 * tz;
+            for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
+                double angle = theta[k];
+                double c = Math.cos(angle);
+                double s = Math.sin(angle);
+                int j = 3 * k;
+                switch (axis[k]) {
+                    case 0 -> {
+                        w[j] = m00;
+                        w[j + 1] = m10;
+                        w[j + 2] = m20;
+                        double n0 = c * m01 + s * m02;
+                        double n1 = c * m11 + s * m12;
+                        double n2 = c * m21 + s * m22;
+                        m02 = c * m02 - s * m01;
+                        m12 = c * m12 - s * m11;
+                        m22 = c * m22 - s * m21;
+                        m01 = n0;
+                        m11 = n1;
+                        m21 = n2;
+                    }
+                    case 1 -> {
+                        w[j] = m01;
+                        w[j + 1] = m11;
+                        w[j + 2] = m21;
+                        double n0 = c * m00 - s * m02;
+                        double n1 = c * m10 - s * m12;
+                        double n2 = c * m20 - s * m22;
+                        m02 = s * m00 + c * m02;
+                        m12 = s * m10 + c * m12;
+                        m22 = s * m20 + c * m22;
+                        m00 = n0;
+                        m10 = n1;
+                        m20 = n2;
+                    }
+                    default -> {
+                        w[j] = m02;
+                        w[j + 1] = m12;
+                        w[j + 2] = m22;
+                        double n0 = c * m00 + s * m01;
+                        double n1 = c * m10 + s * m11;
+                        double n2 = c * m20 + s * m21;
+                        m01 = c * m01 - s * m00;
+                        m11 = c * m11 - s * m10;
+                        m21 = c * m21 - s * m20;
+                        m00 = n0;
+                        m10 = n1;
+                        m20 = n2;
+                    }
+                }
+            }
+            int r = 9 * v;
+            rot[r] = m00;
+            rot[r + 1] = m10;
+            rot[r + 2] = m20;
+            rot[r + 3] = m01;
+            rot[r + 4] = m11;
+            rot[r + 5] = m21;
+            rot[r + 6] = m02;
+            rot[r + 7] = m12;
+            rot[r + 8] = m22;
+        }
+    }
+
+    /** Vertex positions of the last evaluation, three per vertex; owned by this object. */
+    public double[] positions() {
+        return positions;
+    }
+
+    /**
+     * The scale-free residual sqrt(Σ π (d − δ)² / Σ π δ²) of the frame at {@code theta}, over all
+     * terms: intra-frame pairs with their priorities and anchors with their weights. An anchor
+     * with target 0 (a target position) adds w·d² to the numerator and nothing to the denominator,
+     * so its error is measured against the frame's distance scale Σ π δ². Returns 0 when the
+     * numerator is 0 and +∞ when only the denominator is. Updates {@link #positions()}.
+     */
+    public double relativeResidual(double[] theta) {
+        forwardKinematics(theta);
+        final double[] x = positions;
+        double numerator = 0;
+        double denominator = 0;
+        for (int e = 0; e < pairA.length; e++) {
+            int ia = 3 * pairA[e];
+            int ib = 3 * pairB[e];
+            double rx = x[ia] - x[ib];
+            double ry = x[ia + 1] - x[ib + 1];
+            double rz = x[ia + 2] - x[ib + 2];
+            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            double residual = d - pairTarget[e];
+            numerator += pairPriority[e] * residual * residual;
+            denominator += pairPriority[e] * pairTarget[e] * pairTarget[e];
+        }
+        for (int k = 0; k < anchorVertex.length; k++) {
+            int iu = 3 * anchorVertex[k];
+            double rx = x[iu] - anchorPosition[3 * k];
+            double ry = x[iu + 1] - anchorPosition[3 * k + 1];
+            double rz = x[iu + 2] - anchorPosition[3 * k + 2];
+            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            double residual = d - anchorTarget[k];
+            numerator += anchorPriority[k] * residual * residual;
+            denominator += anchorPriority[k] * anchorTarget[k] * anchorTarget[k];
+        }
+        if (numerator == 0) {
+            return 0;
+        }
+        return denominator > 0 ? Math.sqrt(numerator / denominator) : Double.POSITIVE_INFINITY;
+    }
+}

@@ -1,0 +1,190 @@
+package org.retarget.bench;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import org.retarget.bvh.BvhReader;
+import org.retarget.dgp.DynDgp;
+import org.retarget.dgp.FrameInstance;
+import org.retarget.dgp.InterFrame;
+import org.retarget.dgp.Stress;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+import org.retarget.solve.BoxProjection;
+import org.retarget.solve.SpgOptions;
+import org.retarget.solve.SpgResult;
+import org.retarget.solve.SpgSolver;
+
+/**
+ * The cost of one stress+gradient evaluation ({@link Stress#valueAndGradient}) on real frames,
+ * side by side with plain forward kinematics and with whole SPG solves.
+ *
+ * <p>{@code scripts/bench Stress [--warmup N] [--rounds N] [FILE.bvh] [--frames N] [--evals N]}; by
+ * default {@code ../shared/data/bvh/cmu/01_03.bvh}, the first 256 frames, 30 evaluations per frame.
+ * The instance is the real one ({@link DynDgp}, clavicles LeftArm/RightArm offsets × 0.7, Δ = 0.1 ×
+ * height, inter-frame target positions): every kept pair (τ > 0) and one anchor per moving vertex.
+ * Tasks, each over all frames:
+ * <ul>
+ * <li>{@code fk}: {@link ForwardKinematics#compute} of the frame row, {@code evals} times per frame;</li>
+ * <li>{@code stress-no-terms}: the same with no pairs and anchors (fused kinematics, cos/sin and the
+ *     back pass only);</li>
+ * <li>{@code baseline}: {@link StressBaseline}, the first version of {@link Stress}, on the same work;</li>
+ * <li>{@code stress}: {@link Stress#valueAndGradient} at the frame's transferred angles,
+ *     {@code evals} times per frame (after one {@link Stress#setFrame});</li>
+ * <li>{@code spg}: one {@link SpgSolver#minimize} per frame from the transferred angles (box ±π,
+ *     relative decrease 1e-3 over M = 10, λ carried from frame to frame).</li>
+ * </ul>
+ * Prints µs per call of each, the machine-independent counts, and the arithmetic of one evaluation.
+ */
+public final class StressBenchmark {
+
+    private StressBenchmark() {
+    }
+
+    public static void main(String[] args) {
+        Bench bench = Bench.fromArgs(args);
+        Path file = Path.of("../shared/data/bvh/cmu/01_03.bvh");
+        int frames = 256;
+        int evals = 30;
+        List<String> rest = bench.rest();
+        for (int i = 0; i < rest.size(); i++) {
+            switch (rest.get(i)) {
+                case "--frames" -> frames = Integer.parseInt(rest.get(++i));
+                case "--evals" -> evals = Integer.parseInt(rest.get(++i));
+                default -> file = Path.of(rest.get(i));
+            }
+        }
+        Motion motion = BvhReader.read(file).motion();
+        Skeleton source = motion.skeleton();
+        double[] offsets = source.offsets();
+        for (String name : new String[] {"LeftArm", "RightArm"}) {
+            int v = source.indexOf(name);
+            for (int c = 0; c < 3; c++) {
+                offsets[3 * v + c] *= 0.7;
+            }
+        }
+        Skeleton target = source.withOffsets(offsets);
+        frames = Math.min(frames, motion.frameCount());
+        DynDgp dgp = DynDgp.of(source, target, 0.1 * source.height(), InterFrame.POSITION);
+
+        int n = source.vertexCount();
+        ForwardKinematics sourceFk = new ForwardKinematics(source);
+        ForwardKinematics targetFk = new ForwardKinematics(target);
+        Stress stress = new Stress(target);
+        double[][] rows = new double[frames][];
+        double[][] thetas = new double[frames][];
+        FrameInstance[] terms = new FrameInstance[frames];
+        double[] xPrevious = null;
+        double[] transferPrevious = null;
+        for (int t = 0; t < frames; t++) {
+            rows[t] = motion.frame(t);
+            double[] x = sourceFk.compute(rows[t]).positions().clone();
+            double[] transfer = targetFk.compute(rows[t]).positions().clone();
+            terms[t] = t == 0 ? dgp.firstFrame(x) : dgp.nextFrame(xPrevious, x, transferPrevious, transfer);
+            thetas[t] = stress.variablesOf(rows[t], new double[stress.variableCount()]);
+            xPrevious = x;
+            transferPrevious = transfer;
+        }
+        int pairs = terms[frames - 1].pairCount();
+        int anchors = terms[frames - 1].anchorCount();
+        int variables = stress.variableCount();
+        System.out.printf(Locale.ROOT, "%s: %d frames used, %d vertices, %d variables, %d pairs, %d anchors, "
+                + "%d evaluations per frame%n", file, frames, n, variables, pairs, anchors, evals);
+
+        final int frameCount = frames;
+        final int evalCount = evals;
+        double[] gradient = new double[variables];
+        SpgSolver solver = new SpgSolver(SpgOptions.defaults().withRelativeDecreaseTolerance(1e-3)
+                .withProjectedGradientTolerance(1e-6).withMaxIterations(200));
+        long[] spgEvaluations = new long[1];
+        StressBaseline baseline = new StressBaseline(target);
+        Stress kinematicsOnly = new Stress(target);
+        kinematicsOnly.setFrame(new FrameInstance(new int[0], new int[0], new double[0], new double[0],
+                new int[0], new double[0], new double[0], new double[0]), rows[0]);
+        List<Bench.Result> results = bench.run(List.of(
+                Bench.task("fk", 0, () -> {
+                    long sum = 0;
+                    for (int t = 0; t < frameCount; t++) {
+                        for (int e = 0; e < evalCount; e++) {
+                            sum += (long) targetFk.compute(rows[t]).positions()[3 * n - 1];
+                        }
+                    }
+                    return sum;
+                }),
+                Bench.task("stress-no-terms", 0, () -> {
+                    double sum = 0;
+                    for (int t = 0; t < frameCount; t++) {
+                        for (int e = 0; e < evalCount; e++) {
+                            sum += kinematicsOnly.valueAndGradient(thetas[t], gradient) + gradient[0];
+                        }
+                    }
+                    return (long) sum;
+                }),
+                Bench.task("baseline", 0, () -> {
+                    double sum = 0;
+                    for (int t = 0; t < frameCount; t++) {
+                        baseline.setFrame(terms[t], rows[t]);
+                        for (int e = 0; e < evalCount; e++) {
+                            sum += baseline.valueAndGradient(thetas[t], gradient);
+                        }
+                    }
+                    return (long) sum;
+                }),
+                Bench.task("stress", 0, () -> {
+                    double sum = 0;
+                    for (int t = 0; t < frameCount; t++) {
+                        stress.setFrame(terms[t], rows[t]);
+                        for (int e = 0; e < evalCount; e++) {
+                            sum += stress.valueAndGradient(thetas[t], gradient);
+                        }
+                    }
+                    return (long) sum;
+                }),
+                Bench.task("spg", 0, () -> {
+                    double sum = 0;
+                    long count = 0;
+                    double lambda = Double.NaN;
+                    for (int t = 0; t < frameCount; t++) {
+                        stress.setFrame(terms[t], rows[t]);
+                        SpgResult r = solver.minimize(stress::valueAndGradient,
+                                BoxProjection.around(thetas[t], Math.PI), thetas[t], lambda);
+                        lambda = r.lastSpectralStep();
+                        sum += r.value();
+                        count += r.evaluations();
+                    }
+                    spgEvaluations[0] = count;
+                    return (long) sum;
+                })));
+        bench.print(results, "stress");
+        double perCall = (double) frameCount * evalCount;
+        Bench.Result fk = results.get(0);
+        Bench.Result bare = results.get(1);
+        Bench.Result base = results.get(2);
+        Bench.Result st = results.get(3);
+        Bench.Result spg = results.get(4);
+        double evalsPerFrame = (double) spgEvaluations[0] / frameCount;
+        System.out.printf(Locale.ROOT, "fk:     %.3f us per call (median), %.3f (min)%n",
+                fk.medianNanos() / perCall / 1e3, fk.minNanos() / perCall / 1e3);
+        System.out.printf(Locale.ROOT, "stress without terms (fused fk with cos/sin + back pass): %.3f us%n",
+                bare.medianNanos() / perCall / 1e3);
+        System.out.printf(Locale.ROOT, "baseline (first version, c62b64a): %.3f us per evaluation (median), "
+                + "%.3f (min)%n", base.medianNanos() / perCall / 1e3, base.minNanos() / perCall / 1e3);
+        System.out.printf(Locale.ROOT, "stress: %.3f us per evaluation (median), %.3f (min)%n",
+                st.medianNanos() / perCall / 1e3, st.minNanos() / perCall / 1e3);
+        System.out.printf(Locale.ROOT, "spg:    %.1f evaluations per frame, %.1f us per frame, %.3f us per "
+                + "evaluation incl. solver, %.0f frames/s%n", evalsPerFrame,
+                spg.medianNanos() / frameCount / 1e3, spg.medianNanos() / spgEvaluations[0] / 1e3,
+                frameCount / (spg.medianNanos() / 1e9));
+        // arithmetic of one evaluation (floating-point operations, counting sqrt and div as one each)
+        long fkFlops = (long) variables * 24 + (long) n * 18;
+        long pairFlops = (long) pairs * 25;
+        long anchorFlops = (long) anchors * 14;
+        long backFlops = (long) n * 30 + (long) variables * 5;
+        long total = fkFlops + pairFlops + anchorFlops + backFlops;
+        System.out.printf(Locale.ROOT, "arithmetic per evaluation: %d flops (fk %d + %d cos/sin, pairs %d incl. "
+                + "%d sqrt + %d div, anchors %d, back pass %d); at the median %.2f Gflop/s%n", total, fkFlops,
+                2 * variables, pairFlops, pairs, pairs, anchorFlops, backFlops,
+                total / (st.medianNanos() / perCall));
+    }
+}

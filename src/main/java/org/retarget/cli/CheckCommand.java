@@ -1,0 +1,119 @@
+package org.retarget.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.retarget.analysis.AngleDatabase;
+import org.retarget.analysis.Naturalness;
+import org.retarget.bvh.BvhFile;
+import org.retarget.files.AtomicFile;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code retarget check OUT.bvh --against OUTDIR}: how natural a motion's postures are by a database's standards. */
+@Command(name = "check", mixinStandardHelpOptions = true, sortOptions = false, usageHelpAutoWidth = true,
+        description = {"Per joint, the share of the motion's frames whose (zeta, omega) fall in bins that a",
+            "database made by 'retarget stats' never visits (never) or visits rarely (rare): a naturalness",
+            "figure to compare, e.g., a dgp result with a transfer result. Joints match by name."},
+        footerHeading = "%nExample:%n",
+        footer = {"  retarget stats ../shared/data/bvh/cmu -o db --sample 0.1",
+            "  retarget check walk_dgp.bvh --against db; retarget check walk_transfer.bvh --against db"})
+public final class CheckCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", paramLabel = "IN.bvh", description = "The motion to check.")
+    Path input;
+
+    @Option(names = "--against", paramLabel = "OUTDIR", required = true,
+            description = "A folder written by 'retarget stats'.")
+    Path against;
+
+    @Option(names = "--rare-mass", paramLabel = "Q", defaultValue = "0.01",
+            description = {"A visited bin is rare when it is among the least-visited bins that together hold at most",
+                "Q of the joint's database samples (default: ${DEFAULT-VALUE}; 0: only never-visited bins count)."})
+    double rareMass;
+
+    @Option(names = "--coarsen", paramLabel = "K", defaultValue = "1",
+            description = "Compare on bins K times the database's (K must divide 180/bin; default: ${DEFAULT-VALUE}).")
+    int coarsen;
+
+    @Option(names = "--csv", paramLabel = "FILE", description = "Also write the table as CSV.")
+    Path csv;
+
+    @Option(names = "--verbose", description = "Print stack traces of errors.")
+    boolean verbose;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        if (!(rareMass >= 0 && rareMass < 1)) {
+            throw new UserError(ExitCode.USAGE, "--rare-mass must be in [0, 1), was " + rareMass);
+        }
+        AngleDatabase db;
+        try {
+            db = AngleDatabase.read(against);
+        } catch (IOException e) {
+            throw new UserError(ExitCode.IO_ERROR, e.getMessage(), e);
+        }
+        int rows = org.retarget.analysis.AngleHistogram.rowsFor(db.options().binDegrees());
+        if (coarsen < 1 || rows % coarsen != 0) {
+            throw new UserError(ExitCode.USAGE, "--coarsen must divide " + rows + " (180° / the database's "
+                    + number(db.options().binDegrees()) + "° bins), was " + coarsen);
+        }
+        BvhFile file = RetargetCommand.Inputs.read(input);
+        PrintWriter err = spec.commandLine().getErr();
+        for (String w : file.warnings()) {
+            err.println("retarget: warning: " + w);
+        }
+        Naturalness.Report report = Naturalness.check(file.motion(), db, rareMass, coarsen);
+        PrintWriter out = spec.commandLine().getOut();
+        out.printf(Locale.ROOT, "%s against %s (%s, bins of %s°, %,d sampled frames from %d files; rare: lowest %s of the mass)%n",
+                input, against, db.options().rule(), number(db.options().binDegrees() * coarsen), db.sampledFrames(0), db.files(),
+                number(rareMass));
+        out.printf(Locale.ROOT, "%-28s %7s %8s %8s %10s%n", "joint", "frames", "never", "rare", "unnatural");
+        int unknown = 0;
+        for (Naturalness.Joint j : report.joints()) {
+            if (!j.inDatabase()) {
+                unknown++;
+                out.printf(Locale.ROOT, "%-28s %7s %8s %8s %10s%n", j.joint(), "-", "-", "-", "not in database");
+                continue;
+            }
+            out.printf(Locale.ROOT, "%-28s %7d %7.2f%% %7.2f%% %9.2f%%%n", j.joint(), j.frames(), 100 * j.neverShare(),
+                    100 * j.rareShare(), 100 * j.unnaturalShare());
+        }
+        out.printf(Locale.ROOT, "mean over %d joints: never %.2f%%, unnatural %.2f%%; frames with a joint in a never-visited"
+                + " bin: %,d of %,d (%.2f%%)%s%n", report.joints().size() - unknown, 100 * report.meanNeverShare(),
+                100 * report.meanUnnaturalShare(), report.framesAnyNever(), report.frames(),
+                report.frames() == 0 ? 0.0 : 100.0 * report.framesAnyNever() / report.frames(),
+                unknown > 0 ? "; " + unknown + " joints not in the database" : "");
+        out.flush();
+        if (csv != null) {
+            AtomicFile.writeText(csv, w -> {
+                w.write("joint,frames,never,rare,never_share,rare_share,unnatural_share,rare_threshold\n");
+                for (Naturalness.Joint j : report.joints()) {
+                    if (j.inDatabase()) {
+                        w.write(String.format(Locale.ROOT, "%s,%d,%d,%d,%.6f,%.6f,%.6f,%d%n", csvField(j.joint()),
+                                j.frames(), j.never(), j.rare(), j.neverShare(), j.rareShare(), j.unnaturalShare(),
+                                j.threshold()));
+                    } else {
+                        w.write(csvField(j.joint()) + ",0,,,,,,\n");
+                    }
+                }
+            });
+        }
+        return ExitCode.OK.code();
+    }
+
+    private static String number(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
+
+    private static String csvField(String s) {
+        return s.indexOf(',') < 0 && s.indexOf('"') < 0 ? s : '"' + s.replace("\"", "\"\"") + '"';
+    }
+}

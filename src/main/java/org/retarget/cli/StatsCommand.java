@@ -1,0 +1,216 @@
+package org.retarget.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import me.tongfei.progressbar.ConsoleProgressBarConsumer;
+import me.tongfei.progressbar.ProgressBar;
+import me.tongfei.progressbar.ProgressBarBuilder;
+import me.tongfei.progressbar.ProgressBarStyle;
+import org.retarget.analysis.AngleDatabase;
+import org.retarget.analysis.DatabaseSampler;
+import org.retarget.analysis.JointStatistics;
+import org.retarget.analysis.PaperFigures;
+import org.retarget.analysis.SamplingOptions;
+import org.retarget.analysis.plot.HeatMapPlotter;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code retarget stats IN... -o OUTDIR}: (ζ, ω) heat maps of a motion database (Section V). */
+@Command(name = "stats", mixinStandardHelpOptions = true, sortOptions = false, usageHelpAutoWidth = true,
+        description = {"Draws a random sample of the frames of every BVH file under the inputs (folders searched",
+            "recursively; skeletons may differ, joints pool by name) and writes, per joint with vector-torsion",
+            "angles, the 2D histogram of (zeta, omega) as CSV and as a PNG heat map, an overview figure of",
+            "Head, Hand, Leg and Foot like the paper's Figs. 6-7, and summary.csv with each joint's sample size,",
+            "coverage (fraction of non-empty bins) and stability (total-variation distance between repeats).",
+            "Unreadable files are reported and skipped."},
+        footerHeading = "%nOutput in OUTDIR:%n",
+        footer = {"  database.json, summary.csv, histograms/JOINT.csv, heatmaps/JOINT.png,",
+            "  overview-Head-Hand-Leg-Foot.png, fig6-Head-Hand.png, fig7-Leg-Foot.png",
+            "Example:%n  retarget stats ../shared/data/bvh/cmu -o stats-cmu --sample 0.01 --repeat 5 --seed 1"})
+public final class StatsCommand implements Callable<Integer> {
+
+    @Parameters(arity = "1..*", paramLabel = "IN", description = "BVH files and folders.")
+    List<Path> inputs;
+
+    @Option(names = {"-o", "--output"}, paramLabel = "OUTDIR", required = true, description = "Output folder (created).")
+    Path output;
+
+    @Option(names = "--sample", paramLabel = "P", defaultValue = "0.01",
+            description = "Probability with which each frame is drawn (default: ${DEFAULT-VALUE}, the paper's 1%%).")
+    double sample;
+
+    @Option(names = "--repeat", paramLabel = "K", defaultValue = "5",
+            description = "Independent samples; the first is the database, all measure stability (default: ${DEFAULT-VALUE}).")
+    int repeat;
+
+    @Option(names = "--seed", paramLabel = "S", defaultValue = "1", description = "Random seed (default: ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--bin", paramLabel = "DEGREES", defaultValue = "2",
+            description = "Bin size in degrees, dividing 180 (default: ${DEFAULT-VALUE}).")
+    double bin;
+
+    @Option(names = "--ancestors", paramLabel = "RULE", defaultValue = "skip-zero-length",
+            description = "skip-zero-length (default) or literal; see 'retarget represent --help'.")
+    String ancestors;
+
+    @Option(names = "--min-samples", paramLabel = "N", defaultValue = "1",
+            description = "Draw a heat map only for joints with at least N samples (default: ${DEFAULT-VALUE}).")
+    long minSamples;
+
+    @Option(names = "--no-png", description = "Write the CSV files only.")
+    boolean noPng;
+
+    @Option(names = "--verbose", description = "Print stack traces of errors.")
+    boolean verbose;
+
+    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings.")
+    boolean quiet;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        System.setProperty("java.awt.headless", "true");
+        SamplingOptions options;
+        try {
+            options = new SamplingOptions(sample, repeat, seed, bin, RepresentCommand.parseRule(ancestors));
+        } catch (IllegalArgumentException e) {
+            throw new UserError(ExitCode.USAGE, e.getMessage());
+        }
+        if (Files.exists(output) && !Files.isDirectory(output)) {
+            throw new UserError(ExitCode.USAGE, "--output " + output + " is a file; expected a folder");
+        }
+        long start = System.nanoTime();
+        List<DatabaseSampler.Input> files;
+        try {
+            files = DatabaseSampler.bvhFilesUnder(inputs);
+        } catch (IOException e) {
+            throw new UserError(ExitCode.IO_ERROR, e.getMessage(), e);
+        }
+        if (files.isEmpty()) {
+            throw new UserError(ExitCode.USAGE, "no .bvh files under " + inputs);
+        }
+        PrintWriter err = spec.commandLine().getErr();
+        PrintWriter out = spec.commandLine().getOut();
+        List<String> failures = new ArrayList<>();
+        long totalBytes = 0;
+        for (DatabaseSampler.Input f : files) {
+            totalBytes += Files.size(f.file());
+        }
+        AngleDatabase db;
+        ProgressBar bar = !quiet && System.console() != null
+                ? new ProgressBarBuilder().setTaskName("stats").setInitialMax(totalBytes).setUnit(" MB", 1_000_000)
+                        .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
+                        .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()
+                : null;
+        try {
+            db = DatabaseSampler.with(options).sample(files, new DatabaseSampler.Listener() {
+                @Override
+                public void read(Path file, long bytes) {
+                    if (bar != null) {
+                        bar.stepBy(bytes);
+                    }
+                }
+
+                @Override
+                public void failed(Path file, String message) {
+                    failures.add(message);
+                    err.println("retarget: warning: " + message + "; skipped");
+                    err.flush();
+                }
+            });
+        } finally {
+            if (bar != null) {
+                bar.close();
+            }
+        }
+        if (db.files() == 0) {
+            throw new UserError(ExitCode.BAD_INPUT, "none of the " + files.size() + " files could be read");
+        }
+        db.write(output);
+        double sampleSeconds = (System.nanoTime() - start) / 1e9;
+        int pictures = noPng ? 0 : writePictures(db);
+        double seconds = (System.nanoTime() - start) / 1e9;
+        if (!quiet) {
+            printSummary(out, db);
+            out.printf(Locale.ROOT, "%d files read, %d skipped; %,d frames, %,d drawn (repeat 1); %d joints;"
+                    + " %d pictures; %.1f s (%.1f s sampling, %.1f s pictures)%n", db.files(), failures.size(),
+                    db.frames(), db.sampledFrames(0), db.joints().size(), pictures, seconds, sampleSeconds,
+                    seconds - sampleSeconds);
+            out.flush();
+            err.printf("retarget: wrote %s%n", output);
+        }
+        return ExitCode.OK.code();
+    }
+
+    private int writePictures(AngleDatabase db) throws IOException {
+        String note = String.format(Locale.ROOT, "%s%% of %,d frames, seed %d", percent(db.options().fraction()),
+                db.frames(), db.options().seed());
+        HeatMapPlotter plotter = HeatMapPlotter.withNote(note);
+        Map<String, String> stems = db.fileStems();
+        List<JointStatistics> drawn = new ArrayList<>();
+        for (JointStatistics j : db.joints().values()) {
+            if (j.samples() >= Math.max(1, minSamples)) {
+                drawn.add(j);
+            }
+        }
+        // the pictures are independent: draw them on all cores
+        try {
+            drawn.parallelStream().forEach(j -> {
+                try {
+                    plotter.writePng(j, output.resolve("heatmaps").resolve(stems.get(j.name()) + ".png"));
+                } catch (IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            });
+        } catch (java.io.UncheckedIOException e) {
+            throw e.getCause();
+        }
+        int count = drawn.size();
+        List<HeatMapPlotter.Panel> panels = new ArrayList<>();
+        for (String part : PaperFigures.PARTS) {
+            Optional<JointStatistics> j = PaperFigures.choose(db, part);
+            panels.add(new HeatMapPlotter.Panel(part, j));
+        }
+        plotter.writeFigure(panels, 2, output.resolve("overview-Head-Hand-Leg-Foot.png"));
+        plotter.writeFigure(panels.subList(0, 2), 2, output.resolve("fig6-Head-Hand.png"));
+        plotter.writeFigure(panels.subList(2, 4), 2, output.resolve("fig7-Leg-Foot.png"));
+        return count + 3;
+    }
+
+    private static void printSummary(PrintWriter out, AngleDatabase db) {
+        int coarse = db.coarseFactor();
+        String coarseLabel = number(db.options().binDegrees() * coarse) + "deg";
+        out.printf(Locale.ROOT, "%-28s %-22s %5s %8s %8s %9s %9s %9s%n", "joint", "zeta at", "files", "samples",
+                "coverage", "tv_mean", "tv_max", "tv_" + coarseLabel);
+        for (JointStatistics j : db.joints().values()) {
+            out.printf(Locale.ROOT, "%-28s %-22s %5d %8d %8.4f %9s %9s %9s%n", j.name(), j.angleVertex(), j.files(),
+                    j.samples(), j.histogram().coverage(), fmt(j.meanTotalVariation(1)), fmt(j.maxTotalVariation(1)),
+                    fmt(j.meanTotalVariation(coarse)));
+        }
+    }
+
+    private static String fmt(double v) {
+        return Double.isNaN(v) ? "-" : String.format(Locale.ROOT, "%.4f", v);
+    }
+
+    private static String number(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
+
+    private static String percent(double fraction) {
+        return new java.math.BigDecimal(Double.toString(100 * fraction)).stripTrailingZeros().toPlainString();
+    }
+}

@@ -1,0 +1,47 @@
+package org.retarget.analysis;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.BvhReader;
+import org.retarget.represent.AncestorRule;
+import org.retarget.skeleton.Motion;
+
+class NaturalnessTest {
+
+    @Test
+    void aMotionAgainstADatabaseOfAllItsFramesIsNatural() throws IOException {
+        List<DatabaseSampler.Input> in = DatabaseSamplerTest.inputs().subList(1, 2);
+        AngleDatabase db = DatabaseSampler.with(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH))
+                .sample(in, new DatabaseSampler.Listener() { });
+        Motion m = BvhReader.read(in.get(0).file()).motion();
+        Naturalness.Report r = Naturalness.check(m, db, 0.05);
+        assertEquals(m.frameCount(), r.frames());
+        assertEquals(0, r.framesAnyNever());
+        for (Naturalness.Joint j : r.joints()) {
+            assertTrue(j.inDatabase());
+            assertEquals(0, j.never(), j.joint());
+            assertTrue(j.rareShare() <= 0.05 + 1e-12, j.joint() + " rare " + j.rareShare());
+        }
+        assertEquals(0.0, Naturalness.check(m, db, 0.0).meanUnnaturalShare());
+    }
+
+    @Test
+    void aMotionAgainstAnotherMotionsDatabaseIsLessNatural() throws IOException {
+        List<DatabaseSampler.Input> in = DatabaseSamplerTest.inputs();
+        AngleDatabase walk = DatabaseSampler.with(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH))
+                .sample(in.subList(0, 1), new DatabaseSampler.Listener() { });
+        Motion other = BvhReader.read(in.get(1).file()).motion();
+        Naturalness.Report r = Naturalness.check(other, walk, 0.0);
+        assertTrue(r.meanNeverShare() > 0.5, "a 25-frame database visits few bins: " + r.meanNeverShare());
+        // coarser bins: fewer never-visited frames
+        Naturalness.Report coarse = Naturalness.check(other, walk, 0.0, 5);
+        assertTrue(coarse.meanNeverShare() < r.meanNeverShare());
+        for (Naturalness.Joint j : coarse.joints()) {
+            assertTrue(j.neverShare() >= 0 && j.neverShare() <= 1);
+        }
+    }
+}

@@ -41,4 +41,16 @@ class InspectCommandTest {
         CommandRun folder = CommandRun.of("inspect", dir.toString());
         assertEquals(2, folder.exitCode());
     }
+
+    @Test
+    void showsTheBonesOfEachGroupOnARealCmuFile() {
+        Path file = Path.of("../shared/data/bvh/cmu/01_01.bvh");
+        org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.exists(file),
+                "skipped: shared test data absent: " + file);
+        CommandRun run = CommandRun.of("inspect", file.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().contains("\n  shoulders   LeftShoulder→LeftArm, RightShoulder→RightArm\n"), run.out());
+        assertTrue(run.out().contains("\n  thighs      LeftUpLeg→LeftLeg, RightUpLeg→RightLeg\n"), run.out());
+        assertTrue(run.out().contains("frames      2752\nframe time  0.0083333 s (120.0005 fps), duration 22.9332 s\n"), run.out());
+    }
 }

@@ -219,4 +219,34 @@ class RetargetCommandTest {
         assertEquals(0, run.exitCode());
         assertTrue(run.out().startsWith("retarget "), run.out());
     }
+
+    @Test
+    void targetSkeletonFromAnotherRealFile() throws IOException {
+        Path data = Path.of("../shared/data/bvh/cmu");
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(data), "skipped: shared test data absent");
+        Path in = data.resolve("variants/131_01_max.bvh");
+        Path metres = data.resolve("variants/scaled_131_01_max.bvh");
+        Path out = dir.resolve("metres.bvh");
+        CommandRun run = CommandRun.of(in.toString(), "--method", "transfer", "--target-skeleton", metres.toString(),
+                "--root-translation", "scale", "-q", "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        Skeleton target = BvhReader.read(metres).motion().skeleton();
+        Motion result = BvhReader.read(out).motion();
+        Motion source = BvhReader.read(in).motion();
+        for (int v = 1; v < target.vertexCount(); v++) {
+            for (int k = 0; k < 3; k++) {
+                assertEquals(target.offset(v, k), result.skeleton().offset(v, k), 1e-9, target.name(v));
+            }
+        }
+        double ratio = org.retarget.pipeline.RootTranslation.hipHeight(target, 1)
+                / org.retarget.pipeline.RootTranslation.hipHeight(source.skeleton(), 1);
+        assertEquals(source.value(10, 1) * ratio, result.value(10, 1), 1e-6);
+
+        Path daz = data.resolve("variants/05_20_daz.bvh");
+        CommandRun mismatch = CommandRun.of(data.resolve("05_20.bvh").toString(), "--method", "transfer",
+                "--target-skeleton", daz.toString(), "-o", dir.resolve("x.bvh").toString());
+        assertEquals(2, mismatch.exitCode());
+        assertTrue(mismatch.err().startsWith("retarget: --target-skeleton: " + daz + " lacks 38 of the 38 joints and"
+                + " End Sites: Hips, LHipJoint, LeftUpLeg,"), mismatch.err());
+    }
 }

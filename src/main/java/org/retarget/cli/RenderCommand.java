@@ -172,9 +172,8 @@ public final class RenderCommand implements Callable<Integer> {
             }
         }
         List<ContactSpan> contacts = Contacts.detect(first, options);
-        int[] size2 = panelSize;
         if (single >= 0) {
-            StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, size2[0], size2[1], contacts, options,
+            StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts, options,
                     single, single);
             writePng(output, renderer.render(single));
             report(err, "wrote %s (frame %d, %d x %d)", output, single, renderer.width(), renderer.height());
@@ -189,7 +188,7 @@ public final class RenderCommand implements Callable<Integer> {
                 if (t > lastCommon) {
                     continue;
                 }
-                StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, size2[0], size2[1], contacts,
+                StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts,
                         options, t, t);
                 Path out = keyFramePath(output, t);
                 writePng(out, renderer.render(t));
@@ -200,7 +199,7 @@ public final class RenderCommand implements Callable<Integer> {
             double sourceFps = frameTime > 0 ? 1 / frameTime : fps;
             int step = Math.max(1, (int) Math.round(sourceFps / fps));
             int delay = AnimatedGif.delayForFps(sourceFps / step);
-            StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, size2[0], size2[1], contacts, options,
+            StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts, options,
                     gifFrom, gifTo);
             int count = 0;
             try (var out = new java.io.ByteArrayOutputStream()) {

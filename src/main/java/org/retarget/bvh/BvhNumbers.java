@@ -25,96 +25,114 @@ final class BvhNumbers {
 
     /** Decimal places of the last number parsed: digits after the point minus the exponent, ≥ 0. */
     private int places;
+    /** Where the last token scanned by {@link #parseToken} ended. */
+    private int end;
 
     /** Decimal places needed to write the last parsed number back unchanged (0 if it was not one). */
     int places() {
         return places;
     }
 
+    /** The end (exclusive) of the token last scanned by {@link #parseToken}. */
+    int end() {
+        return end;
+    }
+
+    /** Whether {@code c} ends a token: a byte from 0 to 0x20 (blanks, control characters, line breaks). */
+    static boolean isSeparator(byte c) {
+        return (c & 0xFF) <= ' ';
+    }
+
     /**
-     * Parses {@code s[from, to)}; returns {@code NaN} when it is not a BVH number (infinity when it
-     * overflows). Correctly rounded: Clinger's fast path (at most 18 significant digits, mantissa
-     * below 2^53, power of ten at most 22 in magnitude, so one IEEE division or multiplication of
-     * two exact doubles rounds once) and {@link Double#parseDouble} otherwise.
+     * Parses the token starting at {@code from} (a non-separator byte) and running to the next
+     * separator or {@code limit}; {@link #end()} tells where it ended. Returns {@code NaN} when the
+     * token is not a BVH number, infinity when it overflows.
      */
-    double parse(byte[] s, int from, int to) {
-        places = 0;
+    double parseToken(byte[] s, int from, int limit) {
         int i = from;
         boolean negative = false;
-        if (i < to && (s[i] == '-' || s[i] == '+')) {
+        if (i < limit && (s[i] == '-' || s[i] == '+')) {
             negative = s[i] == '-';
             i++;
         }
         int unsignedFrom = i;
         long mantissa = 0;
-        int digits = 0;
-        int significant = 0;
-        int scale = 0;
-        int afterPoint = 0;
-        boolean point = false;
-        for (; i < to; i++) {
-            int c = s[i];
-            if (c >= '0' && c <= '9') {
-                digits++;
-                if (point) {
-                    afterPoint++;
-                }
-                if (significant > 0 || c != '0') {
-                    significant++;
-                }
-                if (significant <= 18) {
-                    mantissa = mantissa * 10 + (c - '0');
-                    if (point) {
-                        scale--;
-                    }
-                } else if (!point) {
-                    scale++;
-                }
-            } else if (c == '.' && !point) {
-                point = true;
-            } else {
-                break;
-            }
+        int d;
+        int intStart = i;
+        while (i < limit && (d = s[i] - '0') >= 0 && d <= 9) {
+            mantissa = mantissa * 10 + d;
+            i++;
         }
-        if (digits == 0) {
-            return Double.NaN;
+        int digits = i - intStart;
+        int fractionDigits = 0;
+        if (i < limit && s[i] == '.') {
+            i++;
+            int fractionStart = i;
+            while (i < limit && (d = s[i] - '0') >= 0 && d <= 9) {
+                mantissa = mantissa * 10 + d;
+                i++;
+            }
+            fractionDigits = i - fractionStart;
+            digits += fractionDigits;
         }
         int exponent = 0;
-        if (i < to && (s[i] == 'e' || s[i] == 'E')) {
+        boolean ok = digits > 0;
+        if (ok && i < limit && (s[i] == 'e' || s[i] == 'E')) {
             i++;
             boolean expNegative = false;
-            if (i < to && (s[i] == '-' || s[i] == '+')) {
+            if (i < limit && (s[i] == '-' || s[i] == '+')) {
                 expNegative = s[i] == '-';
                 i++;
             }
-            int expDigits = 0;
-            for (; i < to && s[i] >= '0' && s[i] <= '9'; i++) {
+            int expStart = i;
+            while (i < limit && (d = s[i] - '0') >= 0 && d <= 9) {
                 if (exponent < EXPONENT_CLAMP) {
-                    exponent = exponent * 10 + (s[i] - '0');
+                    exponent = exponent * 10 + d;
                 }
-                expDigits++;
+                i++;
             }
-            if (expDigits == 0) {
-                return Double.NaN;
-            }
+            ok = i > expStart;
             if (expNegative) {
                 exponent = -exponent;
             }
         }
-        if (i != to) {
+        if (!ok || i < limit && !isSeparator(s[i])) {
+            while (i < limit && !isSeparator(s[i])) {
+                i++;
+            }
+            end = i;
+            places = 0;
             return Double.NaN;
         }
-        places = Math.max(0, afterPoint - exponent);
-        int power = scale + exponent;
+        end = i;
+        places = Math.max(0, fractionDigits - exponent);
+        int power = exponent - fractionDigits;
         double value;
-        if (significant <= 18 && mantissa < MAX_EXACT && power >= -22 && power <= 22) {
+        if (digits <= 18 && mantissa < MAX_EXACT && power >= -22 && power <= 22) {
             value = power < 0 ? mantissa / POWERS_OF_TEN[-power] : mantissa * POWERS_OF_TEN[power];
-        } else if (mantissa == 0) {
-            value = 0;
         } else {
             // the text is a valid decimal here; the sign is applied below
-            value = Double.parseDouble(new String(s, unsignedFrom, to - unsignedFrom, StandardCharsets.ISO_8859_1));
+            value = Double.parseDouble(new String(s, unsignedFrom, i - unsignedFrom, StandardCharsets.ISO_8859_1));
         }
         return negative ? -value : value;
+    }
+
+    /**
+     * Parses {@code s[from, to)} as one number; returns {@code NaN} when it is not a BVH number
+     * (infinity when it overflows). Correctly rounded: Clinger's fast path (at most 18 digits,
+     * mantissa below 2^53, power of ten at most 22 in magnitude, so one IEEE division or
+     * multiplication of two exact doubles rounds once) and {@link Double#parseDouble} otherwise.
+     */
+    double parse(byte[] s, int from, int to) {
+        if (from >= to || isSeparator(s[from])) {
+            places = 0;
+            return Double.NaN;
+        }
+        double v = parseToken(s, from, to);
+        if (end != to) {
+            places = 0;
+            return Double.NaN;
+        }
+        return v;
     }
 }

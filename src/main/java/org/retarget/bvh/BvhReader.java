@@ -148,8 +148,9 @@ public final class BvhReader {
 
         // ---------------------------------------------------------------- tokens
 
+        /** A blank: any byte from 0 to 0x20 but a line break (space, tab, control characters). */
         private static boolean isSpace(int c) {
-            return c == ' ' || c == '\t' || c == '\f' || c == 0x0B;
+            return (c & 0xFF) <= ' ' && c != '\n' && c != '\r';
         }
 
         private static boolean isBreak(int c) {
@@ -573,6 +574,12 @@ public final class BvhReader {
 
         private BvhFile readRows(Skeleton skeleton, double frameTime, long declared, int framesLine) {
             int columns = skeleton.channelCount();
+            boolean[] rotation = new boolean[columns];
+            for (int v = 0; v < skeleton.vertexCount(); v++) {
+                for (int k = 0; k < skeleton.channelCount(v); k++) {
+                    rotation[skeleton.channelStart(v) + k] = skeleton.channel(v, k).isRotation();
+                }
+            }
             // every value takes at least two bytes (a digit and a separator): this bounds the rows
             long possibleRows = columns == 0 ? 0 : (n - pos) / (2L * columns) + 1;
             long capacityRows = Math.max(1, Math.min(Math.min(declared, possibleRows), 1 << 16));
@@ -582,81 +589,70 @@ public final class BvhReader {
             int firstRowLine = 0;
             final byte[] s = b;
             final BvhNumbers num = numbers;
+            final int end = n;
             int p = pos;
             int ln = line;
-            // pos is at the line break ending the Frame Time line (or at the end)
-            while (p < n) {
-                // step over the line break that ends the previous line
-                if (s[p] == '\r') {
-                    p++;
-                    if (p < n && s[p] == '\n') {
-                        p++;
-                    }
-                    ln++;
-                } else if (s[p] == '\n') {
-                    p++;
-                    ln++;
-                }
+            // p is on the Frame Time line, after the frame time (only blanks remain on that line)
+            while (p < end) {
                 int base = rows * columns;
+                if (base + columns > values.length) {
+                    if ((long) base + columns > Integer.MAX_VALUE - 16) {
+                        throw error(ln, "expected at most " + (Integer.MAX_VALUE - 16)
+                                + " motion values, found more");
+                    }
+                    values = Arrays.copyOf(values, grow(values.length, base + columns));
+                }
                 int count = 0;
                 while (true) {
-                    while (p < n && isSpace(s[p])) {
+                    byte c = 0;
+                    while (p < end && ((c = s[p]) & 0xFF) <= ' ' && c != '\n' && c != '\r') {
                         p++;
                     }
-                    if (p >= n || s[p] == '\n' || s[p] == '\r') {
+                    if (p >= end || c == '\n' || c == '\r') {
                         break;
                     }
                     int start = p;
-                    // at least one byte: s[start] is neither a blank nor a line break
-                    while (p < n && !isSpace(s[p]) && s[p] != '\n' && s[p] != '\r') {
-                        p++;
-                    }
                     if (count < columns) {
-                        if (base + columns > values.length) {
-                            if ((long) base + columns > Integer.MAX_VALUE - 16) {
-                                throw error(ln, "expected at most " + (Integer.MAX_VALUE - 16)
-                                        + " motion values, found more");
-                            }
-                            values = Arrays.copyOf(values, grow(values.length, base + columns));
-                        }
-                        double v = num.parse(s, start, p);
+                        double v = num.parseToken(s, p, end);
+                        p = num.end();
                         if (!Double.isFinite(v)) {
                             throw error(ln, "frame " + (rows + 1) + ", value " + (count + 1)
                                     + ": expected a finite decimal number, found " + quote(text(start, p)));
                         }
-                        values[base + count] = v;
+                        values[base + count] = rotation[count] ? Math.toRadians(v) : v;
                         int places = num.places();
                         if (places > decimals) {
                             decimals = places;
                         }
+                    } else {
+                        while (p < end && !BvhNumbers.isSeparator(s[p])) {
+                            p++;
+                        }
                     }
                     count++;
                 }
-                if (count == 0) {
-                    continue;
+                if (count != 0) {
+                    if (count != columns) {
+                        throw error(ln, "frame " + (rows + 1) + " has " + count + " values, expected "
+                                + columns + " (sum of CHANNELS)");
+                    }
+                    if (rows == 0) {
+                        firstRowLine = ln;
+                    }
+                    rows++;
                 }
-                if (count != columns) {
-                    throw error(ln, "frame " + (rows + 1) + " has " + count + " values, expected "
-                            + columns + " (sum of CHANNELS)");
+                // step over the line break (CR, LF or CRLF)
+                if (p < end) {
+                    if (s[p] == '\r' && p + 1 < end && s[p + 1] == '\n') {
+                        p++;
+                    }
+                    p++;
+                    ln++;
                 }
-                if (rows == 0) {
-                    firstRowLine = ln;
-                }
-                rows++;
             }
             if (rows != declared) {
                 warn(rows == 0 ? framesLine : firstRowLine, "expected " + rowsText(declared) + " (Frames: " + declared
                         + "), found " + rows + "; the " + rowsText(rows) + " found are used");
-            }
-            for (int v = 0; v < skeleton.vertexCount(); v++) {
-                for (int k = 0; k < skeleton.channelCount(v); k++) {
-                    if (skeleton.channel(v, k).isRotation()) {
-                        int column = skeleton.channelStart(v) + k;
-                        for (int r = 0; r < rows; r++) {
-                            values[r * columns + column] = Math.toRadians(values[r * columns + column]);
-                        }
-                    }
-                }
             }
             double[] exact = values.length == rows * columns ? values : Arrays.copyOf(values, rows * columns);
             Motion motion = Motion.ofOwned(skeleton, frameTime, rows, exact);

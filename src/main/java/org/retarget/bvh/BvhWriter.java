@@ -38,6 +38,12 @@ public final class BvhWriter {
      * error of the degree conversion and of the multiplication.
      */
     private static final double CLEAN_LIMIT = 0x1p49;
+    /**
+     * Room kept free in the output buffer for one value and a line break: more than the longest
+     * text a value can get (a plain double has at most 17 significant digits and 309 whole or 324
+     * leading zero digits; rounding adds at most MAX_DECIMALS places to 17 whole digits).
+     */
+    private static final int SLACK = 1024;
     /** Below this a long count of units is an exact double. */
     private static final double EXACT_LIMIT = 0x1p53;
 
@@ -95,21 +101,27 @@ public final class BvhWriter {
             }
         }
         double[] row = new double[columns];
+        char[] buf = new char[1 << 16];
+        int len = 0;
         for (int t = 0; t < motion.frameCount(); t++) {
             motion.copyFrame(t, row);
             for (int c = 0; c < columns; c++) {
-                if (c > 0) {
-                    b.append(' ');
+                if (len > buf.length - SLACK) {
+                    out.write(buf, 0, len);
+                    len = 0;
                 }
-                appendValue(b, row[c], rotation[c], decimals);
+                if (c > 0) {
+                    buf[len++] = ' ';
+                }
+                len = putValue(buf, len, row[c], rotation[c], decimals);
             }
-            b.append('\n');
-            if (b.length() > (1 << 16)) {
-                out.append(b);
-                b.setLength(0);
+            if (len > buf.length - SLACK) {
+                out.write(buf, 0, len);
+                len = 0;
             }
+            buf[len++] = '\n';
         }
-        out.append(b);
+        out.write(buf, 0, len);
     }
 
     /** Writes the tree under root {@code root} depth-first, without recursion. */
@@ -204,9 +216,14 @@ public final class BvhWriter {
      * or more significant digits, or beyond 10^-22).
      */
     static void appendValue(StringBuilder b, double stored, boolean rotation, int decimals) {
+        char[] tmp = new char[SLACK];
+        b.append(tmp, 0, putValue(tmp, 0, stored, rotation, decimals));
+    }
+
+    /** Puts one motion value (see {@link #appendValue}) at {@code buf[at]}; returns the new end. */
+    private static int putValue(char[] buf, int at, double stored, boolean rotation, int decimals) {
         if (stored == 0) {
-            b.append(isNegativeZero(stored) ? "-0" : "0");
-            return;
+            return put(buf, at, isNegativeZero(stored) ? "-0" : "0");
         }
         double x = rotation ? Math.toDegrees(stored) : stored;
         double magnitude = Math.abs(x);
@@ -218,13 +235,11 @@ public final class BvhWriter {
         if (scaled < EXACT_LIMIT) {
             long units = Math.round(scaled);
             if (q == decimals && scaled < CLEAN_LIMIT) {
-                appendUnits(b, x < 0, units, q);
-                return;
+                return putUnits(buf, at, x < 0, units, q);
             }
             for (long u = units - 1; u <= units + 1; u++) {
                 if (u >= 0 && readsBackAs(u, q, x < 0, stored, rotation)) {
-                    appendUnits(b, x < 0, u, q);
-                    return;
+                    return putUnits(buf, at, x < 0, u, q);
                 }
             }
         }
@@ -239,10 +254,14 @@ public final class BvhWriter {
         if (point >= 0 && shortest.length() - point - 1 > decimals) {
             // fewer places than the value needs were asked for
             String rounded = stripZeros(new BigDecimal(x).setScale(decimals, RoundingMode.HALF_EVEN).toPlainString());
-            b.append(rounded.equals("-0") ? "0" : rounded);
-        } else {
-            b.append(shortest);
+            return put(buf, at, rounded.equals("-0") ? "0" : rounded);
         }
+        return put(buf, at, shortest);
+    }
+
+    private static int put(char[] buf, int at, String text) {
+        text.getChars(0, text.length(), buf, at);
+        return at + text.length();
     }
 
     /** Whether the text {@code ±units·10^-q} reads back (in radians for a rotation) as {@code stored}. */
@@ -280,34 +299,45 @@ public final class BvhWriter {
         return best;
     }
 
-    /** Appends {@code ±units·10^-decimals}, trailing zeros dropped; {@code units < 2^53}. */
-    private static void appendUnits(StringBuilder b, boolean negative, long units, int decimals) {
+    /**
+     * Puts {@code ±units·10^-decimals} at {@code buf[at]}, trailing zeros dropped; returns the
+     * new end. {@code units < 2^53}.
+     */
+    private static int putUnits(char[] buf, int at, boolean negative, long units, int decimals) {
         if (units == 0) {
-            b.append('0');
-            return;
+            buf[at] = '0';
+            return at + 1;
         }
+        int places = decimals;
+        while (places > 0 && units % 10 == 0) {
+            units /= 10;
+            places--;
+        }
+        int digits = 1;
+        while (digits < POWERS.length && units >= POWERS[digits]) {
+            digits++;
+        }
+        int wholeDigits = digits - places;
         if (negative) {
-            b.append('-');
+            buf[at++] = '-';
         }
-        // units < 2^53 < 10^16: with more places than 18 there is no whole part
-        long whole = decimals < POWERS.length ? units / POWERS[decimals] : 0;
-        long fraction = decimals < POWERS.length ? units % POWERS[decimals] : units;
-        b.append(whole);
-        if (fraction != 0) {
-            int places = decimals;
-            while (fraction % 10 == 0) {
-                fraction /= 10;
-                places--;
-            }
-            b.append('.');
-            int digits = 1;
-            for (long f = fraction; f >= 10; f /= 10) {
-                digits++;
-            }
-            for (int k = digits; k < places; k++) {
-                b.append('0');
-            }
-            b.append(fraction);
+        int end = at + Math.max(wholeDigits, 1) + (places > 0 ? places + 1 : 0);
+        int p = end;
+        for (int k = 0; k < places; k++) {
+            buf[--p] = (char) ('0' + units % 10);
+            units /= 10;
         }
+        if (places > 0) {
+            buf[--p] = '.';
+        }
+        if (wholeDigits > 0) {
+            for (int k = 0; k < wholeDigits; k++) {
+                buf[--p] = (char) ('0' + units % 10);
+                units /= 10;
+            }
+        } else {
+            buf[--p] = '0';
+        }
+        return end;
     }
 }

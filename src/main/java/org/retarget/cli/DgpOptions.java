@@ -89,6 +89,10 @@ public final class DgpOptions {
             description = "dgp: restart SPG's spectral step on every frame instead of carrying it over from the previous frame.")
     boolean freshSpectralStep;
 
+    @Option(names = "--transfer-check", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "dgp: start a frame from the transfer angles when their stress is lower than the warm start's (escapes a basin that became worse than the baseline; 2 evaluations per frame). On by default; --no-transfer-check is the paper's plain loop.")
+    boolean transferCheck;
+
     @Option(names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
             description = "dgp report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}.")
     double contactThreshold;
@@ -118,7 +122,7 @@ public final class DgpOptions {
             spg = spg.withMaxEvaluations(Arguments.atLeast("--max-evaluations", maxEvaluations, 1));
         }
         DgpSettings s = d.withSpg(spg).withSteps(steps).withInterFrame(interFrame).withWarmStart(warmStart)
-                .withCarrySpectralStep(!freshSpectralStep);
+                .withCarrySpectralStep(!freshSpectralStep).withTransferCheck(transferCheck);
         if (delta != null) {
             nonNegative("--delta", delta);
             s = s.withDeltaUnits(delta);

@@ -15,11 +15,14 @@ import org.retarget.solve.SpgOptions;
  * @param warmStart where frame t ≥ 2 starts
  * @param carrySpectralStep whether the spectral step λ of frame t − 1 starts frame t (otherwise λ0
  *     of SPG2 every frame)
+ * @param transferCheck whether frame t ≥ 2 starts from the transfer angles when their stress is
+ *     lower than the warm start's (see {@link DistanceRetargeting})
  * @param steps K ≥ 1 chained stages with linearly interpolated bone lengths
  * @param spg the solver settings (tolerances, limits, non-monotone rule)
  */
 public record DgpSettings(double deltaHeightFraction, double deltaUnits, double interactionHorizonFrames,
-        InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, int steps, SpgOptions spg) {
+        InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
+        SpgOptions spg) {
 
     /**
      * Default relative-decrease tolerance over the last M = 10 iterations, the knee of the measured
@@ -54,7 +57,7 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
     /** The defaults: Δ = 0.1 × height, target positions, predicted warm start, λ carried, one stage. */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, Double.NaN, Double.POSITIVE_INFINITY, InterFrame.POSITION,
-                WarmStart.PREDICTED, true, 1,
+                WarmStart.PREDICTED, true, true, 1,
                 SpgOptions.defaults().withRelativeDecreaseTolerance(DEFAULT_RELATIVE_TOLERANCE)
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS));
@@ -67,36 +70,41 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, units, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, steps, spg);
+                carrySpectralStep, transferCheck, steps, spg);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
-                carrySpectralStep, steps, spg);
+                carrySpectralStep, transferCheck, steps, spg);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
-                carrySpectralStep, steps, spg);
+                carrySpectralStep, transferCheck, steps, spg);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, steps, spg);
+                carry, transferCheck, steps, spg);
+    }
+
+    public DgpSettings withTransferCheck(boolean check) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, check, steps, spg);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, k, spg);
+                carrySpectralStep, transferCheck, k, spg);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
-                carrySpectralStep, steps, spg);
+                carrySpectralStep, transferCheck, steps, spg);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, steps, options);
+                carrySpectralStep, transferCheck, steps, options);
     }
 }

@@ -25,7 +25,12 @@ import org.retarget.solve.SpgSolver;
  *     θ̂_{t−1} as the paper says ({@link WarmStart#PLAIN});</li>
  * <li>the spectral step λ of frame t − 1 starts frame t (unless switched off), and the relative
  *     stop of {@link org.retarget.solve.SpgOptions} ends a frame once the stress stops falling —
- *     an absolute tolerance is never met on this flat stress (METHOD.md §3).</li>
+ *     an absolute tolerance is never met on this flat stress (METHOD.md §3);</li>
+ * <li>with {@link DgpSettings#transferCheck()} (default), frame t starts from the transfer angles θ_t
+ *     instead when σ_t is lower there than at the warm start: the warm start follows one basin of
+ *     the stress, and on contact-heavy clips that basin can become worse than the baseline before
+ *     it disappears (measured on the demo clip: the residual rose from 0.027 to 0.085 over 12
+ *     frames, then the solution jumped); the check costs two evaluations per frame, counted.</li>
  * </ul>
  * Position channels are not variables: they come from the angle-transfer baseline (the {@code
  * transfer} function given to {@link #of}), so the root translation is copied or scaled as the user
@@ -170,6 +175,8 @@ public final class DistanceRetargeting implements Retargeter {
         double[] previousTheta = new double[n];
         double[] lower = new double[n];
         double[] upper = new double[n];
+        double[] transferTheta = new double[n];
+        double[] scratchGradient = new double[n];
         double lambda = Double.NaN;
         for (int t = 0; t < frames; t++) {
             source.copyFrame(t, sourceRow);
@@ -195,12 +202,29 @@ public final class DistanceRetargeting implements Retargeter {
                 upper[j] = theta0[j] + Math.PI;
             }
             stress.setFrame(terms, baseRow);
+            int extraEvaluations = 0;
+            if (t > 0 && settings.transferCheck()) {
+                // escape a basin that has become worse than the baseline: start from the transfer angles
+                // when they have the lower stress (two evaluations, counted)
+                for (int j = 0; j < n; j++) {
+                    transferTheta[j] = baseRow[columns[j]];
+                }
+                if (stress.valueAndGradient(transferTheta, scratchGradient)
+                        < stress.valueAndGradient(theta0, scratchGradient)) {
+                    System.arraycopy(transferTheta, 0, theta0, 0, n);
+                    for (int j = 0; j < n; j++) {
+                        lower[j] = theta0[j] - Math.PI;
+                        upper[j] = theta0[j] + Math.PI;
+                    }
+                }
+                extraEvaluations = 2;
+            }
             SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
                     settings.carrySpectralStep() ? lambda : Double.NaN);
             if (settings.carrySpectralStep()) {
                 lambda = r.lastSpectralStep();
             }
-            log.record(t, r.value(), r.iterations(), r.evaluations(), r.stopReason());
+            log.record(t, r.value(), r.iterations(), r.evaluations() + extraEvaluations, r.stopReason());
             double[] theta = r.x();
             for (int j = 0; j < n; j++) {
                 // the same rotation, written next to the source's angle (no drift by 2π)

@@ -43,9 +43,10 @@ public final class ToleranceCurveBenchmark {
                     new Object[] {"inter-frame distance-unscaled", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)},
                     new Object[] {"warm-start plain", d.withWarmStart(WarmStart.PLAIN)},
                     new Object[] {"fresh spectral step", d.withCarrySpectralStep(false)},
+                    new Object[] {"no transfer check", d.withTransferCheck(false)},
                     new Object[] {"nonmonotone zh", d.withSpg(d.spg().withRule(NonMonotoneRule.ZHANG_HAGER))},
-                    new Object[] {"paper literal (3 above)", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)
-                            .withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)});
+                    new Object[] {"paper literal (4 above)", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)
+                            .withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false).withTransferCheck(false)});
             for (Object[] v : variants) {
                 System.out.println(DgpCases.run(clip.motion(), m, (DgpSettings) v[1], RootTranslation.COPY)
                         .row(clip.label(), (String) v[0]));

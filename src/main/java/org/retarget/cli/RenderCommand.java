@@ -26,12 +26,12 @@ import picocli.CommandLine.Parameters;
 /** {@code retarget render A.bvh [B.bvh ...]}: stick-figure pictures and animated previews. */
 @Command(name = "render", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
-        description = {"Draws motions of the same clip side by side as stick figures: bones as lines, joints as",
-            "dots, End Sites as open circles, one panel per file with its label, one shared scale and a ground",
-            "line. Contacts detected in the FIRST motion are drawn in red in every panel: solid where that panel",
-            "keeps the contact, dashed where it is lost, with the pair's distance in the panel's footer.",
-            "View convention: y up (or --up z), the character facing +z (CMU); 'front' looks at its front.",
-            "Frames are counted from 0."},
+        description = {"Draws motions of the same clip side by side as stick figures: bones as lines, joints as"
+            + " dots, End Sites as open circles, one panel per file with its label, one shared scale and a ground"
+            + " line. Contacts detected in the FIRST motion are drawn in red in every panel: solid where that"
+            + " panel keeps the contact, dashed where it is lost, with the pair's distance in the panel's footer.",
+            "View convention: y up (or --up z), the character facing +z as in CMU files; 'front' looks at its"
+                + " face. Frames are counted from 0.", ""},
         footerHeading = "%nExamples:%n",
         footer = {"  retarget render walk.bvh walk_transfer.bvh walk_dgp.bvh --time 1.5 \\",
             "      --labels original,transfer,retargeted -o walk.png",
@@ -62,7 +62,7 @@ public final class RenderCommand implements Callable<Integer> {
             description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}.")
     String up;
 
-    @Option(names = "--labels", paramLabel = "A,B,...", split = ",",
+    @Option(names = "--labels", paramLabel = "LABEL", split = ",", splitSynopsisLabel = ",",
             description = "Panel labels, one per input (default: the file names). e.g. --labels original,transfer,retargeted")
     List<String> labels;
 
@@ -119,6 +119,9 @@ public final class RenderCommand implements Callable<Integer> {
         }
         if (keyFrames && output == null) {
             throw new UserError(ExitCode.USAGE, "--key-frames needs -o OUT.png as the base name");
+        }
+        if (time != null && !(time >= 0 && Double.isFinite(time))) {
+            throw new UserError(ExitCode.USAGE, "--time must be a number of seconds >= 0, was " + time);
         }
         Arguments.positive("--fps", fps);
         Arguments.positive("--contact-threshold", contactThreshold);

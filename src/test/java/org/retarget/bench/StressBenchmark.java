@@ -32,8 +32,10 @@ import org.retarget.solve.SpgSolver;
  * <li>{@code baseline}: {@link StressBaseline}, the first version of {@link Stress}, on the same work;</li>
  * <li>{@code stress}: {@link Stress#valueAndGradient} at the frame's transferred angles,
  *     {@code evals} times per frame (after one {@link Stress#setFrame});</li>
- * <li>{@code spg}: one {@link SpgSolver#minimize} per frame from the transferred angles (box ±π,
- *     relative decrease 1e-3 over M = 10, λ carried from frame to frame).</li>
+ * <li>{@code spg}: the frame loop in small, as the pipeline runs it by default: one
+ *     {@link SpgSolver#minimize} per frame from t−1's solution plus the source's change of angles,
+ *     inter-frame target positions from t−1's solved positions, box ±π, relative decrease 3e-3
+ *     over M = 10, ε = 1e-8, at most 200 iterations and 400 evaluations, λ carried over.</li>
  * </ul>
  * Prints µs per call of each, the machine-independent counts, and the arithmetic of one evaluation.
  */
@@ -75,6 +77,8 @@ public final class StressBenchmark {
         double[][] rows = new double[frames][];
         double[][] thetas = new double[frames][];
         FrameInstance[] terms = new FrameInstance[frames];
+        double[][] sourcePositions = new double[frames][];
+        double[][] transferPositions = new double[frames][];
         double[] xPrevious = null;
         double[] transferPrevious = null;
         for (int t = 0; t < frames; t++) {
@@ -85,6 +89,8 @@ public final class StressBenchmark {
             thetas[t] = stress.variablesOf(rows[t], new double[stress.variableCount()]);
             xPrevious = x;
             transferPrevious = transfer;
+            sourcePositions[t] = x;
+            transferPositions[t] = transfer;
         }
         int pairs = terms[frames - 1].pairCount();
         int anchors = terms[frames - 1].anchorCount();
@@ -95,14 +101,14 @@ public final class StressBenchmark {
         final int frameCount = frames;
         final int evalCount = evals;
         double[] gradient = new double[variables];
-        SpgSolver solver = new SpgSolver(SpgOptions.defaults().withRelativeDecreaseTolerance(1e-3)
-                .withProjectedGradientTolerance(1e-6).withMaxIterations(200));
+        SpgSolver solver = new SpgSolver(SpgOptions.defaults().withRelativeDecreaseTolerance(3e-3)
+                .withProjectedGradientTolerance(1e-8).withMaxIterations(200).withMaxEvaluations(400));
         long[] spgEvaluations = new long[1];
         StressBaseline baseline = new StressBaseline(target);
         Stress kinematicsOnly = new Stress(target);
         kinematicsOnly.setFrame(new FrameInstance(new int[0], new int[0], new double[0], new double[0],
                 new int[0], new double[0], new double[0], new double[0]), rows[0]);
-        List<Bench.Result> results = bench.run(List.of(
+        List<Bench.Task> tasks = List.of(
                 Bench.task("fk", 0, () -> {
                     long sum = 0;
                     for (int t = 0; t < frameCount; t++) {
@@ -142,20 +148,42 @@ public final class StressBenchmark {
                     return (long) sum;
                 }),
                 Bench.task("spg", 0, () -> {
+                    // the frame loop in small: frame t starts at t−1's solution plus the source's
+                    // change of angles, its inter-frame targets come from t−1's solved positions
                     double sum = 0;
                     long count = 0;
                     double lambda = Double.NaN;
+                    double[] theta0 = new double[variables];
+                    double[] solvedRow = rows[0].clone();
+                    double[] solvedPrevious = null;
+                    double[] previousTheta = null;
                     for (int t = 0; t < frameCount; t++) {
-                        stress.setFrame(terms[t], rows[t]);
+                        FrameInstance instance;
+                        if (t == 0) {
+                            System.arraycopy(thetas[0], 0, theta0, 0, variables);
+                            instance = terms[0];
+                        } else {
+                            for (int j = 0; j < variables; j++) {
+                                theta0[j] = previousTheta[j] + (thetas[t][j] - thetas[t - 1][j]);
+                            }
+                            instance = dgp.nextFrame(sourcePositions[t - 1], sourcePositions[t], solvedPrevious,
+                                    transferPositions[t]);
+                        }
+                        stress.setFrame(instance, rows[t]);
                         SpgResult r = solver.minimize(stress::valueAndGradient,
-                                BoxProjection.around(thetas[t], Math.PI), thetas[t], lambda);
+                                BoxProjection.around(theta0, Math.PI), theta0, lambda);
                         lambda = r.lastSpectralStep();
                         sum += r.value();
                         count += r.evaluations();
+                        previousTheta = r.x();
+                        System.arraycopy(rows[t], 0, solvedRow, 0, solvedRow.length);
+                        stress.writeVariables(previousTheta, solvedRow);
+                        solvedPrevious = targetFk.compute(solvedRow).positions().clone();
                     }
                     spgEvaluations[0] = count;
                     return (long) sum;
-                })));
+                }));
+        List<Bench.Result> results = bench.run(tasks);
         bench.print(results, "stress");
         double perCall = (double) frameCount * evalCount;
         Bench.Result fk = results.get(0);
@@ -176,6 +204,53 @@ public final class StressBenchmark {
                 + "evaluation incl. solver, %.0f frames/s%n", evalsPerFrame,
                 spg.medianNanos() / frameCount / 1e3, spg.medianNanos() / spgEvaluations[0] / 1e3,
                 frameCount / (spg.medianNanos() / 1e9));
+        // the same two side by side in thread CPU time, which a loaded machine disturbs less than
+        // wall time: many short interleaved rounds, minimum and median
+        java.lang.management.ThreadMXBean threads = java.lang.management.ManagementFactory.getThreadMXBean();
+        int cpuRounds = 200;
+        int cpuFrames = Math.min(frameCount, 32);
+        long[][] cpu = new long[2][cpuRounds];
+        double sink = 0;
+        for (int r = -20; r < cpuRounds; r++) {
+            for (int k = 0; k < 2; k++) {
+                long t0 = threads.getCurrentThreadCpuTime();
+                for (int t = 0; t < cpuFrames; t++) {
+                    if (k == 0) {
+                        baseline.setFrame(terms[t], rows[t]);
+                    } else {
+                        stress.setFrame(terms[t], rows[t]);
+                    }
+                    for (int e = 0; e < evalCount; e++) {
+                        sink += k == 0 ? baseline.valueAndGradient(thetas[t], gradient)
+                                : stress.valueAndGradient(thetas[t], gradient);
+                    }
+                }
+                long t1 = threads.getCurrentThreadCpuTime();
+                if (r >= 0) {
+                    cpu[k][r] = t1 - t0;
+                }
+            }
+        }
+        double cpuCalls = (double) cpuFrames * evalCount;
+        for (int k = 0; k < 2; k++) {
+            java.util.Arrays.sort(cpu[k]);
+            System.out.printf(Locale.ROOT, "%-8s thread CPU: %.3f us per evaluation (min), %.3f (median) of %d "
+                    + "interleaved rounds%n", k == 0 ? "baseline" : "stress", cpu[k][0] / cpuCalls / 1e3,
+                    cpu[k][cpuRounds / 2] / cpuCalls / 1e3, cpuRounds);
+        }
+        System.out.printf(Locale.ROOT, "speed-up over the first version (CPU medians): %.2fx (checksum %.0f)%n",
+                (double) cpu[0][cpuRounds / 2] / cpu[1][cpuRounds / 2], sink);
+        long[] spgCpu = new long[9];
+        for (int r = 0; r < spgCpu.length; r++) {
+            long t0 = threads.getCurrentThreadCpuTime();
+            sink += tasks.get(4).body().getAsLong();
+            spgCpu[r] = threads.getCurrentThreadCpuTime() - t0;
+        }
+        java.util.Arrays.sort(spgCpu);
+        double spgMedian = spgCpu[spgCpu.length / 2];
+        System.out.printf(Locale.ROOT, "spg      thread CPU: %.1f us per frame (median of %d), %.0f frames/s, %.3f us per "
+                + "evaluation incl. solver and instance building%n", spgMedian / frameCount / 1e3, spgCpu.length,
+                frameCount / (spgMedian / 1e9), spgMedian / spgEvaluations[0] / 1e3);
         // arithmetic of one evaluation (floating-point operations, counting sqrt and div as one each)
         long fkFlops = (long) variables * 24 + (long) n * 18;
         long pairFlops = (long) pairs * 25;

@@ -17,55 +17,96 @@ public final class ForwardKinematics {
     private final double[] positions;
     /** World rotations, nine per vertex (row-major); for an End Site, its parent's. */
     private final double[] rotations;
+    /** Per vertex: parent, first column, channel count; the skeleton's offsets. */
+    private final int[] parents;
+    private final int[] starts;
+    private final int[] counts;
+    private final double[] offsets;
+    /** Per column: the axis (0, 1, 2) plus 3 for a rotation channel. */
+    private final byte[] kinds;
+    /** The local rotation of the vertex being computed. */
+    private final double[] local = new double[9];
 
     public ForwardKinematics(Skeleton skeleton) {
         this.skeleton = skeleton;
         this.n = skeleton.vertexCount();
         this.positions = new double[3 * n];
         this.rotations = new double[9 * n];
+        this.parents = new int[n];
+        this.starts = new int[n];
+        this.counts = new int[n];
+        this.offsets = skeleton.offsets();
+        this.kinds = new byte[skeleton.channelCount()];
+        for (int v = 0; v < n; v++) {
+            parents[v] = skeleton.parent(v);
+            starts[v] = skeleton.channelStart(v);
+            counts[v] = skeleton.channelCount(v);
+            for (int k = 0; k < counts[v]; k++) {
+                Channel c = skeleton.channel(v, k);
+                kinds[starts[v] + k] = (byte) (c.axis() + (c.isRotation() ? 3 : 0));
+            }
+        }
     }
 
     public Skeleton skeleton() {
         return skeleton;
     }
 
-    /** Computes world positions and rotations of every vertex for one frame row. */
+    /**
+     * Computes world positions and rotations of every vertex for one frame row: the local
+     * rotation {@code R_j = R_c1 · R_c2 · R_c3} in listed order, then {@code Rg_j = Rg_p · R_j}
+     * and {@code x_j = x_p + Rg_p · t_j} (the order of operations, and so every bit of the result,
+     * is fixed: golden files depend on it).
+     */
     public ForwardKinematics compute(double[] row) {
-        double[] local = new double[9];
-        double[] tmp = new double[9];
+        final double[] x = positions;
+        final double[] g = rotations;
         for (int v = 0; v < n; v++) {
-            int p = skeleton.parent(v);
-            double tx = skeleton.offset(v, 0);
-            double ty = skeleton.offset(v, 1);
-            double tz = skeleton.offset(v, 2);
-            setIdentity(local);
-            int start = skeleton.channelStart(v);
-            int count = skeleton.channelCount(v);
-            for (int k = 0; k < count; k++) {
-                Channel c = skeleton.channel(v, k);
-                double value = row[start + k];
-                if (c.isRotation()) {
-                    rotateRight(local, c.axis(), value, tmp);
-                } else if (c.axis() == 0) {
-                    tx = value;
-                } else if (c.axis() == 1) {
-                    ty = value;
-                } else {
-                    tz = value;
+            int p = parents[v];
+            double tx = offsets[3 * v];
+            double ty = offsets[3 * v + 1];
+            double tz = offsets[3 * v + 2];
+            int start = starts[v];
+            int end = start + counts[v];
+            for (int c = start; c < end; c++) {
+                int kind = kinds[c];
+                if (kind == 0) {
+                    tx = row[c];
+                } else if (kind == 1) {
+                    ty = row[c];
+                } else if (kind == 2) {
+                    tz = row[c];
                 }
             }
+            double[] m = local;
+            m[0] = 1; m[1] = 0; m[2] = 0;
+            m[3] = 0; m[4] = 1; m[5] = 0;
+            m[6] = 0; m[7] = 0; m[8] = 1;
+            for (int c = start; c < end; c++) {
+                int kind = kinds[c];
+                if (kind >= 3) {
+                    rotateRight(m, 0, kind - 3, row[c]);
+                }
+            }
+            int r = 9 * v;
             if (p < 0) {
-                positions[3 * v] = tx;
-                positions[3 * v + 1] = ty;
-                positions[3 * v + 2] = tz;
-                System.arraycopy(local, 0, rotations, 9 * v, 9);
+                x[3 * v] = tx;
+                x[3 * v + 1] = ty;
+                x[3 * v + 2] = tz;
+                System.arraycopy(m, 0, g, r, 9);
             } else {
-                int r = 9 * p;
-                double[] g = rotations;
-                positions[3 * v] = positions[3 * p] + g[r] * tx + g[r + 1] * ty + g[r + 2] * tz;
-                positions[3 * v + 1] = positions[3 * p + 1] + g[r + 3] * tx + g[r + 4] * ty + g[r + 5] * tz;
-                positions[3 * v + 2] = positions[3 * p + 2] + g[r + 6] * tx + g[r + 7] * ty + g[r + 8] * tz;
-                multiply(g, r, local, rotations, 9 * v);
+                int q = 9 * p;
+                x[3 * v] = x[3 * p] + g[q] * tx + g[q + 1] * ty + g[q + 2] * tz;
+                x[3 * v + 1] = x[3 * p + 1] + g[q + 3] * tx + g[q + 4] * ty + g[q + 5] * tz;
+                x[3 * v + 2] = x[3 * p + 2] + g[q + 6] * tx + g[q + 7] * ty + g[q + 8] * tz;
+                for (int i = 0; i < 9; i += 3) {
+                    double a0 = g[q + i];
+                    double a1 = g[q + i + 1];
+                    double a2 = g[q + i + 2];
+                    g[r + i] = a0 * m[0] + a1 * m[3] + a2 * m[6];
+                    g[r + i + 1] = a0 * m[1] + a1 * m[4] + a2 * m[7];
+                    g[r + i + 2] = a0 * m[2] + a1 * m[5] + a2 * m[8];
+                }
             }
         }
         return this;
@@ -95,48 +136,18 @@ public final class ForwardKinematics {
         return out;
     }
 
-    private static void setIdentity(double[] m) {
-        m[0] = 1; m[1] = 0; m[2] = 0;
-        m[3] = 0; m[4] = 1; m[5] = 0;
-        m[6] = 0; m[7] = 0; m[8] = 1;
-    }
-
-    /** {@code m ← m · R_axis(angle)}, right-handed rotation matrices. */
-    static void rotateRight(double[] m, int axis, double angle, double[] tmp) {
+    /** {@code m[o..o+9) ← m[o..o+9) · R_axis(angle)}, right-handed rotation matrices, in place. */
+    static void rotateRight(double[] m, int o, int axis, double angle) {
         double c = Math.cos(angle);
         double s = Math.sin(angle);
-        System.arraycopy(m, 0, tmp, 0, 9);
-        for (int row = 0; row < 3; row++) {
-            int i = 3 * row;
-            double a0 = tmp[i];
-            double a1 = tmp[i + 1];
-            double a2 = tmp[i + 2];
-            switch (axis) {
-                case 0 -> {
-                    m[i + 1] = a1 * c + a2 * s;
-                    m[i + 2] = -a1 * s + a2 * c;
-                }
-                case 1 -> {
-                    m[i] = a0 * c - a2 * s;
-                    m[i + 2] = a0 * s + a2 * c;
-                }
-                default -> {
-                    m[i] = a0 * c + a1 * s;
-                    m[i + 1] = -a0 * s + a1 * c;
-                }
-            }
-        }
-    }
-
-    /** {@code out[o..o+9) = a[ao..ao+9) · b}. */
-    private static void multiply(double[] a, int ao, double[] b, double[] out, int o) {
-        for (int row = 0; row < 3; row++) {
-            double a0 = a[ao + 3 * row];
-            double a1 = a[ao + 3 * row + 1];
-            double a2 = a[ao + 3 * row + 2];
-            out[o + 3 * row] = a0 * b[0] + a1 * b[3] + a2 * b[6];
-            out[o + 3 * row + 1] = a0 * b[1] + a1 * b[4] + a2 * b[7];
-            out[o + 3 * row + 2] = a0 * b[2] + a1 * b[5] + a2 * b[8];
+        // R_x mixes columns 1 and 2, R_y columns 2 and 0, R_z columns 0 and 1
+        int i = axis == 0 ? 1 : axis == 1 ? 2 : 0;
+        int j = axis == 0 ? 2 : axis == 1 ? 0 : 1;
+        for (int row = o; row < o + 9; row += 3) {
+            double a = m[row + i];
+            double b = m[row + j];
+            m[row + i] = a * c + b * s;
+            m[row + j] = -a * s + b * c;
         }
     }
 }

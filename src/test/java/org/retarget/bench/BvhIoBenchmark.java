@@ -19,11 +19,13 @@ import org.retarget.bvh.BvhWriter;
  * Reading and writing the largest shared CMU file against merely reading its lines, side by side.
  *
  * <p>{@code scripts/bench BvhIo [--warmup N] [--rounds N] [FILE.bvh]}; without a file, the largest
- * {@code .bvh} under {@code ../shared/data/bvh/cmu}. Tasks: {@code lines} (a
- * {@link BufferedReader#readLine} loop over the file, the baseline), {@code read}
- * ({@link BvhReader#read}), {@code write} ({@link BvhWriter#write} of the read motion with the file's
- * own precision to a {@link Writer} that discards, i.e. formatting only) and {@code write-file}
- * (writing the same to a real temporary file through a buffered UTF-8 writer).
+ * {@code .bvh} under {@code ../shared/data/bvh/cmu}. Tasks: {@code bytes}
+ * ({@link Files#readAllBytes}, the I/O floor), {@code lines} (a {@link BufferedReader#readLine}
+ * loop over the file, the baseline of the ratios), {@code read} ({@link BvhReader#read}),
+ * {@code write} ({@link BvhWriter#write} of the read motion with the file's own precision to a
+ * {@link Writer} that discards, i.e. formatting only), {@code write-file} (writing the same to a
+ * real temporary file through a buffered UTF-8 writer) and {@code write-lines} (writing the input's
+ * lines, held in memory, to that file the same way: the I/O floor of writing).
  */
 public final class BvhIoBenchmark {
 
@@ -45,11 +47,14 @@ public final class BvhIoBenchmark {
             System.out.printf("%s: %d bytes, %d frames x %d channels, %d decimals; written %d bytes%n",
                     file, bytes, parsed.motion().frameCount(), parsed.motion().skeleton().channelCount(),
                     parsed.valueDecimals(), writtenBytes);
+            List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
             List<Bench.Result> results = bench.run(List.of(
+                    Bench.task("bytes", bytes, () -> readBytes(file)),
                     Bench.task("lines", bytes, () -> countLines(file)),
                     Bench.task("read", bytes, () -> BvhReader.read(file).motion().frameCount()),
                     Bench.task("write", writtenBytes, () -> writeDiscarding(writer, parsed)),
-                    Bench.task("write-file", writtenBytes, () -> writeFile(writer, parsed, tmp))));
+                    Bench.task("write-file", writtenBytes, () -> writeFile(writer, parsed, tmp)),
+                    Bench.task("write-lines", bytes, () -> writeLines(lines, tmp))));
             bench.print(results, "lines");
         } finally {
             Files.deleteIfExists(tmp);
@@ -66,6 +71,26 @@ public final class BvhIoBenchmark {
                 }
             })).orElseThrow(() -> new IllegalArgumentException("no .bvh file under " + folder));
         }
+    }
+
+    private static long readBytes(Path file) {
+        try {
+            return Files.readAllBytes(file).length;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private static long writeLines(List<String> lines, Path tmp) {
+        try (Writer out = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
+            for (String line : lines) {
+                out.write(line);
+                out.write('\n');
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return lines.size();
     }
 
     private static long countLines(Path file) {

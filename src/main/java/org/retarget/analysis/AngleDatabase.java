@@ -27,7 +27,7 @@ import org.retarget.represent.AncestorRule;
  * The (ζ, ω) statistics of a motion database (Section V of the paper): per joint name, the
  * histograms of the sampled frames. Immutable. Written to and read from a folder:
  * <ul>
- * <li>{@code database.json}: the sampling options, counts of files and frames, and per joint its
+ * <li>{@code database.json}: the sampling options (and the joint grouping), counts of files and frames, and per joint its
  * histogram file, sample size, coverage and angle vertex;</li>
  * <li>{@code summary.csv}: per joint the sample size, coverage and stability across repeats;</li>
  * <li>{@code histograms/NAME.csv}: the first repeat's non-empty bins,
@@ -139,6 +139,7 @@ public final class AngleDatabase {
         root.put("format", "retarget-angle-database-1");
         root.put("binDegrees", options.binDegrees());
         root.put("ancestors", options.rule().optionName());
+        root.put("grouping", options.grouping().optionName());
         root.put("sample", options.fraction());
         root.put("repeats", options.repeats());
         root.put("seed", options.seed());
@@ -173,7 +174,8 @@ public final class AngleDatabase {
         }
         double bin = root.path("binDegrees").asDouble();
         SamplingOptions options = new SamplingOptions(root.path("sample").asDouble(), 1, root.path("seed").asLong(),
-                bin, AncestorRule.fromOptionName(root.path("ancestors").asText()));
+                bin, AncestorRule.fromOptionName(root.path("ancestors").asText()),
+                JointGrouping.fromOptionName(root.path("grouping").asText("name")));
         Map<String, JointStatistics> joints = new LinkedHashMap<>();
         for (JsonNode j : root.path("joints")) {
             Path file = dir.resolve(j.path("histogram").asText());

@@ -24,8 +24,9 @@ import org.retarget.skeleton.Skeleton;
 /**
  * Draws the random sample of Section V: every frame of every file is taken with probability
  * {@code fraction}, independently per repeat, and (ζ, ω) of every vertex whose angles are defined
- * (not in R, bone of non-zero length) is counted in the histogram of its name; files of different
- * skeletons pool by joint name. The draw of file f in repeat r is seeded from (seed, r, f's path
+ * (not in R, bone of non-zero length) is counted in the histogram of its group; files of different
+ * skeletons pool by joint name ({@link JointGrouping}). A skeleton with two vertices of one group
+ * counts both. The draw of file f in repeat r is seeded from (seed, r, f's path
  * relative to the input it was found under), so it does not depend on the order of the files.
  */
 public final class DatabaseSampler {
@@ -121,7 +122,8 @@ public final class DatabaseSampler {
             Group[] byVertex = new Group[n];
             for (int v = 0; v < n; v++) {
                 if (chains.anglesDefined(v)) {
-                    Group g = groups.computeIfAbsent(s.name(v), name -> new Group(name, repeats));
+                    Group g = groups.computeIfAbsent(options.grouping().key(s.name(v)),
+                            name -> new Group(name, repeats));
                     g.files++;
                     g.angleVertices.merge(s.name(chains.ancestor(v, 1)), 1, Integer::sum);
                     byVertex[v] = g;

@@ -115,7 +115,7 @@ public final class Naturalness {
             if (chains.anglesDefined(v)) {
                 checked[v] = true;
                 int vertex = v;
-                database.joint(s.name(v)).ifPresent(j -> {
+                database.joint(database.options().grouping().key(s.name(v))).ifPresent(j -> {
                     hist[vertex] = j.histogram().coarsened(coarsen);
                     threshold[vertex] = hist[vertex].rareThreshold(rareMass);
                 });

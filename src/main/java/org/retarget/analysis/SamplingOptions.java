@@ -11,8 +11,17 @@ import org.retarget.represent.AncestorRule;
  * @param seed       the seed; with the same seed and files the samples are the same
  * @param binDegrees bin size of the histograms, dividing 180
  * @param rule       the ancestor rule of the angles
+ * @param grouping   how joints of different skeletons pool
  */
-public record SamplingOptions(double fraction, int repeats, long seed, double binDegrees, AncestorRule rule) {
+public record SamplingOptions(double fraction, int repeats, long seed, double binDegrees, AncestorRule rule,
+        JointGrouping grouping) {
+
+    /** Options grouping joints by name. */
+    public SamplingOptions(double fraction, int repeats, long seed, double binDegrees, AncestorRule rule) {
+        this(fraction, repeats, seed, binDegrees, rule, JointGrouping.NAME);
+    }
+
+    /** Checks the ranges. */
     public SamplingOptions {
         if (!(fraction > 0 && fraction <= 1)) {
             throw new IllegalArgumentException("--sample must be in (0, 1], was " + fraction);

@@ -64,6 +64,11 @@ public final class StatsCommand implements Callable<Integer> {
             description = "skip-zero-length (default) or literal; see 'retarget represent --help'.")
     String ancestors;
 
+    @Option(names = "--group", paramLabel = "HOW", defaultValue = "name",
+            description = {"name: pool joints by exact name (default); normalised: by side and normalised name,",
+                "so mixamorig:LeftHand, lHand, CC_Base_L_Hand and LeftHand pool as 'left hand'."})
+    String group;
+
     @Option(names = "--min-samples", paramLabel = "N", defaultValue = "1",
             description = "Draw a heat map only for joints with at least N samples (default: ${DEFAULT-VALUE}).")
     long minSamples;
@@ -85,7 +90,8 @@ public final class StatsCommand implements Callable<Integer> {
         System.setProperty("java.awt.headless", "true");
         SamplingOptions options;
         try {
-            options = new SamplingOptions(sample, repeat, seed, bin, RepresentCommand.parseRule(ancestors));
+            options = new SamplingOptions(sample, repeat, seed, bin, RepresentCommand.parseRule(ancestors),
+                    org.retarget.analysis.JointGrouping.fromOptionName(group));
         } catch (IllegalArgumentException e) {
             throw new UserError(ExitCode.USAGE, e.getMessage());
         }

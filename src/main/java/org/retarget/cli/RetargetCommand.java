@@ -34,7 +34,7 @@ import picocli.CommandLine.Parameters;
 /** {@code retarget IN.bvh -o OUT.bvh}: adapts a motion to a changed morphology. */
 @Command(name = "retarget", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
-        subcommands = {InspectCommand.class, RepresentCommand.class, RenderCommand.class, StatsCommand.class,
+        subcommands = {InspectCommand.class, RepresentCommand.class, RenderCommand.class, ContactsCommand.class, StatsCommand.class,
             CheckCommand.class},
         synopsisSubcommandLabel = "[COMMAND]",
         description = {"Adapts a BVH motion to a character of another morphology, keeping contacts.",

@@ -368,7 +368,7 @@ public final class BvhReader {
                 Channel c = present ? channel() : null;
                 if (c == null) {
                     if (!present || isStructure()) {
-                        throw error(channelsLine, "expected " + count + " channel names after CHANNELS "
+                        throw error(channelsLine, "expected " + names(count) + " after CHANNELS "
                                 + count + " of \"" + name + "\", found " + k);
                     }
                     throw error(tokLine, "expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
@@ -393,7 +393,7 @@ public final class BvhReader {
                         }
                         more++;
                     }
-                    throw error(channelsLine, "expected " + count + " channel names after CHANNELS " + count
+                    throw error(channelsLine, "expected " + names(count) + " after CHANNELS " + count
                             + " of \"" + name + "\", found " + more);
                 }
                 pos = unread;
@@ -657,6 +657,10 @@ public final class BvhReader {
             double[] exact = values.length == rows * columns ? values : Arrays.copyOf(values, rows * columns);
             Motion motion = Motion.ofOwned(skeleton, frameTime, rows, exact);
             return new BvhFile(motion, Math.min(decimals, BvhWriter.MAX_DECIMALS), warnings);
+        }
+
+        private static String names(int count) {
+            return count + (count == 1 ? " channel name" : " channel names");
         }
 
         private static String rowsText(long count) {

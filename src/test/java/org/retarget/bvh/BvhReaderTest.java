@@ -164,7 +164,7 @@ class BvhReaderTest {
     void moreChannelNamesOnTheLineThanCounted() {
         BvhFormatException e = assertThrows(BvhFormatException.class, () -> BvhReader.parse("c.bvh",
                 "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition Yposition Zposition\n}\n"));
-        assertEquals("c.bvh:5: expected 1 channel names after CHANNELS 1 of \"A\", found 3", e.getMessage());
+        assertEquals("c.bvh:5: expected 1 channel name after CHANNELS 1 of \"A\", found 3", e.getMessage());
     }
 
     @Test
@@ -172,5 +172,31 @@ class BvhReaderTest {
         BvhFormatException e = assertThrows(BvhFormatException.class, () -> BvhReader.parse("c.bvh",
                 "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 7 Xposition\n}\n"));
         assertEquals("c.bvh:5: expected a channel count (0 to 6) after CHANNELS of \"A\", found \"7\"", e.getMessage());
+    }
+
+    /** Each body follows a HIERARCHY line; {@code /} stands for a line break. */
+    @ParameterizedTest
+    @CsvSource(delimiter = '|', value = {
+        "ROOT A/OFFSET 0 0 0|3|expected { after ROOT A, found \"OFFSET\"",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/End Site/{/OFFSET 0 1 0/JOINT B/}/}|9"
+            + "|expected } closing the End Site of \"A\", found \"JOINT\"",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/JOINT B/{/OFFSET 0 1 0/CHANNELS 0/}/|10"
+            + "|expected } closing joint \"A\" (opened at line 2), found the end of the file",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/ROOT B/|6|expected JOINT, End Site or } in joint \"A\", found \"ROOT\"",
+        "MOTION|2|expected ROOT, found \"MOTION\"",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frame Time: 0.1|8|expected Frames: after MOTION, found \"Frame\"",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames: 1 2/|8|expected the end of the line after the frame "
+            + "count, found \"2\"",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames:/|8|expected a frame count after Frames:, found nothing"})
+    void structuralErrorsNameWhatWasExpected(String body, int line, String detail) {
+        BvhFormatException e = assertThrows(BvhFormatException.class,
+                () -> BvhReader.parse("s.bvh", "HIERARCHY\n" + body.replace('/', '\n')));
+        assertEquals("s.bvh:" + line + ": " + detail, e.getMessage());
+    }
+
+    @Test
+    void controlCharactersAreBlanks() {
+        BvhFile f = BvhReader.parse("c.bvh", oneValue("\u0000 7 \u0001").replace("CHANNELS 1", "CHANNELS\u00001"));
+        assertEquals(7.0, f.motion().value(0, 0));
     }
 }

@@ -323,7 +323,7 @@ public final class DistanceRetargeting implements Retargeter {
                 evaluations, iterations / perFrame, maxIterations, evaluations / perFrame, maxEvaluations,
                 denominator > 0 ? Math.sqrt(numerator / denominator) : 0,
                 denominator > 0 ? Math.sqrt(transferNumerator / denominator) : 0, boneError,
-                accSource.ratio(accOut), accSource.ratio(accBase), seconds, frames / Math.max(seconds, 1e-12));
+                accSource.mean(), accSource.ratio(accOut), accSource.ratio(accBase), seconds, frames / Math.max(seconds, 1e-12));
     }
 
     /** Running mean of ‖x^{t+1} − 2x^t + x^{t−1}‖ over vertices and frames. */

@@ -69,8 +69,9 @@ public final class RunReport {
                 s.meanIterations(), s.maxIterations(), s.meanEvaluations(), s.maxEvaluations());
         err.printf(Locale.ROOT, "dgp: relative residual %.5f (angle transfer %.5f); largest bone-length error %.2e%n",
                 s.residual(), s.transferResidual(), s.maxBoneLengthError());
-        err.printf(Locale.ROOT, "dgp: mean acceleration %.3fx the source's (transfer %.3fx); %.2f s, %.0f frames/s%n",
-                s.accelerationRatio(), s.transferAccelerationRatio(), s.solveSeconds(), s.framesPerSecond());
+        err.printf(Locale.ROOT, "dgp: mean acceleration %.3fx the source's %.2g units/frame^2 (transfer %.3fx);"
+                + " %.2f s, %.0f frames/s%n", s.accelerationRatio(), s.sourceAcceleration(),
+                s.transferAccelerationRatio(), s.solveSeconds(), s.framesPerSecond());
         if (!contacts.isEmpty()) {
             double dgp = meanContactError(contacts, false);
             double tr = meanContactError(contacts, true);

@@ -18,6 +18,8 @@ package org.retarget.pipeline;
  * @param residual pooled relative residual sqrt(Σ_t Σ π (d − δ)² / Σ_t Σ π δ²) of the output
  * @param transferResidual the same for angle transfer
  * @param maxBoneLengthError largest |‖x_v − x_p(v)‖ − ‖χ̂(v)‖| over frames and bones, file units
+ * @param sourceAcceleration mean over frames and vertices (joints and End Sites) of
+ *     ‖x^{t+1} − 2x^t + x^{t−1}‖ in the source, file units per frame²
  * @param accelerationRatio mean vertex acceleration of the output over the source's
  * @param transferAccelerationRatio the same for angle transfer
  * @param solveSeconds wall time of the frame loops
@@ -25,7 +27,8 @@ package org.retarget.pipeline;
  */
 public record RunSummary(int frames, int stages, int pairs, int anchors, double delta, long iterations,
         long evaluations, double meanIterations, int maxIterations, double meanEvaluations, int maxEvaluations,
-        double residual, double transferResidual, double maxBoneLengthError, double accelerationRatio,
+        double residual, double transferResidual, double maxBoneLengthError, double sourceAcceleration,
+        double accelerationRatio,
         double transferAccelerationRatio, double solveSeconds, double framesPerSecond) {
 
     /** Microseconds per stress+gradient evaluation (wall time of the frame loops over evaluations). */

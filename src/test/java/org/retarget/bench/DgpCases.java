@@ -71,12 +71,18 @@ final class DgpCases {
 
     /** One run with the contacts of the source measured. */
     static Figures run(Motion source, Morphology morphology, DgpSettings settings, RootTranslation root) {
+        return run(source, morphology, settings, root, ContactOptions.defaults());
+    }
+
+    /** One run with the contacts of the source (detected with {@code contactOptions}) measured. */
+    static Figures run(Motion source, Morphology morphology, DgpSettings settings, RootTranslation root,
+            ContactOptions contactOptions) {
         DistanceRetargeting dgp = DistanceRetargeting.of(settings, AngleTransfer.of(root, 1));
         long cpu = java.lang.management.ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime();
         DgpRun run = dgp.run(source, morphology, i -> { });
         double cpuSeconds = (java.lang.management.ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime()
                 - cpu) / 1e9;
-        List<ContactKept> contacts = RunReport.contacts(source, run, ContactOptions.defaults());
+        List<ContactKept> contacts = RunReport.contacts(source, run, contactOptions);
         return new Figures(run.summary(), contacts.size(), RunReport.meanContactError(contacts, false),
                 RunReport.meanContactError(contacts, true), source.skeleton().height(), cpuSeconds);
     }

@@ -15,6 +15,8 @@ import org.retarget.bvh.BvhReader;
 import org.retarget.dgp.InterFrame;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
@@ -110,6 +112,19 @@ class DistanceRetargetingTest {
             assertTrue(largestDeviation(m, run.output(), 1.25, true) <= 1e-9 * height, mode.toString());
             assertTrue(largestDeviation(m, run.output(), 1.25, false) <= 1e-9 * height, mode.toString());
         }
+    }
+
+    @Test
+    void scaleAllWithScaledRootTranslationKeepsTheAnglesThroughTheRealEdits() {
+        // what `retarget IN --scale all=1.25 --root-translation scale` runs
+        Motion m = motion("cmu/13_26_gzcommon.bvh").frames(0, 400);
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("all=1.25")));
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.SCALE, 1))
+                .run(m, morphology, i -> { });
+        double height = m.skeleton().height();
+        assertTrue(largestDeviation(m, run.output(), 1.25, true) <= 1e-9 * height);
+        assertTrue(run.summary().residual() < 1e-9, run.summary().toString());
+        assertEquals(1.25, run.summary().accelerationRatio(), 1e-6); // every position scales
     }
 
     @Test

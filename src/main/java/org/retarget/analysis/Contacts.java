@@ -29,8 +29,9 @@ import org.retarget.skeleton.Skeleton;
  * <p>Where the names say nothing, the tree's shape decides: the pelvis hub is the first vertex below
  * the root with two or more children; its largest child subtree is the upper body, the others are
  * legs; the chest hub is where the upper body, followed along its largest subtree, first branches
- * three ways (else two); of the chest hub's child subtrees the one pointing furthest along the
- * pelvis→chest direction in the rest pose is the head chain, the others are arms. Every leaf (End
+ * three ways (else two); of the chest hub's child subtrees the head chain is the odd one out when
+ * the other two (the arms, a mirrored pair) have equal sizes, else the one reaching furthest along
+ * the pelvis→chest direction in the rest pose; the others are arms. Every leaf (End
  * Site or childless joint) and its parent are then HAND on an arm, HEAD on the head chain and FOOT on
  * a leg; on a leg the vertex half-way along the bone length from the leg's top to its leaf is KNEE.
  *
@@ -446,15 +447,17 @@ public final class Contacts {
             if (chest < 0) {
                 continue;
             }
-            double[] up = direction(rest, pelvis, chest);
-            int head = -1;
-            double best = Double.NEGATIVE_INFINITY;
-            for (int k = 0; k < s.childCount(chest); k++) {
-                int c = s.child(chest, k);
-                double along = farthestAlong(s, c, rest, chest, up);
-                if (along > best) {
-                    best = along;
-                    head = c;
+            int head = oddOneOut(s, chest, sizes);
+            if (head < 0) {
+                double[] up = direction(rest, pelvis, chest);
+                double best = Double.NEGATIVE_INFINITY;
+                for (int k = 0; k < s.childCount(chest); k++) {
+                    int c = s.child(chest, k);
+                    double along = farthestAlong(s, c, rest, chest, up);
+                    if (along > best) {
+                        best = along;
+                        head = c;
+                    }
                 }
             }
             for (int k = 0; k < s.childCount(chest); k++) {
@@ -463,6 +466,29 @@ public final class Contacts {
             }
         }
         return roles;
+    }
+
+    /**
+     * Of three child subtrees of the chest hub, the one whose size differs when the other two (the
+     * arms, a mirrored pair) have equal sizes; −1 when that does not single one out.
+     */
+    private static int oddOneOut(Skeleton s, int hub, int[] sizes) {
+        if (s.childCount(hub) != 3) {
+            return -1;
+        }
+        int a = s.child(hub, 0);
+        int b = s.child(hub, 1);
+        int c = s.child(hub, 2);
+        if (sizes[a] == sizes[b] && sizes[c] != sizes[a]) {
+            return c;
+        }
+        if (sizes[a] == sizes[c] && sizes[b] != sizes[a]) {
+            return b;
+        }
+        if (sizes[b] == sizes[c] && sizes[a] != sizes[b]) {
+            return a;
+        }
+        return -1;
     }
 
     private static int[] subtreeSizes(Skeleton s) {

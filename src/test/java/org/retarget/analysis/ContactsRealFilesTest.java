@@ -60,6 +60,27 @@ class ContactsRealFilesTest {
         }
     }
 
+    /**
+     * Rest poses that are not a T-pose standing up (LaFAN1 lies along x, ACCAD's arms reach past the
+     * head along the spine): the head chain is still told from the arms, as the odd one out of the
+     * chest's three subtrees.
+     */
+    @Test
+    void treeRoleFindsTheHeadWhateverTheRestPose() {
+        for (String f : List.of("other/lafan1/bvhio_file1_lafan1.bvh", "other/accad/accad_Male1_B3_Walk.bvh")) {
+            Skeleton s = read(f).skeleton();
+            ContactPart[] byName = Contacts.parts(s);
+            ContactPart[] byRole = Contacts.parts(anonymised(s));
+            for (String v : List.of("Head", "Head_End", "LeftHand", "LeftHand_End", "RightHand", "RightHand_End",
+                    "LeftToe_End", "RightToe_End")) {
+                if (s.contains(v)) {
+                    assertEquals(byName[s.indexOf(v)], byRole[s.indexOf(v)], f + " " + v);
+                }
+            }
+            assertEquals(ContactPart.HEAD, byRole[s.indexOf("Head_End")], f);
+        }
+    }
+
     @Test
     void otherConventionsFindHandsHeadAndFeet() {
         for (String f : List.of("other/cmu_daz/threejs_pirouette.bvh", "other/perception_neuron/pierreledez_scene_neuron59.bvh",

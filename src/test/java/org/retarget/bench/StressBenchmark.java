@@ -37,11 +37,34 @@ import org.retarget.solve.SpgSolver;
  *     inter-frame target positions from t−1's solved positions, box ±π, relative decrease 3e-3
  *     over M = 10, ε = 1e-8, at most 200 iterations and 400 evaluations, λ carried over.</li>
  * </ul>
+ * Then, in thread CPU time (which a loaded machine disturbs less than wall time), {@code baseline},
+ * {@code stress} and {@code floor} ({@link #pairFloor}: per pair only the gather, the square root and
+ * the division that no evaluation can skip) in many short interleaved rounds, and the frame loop.
  * Prints µs per call of each, the machine-independent counts, and the arithmetic of one evaluation.
  */
 public final class StressBenchmark {
 
     private StressBenchmark() {
+    }
+
+    /**
+     * The arithmetic no evaluation can skip, for the pairs: gather both positions, one square root
+     * (the distance) and one division (δ/d, in the force factor) per pair, summed.
+     */
+    static double pairFloor(FrameInstance terms, double[] x) {
+        int[] a = terms.pairA();
+        int[] b = terms.pairB();
+        double[] target = terms.pairTarget();
+        double sum = 0;
+        for (int e = 0; e < a.length; e++) {
+            int ia = 3 * a[e];
+            int ib = 3 * b[e];
+            double rx = x[ia] - x[ib];
+            double ry = x[ia + 1] - x[ib + 1];
+            double rz = x[ia + 2] - x[ib + 2];
+            sum += target[e] / Math.sqrt(rx * rx + ry * ry + rz * rz);
+        }
+        return sum;
     }
 
     public static void main(String[] args) {
@@ -104,6 +127,8 @@ public final class StressBenchmark {
         SpgSolver solver = new SpgSolver(SpgOptions.defaults().withRelativeDecreaseTolerance(3e-3)
                 .withProjectedGradientTolerance(1e-8).withMaxIterations(200).withMaxEvaluations(400));
         long[] spgEvaluations = new long[1];
+        long[] spgIterations = new long[1];
+        int[] stopCounts = new int[org.retarget.solve.StopReason.values().length];
         StressBaseline baseline = new StressBaseline(target);
         Stress kinematicsOnly = new Stress(target);
         kinematicsOnly.setFrame(new FrameInstance(new int[0], new int[0], new double[0], new double[0],
@@ -157,6 +182,8 @@ public final class StressBenchmark {
                     double[] solvedRow = rows[0].clone();
                     double[] solvedPrevious = null;
                     double[] previousTheta = null;
+                    long iterationCount = 0;
+                    int[] stops = new int[stopCounts.length];
                     for (int t = 0; t < frameCount; t++) {
                         FrameInstance instance;
                         if (t == 0) {
@@ -175,12 +202,16 @@ public final class StressBenchmark {
                         lambda = r.lastSpectralStep();
                         sum += r.value();
                         count += r.evaluations();
+                        iterationCount += r.iterations();
+                        stops[r.stopReason().ordinal()]++;
                         previousTheta = r.x();
                         System.arraycopy(rows[t], 0, solvedRow, 0, solvedRow.length);
                         stress.writeVariables(previousTheta, solvedRow);
                         solvedPrevious = targetFk.compute(solvedRow).positions().clone();
                     }
                     spgEvaluations[0] = count;
+                    spgIterations[0] = iterationCount;
+                    System.arraycopy(stops, 0, stopCounts, 0, stops.length);
                     return (long) sum;
                 }));
         List<Bench.Result> results = bench.run(tasks);
@@ -192,6 +223,13 @@ public final class StressBenchmark {
         Bench.Result st = results.get(3);
         Bench.Result spg = results.get(4);
         double evalsPerFrame = (double) spgEvaluations[0] / frameCount;
+        StringBuilder stopText = new StringBuilder();
+        for (org.retarget.solve.StopReason reason : org.retarget.solve.StopReason.values()) {
+            stopText.append(' ').append(reason).append('=').append(stopCounts[reason.ordinal()]);
+        }
+        System.out.printf(Locale.ROOT, "spg counts: %.2f iterations and %.2f evaluations per frame (%.2f line-search "
+                + "rejections); stops:%s%n", (double) spgIterations[0] / frameCount, evalsPerFrame,
+                (spgEvaluations[0] - spgIterations[0] - frameCount) / (double) frameCount, stopText);
         System.out.printf(Locale.ROOT, "fk:     %.3f us per call (median), %.3f (min)%n",
                 fk.medianNanos() / perCall / 1e3, fk.minNanos() / perCall / 1e3);
         System.out.printf(Locale.ROOT, "stress without terms (fused fk with cos/sin + back pass): %.3f us%n",
@@ -209,20 +247,27 @@ public final class StressBenchmark {
         java.lang.management.ThreadMXBean threads = java.lang.management.ManagementFactory.getThreadMXBean();
         int cpuRounds = 200;
         int cpuFrames = Math.min(frameCount, 32);
-        long[][] cpu = new long[2][cpuRounds];
+        long[][] cpu = new long[3][cpuRounds];
         double sink = 0;
+        double[][] positions = new double[cpuFrames][];
+        for (int t = 0; t < cpuFrames; t++) {
+            stress.setFrame(terms[t], rows[t]);
+            stress.valueAndGradient(thetas[t], gradient);
+            positions[t] = stress.positions().clone();
+        }
         for (int r = -20; r < cpuRounds; r++) {
-            for (int k = 0; k < 2; k++) {
+            for (int k = 0; k < 3; k++) {
                 long t0 = threads.getCurrentThreadCpuTime();
                 for (int t = 0; t < cpuFrames; t++) {
                     if (k == 0) {
                         baseline.setFrame(terms[t], rows[t]);
-                    } else {
+                    } else if (k == 1) {
                         stress.setFrame(terms[t], rows[t]);
                     }
                     for (int e = 0; e < evalCount; e++) {
                         sink += k == 0 ? baseline.valueAndGradient(thetas[t], gradient)
-                                : stress.valueAndGradient(thetas[t], gradient);
+                                : k == 1 ? stress.valueAndGradient(thetas[t], gradient)
+                                : pairFloor(terms[t], positions[t]);
                     }
                 }
                 long t1 = threads.getCurrentThreadCpuTime();
@@ -232,10 +277,11 @@ public final class StressBenchmark {
             }
         }
         double cpuCalls = (double) cpuFrames * evalCount;
-        for (int k = 0; k < 2; k++) {
+        String[] cpuNames = {"baseline", "stress", "floor"};
+        for (int k = 0; k < 3; k++) {
             java.util.Arrays.sort(cpu[k]);
             System.out.printf(Locale.ROOT, "%-8s thread CPU: %.3f us per evaluation (min), %.3f (median) of %d "
-                    + "interleaved rounds%n", k == 0 ? "baseline" : "stress", cpu[k][0] / cpuCalls / 1e3,
+                    + "interleaved rounds%n", cpuNames[k], cpu[k][0] / cpuCalls / 1e3,
                     cpu[k][cpuRounds / 2] / cpuCalls / 1e3, cpuRounds);
         }
         System.out.printf(Locale.ROOT, "speed-up over the first version (CPU medians): %.2fx (checksum %.0f)%n",

@@ -50,6 +50,10 @@ public final class DgpOptions {
             description = "dgp: interaction threshold: pairs whose interaction distance (closest approach if the motion continues) is below it get priority 1. Default: 0.1 x the skeleton height, in file units. e.g. --delta 2.5")
     Double delta;
 
+    @Option(names = "--interaction-horizon", paramLabel = "FRAMES",
+            description = "dgp: the interaction distance looks at most FRAMES ahead (default: unbounded, the closest approach however far ahead). e.g. --interaction-horizon 30")
+    Double interactionHorizon;
+
     @Option(names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",
             converter = InterFrameConverter.class,
             description = "dgp: inter-frame terms: position (distance 0 to the previous solved position moved by the scaled source displacement; default), distance (the paper's inter-frame distance, scaled to the target body), distance-unscaled (the paper's literal, unscaled reading). e.g. --inter-frame distance")
@@ -126,6 +130,9 @@ public final class DgpOptions {
         if (delta != null) {
             nonNegative("--delta", delta);
             s = s.withDeltaUnits(delta);
+        }
+        if (interactionHorizon != null) {
+            s = s.withInteractionHorizon(Arguments.positive("--interaction-horizon", interactionHorizon));
         }
         Arguments.positive("--contact-threshold", contactThreshold);
         return s;

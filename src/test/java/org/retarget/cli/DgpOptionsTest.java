@@ -81,7 +81,7 @@ class DgpOptionsTest {
         RetargetCommand command = new RetargetCommand();
         new CommandLine(command).parseArgs("in.bvh", "-o", "x.bvh", "--inter-frame", "distance-unscaled",
                 "--warm-start", "plain", "--nonmonotone", "zh", "--tolerance", "1e-4", "--max-iterations", "50",
-                "--max-evaluations", "70", "--delta", "3", "--fresh-spectral-step", "--steps", "5", "--memory", "5", "--no-transfer-check");
+                "--max-evaluations", "70", "--delta", "3", "--fresh-spectral-step", "--steps", "5", "--memory", "5", "--no-transfer-check", "--interaction-horizon", "30");
         var s = command.dgpOptions.settings();
         assertEquals(InterFrame.DISTANCE_UNSCALED, s.interFrame());
         assertEquals(WarmStart.PLAIN, s.warmStart());
@@ -94,6 +94,7 @@ class DgpOptionsTest {
         assertFalse(s.carrySpectralStep());
         assertEquals(5, s.steps());
         assertFalse(s.transferCheck());
+        assertEquals(30, s.interactionHorizonFrames());
         RetargetCommand defaults = new RetargetCommand();
         new CommandLine(defaults).parseArgs("in.bvh", "-o", "x.bvh");
         assertTrue(defaults.dgpOptions.settings().transferCheck());

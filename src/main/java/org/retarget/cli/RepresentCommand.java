@@ -73,12 +73,12 @@ public final class RepresentCommand implements Callable<Integer> {
             err.println("retarget: warning: " + w);
         }
         Motion motion = file.motion();
-        BoneLengths lengths = BoneLengths.of(motion);
-        if (lengths.problem().isPresent()) {
-            err.println("retarget: warning: " + input + ": " + lengths.problem().get()
+        MixedRepresentation rep = MixedRepresentation.of(motion, rule);
+        java.util.Optional<String> problem = BoneLengths.of(motion).problemOutside(rep.chains());
+        if (problem.isPresent()) {
+            err.println("retarget: warning: " + input + ": " + problem.get()
                     + "; rho' assumes constant bone lengths and will not rebuild these positions exactly");
         }
-        MixedRepresentation rep = MixedRepresentation.of(motion, rule);
         int undefined = undefinedVertices(rep.chains());
         if (undefined > 0) {
             err.println("retarget: warning: " + undefined + " vertices have coincident ancestors under --ancestors "

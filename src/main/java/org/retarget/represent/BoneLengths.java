@@ -14,10 +14,30 @@ import org.retarget.skeleton.Skeleton;
  *
  * @param lengths  one per vertex, from frame 0 (OFFSET lengths for a motion without frames); owned
  *                 by the record
+ * @param drifts   one per vertex: the largest change of its bone's length over the frames; owned by
+ *                 the record
  * @param maxDrift the largest change of any non-root bone's length over the frames
  * @param problem  empty when every non-root bone keeps its length within 1e-9 × height
  */
-public record BoneLengths(double[] lengths, double maxDrift, Optional<String> problem) {
+public record BoneLengths(double[] lengths, double[] drifts, double maxDrift, Optional<String> problem) {
+
+    /**
+     * Empty when every vertex outside R keeps its bone length within 1e-9 × height, so that ρ′
+     * rebuilds the positions (vertices in R are placed by their own channels, position channels
+     * included); otherwise names the worst bone.
+     */
+    public Optional<String> problemOutside(AncestorChains chains) {
+        Skeleton s = chains.skeleton();
+        double tol = 1e-9 * Math.max(s.height(), Double.MIN_NORMAL);
+        int worst = -1;
+        for (int v = 0; v < drifts.length; v++) {
+            if (!chains.inR(v) && drifts[v] > tol && (worst < 0 || drifts[v] > drifts[worst])) {
+                worst = v;
+            }
+        }
+        return worst < 0 ? Optional.empty() : Optional.of("bone " + s.name(worst) + " changes length by up to "
+                + drifts[worst] + " (position channels on a joint outside R)");
+    }
 
     /** Measures the bone lengths of every frame of {@code motion}. */
     public static BoneLengths of(Motion motion) {
@@ -29,6 +49,7 @@ public record BoneLengths(double[] lengths, double maxDrift, Optional<String> pr
         }
         double tol = 1e-9 * Math.max(s.height(), Double.MIN_NORMAL);
         double maxDrift = 0;
+        double[] drifts = new double[n];
         String worst = null;
         for (int v = 0; v < n; v++) {
             if (s.parent(v) < 0 || !hasPositionChannel(s, v) || motion.frameCount() == 0) {
@@ -37,6 +58,7 @@ public record BoneLengths(double[] lengths, double maxDrift, Optional<String> pr
             len[v] = translationLength(motion, s, v, 0);
             for (int t = 1; t < motion.frameCount(); t++) {
                 double drift = Math.abs(translationLength(motion, s, v, t) - len[v]);
+                drifts[v] = Math.max(drifts[v], drift);
                 if (drift > maxDrift) {
                     maxDrift = drift;
                     if (drift > tol) {
@@ -46,7 +68,7 @@ public record BoneLengths(double[] lengths, double maxDrift, Optional<String> pr
                 }
             }
         }
-        return new BoneLengths(len, maxDrift, Optional.ofNullable(worst));
+        return new BoneLengths(len, drifts, maxDrift, Optional.ofNullable(worst));
     }
 
     private static boolean hasPositionChannel(Skeleton s, int v) {

@@ -27,12 +27,12 @@ class MixedRepresentationTest {
         int tested = 0;
         for (Path p : SharedFiles.under("cmu", "other")) {
             Motion m = BvhReader.read(p).motion();
-            BoneLengths lengths = BoneLengths.of(m);
-            if (lengths.problem().isPresent()) {
-                notDefined.add(p.getFileName() + ": " + lengths.problem().get());
+            MixedRepresentation r = MixedRepresentation.of(m, AncestorRule.SKIP_ZERO_LENGTH);
+            java.util.Optional<String> problem = BoneLengths.of(m).problemOutside(r.chains());
+            if (problem.isPresent()) {
+                notDefined.add(p.getFileName() + ": " + problem.get());
                 continue;
             }
-            MixedRepresentation r = MixedRepresentation.of(m, AncestorRule.SKIP_ZERO_LENGTH);
             double[] expected = ForwardKinematics.positionsOfAllFrames(m);
             double[] actual = r.positions();
             double worst = 0;
@@ -44,9 +44,11 @@ class MixedRepresentationTest {
             assertTrue(relative <= allowed, p + ": positions came back " + relative + " × height off");
             tested++;
         }
-        // 99 files in cmu/ and other/; 8 of them change bone lengths through position channels
-        assertTrue(tested >= 85, "only " + tested + " files tested; not defined: " + notDefined);
-        assertTrue(notDefined.size() <= 10, "not defined on " + notDefined);
+        // 99 files in cmu/ and other/; 7 of them change the lengths of bones outside R through
+        // position channels (brekel, bvhtools rigify, misc walk-cycle ×2, perception neuron scene_2,
+        // truebones elephant)
+        assertEquals(7, notDefined.size(), "not defined on " + notDefined);
+        assertEquals(92, tested);
     }
 
     @Test

@@ -47,6 +47,15 @@ public final class MixedRepresentation {
         return new MixedRepresentation(chains, motion.frameTimeSeconds(), frames, motion.values(), z, w);
     }
 
+    /**
+     * ρ′ from its parts (used by {@link RepresentationCsv#read}); the arrays are owned by the result.
+     * {@code rows} holds frame rows of which only the channels of vertices in R are read.
+     */
+    static MixedRepresentation ofParts(AncestorChains chains, int frameCount, double[] rows, double[] zeta,
+            double[] omega) {
+        return new MixedRepresentation(chains, Double.NaN, frameCount, rows, zeta, omega);
+    }
+
     public AncestorChains chains() {
         return chains;
     }
@@ -59,6 +68,7 @@ public final class MixedRepresentation {
         return frameCount;
     }
 
+    /** The motion's frame time; NaN for a representation read from CSV (which does not hold it). */
     public double frameTimeSeconds() {
         return frameTimeSeconds;
     }

@@ -6,6 +6,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.retarget.analysis.ContactOptions;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.retarget.bvh.BvhReader;
@@ -19,6 +21,23 @@ import org.retarget.skeleton.Motion;
  * acceleration of the output within 1.25× of the source's, at the default settings.
  */
 class PaperExperimentsTest {
+
+    @Test
+    void theDemoClipsContactsAreKeptWhereTransferLosesThem() {
+        Motion m = BvhReader.read(Path.of("testdata/demo_contact.bvh")).motion();
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1))
+                .run(m, morphology, i -> { });
+        List<ContactKept> contacts = RunReport.contacts(m, run, ContactOptions.defaults());
+        assertTrue(contacts.size() >= 3, "the demo clip has hand-hand and hand-head contacts: " + contacts.size());
+        double height = m.skeleton().height();
+        double dgp = RunReport.meanContactError(contacts, false);
+        double transfer = RunReport.meanContactError(contacts, true);
+        assertTrue(dgp < 0.005 * height, "dgp contact error " + dgp);
+        assertTrue(dgp < transfer / 5, "dgp " + dgp + " vs transfer " + transfer);
+        RunSummary s = run.summary();
+        assertTrue(s.residual() < 0.5 * s.transferResidual(), s.toString());
+    }
 
     @ParameterizedTest(name = "{0} shoulders {1} steps {2}")
     @CsvSource({

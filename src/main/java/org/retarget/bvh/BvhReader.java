@@ -72,6 +72,10 @@ public final class BvhReader {
         return parse(sourceName, text.getBytes(StandardCharsets.UTF_8));
     }
 
+    /** 10^0 to 10^15, exact doubles. */
+    private static final double[] POWERS_OF_TEN = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+        1e12, 1e13, 1e14, 1e15};
+
     /** One pass over the bytes; not reusable. */
     private static final class Parser {
         private static final int MAX_CHANNELS = 6;
@@ -613,14 +617,49 @@ public final class BvhReader {
                     }
                     int start = p;
                     if (count < columns) {
-                        double v = num.parseToken(s, p, end);
-                        p = num.end();
-                        if (!Double.isFinite(v)) {
-                            throw error(ln, "frame " + (rows + 1) + ", value " + (count + 1)
-                                    + ": expected a finite decimal number, found " + quote(text(start, p)));
+                        // fast path, inline: [-]digits[.digits] with at most 15 digits, which
+                        // BvhNumbers would read the same way (Clinger: both operands exact)
+                        int q = p;
+                        boolean negative = s[q] == '-';
+                        if (negative) {
+                            q++;
+                        }
+                        long mantissa = 0;
+                        int digitsFrom = q;
+                        int d;
+                        while (q < end && (d = s[q] - '0') >= 0 && d <= 9) {
+                            mantissa = mantissa * 10 + d;
+                            q++;
+                        }
+                        int digits = q - digitsFrom;
+                        int places = 0;
+                        if (q < end && s[q] == '.') {
+                            q++;
+                            int fractionFrom = q;
+                            while (q < end && (d = s[q] - '0') >= 0 && d <= 9) {
+                                mantissa = mantissa * 10 + d;
+                                q++;
+                            }
+                            places = q - fractionFrom;
+                            digits += places;
+                        }
+                        double v;
+                        if (digits > 0 && digits <= 15 && (q == end || BvhNumbers.isSeparator(s[q]))) {
+                            v = mantissa / POWERS_OF_TEN[places];
+                            if (negative) {
+                                v = -v;
+                            }
+                            p = q;
+                        } else {
+                            v = num.parseToken(s, p, end);
+                            p = num.end();
+                            places = num.places();
+                            if (!Double.isFinite(v)) {
+                                throw error(ln, "frame " + (rows + 1) + ", value " + (count + 1)
+                                        + ": expected a finite decimal number, found " + quote(text(start, p)));
+                            }
                         }
                         values[base + count] = rotation[count] ? Math.toRadians(v) : v;
-                        int places = num.places();
                         if (places > decimals) {
                             decimals = places;
                         }

@@ -116,7 +116,7 @@ public final class StatsCommand implements Callable<Integer> {
             totalBytes += Files.size(f.file());
         }
         AngleDatabase db;
-        ProgressBar bar = !quiet && System.console() != null
+        ProgressBar bar = !quiet && stderrIsTerminal()
                 ? new ProgressBarBuilder().setTaskName("stats").setInitialMax(totalBytes).setUnit(" MB", 1_000_000)
                         .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
                         .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()
@@ -159,6 +159,19 @@ public final class StatsCommand implements Callable<Integer> {
             err.printf("retarget: wrote %s%n", output);
         }
         return ExitCode.OK.code();
+    }
+
+    /**
+     * Whether standard error is a terminal: on Linux from what file descriptor 2 points to, elsewhere
+     * (Java 17 has no direct test) whether the JVM has a console.
+     */
+    static boolean stderrIsTerminal() {
+        try {
+            String target = Files.readSymbolicLink(Path.of("/proc/self/fd/2")).toString();
+            return target.startsWith("/dev/pts/") || target.startsWith("/dev/tty");
+        } catch (IOException | UnsupportedOperationException | SecurityException e) {
+            return System.console() != null;
+        }
     }
 
     private int writePictures(AngleDatabase db) throws IOException {

@@ -316,6 +316,33 @@ class SpgSolverTest {
         assertEquals(StopReason.MAX_ITERATIONS, r.stopReason());
     }
 
+    /** Trial points where f is NaN (outside its domain) are rejected by the line search. */
+    @ParameterizedTest
+    @EnumSource(NonMonotoneRule.class)
+    void nanTrialPointsAreRejected(NonMonotoneRule rule) {
+        // f = (x − 0.9)² on x < 1, NaN beyond: a full spectral step overshoots into the NaN region
+        Objective f = (x, g) -> {
+            if (x[0] >= 1) {
+                g[0] = Double.NaN;
+                return Double.NaN;
+            }
+            g[0] = 2 * (x[0] - 0.9);
+            return (x[0] - 0.9) * (x[0] - 0.9);
+        };
+        SpgResult r = new SpgSolver(SpgOptions.defaults().withRule(rule).withProjectedGradientTolerance(1e-12))
+                .minimize(f, BoxProjection.of(new double[] {-10}, new double[] {10}), new double[] {-5}, 100.0);
+        assertEquals(StopReason.PROJECTED_GRADIENT, r.stopReason());
+        assertEquals(0.9, r.x()[0], 1e-9);
+    }
+
+    @Test
+    void nonFiniteStartIsAnError() {
+        Objective f = (x, g) -> Double.POSITIVE_INFINITY;
+        IllegalStateException e = assertThrows(IllegalStateException.class, () -> new SpgSolver(SpgOptions.defaults())
+                .minimize(f, BoxProjection.unbounded(1), new double[] {0}, Double.NaN));
+        assertEquals("the objective is not finite at the start point: Infinity", e.getMessage());
+    }
+
     @Test
     void badSettingsAreRejectedWithTheirValue() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,

@@ -27,7 +27,12 @@ import org.retarget.skeleton.Skeleton;
  * w_jk = Rg_p·R_c1⋯R_c(k−1)·e_axis(k),
  * <pre>  ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j).</pre>
  * Forward kinematics is fused into the evaluation (one cos and one sin per variable, all computed
- * first in one loop by {@link SineCosine}; rotations kept column-major). An instance holds preallocated buffers and is not thread-safe.
+ * first by {@link SineCosine}; rotations kept column-major); the pair loop runs over segments of
+ * one a and consecutive b (all pairs of a tree in DynDgp's order make ~50 segments for CMU's 685
+ * pairs) on per-coordinate arrays, summing the force on a in registers. Measured in
+ * {@code StressBenchmark}: 4.4–4.7 µs per evaluation on cmu/01_03 (685 pairs, 34 anchors, 93
+ * variables), against 5.7–5.9 µs for the first, direct version and a floor of ~2.0 µs for the
+ * square root and division per pair alone. An instance holds preallocated buffers and is not thread-safe.
  */
 public final class Stress {
     private final int vertexCount;
@@ -50,7 +55,14 @@ public final class Stress {
     private final double[] cosines;
     private final double[] sines;
     private final SineCosine trigonometry;
-    private final double[] force;
+    /** Positions again, one array per coordinate, for the pair loop (contiguous b, hoisted range checks). */
+    private final double[] positionX;
+    private final double[] positionY;
+    private final double[] positionZ;
+    /** Force on each vertex, one array per coordinate. */
+    private final double[] forceX;
+    private final double[] forceY;
+    private final double[] forceZ;
     private final double[] subtreeForce;
     private final double[] subtreeMoment;
 
@@ -63,6 +75,16 @@ public final class Stress {
     private double[] anchorTarget = new double[0];
     private double[] anchorPriority = new double[0];
     private boolean frameSet;
+    /**
+     * The pairs cut into segments of equal a and consecutive b: segment s holds pairs
+     * e = segmentPair[s] … + segmentLength[s] − 1 with a = segmentA[s] and b = segmentB[s] + (e − segmentPair[s]).
+     * Recomputed only when setFrame gets other pair arrays (DynDgp shares them over frames).
+     */
+    private int[] segmentA = new int[0];
+    private int[] segmentB = new int[0];
+    private int[] segmentPair = new int[0];
+    private int[] segmentLength = new int[0];
+    private int segmentCount;
 
     public Stress(Skeleton target) {
         this.vertexCount = target.vertexCount();
@@ -112,7 +134,12 @@ public final class Stress {
         this.cosines = new double[rotationCount];
         this.sines = new double[rotationCount];
         this.trigonometry = new SineCosine(rotationCount);
-        this.force = new double[3 * vertexCount];
+        this.positionX = new double[vertexCount];
+        this.positionY = new double[vertexCount];
+        this.positionZ = new double[vertexCount];
+        this.forceX = new double[vertexCount];
+        this.forceY = new double[vertexCount];
+        this.forceZ = new double[vertexCount];
         this.subtreeForce = new double[3 * vertexCount];
         this.subtreeMoment = new double[3 * vertexCount];
     }
@@ -146,7 +173,10 @@ public final class Stress {
     /**
      * Sets the terms of the frame and the non-variable channels. {@code baseRow} is a full frame
      * row; only its position channels are read (now; the array is not kept). The arrays of
-     * {@code terms} are kept, not copied.
+     * {@code terms} are kept, not copied, and must not change afterwards (FrameInstance's contract):
+     * the cut of the pairs into segments is recomputed only when {@code pairA} or {@code pairB} is
+     * another array than in the previous call, so frames that share them (as {@link DynDgp}'s do)
+     * cost O(1) here.
      */
     public void setFrame(FrameInstance terms, double[] baseRow) {
         if (baseRow.length != channelCount) {
@@ -170,6 +200,9 @@ public final class Stress {
         for (int q = 0; q < positionColumn.length; q++) {
             translation[positionTarget[q]] = baseRow[positionColumn[q]];
         }
+        if (terms.pairA() != pairA || terms.pairB() != pairB) {
+            segment(terms.pairA(), terms.pairB());
+        }
         pairA = terms.pairA();
         pairB = terms.pairB();
         pairTarget = terms.pairTarget();
@@ -179,6 +212,28 @@ public final class Stress {
         anchorTarget = terms.anchorTarget();
         anchorPriority = terms.anchorPriority();
         frameSet = true;
+    }
+
+    private void segment(int[] a, int[] b) {
+        int m = a.length;
+        segmentA = new int[m];
+        segmentB = new int[m];
+        segmentPair = new int[m];
+        segmentLength = new int[m];
+        int count = 0;
+        for (int e = 0; e < m; e++) {
+            int last = count - 1;
+            if (count > 0 && a[e] == segmentA[last] && b[e] == segmentB[last] + segmentLength[last]) {
+                segmentLength[last]++;
+            } else {
+                segmentA[count] = a[e];
+                segmentB[count] = b[e];
+                segmentPair[count] = e;
+                segmentLength[count] = 1;
+                count++;
+            }
+        }
+        segmentCount = count;
     }
 
     private void checkVertices(int[] vertices, String name) {
@@ -201,61 +256,58 @@ public final class Stress {
         }
         forwardKinematics(theta);
         final double[] x = positions;
-        final double[] f = force;
-        java.util.Arrays.fill(f, 0);
         double value = 0;
-        final int[] a = pairA;
-        final int[] b = pairB;
+        final double[] px = positionX;
+        final double[] py = positionY;
+        final double[] pz = positionZ;
+        final double[] fx = forceX;
+        final double[] fy = forceY;
+        final double[] fz = forceZ;
+        java.util.Arrays.fill(fx, 0);
+        java.util.Arrays.fill(fy, 0);
+        java.util.Arrays.fill(fz, 0);
         final double[] target = pairTarget;
         final double[] priority = pairPriority;
-        // The force on a is summed in registers while a stays the same (pairs usually come sorted
-        // by a): a chain of read-modify-writes of f[a] through memory would cost ~10 cycles per pair.
-        int current = -1;
-        double cx = 0;
-        double cy = 0;
-        double cz = 0;
-        double sx = 0;
-        double sy = 0;
-        double sz = 0;
-        for (int e = 0; e < a.length; e++) {
-            int va = a[e];
-            if (va != current) {
-                if (current >= 0) {
-                    f[3 * current] += sx;
-                    f[3 * current + 1] += sy;
-                    f[3 * current + 2] += sz;
-                }
-                current = va;
-                cx = x[3 * va];
-                cy = x[3 * va + 1];
-                cz = x[3 * va + 2];
-                sx = 0;
-                sy = 0;
-                sz = 0;
+        final int[] sa = segmentA;
+        final int[] sb = segmentB;
+        final int[] se = segmentPair;
+        final int[] sl = segmentLength;
+        // Per segment (one a, consecutive b): the force on a is summed in registers (a chain of
+        // read-modify-writes of f_a through memory would cost ~10 cycles per pair), and b runs over
+        // a contiguous range of the per-coordinate arrays.
+        for (int k = 0; k < segmentCount; k++) {
+            int va = sa[k];
+            double cx = px[va];
+            double cy = py[va];
+            double cz = pz[va];
+            double sx = 0;
+            double sy = 0;
+            double sz = 0;
+            int first = sb[k];
+            int end = first + sl[k];
+            int shift = se[k] - first;
+            for (int vb = first; vb < end; vb++) {
+                double rx = cx - px[vb];
+                double ry = cy - py[vb];
+                double rz = cz - pz[vb];
+                double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
+                double residual = d - target[shift + vb];
+                double pr = priority[shift + vb] * residual;
+                value += pr * residual;
+                double c = d > 0 ? 2 * pr / d : 0;
+                rx *= c;
+                ry *= c;
+                rz *= c;
+                sx += rx;
+                sy += ry;
+                sz += rz;
+                fx[vb] -= rx;
+                fy[vb] -= ry;
+                fz[vb] -= rz;
             }
-            int ib = 3 * b[e];
-            double rx = cx - x[ib];
-            double ry = cy - x[ib + 1];
-            double rz = cz - x[ib + 2];
-            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            double residual = d - target[e];
-            double pr = priority[e] * residual;
-            value += pr * residual;
-            double c = d > 0 ? 2 * pr / d : 0;
-            rx *= c;
-            ry *= c;
-            rz *= c;
-            sx += rx;
-            sy += ry;
-            sz += rz;
-            f[ib] -= rx;
-            f[ib + 1] -= ry;
-            f[ib + 2] -= rz;
-        }
-        if (current >= 0) {
-            f[3 * current] += sx;
-            f[3 * current + 1] += sy;
-            f[3 * current + 2] += sz;
+            fx[va] += sx;
+            fy[va] += sy;
+            fz[va] += sz;
         }
         final int[] u = anchorVertex;
         final double[] y = anchorPosition;
@@ -278,9 +330,9 @@ public final class Stress {
                 value += pr * residual;
                 c = d > 0 ? 2 * pr / d : 0;
             }
-            f[iu] += c * rx;
-            f[iu + 1] += c * ry;
-            f[iu + 2] += c * rz;
+            fx[u[k]] += c * rx;
+            fy[u[k]] += c * ry;
+            fz[u[k]] += c * rz;
         }
         backPropagate(gradient);
         return value;
@@ -292,7 +344,9 @@ public final class Stress {
      */
     private void backPropagate(double[] gradient) {
         final double[] x = positions;
-        final double[] f = force;
+        final double[] ownX = forceX;
+        final double[] ownY = forceY;
+        final double[] ownZ = forceZ;
         final double[] sf = subtreeForce;
         final double[] sm = subtreeMoment;
         final double[] w = axes;
@@ -321,9 +375,9 @@ public final class Stress {
             }
             int p = parent[v];
             if (p >= 0) {
-                double ox = f[i];
-                double oy = f[i + 1];
-                double oz = f[i + 2];
+                double ox = ownX[v];
+                double oy = ownY[v];
+                double oz = ownZ[v];
                 int j = 3 * p;
                 sf[j] += fx + ox;
                 sf[j + 1] += fy + oy;
@@ -345,6 +399,9 @@ public final class Stress {
                     + variableColumn.length);
         }
         final double[] x = positions;
+        final double[] px = positionX;
+        final double[] py = positionY;
+        final double[] pz = positionZ;
         final double[] rot = rotations;
         final double[] t = translation;
         final double[] w = axes;
@@ -398,9 +455,15 @@ public final class Stress {
             double tx = t[i];
             double ty = t[i + 1];
             double tz = t[i + 2];
-            x[i] = bx + m00 * tx + m01 * ty + m02 * tz;
-            x[i + 1] = by + m10 * tx + m11 * ty + m12 * tz;
-            x[i + 2] = bz + m20 * tx + m21 * ty + m22 * tz;
+            double wx = bx + m00 * tx + m01 * ty + m02 * tz;
+            double wy = by + m10 * tx + m11 * ty + m12 * tz;
+            double wz = bz + m20 * tx + m21 * ty + m22 * tz;
+            x[i] = wx;
+            x[i + 1] = wy;
+            x[i + 2] = wz;
+            px[v] = wx;
+            py[v] = wy;
+            pz[v] = wz;
             for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
                 double c = cs[k];
                 double s = sn[k];

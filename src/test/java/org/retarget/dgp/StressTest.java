@@ -172,6 +172,65 @@ class StressTest {
         }
     }
 
+    /**
+     * Pairs in the order DynDgp makes them (a ascending, b = a+1, a+2, …, some skipped), which the
+     * pair loop cuts into long segments, alternating on one Stress with a random instance, so that
+     * the segments are rebuilt and reused.
+     */
+    @Test
+    void gradientWithOrderedPairsAndChangingInstances() {
+        Motion motion = read("cmu/01_01.bvh");
+        Skeleton s = motion.skeleton();
+        int n = s.vertexCount();
+        double[] row = motion.frame(40);
+        double[] x = new ForwardKinematics(s).compute(row).positions().clone();
+        java.util.List<int[]> kept = new java.util.ArrayList<>();
+        int index = 0;
+        for (int a = 0; a < n; a++) {
+            for (int b = a + 1; b < n; b++) {
+                if (index++ % 7 != 3) {
+                    kept.add(new int[] {a, b});
+                }
+            }
+        }
+        int m = kept.size();
+        int[] pa = new int[m];
+        int[] pb = new int[m];
+        double[] delta = new double[m];
+        double[] pi = new double[m];
+        Random random = new Random(21);
+        for (int e = 0; e < m; e++) {
+            pa[e] = kept.get(e)[0];
+            pb[e] = kept.get(e)[1];
+            delta[e] = Math.sqrt(dist2(x, pa[e], pb[e])) * (0.8 + 0.4 * random.nextDouble());
+            pi[e] = 0.2 + random.nextDouble();
+        }
+        FrameInstance ordered = new FrameInstance(pa, pb, delta, pi, new int[] {5}, new double[] {1, 2, 3},
+                new double[] {0}, new double[] {1});
+        FrameInstance other = randomTerms(n, x, 50, 3, s.height(), random);
+        Stress stress = new Stress(s);
+        double[] theta = stress.variablesOf(row, new double[stress.variableCount()]);
+        for (int k = 0; k < theta.length; k++) {
+            theta[k] += 0.2 * random.nextGaussian();
+        }
+        for (FrameInstance terms : List.of(ordered, other, ordered)) {
+            stress.setFrame(terms, row);
+            double error = gradientError(stress, theta, 1e-6);
+            assertTrue(error < 1e-6, "relative gradient error " + error);
+        }
+        // the value by hand at these angles
+        stress.setFrame(ordered, row);
+        double value = stress.valueAndGradient(theta, new double[theta.length]);
+        double[] y = stress.positions();
+        double expected = 0;
+        for (int e = 0; e < m; e++) {
+            double r = Math.sqrt(dist2(y, pa[e], pb[e])) - delta[e];
+            expected += pi[e] * r * r;
+        }
+        expected += (y[15] - 1) * (y[15] - 1) + (y[16] - 2) * (y[16] - 2) + (y[17] - 3) * (y[17] - 3);
+        assertEquals(expected, value, 1e-9 * expected);
+    }
+
     /** A joint with rotation channels interleaved with position channels, and one with none. */
     @Test
     void gradientWithInterleavedAndMissingChannels() {

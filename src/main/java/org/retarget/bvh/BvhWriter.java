@@ -44,6 +44,17 @@ public final class BvhWriter {
      * leading zero digits; rounding adds at most MAX_DECIMALS places to 17 whole digits).
      */
     private static final int SLACK = 1024;
+    /** The tens and the ones digit of 0 to 99. */
+    private static final char[] TENS = new char[100];
+    private static final char[] ONES = new char[100];
+
+    static {
+        for (int i = 0; i < 100; i++) {
+            TENS[i] = (char) ('0' + i / 10);
+            ONES[i] = (char) ('0' + i % 10);
+        }
+    }
+
     /** Below this a long count of units is an exact double. */
     private static final double EXACT_LIMIT = 0x1p53;
 
@@ -323,20 +334,40 @@ public final class BvhWriter {
         }
         int end = at + Math.max(wholeDigits, 1) + (places > 0 ? places + 1 : 0);
         int p = end;
-        for (int k = 0; k < places; k++) {
-            buf[--p] = (char) ('0' + units % 10);
-            units /= 10;
+        int left = places;
+        // two digits per division, from the right
+        while (left >= 2) {
+            long q = units / 100;
+            int r = (int) (units - q * 100);
+            buf[--p] = ONES[r];
+            buf[--p] = TENS[r];
+            units = q;
+            left -= 2;
+        }
+        if (left == 1) {
+            long q = units / 10;
+            buf[--p] = (char) ('0' + (units - q * 10));
+            units = q;
         }
         if (places > 0) {
             buf[--p] = '.';
         }
-        if (wholeDigits > 0) {
-            for (int k = 0; k < wholeDigits; k++) {
-                buf[--p] = (char) ('0' + units % 10);
-                units /= 10;
-            }
-        } else {
+        if (wholeDigits <= 0) {
             buf[--p] = '0';
+        } else {
+            while (units >= 100) {
+                long q = units / 100;
+                int r = (int) (units - q * 100);
+                buf[--p] = ONES[r];
+                buf[--p] = TENS[r];
+                units = q;
+            }
+            if (units >= 10) {
+                buf[--p] = ONES[(int) units];
+                buf[--p] = TENS[(int) units];
+            } else {
+                buf[--p] = (char) ('0' + units);
+            }
         }
         return end;
     }

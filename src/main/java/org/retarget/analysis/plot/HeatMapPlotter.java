@@ -13,7 +13,6 @@ import java.text.DecimalFormat;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import javax.imageio.ImageIO;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.LogAxis;
 import org.jfree.chart.axis.NumberAxis;
@@ -117,7 +116,7 @@ public final class HeatMapPlotter {
     /** Writes one joint's heat map as a {@link #WIDTH} × {@link #HEIGHT} PNG. */
     public void writePng(JointStatistics joint, Path file) throws IOException {
         BufferedImage image = chart(joint, "").createBufferedImage(WIDTH, HEIGHT);
-        AtomicFile.writeBytes(file, out -> ImageIO.write(image, "png", out));
+        AtomicFile.writeBytes(file, out -> PngEncoder.write(image, out));
     }
 
     /** A labelled panel of a figure: a joint, or nothing found for the label. */
@@ -153,7 +152,7 @@ public final class HeatMapPlotter {
         } finally {
             g.dispose();
         }
-        AtomicFile.writeBytes(file, out -> ImageIO.write(image, "png", out));
+        AtomicFile.writeBytes(file, out -> PngEncoder.write(image, out));
     }
 
     private static String number(double v) {

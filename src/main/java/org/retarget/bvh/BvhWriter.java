@@ -1,9 +1,11 @@
 package org.retarget.bvh;
 
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.Writer;
 import java.math.BigDecimal;
 import java.math.RoundingMode;
+import java.nio.charset.StandardCharsets;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
@@ -44,14 +46,16 @@ public final class BvhWriter {
      * leading zero digits; rounding adds at most MAX_DECIMALS places to 17 whole digits).
      */
     private static final int SLACK = 1024;
+    /** Size of the row buffer handed to the output in one piece. */
+    private static final int CHUNK = 1 << 16;
     /** The tens and the ones digit of 0 to 99. */
-    private static final char[] TENS = new char[100];
-    private static final char[] ONES = new char[100];
+    private static final byte[] TENS = new byte[100];
+    private static final byte[] ONES = new byte[100];
 
     static {
         for (int i = 0; i < 100; i++) {
-            TENS[i] = (char) ('0' + i / 10);
-            ONES[i] = (char) ('0' + i % 10);
+            TENS[i] = (byte) ('0' + i / 10);
+            ONES[i] = (byte) ('0' + i % 10);
         }
     }
 
@@ -91,8 +95,36 @@ public final class BvhWriter {
 
     /** Writes {@code motion} to {@code out}; the caller closes {@code out}. */
     public void write(Motion motion, Writer out) throws IOException {
+        out.append(header(motion));
+        char[] chars = new char[CHUNK];
+        writeRows(motion, (bytes, length) -> {
+            // the rows are ASCII
+            for (int i = 0; i < length; i++) {
+                chars[i] = (char) bytes[i];
+            }
+            out.write(chars, 0, length);
+        });
+    }
+
+    /**
+     * Writes {@code motion} to {@code out} as UTF-8 (names may be non-ASCII, everything else is
+     * ASCII); the caller closes {@code out}. The same text as {@link #write(Motion, Writer)}, without
+     * the character encoding step.
+     */
+    public void write(Motion motion, OutputStream out) throws IOException {
+        out.write(header(motion).getBytes(StandardCharsets.UTF_8));
+        writeRows(motion, (bytes, length) -> out.write(bytes, 0, length));
+    }
+
+    /** Receives chunks of the written rows. */
+    @FunctionalInterface
+    private interface Chunks {
+        void accept(byte[] bytes, int length) throws IOException;
+    }
+
+    private static String header(Motion motion) {
         Skeleton s = motion.skeleton();
-        StringBuilder b = new StringBuilder(1 << 16);
+        StringBuilder b = new StringBuilder(1 << 12);
         b.append("HIERARCHY\n");
         for (int v = 0; v < s.vertexCount(); v++) {
             if (s.parent(v) < 0) {
@@ -102,8 +134,11 @@ public final class BvhWriter {
         b.append("MOTION\n");
         b.append("Frames: ").append(motion.frameCount()).append('\n');
         b.append("Frame Time: ").append(plain(motion.frameTimeSeconds())).append('\n');
-        out.append(b);
-        b.setLength(0);
+        return b.toString();
+    }
+
+    private void writeRows(Motion motion, Chunks out) throws IOException {
+        Skeleton s = motion.skeleton();
         int columns = s.channelCount();
         boolean[] rotation = new boolean[columns];
         for (int v = 0; v < s.vertexCount(); v++) {
@@ -112,13 +147,13 @@ public final class BvhWriter {
             }
         }
         double[] row = new double[columns];
-        char[] buf = new char[1 << 16];
+        byte[] buf = new byte[CHUNK];
         int len = 0;
         for (int t = 0; t < motion.frameCount(); t++) {
             motion.copyFrame(t, row);
             for (int c = 0; c < columns; c++) {
                 if (len > buf.length - SLACK) {
-                    out.write(buf, 0, len);
+                    out.accept(buf, len);
                     len = 0;
                 }
                 if (c > 0) {
@@ -127,12 +162,12 @@ public final class BvhWriter {
                 len = putValue(buf, len, row[c], rotation[c], decimals);
             }
             if (len > buf.length - SLACK) {
-                out.write(buf, 0, len);
+                out.accept(buf, len);
                 len = 0;
             }
             buf[len++] = '\n';
         }
-        out.write(buf, 0, len);
+        out.accept(buf, len);
     }
 
     /** Writes the tree under root {@code root} depth-first, without recursion. */
@@ -227,12 +262,12 @@ public final class BvhWriter {
      * or more significant digits, or beyond 10^-22).
      */
     static void appendValue(StringBuilder b, double stored, boolean rotation, int decimals) {
-        char[] tmp = new char[SLACK];
-        b.append(tmp, 0, putValue(tmp, 0, stored, rotation, decimals));
+        byte[] tmp = new byte[SLACK];
+        b.append(new String(tmp, 0, putValue(tmp, 0, stored, rotation, decimals), StandardCharsets.ISO_8859_1));
     }
 
     /** Puts one motion value (see {@link #appendValue}) at {@code buf[at]}; returns the new end. */
-    private static int putValue(char[] buf, int at, double stored, boolean rotation, int decimals) {
+    private static int putValue(byte[] buf, int at, double stored, boolean rotation, int decimals) {
         if (stored == 0) {
             return put(buf, at, isNegativeZero(stored) ? "-0" : "0");
         }
@@ -270,8 +305,11 @@ public final class BvhWriter {
         return put(buf, at, shortest);
     }
 
-    private static int put(char[] buf, int at, String text) {
-        text.getChars(0, text.length(), buf, at);
+    /** Puts an ASCII text. */
+    private static int put(byte[] buf, int at, String text) {
+        for (int i = 0; i < text.length(); i++) {
+            buf[at + i] = (byte) text.charAt(i);
+        }
         return at + text.length();
     }
 
@@ -314,7 +352,7 @@ public final class BvhWriter {
      * Puts {@code ±units·10^-decimals} at {@code buf[at]}, trailing zeros dropped; returns the
      * new end. {@code units < 2^53}.
      */
-    private static int putUnits(char[] buf, int at, boolean negative, long units, int decimals) {
+    private static int putUnits(byte[] buf, int at, boolean negative, long units, int decimals) {
         if (units == 0) {
             buf[at] = '0';
             return at + 1;
@@ -346,7 +384,7 @@ public final class BvhWriter {
         }
         if (left == 1) {
             long q = units / 10;
-            buf[--p] = (char) ('0' + (units - q * 10));
+            buf[--p] = (byte) ('0' + (units - q * 10));
             units = q;
         }
         if (places > 0) {
@@ -366,7 +404,7 @@ public final class BvhWriter {
                 buf[--p] = ONES[(int) units];
                 buf[--p] = TENS[(int) units];
             } else {
-                buf[--p] = (char) ('0' + units);
+                buf[--p] = (byte) ('0' + units);
             }
         }
         return end;

@@ -24,7 +24,9 @@ import org.retarget.bvh.BvhWriter;
  * loop over the file, the baseline of the ratios), {@code read} ({@link BvhReader#read}),
  * {@code write} ({@link BvhWriter#write} of the read motion with the file's own precision to a
  * {@link Writer} that discards, i.e. formatting only), {@code write-file} (writing the same to a
- * real temporary file through a buffered UTF-8 writer) and {@code write-lines} (writing the input's
+ * real temporary file through a buffered UTF-8 writer), {@code write-stream} (the same through
+ * {@link BvhWriter#write(org.retarget.skeleton.Motion, java.io.OutputStream)}, no character
+ * encoding) and {@code write-lines} (writing the input's
  * lines, held in memory, to that file the same way: the I/O floor of writing).
  */
 public final class BvhIoBenchmark {
@@ -54,6 +56,7 @@ public final class BvhIoBenchmark {
                     Bench.task("read", bytes, () -> BvhReader.read(file).motion().frameCount()),
                     Bench.task("write", writtenBytes, () -> writeDiscarding(writer, parsed)),
                     Bench.task("write-file", writtenBytes, () -> writeFile(writer, parsed, tmp)),
+                    Bench.task("write-stream", writtenBytes, () -> writeStream(writer, parsed, tmp)),
                     Bench.task("write-lines", bytes, () -> writeLines(lines, tmp))));
             bench.print(results, "lines");
         } finally {
@@ -79,6 +82,15 @@ public final class BvhIoBenchmark {
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
+    }
+
+    private static long writeStream(BvhWriter writer, BvhFile parsed, Path tmp) {
+        try (java.io.OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
+            writer.write(parsed.motion(), out);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return tmp.hashCode();
     }
 
     private static long writeLines(List<String> lines, Path tmp) {

@@ -56,6 +56,17 @@ class BvhWriterTest {
     }
 
     @Test
+    void theStreamWriterWritesTheSameTextAsUtf8() throws IOException {
+        BvhFile in = BvhReader.parse("input.bvh", BvhReaderMalformedTest.resource("/bvh/golden/input.bvh"));
+        String renamed = golden("expected-6-decimals.bvh").replace("JOINT Leg.L", "JOINT Jambe_gauche_\u00e9");
+        Motion motion = BvhReader.parse("renamed.bvh", renamed).motion();
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        BvhWriter.withDecimals(6).write(motion, bytes);
+        assertEquals(renamed, bytes.toString(StandardCharsets.UTF_8));
+        assertEquals(write(in.motion(), 6), write(in.motion(), 6));
+    }
+
+    @Test
     void rejectsAPrecisionOutOfRange() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> BvhWriter.withDecimals(-1));
         assertEquals("decimals must be in 0..340, was -1", e.getMessage());

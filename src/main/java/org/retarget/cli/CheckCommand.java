@@ -15,13 +15,15 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget check OUT.bvh --against OUTDIR}: how natural a motion's postures are by a database's standards. */
-@Command(name = "check", mixinStandardHelpOptions = true, sortOptions = false, usageHelpAutoWidth = true,
-        description = {"Per joint, the share of the motion's frames whose (zeta, omega) fall in bins that a",
-            "database made by 'retarget stats' never visits (never) or visits rarely (rare): a naturalness",
-            "figure to compare, e.g., a dgp result with a transfer result. Joints match by name."},
+@Command(name = "check", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        sortOptions = false, usageHelpWidth = 100,
+        description = {"Per joint, the share of the motion's frames whose (zeta, omega) fall in bins that a "
+            + "database made by 'retarget stats' never visits (never) or visits rarely (rare): a naturalness "
+            + "figure to compare, e.g., a dgp result with a transfer result. Joints match by name.", ""},
         footerHeading = "%nExample:%n",
         footer = {"  retarget stats ../shared/data/bvh/cmu -o db --sample 0.1",
-            "  retarget check walk_dgp.bvh --against db; retarget check walk_transfer.bvh --against db"})
+            "  retarget check walk_dgp.bvh --against db",
+            "  retarget check walk_transfer.bvh --against db --coarsen 5 --csv walk_transfer_check.csv"})
 public final class CheckCommand implements Callable<Integer> {
 
     @Parameters(index = "0", paramLabel = "IN.bvh", description = "The motion to check.")
@@ -32,8 +34,8 @@ public final class CheckCommand implements Callable<Integer> {
     Path against;
 
     @Option(names = "--rare-mass", paramLabel = "Q", defaultValue = "0.01",
-            description = {"A visited bin is rare when it is among the least-visited bins that together hold at most",
-                "Q of the joint's database samples (default: ${DEFAULT-VALUE}; 0: only never-visited bins count)."})
+            description = "A visited bin is rare when it is among the least-visited bins that together hold at most "
+                + "Q of the joint's database samples (default: ${DEFAULT-VALUE}; 0: only never-visited bins count).")
     double rareMass;
 
     @Option(names = "--coarsen", paramLabel = "K", defaultValue = "1",

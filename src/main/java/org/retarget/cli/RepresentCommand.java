@@ -21,13 +21,16 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget represent IN.bvh -o OUT.csv}: writes the mixed Euler / vector–torsion representation ρ′. */
-@Command(name = "represent", mixinStandardHelpOptions = true, sortOptions = false, usageHelpAutoWidth = true,
-        description = {"Writes the mixed representation rho' of a motion (Section III of the paper) as CSV:",
-            "frame,joint,representation,v1,v2,v3, a row per frame (from 0) and vertex (joints and End Sites).",
-            "euler: v1..v3 the joint's rotation channels in its channel order, degrees (empty cells where",
-            "  it has fewer than 3), for the vertices with fewer than three ancestors (the set R);",
-            "position: the position channels of a vertex in R that has them (the root's global placement);",
-            "vector-torsion: v1 = zeta in [0,180], v2 = omega in [0,360), degrees, for all others."})
+@Command(name = "represent", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        sortOptions = false, usageHelpWidth = 100,
+        description = {"Writes the mixed representation rho' of a motion (Section III of the paper) as CSV "
+            + "frame,joint,representation,v1,v2,v3: a row per frame (from 0) and vertex (joints and End Sites).",
+            "  euler: v1..v3 the rotation channels in the joint's channel order, degrees (empty cells where it "
+            + "has fewer than 3), for the vertices with fewer than three ancestors (the set R);",
+            "  position: the position channels of a vertex in R that has them (the root's global placement);",
+            "  vector-torsion: v1 = zeta in [0,180], v2 = omega in [0,360), degrees, v3 empty, for all others.", ""},
+        footerHeading = "%nExample:%n",
+        footer = {"  retarget represent walk.bvh -o walk_rho.csv"})
 public final class RepresentCommand implements Callable<Integer> {
 
     @Parameters(index = "0", paramLabel = "IN.bvh", description = "The motion.")

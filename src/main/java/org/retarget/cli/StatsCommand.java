@@ -26,17 +26,18 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget stats IN... -o OUTDIR}: (ζ, ω) heat maps of a motion database (Section V). */
-@Command(name = "stats", mixinStandardHelpOptions = true, sortOptions = false, usageHelpAutoWidth = true,
-        description = {"Draws a random sample of the frames of every BVH file under the inputs (folders searched",
-            "recursively; skeletons may differ, joints pool by name) and writes, per joint with vector-torsion",
-            "angles, the 2D histogram of (zeta, omega) as CSV and as a PNG heat map, an overview figure of",
-            "Head, Hand, Leg and Foot like the paper's Figs. 6-7, and summary.csv with each joint's sample size,",
-            "coverage (fraction of non-empty bins) and stability (total-variation distance between repeats).",
-            "Unreadable files are reported and skipped."},
+@Command(name = "stats", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        sortOptions = false, usageHelpWidth = 100,
+        description = {"Draws a random sample of the frames of every BVH file under the inputs (folders searched "
+            + "recursively; skeletons may differ, joints pool by name) and writes, per joint with vector-torsion "
+            + "angles, the 2D histogram of (zeta, omega) as CSV and as a PNG heat map, an overview figure of "
+            + "Head, Hand, Leg and Foot like the paper's Figs. 6-7, and summary.csv with each joint's sample size, "
+            + "coverage (fraction of non-empty bins) and stability (total-variation distance between repeats). "
+            + "Unreadable files are reported and skipped.", ""},
         footerHeading = "%nOutput in OUTDIR:%n",
         footer = {"  database.json, summary.csv, histograms/JOINT.csv, heatmaps/JOINT.png,",
             "  overview-Head-Hand-Leg-Foot.png, fig6-Head-Hand.png, fig7-Leg-Foot.png",
-            "Example:%n  retarget stats ../shared/data/bvh/cmu -o stats-cmu --sample 0.01 --repeat 5 --seed 1"})
+            "%nExample:%n  retarget stats ../shared/data/bvh/cmu -o stats-cmu --sample 0.01 --repeat 5 --seed 1"})
 public final class StatsCommand implements Callable<Integer> {
 
     @Parameters(arity = "1..*", paramLabel = "IN", description = "BVH files and folders.")
@@ -65,8 +66,8 @@ public final class StatsCommand implements Callable<Integer> {
     String ancestors;
 
     @Option(names = "--group", paramLabel = "HOW", defaultValue = "name",
-            description = {"name: pool joints by exact name (default); normalised: by side and normalised name,",
-                "so mixamorig:LeftHand, lHand, CC_Base_L_Hand and LeftHand pool as 'left hand'."})
+            description = "name: pool joints by exact name (default); normalised: by side and normalised name, "
+                + "so mixamorig:LeftHand, lHand, CC_Base_L_Hand and LeftHand pool as 'left hand'.")
     String group;
 
     @Option(names = "--min-samples", paramLabel = "N", defaultValue = "1",

@@ -265,22 +265,36 @@ public final class DynDgp {
         int m = pairA.length;
         double[] targets = new double[m];
         double[] priorities = new double[m];
+        double deltaSquared = delta * delta;
         for (int e = 0; e < m; e++) {
             int u = 3 * pairA[e];
             int v = 3 * pairB[e];
             double rx = x[u] - x[v];
             double ry = x[u + 1] - x[v + 1];
             double rz = x[u + 2] - x[v + 2];
-            targets[e] = ratio[e] * Math.sqrt(rx * rx + ry * ry + rz * rz);
-            if (bone[e]) {
+            double rr = rx * rx + ry * ry + rz * rz;
+            double d = Math.sqrt(rr);
+            targets[e] = ratio[e] * d;
+            if (bone[e] || d < delta) {
+                // bones; and I ≤ d < Δ
                 priorities[e] = 1.0;
                 continue;
             }
             double wx = rx - (xPrevious[u] - xPrevious[v]);
             double wy = ry - (xPrevious[u + 1] - xPrevious[v + 1]);
             double wz = rz - (xPrevious[u + 2] - xPrevious[v + 2]);
-            double interaction = interactionDistance(rx, ry, rz, wx, wy, wz, horizonFrames);
-            priorities[e] = interaction < delta ? 1.0 : basePriority[e];
+            double rw = rx * wx + ry * wy + rz * wz;
+            if (rw >= 0) {
+                // not approaching: s* = 0, I = d ≥ Δ
+                priorities[e] = basePriority[e];
+                continue;
+            }
+            // I² = ‖r + s*·w‖² = ‖r‖² + 2 s* ⟨r, w⟩ + s*² ‖w‖², compared with Δ² (same test as
+            // interactionDistance(...) < Δ, without the square roots)
+            double ww = wx * wx + wy * wy + wz * wz;
+            double sStar = Math.min(horizonFrames, -rw / ww);
+            double interactionSquared = rr + sStar * (2 * rw + sStar * ww);
+            priorities[e] = interactionSquared < deltaSquared ? 1.0 : basePriority[e];
         }
         return new FrameInstance(pairA, pairB, targets, priorities, av, ap, ad, aw);
     }

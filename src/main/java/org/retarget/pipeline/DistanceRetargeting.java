@@ -140,17 +140,27 @@ public final class DistanceRetargeting implements Retargeter {
         FrameLog log = new FrameLog(frames);
         long start = System.nanoTime();
         Motion stageInput = source;
+        Motion baseline = null;
+        // one stage: the figures are measured inside the frame loop, against the same instance
+        Measures inLoop = k == 1 ? new Measures(target, log) : null;
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(source.skeleton(), target, i, k);
-            stageInput = solveStage(stageInput, stageTarget, delta, log, progress, (i - 1) * frames);
+            Motion[] result = solveStage(stageInput, stageTarget, delta, log, progress, (i - 1) * frames, inLoop);
+            stageInput = result[0];
+            baseline = result[1];
         }
         double seconds = (System.nanoTime() - start) / 1e9;
-        Motion baseline = transfer.apply(source, target);
-        return new DgpRun(stageInput, baseline, log, measure(source, stageInput, baseline, delta, log, seconds));
+        Measures measures = inLoop;
+        if (measures == null) {
+            baseline = transfer.apply(source, target);
+            measures = measure(source, stageInput, baseline, delta, log);
+        }
+        return new DgpRun(stageInput, baseline, log, summary(measures, log, delta, seconds));
     }
 
-    private Motion solveStage(Motion source, Skeleton target, double delta, FrameLog log, IntConsumer progress,
-            int done) {
+    /** Solves one stage; returns its output and its angle-transfer baseline. */
+    private Motion[] solveStage(Motion source, Skeleton target, double delta, FrameLog log, IntConsumer progress,
+            int done, Measures measures) {
         int frames = source.frameCount();
         int channels = target.channelCount();
         Motion base = transfer.apply(source, target);
@@ -234,6 +244,9 @@ public final class DistanceRetargeting implements Retargeter {
             }
             System.arraycopy(baseRow, 0, out, t * channels, channels);
             System.arraycopy(targetFk.compute(baseRow).positions(), 0, solvedPrevious, 0, x.length);
+            if (measures != null) {
+                measures.frame(t, terms, x, solvedPrevious, basePositions);
+            }
             double[] swapX = previousX;
             previousX = x;
             x = swapX;
@@ -242,7 +255,7 @@ public final class DistanceRetargeting implements Retargeter {
             sourceRow = swapRow;
             progress.accept(done + t + 1);
         }
-        return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
+        return new Motion[] {Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base};
     }
 
     /** {@code a} moved by a multiple of 2π into (−π, π]. */
@@ -254,37 +267,87 @@ public final class DistanceRetargeting implements Retargeter {
         return r <= -Math.PI ? r + 2 * Math.PI : r;
     }
 
-    /** The residuals against the one-stage instance, bone-length error and acceleration ratios. */
-    private RunSummary measure(Motion source, Motion output, Motion baseline, double delta, FrameLog log,
-            double seconds) {
+    /** The figures of a K-stage run, measured in a pass of their own against the one-stage instance. */
+    private Measures measure(Motion source, Motion output, Motion baseline, double delta, FrameLog log) {
         Skeleton target = output.skeleton();
-        int frames = source.frameCount();
         DynDgp dgp = DynDgp.of(source.skeleton(), target, delta, settings.interFrame(),
                 settings.interactionHorizonFrames());
+        Measures measures = new Measures(target, log);
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics outFk = new ForwardKinematics(target);
         ForwardKinematics baseFk = new ForwardKinematics(target);
         int size = 3 * target.vertexCount();
-        double[][] xs = new double[3][size];
-        double[][] xo = new double[3][size];
-        double[][] xb = new double[3][size];
+        double[] s = new double[size];
+        double[] previousS = new double[size];
+        double[] o = new double[size];
+        double[] previousO = new double[size];
+        double[] b = new double[size];
         double[] row = new double[target.channelCount()];
-        double numerator = 0;
-        double denominator = 0;
-        double transferNumerator = 0;
-        double boneError = 0;
-        Acceleration accSource = new Acceleration();
-        Acceleration accOut = new Acceleration();
-        Acceleration accBase = new Acceleration();
-        for (int t = 0; t < frames; t++) {
-            double[] s = xs[t % 3];
-            double[] o = xo[t % 3];
-            double[] b = xb[t % 3];
+        for (int t = 0; t < source.frameCount(); t++) {
             System.arraycopy(sourceFk.compute(source.copyFrame(t, row)).positions(), 0, s, 0, size);
             System.arraycopy(outFk.compute(output.copyFrame(t, row)).positions(), 0, o, 0, size);
             System.arraycopy(baseFk.compute(baseline.copyFrame(t, row)).positions(), 0, b, 0, size);
-            FrameInstance terms = t == 0 ? dgp.firstFrame(s)
-                    : dgp.nextFrame(xs[(t + 2) % 3], s, xo[(t + 2) % 3], o);
+            FrameInstance terms = t == 0 ? dgp.firstFrame(s) : dgp.nextFrame(previousS, s, previousO, o);
+            measures.frame(t, terms, s, o, b);
+            double[] swap = previousS;
+            previousS = s;
+            s = swap;
+            swap = previousO;
+            previousO = o;
+            o = swap;
+        }
+        measures.pairs = dgp.pairCount();
+        measures.anchors = dgp.anchorCount();
+        return measures;
+    }
+
+    private RunSummary summary(Measures m, FrameLog log, double delta, double seconds) {
+        int frames = log.frameCount();
+        long iterations = 0;
+        long evaluations = 0;
+        int maxIterations = 0;
+        int maxEvaluations = 0;
+        for (int t = 0; t < frames; t++) {
+            iterations += log.iterations(t);
+            evaluations += log.evaluations(t);
+            maxIterations = Math.max(maxIterations, log.iterations(t));
+            maxEvaluations = Math.max(maxEvaluations, log.evaluations(t));
+        }
+        double perFrame = Math.max(1, frames);
+        return new RunSummary(frames, settings.steps(), m.pairs, m.anchors, delta, iterations, evaluations,
+                iterations / perFrame, maxIterations, evaluations / perFrame, maxEvaluations,
+                m.denominator > 0 ? Math.sqrt(m.numerator / m.denominator) : 0,
+                m.denominator > 0 ? Math.sqrt(m.transferNumerator / m.denominator) : 0, m.boneError,
+                m.source.mean(), m.source.ratio(m.output), m.source.ratio(m.transfer), seconds,
+                frames / Math.max(seconds, 1e-12));
+    }
+
+    /**
+     * Accumulates, frame by frame, the residuals of the output and of the transfer against one
+     * frame's terms, the largest bone-length error and the mean accelerations of source, output and
+     * transfer.
+     */
+    private static final class Measures {
+        private final Skeleton target;
+        private final FrameLog log;
+        private final Acceleration source = new Acceleration();
+        private final Acceleration output = new Acceleration();
+        private final Acceleration transfer = new Acceleration();
+        private double numerator;
+        private double transferNumerator;
+        private double denominator;
+        private double boneError;
+        private int pairs;
+        private int anchors;
+
+        Measures(Skeleton target, FrameLog log) {
+            this.target = target;
+            this.log = log;
+        }
+
+        void frame(int t, FrameInstance terms, double[] s, double[] o, double[] b) {
+            pairs = terms.pairCount();
+            anchors = Math.max(anchors, terms.anchorCount());
             double den = DynDgp.weightedTargetSquares(terms);
             double num = DynDgp.weightedSquaredErrors(terms, o);
             double tnum = DynDgp.weightedSquaredErrors(terms, b);
@@ -302,43 +365,39 @@ public final class DistanceRetargeting implements Retargeter {
                             - target.boneLength(v)));
                 }
             }
-            if (t >= 2) {
-                accSource.add(xs[t % 3], xs[(t + 2) % 3], xs[(t + 1) % 3]);
-                accOut.add(xo[t % 3], xo[(t + 2) % 3], xo[(t + 1) % 3]);
-                accBase.add(xb[t % 3], xb[(t + 2) % 3], xb[(t + 1) % 3]);
-            }
+            source.add(s);
+            output.add(o);
+            transfer.add(b);
         }
-        long iterations = 0;
-        long evaluations = 0;
-        int maxIterations = 0;
-        int maxEvaluations = 0;
-        for (int t = 0; t < frames; t++) {
-            iterations += log.iterations(t);
-            evaluations += log.evaluations(t);
-            maxIterations = Math.max(maxIterations, log.iterations(t));
-            maxEvaluations = Math.max(maxEvaluations, log.evaluations(t));
-        }
-        double perFrame = Math.max(1, frames);
-        return new RunSummary(frames, settings.steps(), dgp.pairCount(), dgp.anchorCount(), delta, iterations,
-                evaluations, iterations / perFrame, maxIterations, evaluations / perFrame, maxEvaluations,
-                denominator > 0 ? Math.sqrt(numerator / denominator) : 0,
-                denominator > 0 ? Math.sqrt(transferNumerator / denominator) : 0, boneError,
-                accSource.mean(), accSource.ratio(accOut), accSource.ratio(accBase), seconds, frames / Math.max(seconds, 1e-12));
     }
 
-    /** Running mean of ‖x^{t+1} − 2x^t + x^{t−1}‖ over vertices and frames. */
+    /** Running mean of ‖x^{t+1} − 2x^t + x^{t−1}‖ over vertices and frames, fed one frame at a time. */
     private static final class Acceleration {
         private double sum;
         private long count;
+        private double[] before;
+        private double[] now;
+        private int seen;
 
-        void add(double[] next, double[] now, double[] before) {
-            for (int i = 0; i < now.length; i += 3) {
-                double ax = next[i] - 2 * now[i] + before[i];
-                double ay = next[i + 1] - 2 * now[i + 1] + before[i + 1];
-                double az = next[i + 2] - 2 * now[i + 2] + before[i + 2];
-                sum += Math.sqrt(ax * ax + ay * ay + az * az);
-                count++;
+        void add(double[] next) {
+            if (before == null) {
+                before = new double[next.length];
+                now = new double[next.length];
             }
+            if (seen >= 2) {
+                for (int i = 0; i < next.length; i += 3) {
+                    double ax = next[i] - 2 * now[i] + before[i];
+                    double ay = next[i + 1] - 2 * now[i + 1] + before[i + 1];
+                    double az = next[i + 2] - 2 * now[i + 2] + before[i + 2];
+                    sum += Math.sqrt(ax * ax + ay * ay + az * az);
+                    count++;
+                }
+            }
+            double[] swap = before;
+            before = now;
+            now = swap;
+            System.arraycopy(next, 0, now, 0, next.length);
+            seen++;
         }
 
         double mean() {

@@ -97,6 +97,40 @@ class DynDgpTest {
     }
 
     @Test
+    void prioritiesAgreeWithTheInteractionDistanceOnARealClip() {
+        Motion m = SmallSkeletons.real("cmu/05_20.bvh").frames(0, 120);
+        Skeleton s = m.skeleton();
+        ForwardKinematics fk = new ForwardKinematics(s);
+        for (double horizon : new double[] {Double.POSITIVE_INFINITY, 3}) {
+            DynDgp dgp = DynDgp.of(s, s, 2.5, InterFrame.POSITION, horizon);
+            int ones = 0;
+            for (int t = 1; t < 120; t += 7) {
+                double[] now = fk.compute(m.frame(t)).positions().clone();
+                double[] before = fk.compute(m.frame(t - 1)).positions().clone();
+                FrameInstance f = dgp.nextFrame(before, now, now, now);
+                for (int e = 0; e < f.pairCount(); e++) {
+                    int a = 3 * f.pairA()[e];
+                    int b = 3 * f.pairB()[e];
+                    double i = DynDgp.interactionDistance(now[a] - now[b], now[a + 1] - now[b + 1],
+                            now[a + 2] - now[b + 2],
+                            now[a] - now[b] - (before[a] - before[b]), now[a + 1] - now[b + 1] - (before[a + 1] - before[b + 1]),
+                            now[a + 2] - now[b + 2] - (before[a + 2] - before[b + 2]), horizon);
+                    boolean bone = s.parent(f.pairB()[e]) == f.pairA()[e];
+                    if (bone || i < 2.5) {
+                        assertEquals(1.0, f.pairPriority()[e], "pair " + e + " at frame " + t);
+                    } else {
+                        assertTrue(f.pairPriority()[e] < 1.0, "pair " + e + " at frame " + t);
+                    }
+                    if (!bone && i < 2.5) {
+                        ones++;
+                    }
+                }
+            }
+            assertTrue(ones > 0, "some pairs come within delta");
+        }
+    }
+
+    @Test
     void approachingPairsGetPriorityOne() {
         DynDgp dgp = DynDgp.of(BODY, BODY, 0.1, InterFrame.POSITION);
         double[] prev = rest(BODY);

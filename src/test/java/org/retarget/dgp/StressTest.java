@@ -231,6 +231,48 @@ class StressTest {
         assertEquals(expected, value, 1e-9 * expected);
     }
 
+    /**
+     * Random trees (any parent before the child, several roots possible) with random channel lists:
+     * any subset of the six channels in any order on each joint, End Sites here and there.
+     */
+    @Test
+    void gradientOnRandomTreesWithRandomChannelLists() {
+        Random random = new Random(77);
+        Channel[] all = Channel.values();
+        for (int trial = 0; trial < 25; trial++) {
+            Skeleton.Builder b = Skeleton.builder();
+            int joints = 2 + random.nextInt(12);
+            for (int j = 0; j < joints; j++) {
+                int parent = j == 0 || random.nextInt(10) == 0 ? -1 : random.nextInt(j);
+                List<Channel> list = new java.util.ArrayList<>(List.of(all));
+                java.util.Collections.shuffle(list, random);
+                List<Channel> channels = List.copyOf(list.subList(0, random.nextInt(7)));
+                // depth-first order: a joint's parent must be added before it; End Sites go last here
+                b.addJoint("j" + j, parent, random.nextGaussian(), random.nextGaussian(), random.nextGaussian(),
+                        channels);
+            }
+            for (int e = 0; e < 3; e++) {
+                b.addEndSite(random.nextInt(joints), random.nextGaussian(), random.nextGaussian(),
+                        random.nextGaussian());
+            }
+            Skeleton s = b.build();
+            if (new Stress(s).variableCount() == 0) {
+                continue;
+            }
+            double[] row = new double[s.channelCount()];
+            for (int i = 0; i < row.length; i++) {
+                row[i] = 2 * random.nextGaussian();
+            }
+            checkGradient(s, row, trial);
+            // and the fused forward kinematics agrees with ForwardKinematics on such layouts
+            Stress stress = new Stress(s);
+            stress.setFrame(randomTerms(s.vertexCount(), new double[3 * s.vertexCount()], 3, 1, 1, random), row);
+            stress.valueAndGradient(stress.variablesOf(row, new double[stress.variableCount()]),
+                    new double[stress.variableCount()]);
+            assertArrayEquals(new ForwardKinematics(s).compute(row).positions(), stress.positions(), 1e-12);
+        }
+    }
+
     /** A joint with rotation channels interleaved with position channels, and one with none. */
     @Test
     void gradientWithInterleavedAndMissingChannels() {

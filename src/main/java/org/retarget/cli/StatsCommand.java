@@ -2,6 +2,7 @@ package org.retarget.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -20,6 +21,9 @@ import org.retarget.analysis.JointStatistics;
 import org.retarget.analysis.PaperFigures;
 import org.retarget.analysis.SamplingOptions;
 import org.retarget.analysis.plot.HeatMapPlotter;
+import org.retarget.bvh.BvhFormatException;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -100,9 +104,9 @@ public final class StatsCommand implements Callable<Integer> {
             throw new UserError(ExitCode.USAGE, "--output " + output + " is a file; expected a folder");
         }
         long start = System.nanoTime();
-        List<DatabaseSampler.Input> files;
+        List<BvhLibrary.Entry> files;
         try {
-            files = DatabaseSampler.bvhFilesUnder(inputs);
+            files = BvhLibrary.under(inputs);
         } catch (IOException e) {
             throw new UserError(ExitCode.IO_ERROR, e.getMessage(), e);
         }
@@ -111,38 +115,35 @@ public final class StatsCommand implements Callable<Integer> {
         }
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter out = spec.commandLine().getOut();
-        List<String> failures = new ArrayList<>();
         long totalBytes = 0;
-        for (DatabaseSampler.Input f : files) {
+        for (BvhLibrary.Entry f : files) {
             totalBytes += Files.size(f.file());
         }
-        AngleDatabase db;
+        DatabaseSampler sampler = DatabaseSampler.with(options);
+        int skipped = 0;
         ProgressBar bar = !quiet && stderrIsTerminal()
                 ? new ProgressBarBuilder().setTaskName("stats").setInitialMax(totalBytes).setUnit(" MB", 1_000_000)
                         .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
                         .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()
                 : null;
         try {
-            db = DatabaseSampler.with(options).sample(files, new DatabaseSampler.Listener() {
-                @Override
-                public void read(Path file, long bytes) {
-                    if (bar != null) {
-                        bar.stepBy(bytes);
-                    }
-                }
-
-                @Override
-                public void failed(Path file, String message) {
-                    failures.add(message);
-                    err.println("retarget: warning: " + message + "; skipped");
+            for (BvhLibrary.Entry f : files) {
+                Optional<String> failure = sampleOne(sampler, f);
+                if (failure.isPresent()) {
+                    skipped++;
+                    err.println("retarget: warning: " + failure.get() + "; skipped");
                     err.flush();
                 }
-            });
+                if (bar != null) {
+                    bar.stepBy(Files.size(f.file()));
+                }
+            }
         } finally {
             if (bar != null) {
                 bar.close();
             }
         }
+        AngleDatabase db = sampler.database();
         if (db.files() == 0) {
             throw new UserError(ExitCode.BAD_INPUT, "none of the " + files.size() + " files could be read");
         }
@@ -153,13 +154,29 @@ public final class StatsCommand implements Callable<Integer> {
         if (!quiet) {
             printSummary(out, db);
             out.printf(Locale.ROOT, "%d files read, %d skipped; %,d frames, %,d drawn (repeat 1); %d joints;"
-                    + " %d pictures; %.1f s (%.1f s sampling, %.1f s pictures)%n", db.files(), failures.size(),
+                    + " %d pictures; %.1f s (%.1f s sampling, %.1f s pictures)%n", db.files(), skipped,
                     db.frames(), db.sampledFrames(0), db.joints().size(), pictures, seconds, sampleSeconds,
                     seconds - sampleSeconds);
             out.flush();
             err.printf("retarget: wrote %s%n", output);
         }
         return ExitCode.OK.code();
+    }
+
+    /** Reads and samples one file; the reason when it cannot be read (the rest go on). */
+    private static Optional<String> sampleOne(DatabaseSampler sampler, BvhLibrary.Entry f) {
+        Motion motion;
+        try {
+            motion = BvhReader.read(f.file()).motion();
+        } catch (BvhFormatException e) {
+            return Optional.of(e.getMessage());
+        } catch (UncheckedIOException e) {
+            return Optional.of(e.getMessage());
+        } catch (RuntimeException e) {
+            return Optional.of(f.file() + ": could not be read: " + e);
+        }
+        sampler.add(f.key(), motion);
+        return Optional.empty();
     }
 
     /**

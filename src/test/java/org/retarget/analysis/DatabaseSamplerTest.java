@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
@@ -21,20 +20,20 @@ class DatabaseSamplerTest {
     static final List<String> FILES = List.of("cmu/01_02_25frames.bvh", "cmu/02_02_javabvhparser.bvh",
             "other/snu/eunhoj_sample-walk_15joints.bvh");
 
-    static List<DatabaseSampler.Input> inputs() throws IOException {
-        List<Path> paths = new ArrayList<>();
-        for (String f : FILES) {
+    /** The database of the given shared files (keyed by their relative paths). */
+    static AngleDatabase sample(SamplingOptions options, List<String> files) {
+        DatabaseSampler sampler = DatabaseSampler.with(options);
+        for (String f : files) {
             Path p = DATA.resolve(f);
             Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
-            paths.add(p);
+            sampler.add(f, BvhReader.read(p).motion());
         }
-        return DatabaseSampler.bvhFilesUnder(paths);
+        return sampler.database();
     }
 
     @Test
     void histogramCountsEqualTheSampleSizeOfEveryJoint() throws IOException {
-        AngleDatabase db = DatabaseSampler.with(new SamplingOptions(0.3, 3, 7, 2, AncestorRule.SKIP_ZERO_LENGTH))
-                .sample(inputs(), new DatabaseSampler.Listener() { });
+        AngleDatabase db = sample(new SamplingOptions(0.3, 3, 7, 2, AncestorRule.SKIP_ZERO_LENGTH), FILES);
         assertEquals(3, db.files());
         long frames = 0;
         for (String f : FILES) {
@@ -73,10 +72,8 @@ class DatabaseSamplerTest {
 
     @Test
     void theWholeSampleCountsEveryFrameOfEveryDefinedJoint() throws IOException {
-        List<DatabaseSampler.Input> in = inputs().subList(0, 1);
-        AngleDatabase db = DatabaseSampler.with(new SamplingOptions(1.0, 2, 1, 5, AncestorRule.SKIP_ZERO_LENGTH))
-                .sample(in, new DatabaseSampler.Listener() { });
-        Motion m = BvhReader.read(in.get(0).file()).motion();
+        AngleDatabase db = sample(new SamplingOptions(1.0, 2, 1, 5, AncestorRule.SKIP_ZERO_LENGTH), FILES.subList(0, 1));
+        Motion m = BvhReader.read(DATA.resolve(FILES.get(0))).motion();
         AncestorChains chains = AncestorChains.of(m.skeleton(), AncestorRule.SKIP_ZERO_LENGTH);
         int defined = 0;
         for (int v = 0; v < m.skeleton().vertexCount(); v++) {
@@ -94,41 +91,20 @@ class DatabaseSamplerTest {
     }
 
     @Test
-    void theSameSeedDrawsTheSameSampleAndAnotherDoesNot() throws IOException {
+    void theSameSeedDrawsTheSameSampleInAnyFileOrderAndAnotherDoesNot() throws IOException {
         SamplingOptions a = new SamplingOptions(0.1, 1, 42, 2, AncestorRule.SKIP_ZERO_LENGTH);
         SamplingOptions b = new SamplingOptions(0.1, 1, 43, 2, AncestorRule.SKIP_ZERO_LENGTH);
-        AngleDatabase x = DatabaseSampler.with(a).sample(inputs(), new DatabaseSampler.Listener() { });
-        AngleDatabase y = DatabaseSampler.with(a).sample(inputs(), new DatabaseSampler.Listener() { });
-        AngleDatabase z = DatabaseSampler.with(b).sample(inputs(), new DatabaseSampler.Listener() { });
+        AngleDatabase x = sample(a, FILES);
+        AngleDatabase y = sample(a, List.of(FILES.get(2), FILES.get(0), FILES.get(1)));
+        AngleDatabase z = sample(b, FILES);
         AngleHistogram hx = x.joint("LeftHand").orElseThrow().histogram();
         assertEquals(0.0, hx.totalVariation(y.joint("LeftHand").orElseThrow().histogram()));
         assertTrue(hx.totalVariation(z.joint("LeftHand").orElseThrow().histogram()) > 0);
     }
 
     @Test
-    void unreadableFilesAreReportedAndSkipped(@TempDir Path dir) throws IOException {
-        List<DatabaseSampler.Input> in = new ArrayList<>(inputs().subList(0, 1));
-        Path bad = dir.resolve("broken.bvh");
-        Files.writeString(bad, "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n");
-        in.add(0, new DatabaseSampler.Input(bad, "broken.bvh"));
-        List<String> failures = new ArrayList<>();
-        AngleDatabase db = DatabaseSampler.with(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH))
-                .sample(in, new DatabaseSampler.Listener() {
-                    @Override
-                    public void failed(Path file, String message) {
-                        failures.add(message);
-                    }
-                });
-        assertEquals(1, failures.size());
-        assertTrue(failures.get(0).contains("broken.bvh"), failures.get(0));
-        assertEquals(1, db.files());
-        assertEquals(25, db.frames());
-    }
-
-    @Test
     void aDatabaseSurvivesWritingAndReading(@TempDir Path dir) throws IOException {
-        AngleDatabase db = DatabaseSampler.with(new SamplingOptions(0.5, 2, 3, 2, AncestorRule.SKIP_ZERO_LENGTH))
-                .sample(inputs(), new DatabaseSampler.Listener() { });
+        AngleDatabase db = sample(new SamplingOptions(0.5, 2, 3, 2, AncestorRule.SKIP_ZERO_LENGTH), FILES);
         db.write(dir);
         AngleDatabase back = AngleDatabase.read(dir);
         assertEquals(db.joints().keySet(), back.joints().keySet());

@@ -3,11 +3,7 @@ package org.retarget.analysis;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 
-import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.List;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.represent.AncestorRule;
 
@@ -25,13 +21,9 @@ class JointGroupingTest {
     }
 
     @Test
-    void normalisedGroupingPoolsCmuAndDazHands() throws IOException {
-        Path cmu = Path.of("../shared/data/bvh/cmu/01_02_25frames.bvh");
-        Path daz = Path.of("../shared/data/bvh/cmu/variants/05_20_daz.bvh");
-        Assumptions.assumeTrue(Files.isRegularFile(cmu) && Files.isRegularFile(daz), "shared test data not found");
-        AngleDatabase db = DatabaseSampler.with(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH,
-                JointGrouping.NORMALISED)).sample(DatabaseSampler.bvhFilesUnder(List.of(cmu, daz)),
-                        new DatabaseSampler.Listener() { });
+    void normalisedGroupingPoolsCmuAndDazHands() {
+        AngleDatabase db = DatabaseSamplerTest.sample(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH,
+                JointGrouping.NORMALISED), List.of("cmu/01_02_25frames.bvh", "cmu/variants/05_20_daz.bvh"));
         JointStatistics hand = db.joint("left hand").orElseThrow();
         assertEquals(2, hand.files(), "LeftHand (CMU) and lHand (Daz)");
         assertEquals(db.frames(), hand.samples());

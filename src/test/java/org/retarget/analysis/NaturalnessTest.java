@@ -3,7 +3,6 @@ package org.retarget.analysis;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.IOException;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
@@ -13,11 +12,11 @@ import org.retarget.skeleton.Motion;
 class NaturalnessTest {
 
     @Test
-    void aMotionAgainstADatabaseOfAllItsFramesIsNatural() throws IOException {
-        List<DatabaseSampler.Input> in = DatabaseSamplerTest.inputs().subList(1, 2);
-        AngleDatabase db = DatabaseSampler.with(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH))
-                .sample(in, new DatabaseSampler.Listener() { });
-        Motion m = BvhReader.read(in.get(0).file()).motion();
+    void aMotionAgainstADatabaseOfAllItsFramesIsNatural() {
+        String file = DatabaseSamplerTest.FILES.get(1);
+        AngleDatabase db = DatabaseSamplerTest.sample(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH),
+                List.of(file));
+        Motion m = BvhReader.read(DatabaseSamplerTest.DATA.resolve(file)).motion();
         Naturalness.Report r = Naturalness.check(m, db, 0.05);
         assertEquals(m.frameCount(), r.frames());
         assertEquals(0, r.framesAnyNever());
@@ -30,11 +29,10 @@ class NaturalnessTest {
     }
 
     @Test
-    void aMotionAgainstAnotherMotionsDatabaseIsLessNatural() throws IOException {
-        List<DatabaseSampler.Input> in = DatabaseSamplerTest.inputs();
-        AngleDatabase walk = DatabaseSampler.with(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH))
-                .sample(in.subList(0, 1), new DatabaseSampler.Listener() { });
-        Motion other = BvhReader.read(in.get(1).file()).motion();
+    void aMotionAgainstAnotherMotionsDatabaseIsLessNatural() {
+        AngleDatabase walk = DatabaseSamplerTest.sample(new SamplingOptions(1.0, 1, 1, 2,
+                AncestorRule.SKIP_ZERO_LENGTH), DatabaseSamplerTest.FILES.subList(0, 1));
+        Motion other = BvhReader.read(DatabaseSamplerTest.DATA.resolve(DatabaseSamplerTest.FILES.get(1))).motion();
         Naturalness.Report r = Naturalness.check(other, walk, 0.0);
         assertTrue(r.meanNeverShare() > 0.5, "a 25-frame database visits few bins: " + r.meanNeverShare());
         // coarser bins: fewer never-visited frames

@@ -1,0 +1,50 @@
+package org.retarget.cli;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.Collectors;
+import java.util.stream.Stream;
+
+/** The BVH files of a library given as files and folders, for {@code retarget stats}. */
+final class BvhLibrary {
+
+    /** A file and its key: its path relative to the folder it was found under ('/' separated). */
+    record Entry(Path file, String key) {
+    }
+
+    private BvhLibrary() {
+    }
+
+    /**
+     * Every {@code .bvh} file (any case) under the given files and folders, folders searched
+     * recursively, each folder's files sorted by path; a file given directly is taken whatever its
+     * extension, keyed by its name.
+     */
+    static List<Entry> under(List<Path> inputs) throws IOException {
+        List<Entry> out = new ArrayList<>();
+        for (Path in : inputs) {
+            if (Files.isDirectory(in)) {
+                try (Stream<Path> s = Files.walk(in)) {
+                    List<Path> found = s.filter(p -> Files.isRegularFile(p)
+                            && p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".bvh"))
+                            .sorted().collect(Collectors.toList());
+                    for (Path p : found) {
+                        out.add(new Entry(p, in.relativize(p).toString().replace('\\', '/')));
+                    }
+                } catch (UncheckedIOException e) {
+                    throw e.getCause();
+                }
+            } else if (Files.isRegularFile(in)) {
+                out.add(new Entry(in, in.getFileName().toString()));
+            } else {
+                throw new IOException(in + ": no such file or folder");
+            }
+        }
+        return out;
+    }
+}

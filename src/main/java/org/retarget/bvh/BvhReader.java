@@ -524,7 +524,10 @@ public final class BvhReader {
             int timeFrom;
             if (startsWithIgnoreCase("Time:") && tokEnd > tokStart + 5) {
                 timeFrom = tokStart + 5;
-            } else if (is("Time:") && moreOnLine()) {
+            } else if (is("Time:")) {
+                if (!moreOnLine()) {
+                    throw error(timeLine, "expected a frame time after Frame Time:, found nothing");
+                }
                 next();
                 timeFrom = tokStart;
             } else {

@@ -187,7 +187,13 @@ class BvhReaderTest {
         "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frame Time: 0.1|8|expected Frames: after MOTION, found \"Frame\"",
         "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames: 1 2/|8|expected the end of the line after the frame "
             + "count, found \"2\"",
-        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames:/|8|expected a frame count after Frames:, found nothing"})
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames:/|8|expected a frame count after Frames:, found nothing",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames: 0/Frame Time:  /|9"
+            + "|expected a frame time after Frame Time:, found nothing",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames: 0/Frame Rate: 30/|9"
+            + "|expected Frame Time: after Frames:, found \"Frame Rate:\"",
+        "ROOT A/{/OFFSET 0 0 0/CHANNELS 0/}/MOTION/Frames: 0/Frame Time: 0.1 s/|9"
+            + "|expected the end of the line after the frame time, found \"s\""})
     void structuralErrorsNameWhatWasExpected(String body, int line, String detail) {
         BvhFormatException e = assertThrows(BvhFormatException.class,
                 () -> BvhReader.parse("s.bvh", "HIERARCHY\n" + body.replace('/', '\n')));

@@ -58,13 +58,38 @@ public final class BvhReader {
     }
 
     /**
+     * Reads only the skeleton of a file: the MOTION section is not read and may be absent (a
+     * hierarchy-only file, as character rigs are often shipped). Errors in the hierarchy are
+     * reported as by {@link #read}.
+     */
+    public static Skeleton readSkeleton(Path file) {
+        byte[] bytes;
+        try {
+            bytes = Files.readAllBytes(file);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read " + file + ": " + e.getMessage(), e);
+        }
+        return parseSkeleton(file.toString(), bytes);
+    }
+
+    /** The skeleton of BVH content, as {@link #readSkeleton(Path)}. */
+    public static Skeleton parseSkeleton(String sourceName, byte[] bytes) {
+        Parser parser = new Parser(sourceName, bytes, byteOrderMarkLength(bytes));
+        parser.skeletonOnly = true;
+        return parser.parse().motion().skeleton();
+    }
+
+    private static int byteOrderMarkLength(byte[] bytes) {
+        return bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
+                && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
+    }
+
+    /**
      * Parses BVH content; {@code sourceName} is used in messages. Names are decoded as UTF-8 (a
      * byte order mark is skipped), or as ISO-8859-1 where they are not valid UTF-8.
      */
     public static BvhFile parse(String sourceName, byte[] bytes) {
-        int start = bytes.length >= 3 && (bytes[0] & 0xFF) == 0xEF && (bytes[1] & 0xFF) == 0xBB
-                && (bytes[2] & 0xFF) == 0xBF ? 3 : 0;
-        return new Parser(sourceName, bytes, start).parse();
+        return new Parser(sourceName, bytes, byteOrderMarkLength(bytes)).parse();
     }
 
     /** Parses BVH text; {@code sourceName} is used in messages. */
@@ -78,6 +103,8 @@ public final class BvhReader {
 
     /** One pass over the bytes; not reusable. */
     private static final class Parser {
+        /** Stop after the hierarchy (the MOTION section may be absent). */
+        boolean skeletonOnly;
         private static final int MAX_CHANNELS = 6;
 
         private final String source;
@@ -266,6 +293,10 @@ public final class BvhReader {
                     }
                     readTree();
                     roots++;
+                } else if (roots > 0 && skeletonOnly && (!present || is("MOTION"))) {
+                    reportDuplicateNames();
+                    Skeleton skeleton = builder.build();
+                    return new BvhFile(Motion.ofOwned(skeleton, 1, 0, new double[0]), 0, warnings);
                 } else if (present && is("MOTION") && roots > 0) {
                     break;
                 } else if (present && is("HIERARCHY") && roots > 0) {

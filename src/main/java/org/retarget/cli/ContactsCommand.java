@@ -23,7 +23,7 @@ import picocli.CommandLine.Parameters;
         description = {"Lists the contacts of the first motion — pairs of hand, head, knee and foot vertices at least"
             + " 4 bones apart that come closer than the threshold, as spans of frames (gaps of up to 4 frames"
             + " merged) — and, for every other file (a transfer or retargeting of it, same joints), the"
-            + " distance of the same pair over the same frames: min and mean, in the file's unit and in % of"
+            + " distance of the same pair over the same frames: min and mean, in the file's unit and in %% of"
             + " that file's skeleton height. One row per contact episode (the closest pair of two body parts"
             + " over overlapping frames) unless --all-pairs.", ""},
         footerHeading = "%nExample:%n",

@@ -210,7 +210,7 @@ public final class RetargetCommand implements Callable<Integer> {
     /** The skeleton of {@code --target-skeleton}, read once. */
     synchronized Skeleton otherSkeleton() {
         if (otherSkeleton == null) {
-            otherSkeleton = Inputs.read(targetSkeleton).motion().skeleton();
+            otherSkeleton = Inputs.readSkeleton(targetSkeleton);
         }
         return otherSkeleton;
     }
@@ -345,13 +345,23 @@ public final class RetargetCommand implements Callable<Integer> {
         }
 
         static BvhFile read(Path path) {
+            requireFile(path);
+            return BvhReader.read(path);
+        }
+
+        /** The skeleton of a file that may have no MOTION section (a rig shipped without motion). */
+        static Skeleton readSkeleton(Path path) {
+            requireFile(path);
+            return BvhReader.readSkeleton(path);
+        }
+
+        private static void requireFile(Path path) {
             if (!Files.exists(path)) {
                 throw new UserError(ExitCode.IO_ERROR, path + ": no such file");
             }
             if (Files.isDirectory(path)) {
                 throw new UserError(ExitCode.USAGE, path + ": is a folder, expected a .bvh file");
             }
-            return BvhReader.read(path);
         }
     }
 

@@ -205,4 +205,21 @@ class BvhReaderTest {
         BvhFile f = BvhReader.parse("c.bvh", oneValue("\u0000 7 \u0001").replace("CHANNELS 1", "CHANNELS\u00001"));
         assertEquals(7.0, f.motion().value(0, 0));
     }
+
+    @Test
+    void readSkeletonAcceptsAHierarchyWithoutMotionAndSkipsTheRows() {
+        String hierarchy = "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Xposition Yposition Zposition\n"
+                + "\tEnd Site\n\t{\n\t\tOFFSET 0 1 0\n\t}\n}\n";
+        org.retarget.skeleton.Skeleton s = BvhReader.parseSkeleton("rig.bvh",
+                hierarchy.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        assertEquals(2, s.vertexCount());
+        assertEquals(1.0, s.offset(1, 1));
+        // rows are not read, so even broken rows do not matter for the skeleton
+        org.retarget.skeleton.Skeleton t = BvhReader.parseSkeleton("rig.bvh",
+                (hierarchy + "MOTION\nFrames: 1\nFrame Time: 0.1\n1 2\n").getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        assertEquals(2, t.vertexCount());
+        BvhFormatException e = org.junit.jupiter.api.Assertions.assertThrows(BvhFormatException.class,
+                () -> BvhReader.parseSkeleton("rig.bvh", "HIERARCHY\n".getBytes(java.nio.charset.StandardCharsets.UTF_8)));
+        assertEquals("rig.bvh:1: expected ROOT, found the end of the file", e.getMessage());
+    }
 }

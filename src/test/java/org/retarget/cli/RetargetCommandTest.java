@@ -201,6 +201,22 @@ class RetargetCommandTest {
     }
 
     @Test
+    void targetSkeletonMayBeAHierarchyWithoutMotion() throws IOException {
+        String other = Fixtures.SMALL.replace("OFFSET 2 0 0", "OFFSET 4 0 0");
+        String rigOnly = other.substring(0, other.indexOf("MOTION"));
+        Path rigFile = Fixtures.write(dir, "rig.bvh", rigOnly);
+        Path out = dir.resolve("out.bvh");
+        CommandRun run = CommandRun.of(small().toString(), "--method", "transfer", "--target-skeleton",
+                rigFile.toString(), "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertArrayEquals(BvhReader.readSkeleton(rigFile).offsets(),
+                BvhReader.read(out).motion().skeleton().offsets(), 0.0);
+        // the input itself must still have motion
+        CommandRun noMotion = CommandRun.of(rigFile.toString(), "-o", dir.resolve("x.bvh").toString());
+        assertEquals(3, noMotion.exitCode());
+    }
+
+    @Test
     void helpListsEveryOptionAndTheExitCodes() {
         CommandRun run = CommandRun.of("--help");
         assertEquals(0, run.exitCode());

@@ -10,10 +10,10 @@ read in world space; the tail of a bone without child bones is the End Site (the
 there), compared too. Blender joins a joint name's spaces with '_'.
 
 Debian's Blender 3.4.1 runs its importer on a Python (3.11+) that refuses open(path, 'rU'), so
-import_anim.bvh fails on every file there ("ValueError: invalid mode: 'rU'"); upstream Blender
-later changed the call to mode 'r'. This script does the same for that one call, by giving the
-importer module an open() that maps 'rU' to 'r' (nothing else of the importer is touched), and
-says so in its output ("patchedOpenRU").
+import_anim.bvh fails on every file there ("ValueError: invalid mode: 'rU'"; Blender's own 3.4
+builds bundle Python 3.10, where the mode still worked). This script gives the importer module an
+open() that maps that one mode to 'r' (what it meant; nothing else of the importer is touched),
+and says so in its output ("patchedOpenRU").
 """
 import json
 import sys

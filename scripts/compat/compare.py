@@ -10,7 +10,8 @@ parent, and the End Sites where the loader has them), frame count, frame time (r
 difference), the number of vertices compared, and the largest distance between the loader's
 world position of a vertex and ours over the sample frames, in % of the skeleton height (ours:
 highest minus lowest rest point). For three.js, also against our FK under its own reading of
-position channels (added to OFFSET): "add-FK".
+position channels (added to OFFSET): "add-FK"; and three.js after the workaround (the OFFSET
+subtracted from the position track of each bone with position channels), against ours: "fixed-up".
 """
 import json
 import math
@@ -73,6 +74,9 @@ def compare(ref, out, loader, path):
     row["maxDiff"], row["compared"] = max_diff(ref["positions"], index, out, ref["height"])
     if loader == "three":
         row["maxDiffAdd"], _ = max_diff(ref["positionsAdd"], index, out, ref["height"])
+        if "positionsFixedUp" in out:
+            fixed = dict(out, positions=out["positionsFixedUp"])
+            row["maxDiffFixedUp"], _ = max_diff(ref["positions"], index, fixed, ref["height"])
     row["fk"] = out.get("fk")
     return row
 
@@ -95,7 +99,10 @@ def cell(row, ref, loader, note):
         return "no [%d]" % note(row["error"])
     text = "yes " + fmt_pct(row["maxDiff"])
     if loader == "three" and ref["nonRootJointsWithPositionChannels"] > 0:
-        text += " (add-FK: %s)" % fmt_pct(row["maxDiffAdd"])
+        text += " (add-FK: %s" % fmt_pct(row["maxDiffAdd"])
+        if "maxDiffFixedUp" in row:
+            text += "; fixed-up: %s" % fmt_pct(row["maxDiffFixedUp"])
+        text += ")"
     bad = [k for k in ("names", "hierarchy", "frames") if not row[k]]
     if row["messages"]:
         bad.append("messages: " + "; ".join(row["messages"])[:200])

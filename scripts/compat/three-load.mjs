@@ -23,6 +23,8 @@ try {
 	const { skeleton, clip } = new BVHLoader().parse(text);
 	const bones = skeleton.bones;
 	const root = bones[0];
+	// before anything plays, a bone's position is its OFFSET
+	const restPositions = new Map(bones.map((b) => [b.name, b.position.clone()]));
 	// names: End Sites are bones named ENDSITE; give them the loader-style name <parent>/End[#k]
 	const names = bones.map(() => null);
 	const index = new Map(bones.map((b, i) => [b, i]));
@@ -51,14 +53,36 @@ try {
 	const action = mixer.clipAction(clip);
 	action.setLoop(LoopOnce, 1);
 	action.clampWhenFinished = true;
-	action.play();
-	out.positions = [];
 	const p = new Vector3();
-	for (const f of ref.sampleFrames) {
+	const pose = (f) => {
+		// a once-played action that reached its end is paused: start it afresh for every frame;
 		// the loader's own key time of frame f, so the mixer lands on the key, not between two
+		action.reset().play();
 		mixer.setTime(f < times.length ? times[f] : f * ref.frameTime);
 		root.updateMatrixWorld(true);
-		out.positions.push(bones.map((b) => b.getWorldPosition(p).toArray()));
+		return bones.map((b) => b.getWorldPosition(p).toArray());
+	};
+	out.positions = ref.sampleFrames.map(pose);
+	// the workaround for files written with the replacing reading (ours, Blender's): subtract the
+	// rest position (= OFFSET) from the position track of every bone that has position channels
+	// in the file (taken from our reference), then play again
+	const byName = new Map(ref.vertices.map((v) => [v.name, v]));
+	let fixed = 0;
+	for (const track of clip.tracks) {
+		const bone = track.name.slice(0, track.name.lastIndexOf('.'));
+		const v = byName.get(bone);
+		if (track.name.endsWith('.position') && v && v.positionChannels) {
+			const rest = restPositions.get(bone);
+			for (let i = 0; i < track.values.length; i += 3) {
+				track.values[i] -= rest.x;
+				track.values[i + 1] -= rest.y;
+				track.values[i + 2] -= rest.z;
+			}
+			fixed++;
+		}
+	}
+	if (fixed > 0) {
+		out.positionsFixedUp = ref.sampleFrames.map(pose);
 	}
 	out.ok = true;
 } catch (e) {

@@ -26,9 +26,9 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     /**
      * Default relative-decrease tolerance over the last M = 10 iterations, the knee of the measured
-     * curve (ToleranceCurveBenchmark): on cmu/01_03, 05_20 and 13_26 with clavicles × 0.7 the residual
-     * is within 1 % of the 1e-4 figure, the acceleration ratio ≤ 1.09, at 22–36 evaluations per
-     * frame (1e-3: 33–53 evaluations, acceleration ≤ 1.06; 1e-2: 17–21, ≤ 1.12).
+     * curve (ToleranceCurveBenchmark, clavicles × 0.7): on cmu/01_03, 05_20 and 13_26 the residual is
+     * within 1.5 % of the 1e-4 figure and the acceleration ratio ≤ 1.07, at 24–33 evaluations per
+     * frame (1e-3: 35–47 evaluations, ≤ 1.05; 1e-2: 18–22, ≤ 1.11; 1e-4: 81–93, ≤ 1.03).
      */
     public static final double DEFAULT_RELATIVE_TOLERANCE = 3e-3;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */

@@ -145,9 +145,9 @@ public final class DistanceRetargeting implements Retargeter {
         Measures inLoop = k == 1 ? new Measures(target, log) : null;
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(source.skeleton(), target, i, k);
-            Motion[] result = solveStage(stageInput, stageTarget, delta, log, progress, (i - 1) * frames, inLoop);
-            stageInput = result[0];
-            baseline = result[1];
+            Stage stage = solveStage(stageInput, stageTarget, delta, log, progress, (i - 1) * frames, inLoop);
+            stageInput = stage.output();
+            baseline = stage.transfer();
         }
         double seconds = (System.nanoTime() - start) / 1e9;
         Measures measures = inLoop;
@@ -158,8 +158,12 @@ public final class DistanceRetargeting implements Retargeter {
         return new DgpRun(stageInput, baseline, log, summary(measures, log, delta, seconds));
     }
 
-    /** Solves one stage; returns its output and its angle-transfer baseline. */
-    private Motion[] solveStage(Motion source, Skeleton target, double delta, FrameLog log, IntConsumer progress,
+    /** The output of one stage and the angle-transfer baseline it started from. */
+    private record Stage(Motion output, Motion transfer) {
+    }
+
+    /** Solves one stage. */
+    private Stage solveStage(Motion source, Skeleton target, double delta, FrameLog log, IntConsumer progress,
             int done, Measures measures) {
         int frames = source.frameCount();
         int channels = target.channelCount();
@@ -255,7 +259,7 @@ public final class DistanceRetargeting implements Retargeter {
             sourceRow = swapRow;
             progress.accept(done + t + 1);
         }
-        return new Motion[] {Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base};
+        return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
     }
 
     /** {@code a} moved by a multiple of 2π into (−π, π]. */

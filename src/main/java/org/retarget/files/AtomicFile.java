@@ -6,6 +6,7 @@ import java.io.OutputStream;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
@@ -13,6 +14,7 @@ import java.nio.file.attribute.PosixFileAttributeView;
 import java.nio.file.attribute.PosixFilePermission;
 import java.nio.file.attribute.PosixFilePermissions;
 import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * Writes a file through a temporary sibling that is moved into place only when the content is
@@ -35,6 +37,29 @@ public final class AtomicFile {
     private AtomicFile() {
     }
 
+    /**
+     * Temporary files being written. A JVM that exits mid-write (Ctrl-C, SIGTERM, {@code System.exit}
+     * from another thread) runs no {@code finally} of the writing threads, so a shutdown hook deletes
+     * these instead of leaving {@code .NAME...tmp} files behind. (SIGKILL runs no hook.)
+     */
+    private static final class Pending {
+        static final Set<Path> FILES = ConcurrentHashMap.newKeySet();
+
+        static {
+            Runtime.getRuntime().addShutdownHook(new Thread(Pending::deleteAll, "retarget-temporary-files"));
+        }
+
+        private static void deleteAll() {
+            for (Path p : FILES) {
+                try {
+                    Files.deleteIfExists(p);
+                } catch (IOException e) {
+                    // exiting anyway: nothing better to do than leave it
+                }
+            }
+        }
+    }
+
     /** Writes UTF-8 text to {@code target} atomically. */
     public static void writeText(Path target, TextContent content) throws IOException {
         writeBytes(target, out -> {
@@ -47,12 +72,16 @@ public final class AtomicFile {
     /** Writes bytes to {@code target} atomically; parent folders are created. */
     public static void writeBytes(Path target, StreamContent content) throws IOException {
         Path absolute = target.toAbsolutePath();
+        if (Files.isDirectory(absolute)) {
+            throw new FileSystemException(target.toString(), null, "is a folder, expected a file name");
+        }
         Path dir = absolute.getParent();
         Files.createDirectories(dir);
         Path tmp = Files.createTempFile(dir, "." + absolute.getFileName(), ".tmp");
-        givePermissions(tmp, absolute);
+        Pending.FILES.add(tmp);
         boolean moved = false;
         try {
+            givePermissions(tmp, absolute);
             try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
                 content.writeTo(out);
             }
@@ -63,8 +92,12 @@ public final class AtomicFile {
             }
             moved = true;
         } finally {
-            if (!moved) {
-                Files.deleteIfExists(tmp);
+            try {
+                if (!moved) {
+                    Files.deleteIfExists(tmp);
+                }
+            } finally {
+                Pending.FILES.remove(tmp);
             }
         }
     }

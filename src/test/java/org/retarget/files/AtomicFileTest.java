@@ -5,10 +5,13 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.PosixFileAttributeView;
 import java.nio.file.attribute.PosixFilePermissions;
+import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -36,6 +39,30 @@ class AtomicFileTest {
         assertEquals("old", Files.readString(target));
         try (Stream<Path> files = Files.list(dir)) {
             assertEquals(1, files.count());
+        }
+    }
+
+    @Test
+    void aJvmExitingMidWriteLeavesNoTemporaryFile() throws Exception {
+        Path target = dir.resolve("out.txt");
+        Path javaBin = Path.of(System.getProperty("java.home"), "bin", "java");
+        Process p = new ProcessBuilder(javaBin.toString(), "-cp", System.getProperty("java.class.path"),
+                AtomicFileExitProbe.class.getName(), target.toString()).redirectErrorStream(true).start();
+        String output = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertEquals(3, p.waitFor(), output);
+        try (Stream<Path> files = Files.list(dir)) {
+            assertEquals(List.of(), files.toList());
+        }
+    }
+
+    @Test
+    void aFolderAsTargetIsRefusedNamingItWithoutATemporaryFile() throws IOException {
+        Path folder = Files.createDirectory(dir.resolve("out"));
+        FileSystemException e = assertThrows(FileSystemException.class,
+                () -> AtomicFile.writeText(folder, w -> w.write("x")));
+        assertEquals(folder + ": is a folder, expected a file name", e.getMessage());
+        try (Stream<Path> files = Files.list(dir)) {
+            assertEquals(List.of(folder), files.toList());
         }
     }
 

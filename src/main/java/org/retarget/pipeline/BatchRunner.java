@@ -30,8 +30,9 @@ import org.retarget.files.AtomicFile;
  *
  * <p>Output paths: a file {@code F/sub/x.bvh} found under an input folder {@code F} goes to
  * {@code OUTDIR/sub/x.bvh}; an input file given by name goes to {@code OUTDIR/<its name>}. Two inputs
- * mapping to one output, or an output that is an input, are refused before anything runs. Files
- * already under {@code OUTDIR} are never taken as inputs.
+ * mapping to one output, or an output that is an input, are refused before anything runs. When
+ * {@code OUTDIR} lies inside an input folder, the files under {@code OUTDIR} (earlier outputs) are not
+ * inputs of that folder; an input folder inside {@code OUTDIR} is read whole.
  */
 public final class BatchRunner {
 
@@ -106,11 +107,14 @@ public final class BatchRunner {
                 throw new NoSuchFileException(in + ": no such file or folder");
             }
             if (Files.isDirectory(in)) {
+                Path inAbs = in.toAbsolutePath().normalize();
+                boolean outputsInside = outAbs.startsWith(inAbs) && !outAbs.equals(inAbs);
                 List<Path> found = new ArrayList<>();
                 try (Stream<Path> walk = Files.walk(in)) {
                     walk.filter(p -> Files.isRegularFile(p)
                             && p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".bvh")
-                            && !p.toAbsolutePath().normalize().startsWith(outAbs)).forEach(found::add);
+                            && !(outputsInside && p.toAbsolutePath().normalize().startsWith(outAbs)))
+                            .forEach(found::add);
                 }
                 for (Path p : found) {
                     jobs.add(new Job(p, outputDir.resolve(in.relativize(p).toString())));

@@ -72,6 +72,22 @@ class BatchRunnerTest {
     }
 
     @Test
+    void anInputFolderInsideTheOutputFolderIsReadWhole() throws IOException {
+        Path lib = library(4);
+        List<BatchRunner.Job> jobs = BatchRunner.plan(List.of(lib.resolve("s0")), lib);
+        assertEquals(List.of(lib.resolve("clip0.BVH"), lib.resolve("clip3.bvh")),
+                jobs.stream().map(BatchRunner.Job::output).toList());
+    }
+
+    @Test
+    void theOutputFolderBeingTheInputFolderIsRefusedAsReplacingInputs() throws IOException {
+        Path lib = library(2);
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> BatchRunner.plan(List.of(lib), lib));
+        assertEquals("the output " + lib.resolve("s0/clip0.BVH") + " would replace its input", e.getMessage());
+    }
+
+    @Test
     void shardsAreDisjointAndCoverEveryJob() throws IOException {
         List<BatchRunner.Job> jobs = BatchRunner.plan(List.of(library(23)), dir.resolve("out"));
         for (int n = 1; n <= 7; n++) {

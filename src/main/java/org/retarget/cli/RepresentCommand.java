@@ -3,6 +3,7 @@ package org.retarget.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.bvh.BvhFile;
@@ -49,7 +50,7 @@ public final class RepresentCommand implements Callable<Integer> {
     boolean noEndSites;
 
     @Option(names = "--decimals", paramLabel = "N", defaultValue = "9",
-            description = "Decimal places of the values (default: ${DEFAULT-VALUE}).")
+            description = "Decimal places of the values, 0 to 17 (default: ${DEFAULT-VALUE}). e.g. --decimals 6")
     int decimals;
 
     @Option(names = "--verbose", description = "Print stack traces of errors.")
@@ -64,17 +65,10 @@ public final class RepresentCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         AncestorRule rule = parseRule(ancestors);
-        if (decimals < 0 || decimals > 17) {
-            throw new UserError(ExitCode.USAGE, "--decimals must be in 0..17, was " + decimals);
-        }
-        if (AtomicFile.sameFile(input, output)) {
-            throw new UserError(ExitCode.USAGE, "--output " + output + " is the input file; choose another name");
-        }
-        BvhFile file = RetargetCommand.Inputs.read(input);
+        Arguments.between("--decimals", decimals, 0, 17);
+        RetargetCommand.Outputs.refuseInput("--output", output, List.of(input));
         PrintWriter err = spec.commandLine().getErr();
-        for (String w : file.warnings()) {
-            err.println("retarget: warning: " + w);
-        }
+        BvhFile file = RetargetCommand.Inputs.read(input, err);
         Motion motion = file.motion();
         MixedRepresentation rep = MixedRepresentation.of(motion, rule);
         java.util.Optional<String> problem = BoneLengths.of(motion).problemOutside(rep.chains());

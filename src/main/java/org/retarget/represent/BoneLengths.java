@@ -36,7 +36,7 @@ public record BoneLengths(double[] lengths, double[] drifts, double maxDrift, Op
             }
         }
         return worst < 0 ? Optional.empty() : Optional.of("bone " + s.name(worst) + " changes length by up to "
-                + drifts[worst] + " (position channels on a joint outside R)");
+                + amount(drifts[worst], s) + " (position channels on a joint outside R)");
     }
 
     /** Measures the bone lengths of every frame of {@code motion}. */
@@ -62,13 +62,19 @@ public record BoneLengths(double[] lengths, double[] drifts, double maxDrift, Op
                 if (drift > maxDrift) {
                     maxDrift = drift;
                     if (drift > tol) {
-                        worst = "bone " + s.name(v) + " changes length by up to " + drift
+                        worst = "bone " + s.name(v) + " changes length by up to " + amount(drift, s)
                                 + " (position channels on a non-root joint)";
                     }
                 }
             }
         }
         return new BoneLengths(len, drifts, maxDrift, Optional.ofNullable(worst));
+    }
+
+    /** {@code 6.3e-05 units (2.1e-06 x height)}: three significant digits, and relative to the height. */
+    private static String amount(double drift, Skeleton s) {
+        return String.format(java.util.Locale.ROOT, "%.3g units (%.2g x height)", drift,
+                drift / Math.max(s.height(), Double.MIN_NORMAL));
     }
 
     private static boolean hasPositionChannel(Skeleton s, int v) {

@@ -53,6 +53,27 @@ class RepresentCommandTest {
     }
 
     @Test
+    void aBoneThatChangesLengthIsWarnedAboutWithReadableNumbers(@TempDir Path dir) throws Exception {
+        Path walk = Path.of("../shared/data/bvh/other/misc/walk-cycle.bvh");
+        Assumptions.assumeTrue(Files.isRegularFile(walk), "shared test data not found: " + walk.toAbsolutePath());
+        StringWriter err = new StringWriter();
+        assertEquals(0, run(err, new RepresentCommand(), walk.toString(), "-o", dir.resolve("rep.csv").toString()),
+                err.toString());
+        String warning = err.toString().lines().filter(l -> l.contains("changes length")).findFirst().orElse("");
+        assertTrue(warning.matches("retarget: warning: \\S+walk-cycle\\.bvh: bone LeftWrist changes length by up to"
+                + " 6\\.30e-05 units \\(\\d\\.\\de-\\d\\d x height\\) \\(position channels on a joint outside R\\);"
+                + " .*"), err.toString());
+    }
+
+    @Test
+    void decimalsOutsideTheirRangeAreRefusedWithTheValue(@TempDir Path dir) throws Exception {
+        Path in = Fixtures.write(dir, "small.bvh", Fixtures.SMALL);
+        CommandRun run = CommandRun.of("represent", in.toString(), "-o", dir.resolve("r.csv").toString(),
+                "--decimals", "18");
+        assertEquals(new CommandRun(2, "", "retarget: --decimals must be between 0 and 17, was 18\n"), run);
+    }
+
+    @Test
     void endSitesCanBeLeftOut(@TempDir Path dir) throws Exception {
         Assumptions.assumeTrue(Files.isRegularFile(CMU_25), "shared test data not found");
         Path out = dir.resolve("rep.csv");

@@ -1,5 +1,7 @@
 package org.retarget.analysis;
 
+import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -168,14 +170,27 @@ public final class AngleDatabase {
         if (!Files.isRegularFile(json)) {
             throw new IOException(dir + ": not a statistics folder (no database.json; make one with 'retarget stats')");
         }
-        JsonNode root = new ObjectMapper().readTree(json.toFile());
+        JsonNode root;
+        try {
+            root = new ObjectMapper().readTree(json.toFile());
+        } catch (JsonProcessingException e) {
+            JsonLocation at = e.getLocation();
+            throw new IOException(json + (at == null ? "" : ":" + at.getLineNr() + ":" + at.getColumnNr())
+                    + ": not valid JSON: " + e.getOriginalMessage().lines().findFirst().orElse(""), e);
+        }
         if (!"retarget-angle-database-1".equals(root.path("format").asText())) {
-            throw new IOException(json + ": unknown format \"" + root.path("format").asText() + "\"");
+            throw new IOException(json + ": unknown format \"" + root.path("format").asText()
+                    + "\", expected \"retarget-angle-database-1\" (written by 'retarget stats')");
         }
         double bin = root.path("binDegrees").asDouble();
-        SamplingOptions options = new SamplingOptions(root.path("sample").asDouble(), 1, root.path("seed").asLong(),
-                bin, AncestorRule.fromOptionName(root.path("ancestors").asText()),
-                JointGrouping.fromOptionName(root.path("grouping").asText("name")));
+        SamplingOptions options;
+        try {
+            options = new SamplingOptions(root.path("sample").asDouble(), 1, root.path("seed").asLong(),
+                    bin, AncestorRule.fromOptionName(root.path("ancestors").asText()),
+                    JointGrouping.fromOptionName(root.path("grouping").asText("name")));
+        } catch (IllegalArgumentException e) {
+            throw new IOException(json + ": bad sampling options: " + e.getMessage(), e);
+        }
         Map<String, JointStatistics> joints = new LinkedHashMap<>();
         for (JsonNode j : root.path("joints")) {
             Path file = dir.resolve(j.path("histogram").asText());

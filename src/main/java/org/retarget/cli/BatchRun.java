@@ -48,6 +48,11 @@ final class BatchRun {
         } catch (IllegalArgumentException e) {
             throw new UserError(ExitCode.USAGE, e.getMessage(), e);
         }
+        if (c.targetSkeleton != null) {
+            for (BatchRunner.Job job : jobs) {
+                RetargetCommand.Outputs.refuseInput("-d", job.output(), List.of(c.targetSkeleton));
+            }
+        }
         if (jobs.isEmpty()) {
             throw new UserError(ExitCode.USAGE, "no .bvh files in " + String.join(", ",
                     c.inputs.stream().map(Path::toString).toList()));
@@ -60,11 +65,7 @@ final class BatchRun {
         BatchRunner.FileJob work = (in, outPath) -> {
             BvhFile file = BvhReader.read(in);
             if (!c.quiet) {
-                synchronized (err) {
-                    for (String w : file.warnings()) {
-                        err.println("retarget: warning: " + w);
-                    }
-                }
+                RetargetCommand.Inputs.printWarnings(file, err);
             }
             Retargeted r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
             int places = c.decimals != null ? c.decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());

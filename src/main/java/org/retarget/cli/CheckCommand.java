@@ -3,6 +3,7 @@ package org.retarget.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.analysis.AngleDatabase;
@@ -67,11 +68,10 @@ public final class CheckCommand implements Callable<Integer> {
             throw new UserError(ExitCode.USAGE, "--coarsen must divide " + rows + " (180° / the database's "
                     + number(db.options().binDegrees()) + "° bins), was " + coarsen);
         }
-        BvhFile file = RetargetCommand.Inputs.read(input);
-        PrintWriter err = spec.commandLine().getErr();
-        for (String w : file.warnings()) {
-            err.println("retarget: warning: " + w);
+        if (csv != null) {
+            RetargetCommand.Outputs.refuseInput("--csv", csv, List.of(input, against.resolve("database.json")));
         }
+        BvhFile file = RetargetCommand.Inputs.read(input, spec.commandLine().getErr());
         Naturalness.Report report = Naturalness.check(file.motion(), db, rareMass, coarsen);
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "%s against %s (%s, bins of %s°, %,d sampled frames from %d files; rare: lowest %s of the mass)%n",

@@ -52,10 +52,7 @@ public final class ContactsCommand implements Callable<Integer> {
         Arguments.positive("--threshold", threshold);
         List<Motion> motions = new ArrayList<>();
         for (Path p : inputs) {
-            BvhFile file = RetargetCommand.Inputs.read(p);
-            for (String w : file.warnings()) {
-                spec.commandLine().getErr().println("retarget: warning: " + w);
-            }
+            BvhFile file = RetargetCommand.Inputs.read(p, spec.commandLine().getErr());
             motions.add(file.motion());
         }
         Motion source = motions.get(0);

@@ -41,11 +41,8 @@ public final class InspectCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        BvhFile file = RetargetCommand.Inputs.read(input);
+        BvhFile file = RetargetCommand.Inputs.read(input, spec.commandLine().getErr());
         PrintWriter out = spec.commandLine().getOut();
-        for (String w : file.warnings()) {
-            spec.commandLine().getErr().println("retarget: warning: " + w);
-        }
         Motion motion = file.motion();
         Skeleton s = motion.skeleton();
         int joints = s.jointNames().size();

@@ -131,6 +131,12 @@ public final class RenderCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new UserError(ExitCode.USAGE, "--view/--up: " + e.getMessage());
         }
+        if (output != null) {
+            RetargetCommand.Outputs.refuseInput("-o", output, inputs);
+        }
+        if (gif != null) {
+            RetargetCommand.Outputs.refuseInput("--gif", gif, inputs);
+        }
         int[] panelSize = parseSize(size);
         List<StickFigureRenderer.Panel> panels = new ArrayList<>();
         if (labels != null && labels.size() != inputs.size()) {
@@ -140,10 +146,7 @@ public final class RenderCommand implements Callable<Integer> {
         int lastCommon = Integer.MAX_VALUE;
         for (int i = 0; i < inputs.size(); i++) {
             Path p = inputs.get(i);
-            BvhFile file = RetargetCommand.Inputs.read(p);
-            for (String w : file.warnings()) {
-                spec.commandLine().getErr().println("retarget: warning: " + w);
-            }
+            BvhFile file = RetargetCommand.Inputs.read(p, spec.commandLine().getErr());
             Motion m = file.motion();
             if (m.frameCount() == 0) {
                 throw new UserError(ExitCode.BAD_INPUT, p + ": has no frames to draw");
@@ -194,6 +197,7 @@ public final class RenderCommand implements Callable<Integer> {
                 StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts,
                         options, t, t);
                 Path out = keyFramePath(output, t);
+                RetargetCommand.Outputs.refuseInput("--key-frames", out, inputs);
                 writePng(out, renderer.render(t));
                 report(err, "wrote %s (key frame %d, %.3f s)", out, t, t * frameTime);
             }

@@ -3,7 +3,13 @@ package org.retarget.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.DirectoryNotEmptyException;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.NotDirectoryException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -151,11 +157,8 @@ public final class RetargetCommand implements Callable<Integer> {
         }
         Path input = inputs.get(0);
         Retargeter retargeter = retargeter();
-        if (Files.exists(input) && AtomicFile.sameFile(input, output)) {
-            throw new UserError(ExitCode.USAGE, "--output " + output + " is the input file; choose another name");
-        }
-        BvhFile file = Inputs.read(input);
-        printWarnings(file);
+        Outputs.refuseInput("--output", output, targetSkeleton == null ? inputs : List.of(input, targetSkeleton));
+        BvhFile file = Inputs.read(input, spec.commandLine().getErr());
         Motion source = file.motion();
         Morphology morphology = morphology(source.skeleton(), specs);
         Retargeted result;
@@ -227,13 +230,6 @@ public final class RetargetCommand implements Callable<Integer> {
         return specs;
     }
 
-    private void printWarnings(BvhFile file) {
-        PrintWriter err = spec.commandLine().getErr();
-        for (String w : file.warnings()) {
-            err.println("retarget: warning: " + w);
-        }
-    }
-
     /** Builds the command line with its subcommands and error handling; used by main and tests. */
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new RetargetCommand());
@@ -242,6 +238,9 @@ public final class RetargetCommand implements Callable<Integer> {
             codes.put(Integer.toString(c.code()), c.meaning());
         }
         cl.getCommandSpec().usageMessage().exitCodeList(codes);
+        for (CommandLine sub : cl.getSubcommands().values()) {
+            sub.getCommandSpec().usageMessage().exitCodeListHeading("%nExit codes:%n").exitCodeList(codes);
+        }
         cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setParameterExceptionHandler((ex, args) -> {
             CommandLine c = ex.getCommandLine();
@@ -268,9 +267,12 @@ public final class RetargetCommand implements Callable<Integer> {
             } else if (ex instanceof MorphologyException m) {
                 code = ExitCode.USAGE;
                 message = m.getMessage();
-            } else if (ex instanceof IOException || ex instanceof UncheckedIOException) {
+            } else if (ex instanceof IOException io) {
                 code = ExitCode.IO_ERROR;
-                message = ex.getMessage();
+                message = describe(io);
+            } else if (ex instanceof UncheckedIOException u) {
+                code = ExitCode.IO_ERROR;
+                message = describe(u.getCause());
             } else {
                 code = ExitCode.FAILED;
                 message = "internal error: " + ex;
@@ -283,6 +285,27 @@ public final class RetargetCommand implements Callable<Integer> {
             return code.code();
         });
         return cl;
+    }
+
+    /**
+     * One line for an I/O failure. The JDK's file-system exceptions carry the path and often no
+     * reason ({@code NoSuchFileException: /a/b}); the reason is then named after the exception type.
+     */
+    static String describe(IOException e) {
+        if (e instanceof FileSystemException f) {
+            String reason = f.getReason();
+            if (reason == null) {
+                reason = e instanceof NoSuchFileException ? "no such file or folder"
+                        : e instanceof AccessDeniedException ? "permission denied"
+                        : e instanceof FileAlreadyExistsException ? "exists and is not a folder"
+                        : e instanceof NotDirectoryException ? "not a folder"
+                        : e instanceof DirectoryNotEmptyException ? "folder not empty"
+                        : "cannot be read or written";
+            }
+            return (f.getFile() == null ? "" : f.getFile() + (f.getOtherFile() == null ? "" : " -> " + f.getOtherFile())
+                    + ": ") + reason;
+        }
+        return e.getMessage() == null ? e.toString() : e.getMessage().replace(System.lineSeparator(), " ");
     }
 
     private static boolean matched(CommandLine.ParseResult result, String option) {
@@ -363,11 +386,41 @@ public final class RetargetCommand implements Callable<Integer> {
                 throw new UserError(ExitCode.USAGE, path + ": is a folder, expected a .bvh file");
             }
         }
+
+        /** {@link #read(Path)}, printing the file's repair warnings to {@code err}. */
+        static BvhFile read(Path path, PrintWriter err) {
+            BvhFile file = read(path);
+            printWarnings(file, err);
+            return file;
+        }
+
+        /** Prints each warning as one line {@code retarget: warning: ...} (whole lines under parallel runs). */
+        static void printWarnings(BvhFile file, PrintWriter err) {
+            synchronized (err) {
+                for (String w : file.warnings()) {
+                    err.println("retarget: warning: " + w);
+                }
+                err.flush();
+            }
+        }
     }
 
     /** Writing outputs atomically. */
     static final class Outputs {
         private Outputs() {
+        }
+
+        /**
+         * Refuses (exit code 2) an output of {@code option} that names one of the existing
+         * {@code inputs}, so no command ever replaces what it reads.
+         */
+        static void refuseInput(String option, Path output, List<Path> inputs) throws IOException {
+            for (Path in : inputs) {
+                if (Files.exists(in) && AtomicFile.sameFile(in, output)) {
+                    throw new UserError(ExitCode.USAGE, option + " " + output + " is the input file"
+                            + (in.equals(output) ? "" : " " + in) + "; choose another name");
+                }
+            }
         }
 
         static void writeBvh(Path target, Motion motion, int decimals) throws IOException {

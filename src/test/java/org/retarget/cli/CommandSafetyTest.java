@@ -1,0 +1,141 @@
+package org.retarget.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * What every command owes its user: help that lists the exit codes and formats cleanly, no command
+ * replacing a file it reads, and one readable line for file-system failures.
+ */
+class CommandSafetyTest {
+    @TempDir
+    Path dir;
+
+    private Path small() throws IOException {
+        return Fixtures.write(dir, "small.bvh", Fixtures.SMALL);
+    }
+
+    @Test
+    void everyHelpListsTheExitCodesAndPrintsNoPicocliWarning() {
+        List<String> commands = RetargetCommand.commandLine().getSubcommands().keySet().stream().toList();
+        assertTrue(commands.containsAll(List.of("inspect", "represent", "render", "contacts", "stats", "check")),
+                commands.toString());
+        PrintStream systemErr = System.err;
+        ByteArrayOutputStream captured = new ByteArrayOutputStream();
+        try {
+            System.setErr(new PrintStream(captured, true, StandardCharsets.UTF_8));
+            for (String c : Stream.concat(Stream.of(""), commands.stream()).toList()) {
+                CommandRun run = c.isEmpty() ? CommandRun.of("--help") : CommandRun.of(c, "--help");
+                assertEquals(0, run.exitCode(), c);
+                assertTrue(run.out().contains("Exit codes:"), c + ":\n" + run.out());
+                for (ExitCode code : ExitCode.values()) {
+                    assertTrue(run.out().contains("  " + code.code() + "   " + code.meaning()), c + " lacks " + code);
+                }
+                assertEquals("", run.err(), c);
+            }
+        } finally {
+            System.setErr(systemErr);
+        }
+        assertEquals("", captured.toString(StandardCharsets.UTF_8));
+    }
+
+    @Test
+    void renderRefusesToWriteOverAnInput() throws IOException {
+        Path in = small();
+        byte[] before = Files.readAllBytes(in);
+        CommandRun png = CommandRun.of("render", in.toString(), "--frame", "0", "-o", in.toString());
+        assertEquals(new CommandRun(2, "", "retarget: -o " + in + " is the input file; choose another name\n"), png);
+        CommandRun gif = CommandRun.of("render", in.toString(), "--gif", in.toString());
+        assertEquals(new CommandRun(2, "", "retarget: --gif " + in + " is the input file; choose another name\n"), gif);
+        assertArrayEquals(before, Files.readAllBytes(in));
+    }
+
+    @Test
+    void checkRefusesToWriteItsCsvOverTheMotion() throws IOException {
+        Path in = small();
+        Path db = dir.resolve("db");
+        assertEquals(0, CommandRun.of("stats", in.toString(), "-o", db.toString(), "--no-png", "-q").exitCode());
+        byte[] before = Files.readAllBytes(in);
+        CommandRun run = CommandRun.of("check", in.toString(), "--against", db.toString(), "--csv", in.toString());
+        assertEquals(new CommandRun(2, "", "retarget: --csv " + in + " is the input file; choose another name\n"), run);
+        assertArrayEquals(before, Files.readAllBytes(in));
+        Path json = db.resolve("database.json");
+        byte[] database = Files.readAllBytes(json);
+        CommandRun overDb = CommandRun.of("check", in.toString(), "--against", db.toString(), "--csv", json.toString());
+        assertEquals(2, overDb.exitCode(), overDb.err());
+        assertArrayEquals(database, Files.readAllBytes(json));
+    }
+
+    @Test
+    void checkNamesAnUnreadableDatabaseInOneLine() throws IOException {
+        Path in = small();
+        Path db = Files.createDirectories(dir.resolve("db"));
+        Files.writeString(db.resolve("database.json"), "garbage\n");
+        CommandRun run = CommandRun.of("check", in.toString(), "--against", db.toString());
+        assertEquals(4, run.exitCode());
+        assertTrue(run.err().startsWith("retarget: " + db.resolve("database.json") + ":1:1: not valid JSON: "),
+                run.err());
+        assertEquals(1, run.err().lines().count(), run.err());
+        Files.writeString(db.resolve("database.json"), "{\"format\": \"retarget-angle-database-1\"}");
+        CommandRun noOptions = CommandRun.of("check", in.toString(), "--against", db.toString());
+        assertEquals(4, noOptions.exitCode());
+        assertTrue(noOptions.err().startsWith("retarget: " + db.resolve("database.json") + ": bad sampling options: "),
+                noOptions.err());
+        assertEquals(1, noOptions.err().lines().count(), noOptions.err());
+    }
+
+    @Test
+    void theTargetSkeletonFileIsNeverTheOutput() throws IOException {
+        Path in = small();
+        Path other = Fixtures.write(dir, "other.bvh", Fixtures.SMALL);
+        byte[] before = Files.readAllBytes(other);
+        CommandRun run = CommandRun.of(in.toString(), "--method", "transfer", "--target-skeleton", other.toString(),
+                "-o", other.toString());
+        assertEquals(new CommandRun(2, "", "retarget: --output " + other + " is the input file; choose another name\n"),
+                run);
+        assertArrayEquals(before, Files.readAllBytes(other));
+    }
+
+    @Test
+    void fileSystemFailuresAreOneLineWithTheReason() throws IOException {
+        Path in = small();
+        Path folder = Files.createDirectories(dir.resolve("folder"));
+        CommandRun toFolder = CommandRun.of(in.toString(), "--method", "transfer", "-o", folder.toString());
+        assertEquals(new CommandRun(4, "", "retarget: " + folder + ": is a folder, expected a file name\n"), toFolder);
+        Path file = Files.writeString(dir.resolve("plain.txt"), "x");
+        CommandRun underFile = CommandRun.of(in.toString(), "--method", "transfer", "-o",
+                file.resolve("x.bvh").toString());
+        assertEquals(new CommandRun(4, "", "retarget: " + file + ": exists and is not a folder\n"), underFile);
+        try (Stream<Path> files = Files.list(dir)) {
+            assertEquals(List.of("folder", "plain.txt", "small.bvh"),
+                    files.map(p -> p.getFileName().toString()).sorted().toList());
+        }
+        try (Stream<Path> files = Files.list(folder)) {
+            assertFalse(files.findAny().isPresent());
+        }
+    }
+
+    @Test
+    void describeNamesTheReasonAFileSystemExceptionLeftOut() {
+        assertEquals("/a/b: no such file or folder",
+                RetargetCommand.describe(new java.nio.file.NoSuchFileException("/a/b")));
+        assertEquals("/a/b: permission denied",
+                RetargetCommand.describe(new java.nio.file.AccessDeniedException("/a/b")));
+        assertEquals("/a -> /b: Is a directory",
+                RetargetCommand.describe(new java.nio.file.FileSystemException("/a", "/b", "Is a directory")));
+        assertEquals("disk full", RetargetCommand.describe(new IOException("disk full")));
+    }
+}

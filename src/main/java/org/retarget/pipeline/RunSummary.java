@@ -17,7 +17,9 @@ package org.retarget.pipeline;
  * @param maxEvaluations on one frame (summed over stages)
  * @param residual pooled relative residual sqrt(Σ_t Σ π (d − δ)² / Σ_t Σ π δ²) of the output
  * @param transferResidual the same for angle transfer
- * @param maxBoneLengthError largest |‖x_v − x_p(v)‖ − ‖χ̂(v)‖| over frames and bones, file units
+ * @param maxBoneLengthError largest |‖x_v − x_p(v)‖ − ‖χ̂(v)‖| over frames and bones, file units,
+ *     where χ̂(v) is the target's bone as the frame realises it (its OFFSET, or the position channels
+ *     that replace it, as in the angle-transfer motion)
  * @param sourceAcceleration mean over frames and vertices (joints and End Sites) of
  *     ‖x^{t+1} − 2x^t + x^{t−1}‖ in the source, file units per frame²
  * @param accelerationRatio mean vertex acceleration of the output over the source's

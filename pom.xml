@@ -137,7 +137,7 @@
             <jqwik.database>${project.build.directory}/jqwik-database</jqwik.database>
             <jqwik.reporting.onlyfailures>true</jqwik.reporting.onlyfailures>
           </systemPropertyVariables>
-          <argLine>-Xmx2g</argLine>
+          <argLine>-Xmx2g -Djava.util.logging.config.file=${project.basedir}/src/test/resources/logging.properties</argLine>
           <trimStackTrace>true</trimStackTrace>
         </configuration>
       </plugin>

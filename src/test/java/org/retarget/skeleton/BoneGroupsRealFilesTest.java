@@ -72,8 +72,7 @@ class BoneGroupsRealFilesTest {
                 }
             }
         }
-        System.out.print(report);
-        assertTrue(failures.isEmpty(), String.join("\n", failures));
+        assertTrue(failures.isEmpty(), String.join("\n", failures) + "\n\nbone groups per file:\n" + report);
     }
 
     @Test

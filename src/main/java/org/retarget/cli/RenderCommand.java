@@ -1,6 +1,5 @@
 package org.retarget.cli;
 
-import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -8,7 +7,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import javax.imageio.ImageIO;
 import org.retarget.analysis.ContactOptions;
 import org.retarget.analysis.ContactSpan;
 import org.retarget.analysis.Contacts;
@@ -16,7 +14,6 @@ import org.retarget.analysis.plot.AnimatedGif;
 import org.retarget.analysis.plot.Camera;
 import org.retarget.analysis.plot.StickFigureRenderer;
 import org.retarget.bvh.BvhFile;
-import org.retarget.files.AtomicFile;
 import org.retarget.skeleton.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -181,7 +178,7 @@ public final class RenderCommand implements Callable<Integer> {
         if (single >= 0) {
             StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts, options,
                     single, single);
-            writePng(output, renderer.render(single));
+            renderer.writePng(single, output);
             report(err, "wrote %s (frame %d, %d x %d)", output, single, renderer.width(), renderer.height());
         }
         if (keyFrames) {
@@ -198,7 +195,7 @@ public final class RenderCommand implements Callable<Integer> {
                         options, t, t);
                 Path out = keyFramePath(output, t);
                 RetargetCommand.Outputs.refuseInput("--key-frames", out, inputs);
-                writePng(out, renderer.render(t));
+                renderer.writePng(t, out);
                 report(err, "wrote %s (key frame %d, %.3f s)", out, t, t * frameTime);
             }
         }
@@ -208,17 +205,7 @@ public final class RenderCommand implements Callable<Integer> {
             int delay = AnimatedGif.delayForFps(sourceFps / step);
             StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts, options,
                     gifFrom, gifTo);
-            int count = 0;
-            try (var out = new java.io.ByteArrayOutputStream()) {
-                try (AnimatedGif animation = AnimatedGif.start(out, delay)) {
-                    for (int t = gifFrom; t <= gifTo; t += step) {
-                        animation.add(renderer.render(t));
-                        count++;
-                    }
-                }
-                byte[] bytes = out.toByteArray();
-                AtomicFile.writeBytes(gif, o -> o.write(bytes));
-            }
+            int count = renderer.writeGif(gif, gifFrom, gifTo, step, delay);
             report(err, "wrote %s (%d frames, every %d of the motion's, %d/100 s each)", gif, count, step, delay);
         }
         return ExitCode.OK.code();
@@ -229,14 +216,6 @@ public final class RenderCommand implements Callable<Integer> {
             err.println("retarget: " + String.format(Locale.ROOT, format, args));
             err.flush();
         }
-    }
-
-    private static void writePng(Path path, BufferedImage image) throws IOException {
-        AtomicFile.writeBytes(path, out -> {
-            if (!ImageIO.write(image, "png", out)) {
-                throw new IOException("no PNG writer in this Java runtime");
-            }
-        });
     }
 
     /** {@code dir/name.png} → {@code dir/name_f0132.png}. */

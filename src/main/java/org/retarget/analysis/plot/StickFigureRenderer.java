@@ -10,6 +10,8 @@ import java.awt.Stroke;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -18,6 +20,7 @@ import org.retarget.analysis.ContactOptions;
 import org.retarget.analysis.ContactPart;
 import org.retarget.analysis.ContactSpan;
 import org.retarget.analysis.Contacts;
+import org.retarget.files.AtomicFile;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -219,6 +222,32 @@ public final class StickFigureRenderer {
             g.dispose();
         }
         return image;
+    }
+
+    /** Writes {@link #render(int) frame} as a PNG file, through a temporary file ({@link AtomicFile}). */
+    public void writePng(int frame, Path file) throws IOException {
+        BufferedImage image = render(frame);
+        AtomicFile.writeBytes(file, out -> PngEncoder.write(image, out));
+    }
+
+    /**
+     * Writes frames {@code from}, {@code from + step}, … up to {@code to} as a GIF that loops forever,
+     * {@code delayCentiseconds} per picture, through a temporary file; returns the number of pictures.
+     */
+    public int writeGif(Path file, int from, int to, int step, int delayCentiseconds) throws IOException {
+        if (step < 1) {
+            throw new IllegalArgumentException("step must be >= 1, was " + step);
+        }
+        int[] count = {0};
+        AtomicFile.writeBytes(file, out -> {
+            try (AnimatedGif animation = AnimatedGif.start(out, delayCentiseconds)) {
+                for (int t = from; t <= to; t += step) {
+                    animation.add(render(t));
+                    count[0]++;
+                }
+            }
+        });
+        return count[0];
     }
 
     /**

@@ -112,6 +112,7 @@
               <rules>
                 <requirePluginVersions/>
                 <requireJavaVersion><version>[17,)</version></requireJavaVersion>
+                <requireMavenVersion><version>[3.8,)</version></requireMavenVersion>
               </rules>
             </configuration>
           </execution>

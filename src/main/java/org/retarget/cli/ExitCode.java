@@ -4,9 +4,9 @@ package org.retarget.cli;
 public enum ExitCode {
     OK(0, "success"),
     FAILED(1, "internal error (a bug: please report it with --verbose output)"),
-    USAGE(2, "bad command line: unknown option, bad value, missing argument"),
+    USAGE(2, "bad command line: unknown option, joint or group, bad value, missing argument, output = input"),
     BAD_INPUT(3, "an input file is not valid BVH (the message names file and line)"),
-    IO_ERROR(4, "a file could not be read or written"),
+    IO_ERROR(4, "a file could not be read or written (missing file, permissions, disk)"),
     SOME_FAILED(5, "batch: some files failed, the others were written");
 
     private final int code;

@@ -23,6 +23,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
 import org.retarget.files.AtomicFile;
+import org.retarget.files.CsvFields;
 import org.retarget.represent.AncestorRule;
 
 /**
@@ -130,10 +131,10 @@ public final class AngleDatabase {
                     + num(options.binDegrees() * coarse) + "deg,histogram\n");
             for (JointStatistics j : joints.values()) {
                 AngleHistogram h = j.histogram();
-                out.write(String.format(Locale.ROOT, "%s,%s,%d,%d,%d,%d,%.6f,%s,%s,%s,%s%n", csv(j.name()),
-                        csv(j.angleVertex()), j.files(), j.samples(), h.nonEmpty(), h.binCount(), h.coverage(),
+                out.write(String.format(Locale.ROOT, "%s,%s,%d,%d,%d,%d,%.6f,%s,%s,%s,%s%n", CsvFields.quote(j.name()),
+                        CsvFields.quote(j.angleVertex()), j.files(), j.samples(), h.nonEmpty(), h.binCount(), h.coverage(),
                         fmt(j.meanTotalVariation(1)), fmt(j.maxTotalVariation(1)), fmt(j.meanTotalVariation(coarse)),
-                        csv("histograms/" + stems.get(j.name()) + ".csv")));
+                        CsvFields.quote("histograms/" + stems.get(j.name()) + ".csv")));
             }
         });
         ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
@@ -247,12 +248,5 @@ public final class AngleDatabase {
 
     private static String fmt(double v) {
         return Double.isNaN(v) ? "" : String.format(Locale.ROOT, "%.6f", v);
-    }
-
-    private static String csv(String field) {
-        if (field.indexOf(',') < 0 && field.indexOf('"') < 0 && field.indexOf('\n') < 0) {
-            return field;
-        }
-        return '"' + field.replace("\"", "\"\"") + '"';
     }
 }

@@ -10,6 +10,7 @@ import org.retarget.analysis.AngleDatabase;
 import org.retarget.analysis.Naturalness;
 import org.retarget.bvh.BvhFile;
 import org.retarget.files.AtomicFile;
+import org.retarget.files.CsvFields;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -99,11 +100,11 @@ public final class CheckCommand implements Callable<Integer> {
                 w.write("joint,frames,never,rare,never_share,rare_share,unnatural_share,rare_threshold\n");
                 for (Naturalness.Joint j : report.joints()) {
                     if (j.inDatabase()) {
-                        w.write(String.format(Locale.ROOT, "%s,%d,%d,%d,%.6f,%.6f,%.6f,%d%n", csvField(j.joint()),
+                        w.write(String.format(Locale.ROOT, "%s,%d,%d,%d,%.6f,%.6f,%.6f,%d%n", CsvFields.quote(j.joint()),
                                 j.frames(), j.never(), j.rare(), j.neverShare(), j.rareShare(), j.unnaturalShare(),
                                 j.threshold()));
                     } else {
-                        w.write(csvField(j.joint()) + ",0,,,,,,\n");
+                        w.write(CsvFields.quote(j.joint()) + ",0,,,,,,\n");
                     }
                 }
             });
@@ -113,9 +114,5 @@ public final class CheckCommand implements Callable<Integer> {
 
     private static String number(double v) {
         return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
-    }
-
-    private static String csvField(String s) {
-        return s.indexOf(',') < 0 && s.indexOf('"') < 0 ? s : '"' + s.replace("\"", "\"\"") + '"';
     }
 }

@@ -21,6 +21,7 @@ import java.util.concurrent.Future;
 import java.util.function.Consumer;
 import java.util.stream.Stream;
 import org.retarget.files.AtomicFile;
+import org.retarget.files.CsvFields;
 
 /**
  * Retargets a library of files: plans the jobs (inputs searched recursively, outputs mirroring them
@@ -266,20 +267,13 @@ public final class BatchRunner {
     private static void writeCsv(Summary s, Writer out) throws IOException {
         out.write("file,output,status,frames,seconds,residual,transfer_residual,message\n");
         for (FileResult r : s.files()) {
-            out.write(String.join(",", csv(r.file().toString()), csv(r.output().toString()), r.status().toString(),
+            out.write(String.join(",", CsvFields.quote(r.file().toString()), CsvFields.quote(r.output().toString()), r.status().toString(),
                     Integer.toString(r.frames()), String.format(Locale.ROOT, "%.4f", r.seconds()),
                     r.residual().isPresent() ? Double.toString(r.residual().getAsDouble()) : "",
                     r.transferResidual().isPresent() ? Double.toString(r.transferResidual().getAsDouble()) : "",
-                    csv(r.message())));
+                    CsvFields.quote(r.message())));
             out.write('\n');
         }
-    }
-
-    private static String csv(String field) {
-        if (field.indexOf(',') < 0 && field.indexOf('"') < 0 && field.indexOf('\n') < 0) {
-            return field;
-        }
-        return '"' + field.replace("\"", "\"\"") + '"';
     }
 
     /** Jackson closes the writer it is given; {@link AtomicFile} must close it itself. */

@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 import java.math.BigDecimal;
 import java.math.RoundingMode;
+import org.retarget.files.CsvFields;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Skeleton;
 
@@ -245,7 +246,7 @@ public final class RepresentationCsv {
 
     private static void start(StringBuilder line, int frame, String name, String kind) {
         line.setLength(0);
-        line.append(frame).append(',').append(quote(name)).append(',').append(kind);
+        line.append(frame).append(',').append(CsvFields.quote(name)).append(',').append(kind);
     }
 
     private static void finish(StringBuilder line, int written, Writer out) throws IOException {
@@ -254,14 +255,6 @@ public final class RepresentationCsv {
         }
         line.append('\n');
         out.append(line);
-    }
-
-    /** A CSV field: quoted when it holds a comma, quote or line break (RFC 4180). */
-    static String quote(String field) {
-        if (field.indexOf(',') < 0 && field.indexOf('"') < 0 && field.indexOf('\n') < 0 && field.indexOf('\r') < 0) {
-            return field;
-        }
-        return '"' + field.replace("\"", "\"\"") + '"';
     }
 
     private String number(double value) {

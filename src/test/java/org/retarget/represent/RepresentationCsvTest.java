@@ -54,7 +54,7 @@ class RepresentationCsvTest {
     @Test
     void quotedNamesSplitRight() {
         assertEquals(List.of("0", "a,\"b", "euler", "1", "", ""), RepresentationCsv.fields("0,\"a,\"\"b\",euler,1,,"));
-        assertEquals("\"a,b\"", RepresentationCsv.quote("a,b"));
-        assertEquals("Hips", RepresentationCsv.quote("Hips"));
+        String name = "a,\"b";
+        assertEquals(List.of("0", name), RepresentationCsv.fields("0," + org.retarget.files.CsvFields.quote(name)));
     }
 }

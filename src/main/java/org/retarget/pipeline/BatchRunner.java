@@ -67,7 +67,7 @@ public final class BatchRunner {
      * @param file    the input path
      * @param output  the output path
      * @param message why it failed or was skipped; empty when written
-     * @param frames  frames written (0 unless {@link Status#OK})
+     * @param frames  frames written (0 unless {@link Status#OK}; the summary files leave it empty then)
      * @param seconds wall time of this file
      */
     public record FileResult(Path file, Path output, Status status, int frames, double seconds,
@@ -226,9 +226,9 @@ public final class BatchRunner {
                     number(r.residual()), number(r.transferResidual()), r.status(), r.message()).stripTrailing())
                     .append('\n');
         }
-        b.append(String.format(Locale.ROOT, "%d files: %d written, %d skipped, %d failed; %.2f s on %d threads%n",
-                s.files().size(), s.count(Status.OK), s.count(Status.SKIPPED), s.count(Status.FAILED), s.seconds(),
-                s.threads()));
+        b.append(String.format(Locale.ROOT, "%d file%s: %d written, %d skipped, %d failed; %.2f s on %d thread%s%n",
+                s.files().size(), s.files().size() == 1 ? "" : "s", s.count(Status.OK), s.count(Status.SKIPPED),
+                s.count(Status.FAILED), s.seconds(), s.threads(), s.threads() == 1 ? "" : "s"));
         return b.toString();
     }
 
@@ -253,7 +253,7 @@ public final class BatchRunner {
             row.put("file", r.file().toString());
             row.put("output", r.output().toString());
             row.put("status", r.status().toString());
-            row.put("frames", r.frames());
+            row.put("frames", r.status() == Status.OK ? r.frames() : null);
             row.put("seconds", r.seconds());
             row.put("residual", r.residual().isPresent() ? r.residual().getAsDouble() : null);
             row.put("transferResidual", r.transferResidual().isPresent() ? r.transferResidual().getAsDouble() : null);
@@ -268,7 +268,7 @@ public final class BatchRunner {
         out.write("file,output,status,frames,seconds,residual,transfer_residual,message\n");
         for (FileResult r : s.files()) {
             out.write(String.join(",", CsvFields.quote(r.file().toString()), CsvFields.quote(r.output().toString()), r.status().toString(),
-                    Integer.toString(r.frames()), String.format(Locale.ROOT, "%.4f", r.seconds()),
+                    r.status() == Status.OK ? Integer.toString(r.frames()) : "", String.format(Locale.ROOT, "%.4f", r.seconds()),
                     r.residual().isPresent() ? Double.toString(r.residual().getAsDouble()) : "",
                     r.transferResidual().isPresent() ? Double.toString(r.transferResidual().getAsDouble()) : "",
                     CsvFields.quote(r.message())));

@@ -141,10 +141,12 @@ class BatchRunnerTest {
         List<String> csv = Files.readAllLines(dir.resolve("out/summary.csv"));
         assertEquals(7, csv.size());
         assertEquals("file,output,status,frames,seconds,residual,transfer_residual,message", csv.get(0));
-        assertTrue(csv.stream().anyMatch(l -> l.contains(",failed,0,") && l.endsWith(",,,clip3 is broken")), csv.toString());
+        assertTrue(csv.stream().anyMatch(l -> l.contains(",failed,,") && l.endsWith(",,,clip3 is broken")), csv.toString());
+        assertEquals(5, csv.stream().filter(l -> l.contains(",ok,7,")).count(), csv.toString());
         String json = Files.readString(dir.resolve("out/summary.json"));
         assertTrue(json.contains("\"failed\" : 1"), json);
         assertTrue(json.contains("\"message\" : \"clip3 is broken\""), json);
+        assertTrue(json.contains("\"status\" : \"failed\",\n    \"frames\" : null,"), json);
         assertTrue(BatchRunner.table(s).contains("6 files: 5 written, 0 skipped, 1 failed"), BatchRunner.table(s));
     }
 
@@ -165,5 +167,8 @@ class BatchRunnerTest {
         assertEquals(1, s.count(BatchRunner.Status.SKIPPED));
         assertEquals(BatchRunner.Status.SKIPPED, s.files().get(1).status());
         assertEquals("earlier run", Files.readString(done));
+        BatchRunner.Summary one = new BatchRunner.Summary(s.files().subList(1, 2), 0.25, 1);
+        assertTrue(BatchRunner.table(one).endsWith("1 file: 0 written, 1 skipped, 0 failed; 0.25 s on 1 thread\n"),
+                BatchRunner.table(one));
     }
 }

@@ -1,8 +1,9 @@
 """Compares what third-party loaders made of our BVH files with our own reader and FK.
 
-usage: python3 compare.py WORKDIR LABELS.tsv [--markdown OUT.md]
+usage: python3 compare.py WORKDIR LABELS.tsv [--markdown OUT.md]; exit code 1 on a regression
 WORKDIR holds ref/<file>.ours.json (ReferencePositions) and out/<file>.<loader>.json (the loader
-scripts); LABELS.tsv has one line per file: file name, then a label.
+scripts); LABELS.tsv has one line per file: file name, path, label, role (tab-separated; role
+"output", "output:<control file name>" or "control").
 
 Per file and loader: loaded (yes/no and the loader's error), joint names (the joints' names in file
 order equal ours; Blender joins spaces with '_', so that is undone first), hierarchy (every joint's
@@ -12,6 +13,11 @@ world position of a vertex and ours over the sample frames, in % of the skeleton
 highest minus lowest rest point). For three.js, also against our FK under its own reading of
 position channels (added to OFFSET): "add-FK"; and three.js after the workaround (the OFFSET
 subtracted from the position track of each bone with position channels), against ours: "fixed-up".
+
+Verdict: a *regression* is a loader doing worse on one of our outputs than on the original input
+it came from (its control): not loading it, a names/hierarchy/frames/frame-time/messages flag the
+control has not, or a position difference above both 0.01 % of the height and 10 times the
+control's. An output without a control must load, carry no flag and stay within 0.01 %.
 """
 import json
 import math
@@ -93,6 +99,35 @@ COLUMNS = {"three": "three.js", "blender": "Blender", "bvh": "bvh", "bvhio": "bv
            "pybvh": "pybvh", "bvhtoolbox": "bvhtoolbox"}
 
 
+def cell_flags(row):
+    """The checks other than positions that failed, as a set of words."""
+    if not row["loaded"]:
+        return set()
+    flags = {k for k in ("names", "hierarchy", "frames") if not row[k]}
+    if row["frameTimeRel"] is None or row["frameTimeRel"] > 1e-5:
+        flags.add("frame time")
+    if row["messages"]:
+        flags.add("messages")
+    return flags
+
+
+def regression(row, base):
+    """Why a loader does worse on an output than on its control (None if it does not)."""
+    limit = 0.01
+    if base is not None and not base["loaded"]:
+        return None  # the loader cannot read the original either: nothing to compare with
+    if not row["loaded"]:
+        return "not loaded: " + row["error"]
+    new_flags = row["flags"] - (base["flags"] if base is not None else set())
+    if new_flags:
+        return ", ".join(sorted(new_flags)) + " differ"
+    if base is not None:
+        limit = max(limit, 10 * base["maxDiff"])
+    if row["maxDiff"] > limit:
+        return "positions off by %s %% of the height (limit %s)" % (fmt_pct(row["maxDiff"]), fmt_pct(limit))
+    return None
+
+
 def cell(row, ref, loader, note):
     """One cell of the file x loader table: loaded, max difference, flags of any other mismatch."""
     if not row["loaded"]:
@@ -135,8 +170,8 @@ def main():
     with open(labels_path) as f:
         for line in f:
             if line.strip():
-                name, path, label = line.rstrip("\n").split("\t", 2)
-                labels.append((name, path, label))
+                name, path, label, role = line.rstrip("\n").split("\t", 3)
+                labels.append((name, path, label, role))
     notes = []
 
     def note(text):
@@ -145,10 +180,11 @@ def main():
         return notes.index(text) + 1
 
     loaders = [l for l in LOADERS if any(
-        os.path.exists(os.path.join(work, "out", "%s.%s.json" % (n, l))) for n, _, _ in labels)]
+        os.path.exists(os.path.join(work, "out", "%s.%s.json" % (n, l))) for n, _, _, _ in labels)]
     versions, fks = {}, {}
     matrix, details = [], []
-    for name, bvh_path, label in labels:
+    results = {}
+    for name, bvh_path, label, _ in labels:
         ref = load(os.path.join(work, "ref", name + ".ours.json"))
         cells = [label]
         for loader in loaders:
@@ -158,6 +194,8 @@ def main():
                 continue
             row = compare(ref, load(path), loader, bvh_path)
             versions[loader] = row["loader"]
+            row["flags"] = cell_flags(row)
+            results[(name, loader)] = row
             cells.append(cell(row, ref, loader, note))
             if row["loaded"]:
                 fks[row["loader"]] = row["fk"]
@@ -176,11 +214,26 @@ def main():
     detail_header = ["file", "loader", "names", "hierarchy", "frames", "frame time (rel)", "vertices", "max diff %"]
     with open(os.path.join(work, "details.txt"), "w") as f:
         f.write(table(detail_header, details))
+    regressions = []
+    for name, _, label, role in labels:
+        if not role.startswith("output"):
+            continue
+        control = role.split(":", 1)[1] if ":" in role else None
+        for loader in loaders:
+            row = results.get((name, loader))
+            base = results.get((control, loader)) if control else None
+            if row is None:
+                continue
+            why = regression(row, base)
+            if why:
+                regressions.append("%s, %s: %s" % (label, row["loader"], why))
+    print("verdict: %d regression(s)%s" % (len(regressions), "".join("\n  " + r for r in regressions)))
     if md_path:
         with open(md_path, "w") as f:
             f.write(markdown(header, matrix) + "\n")
             f.write("".join("[%d] %s  \n" % (i + 1, n.replace("|", "/")) for i, n in enumerate(notes)))
             f.write("\n" + fk_line + "\n")
+    sys.exit(1 if regressions else 0)
 
 
 if __name__ == "__main__":

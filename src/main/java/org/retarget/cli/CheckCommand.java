@@ -32,19 +32,19 @@ public final class CheckCommand implements Callable<Integer> {
     Path input;
 
     @Option(names = "--against", paramLabel = "OUTDIR", required = true,
-            description = "A folder written by 'retarget stats'.")
+            description = "A folder written by 'retarget stats'. e.g. --against out/db-cmu")
     Path against;
 
     @Option(names = "--rare-mass", paramLabel = "Q", defaultValue = "0.01",
             description = "A visited bin is rare when it is among the least-visited bins that together hold at most "
-                + "Q of the joint's database samples (default: ${DEFAULT-VALUE}; 0: only never-visited bins count).")
+                + "Q of the joint's database samples (default: ${DEFAULT-VALUE}; 0: only never-visited bins count). e.g. --rare-mass 0.05")
     double rareMass;
 
     @Option(names = "--coarsen", paramLabel = "K", defaultValue = "1",
-            description = "Compare on bins K times the database's (K must divide 180/bin; default: ${DEFAULT-VALUE}).")
+            description = "Compare on bins K times the database's (K must divide 180/bin; default: ${DEFAULT-VALUE}). e.g. --coarsen 5")
     int coarsen;
 
-    @Option(names = "--csv", paramLabel = "FILE", description = "Also write the table as CSV.")
+    @Option(names = "--csv", paramLabel = "FILE", description = "Also write the table as CSV. e.g. --csv out/walk_check.csv")
     Path csv;
 
     @Option(names = "--verbose", description = "Print stack traces of errors.")

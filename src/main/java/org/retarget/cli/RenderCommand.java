@@ -56,14 +56,14 @@ public final class RenderCommand implements Callable<Integer> {
     String view;
 
     @Option(names = "--up", paramLabel = "AXIS", defaultValue = "y",
-            description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}.")
+            description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}. e.g. --up z")
     String up;
 
     @Option(names = "--labels", paramLabel = "LABEL", split = ",", splitSynopsisLabel = ",",
             description = "Panel labels, one per input (default: the file names). e.g. --labels original,transfer,retargeted")
     List<String> labels;
 
-    @Option(names = "--gif", paramLabel = "OUT.gif", description = "Also (or only) write an animated preview, looping forever.")
+    @Option(names = "--gif", paramLabel = "OUT.gif", description = "Also (or only) write an animated preview, looping forever. e.g. --gif out/walk.gif")
     Path gif;
 
     @Option(names = "--from", paramLabel = "A", defaultValue = "0",
@@ -71,11 +71,11 @@ public final class RenderCommand implements Callable<Integer> {
     String from;
 
     @Option(names = "--to", paramLabel = "B",
-            description = "Last frame of the GIF, as --from (default: the last frame).")
+            description = "Last frame of the GIF, as --from (default: the last frame). e.g. --to 4s")
     String to;
 
     @Option(names = "--fps", paramLabel = "F", defaultValue = "25",
-            description = "Frames per second of the GIF (frames are sampled from the motion). Default: ${DEFAULT-VALUE}.")
+            description = "Frames per second of the GIF (frames are sampled from the motion). Default: ${DEFAULT-VALUE}. e.g. --fps 12")
     double fps;
 
     @Option(names = "--key-frames",
@@ -83,11 +83,11 @@ public final class RenderCommand implements Callable<Integer> {
     boolean keyFrames;
 
     @Option(names = "--size", paramLabel = "WxH", defaultValue = "380x520",
-            description = "Size of one panel in pixels. Default: ${DEFAULT-VALUE}.")
+            description = "Size of one panel in pixels. Default: ${DEFAULT-VALUE}. e.g. --size 300x430")
     String size;
 
     @Option(names = "--contact-threshold", paramLabel = "F", defaultValue = "0.05",
-            description = "Contact when closer than F x the skeleton's height. Default: ${DEFAULT-VALUE}.")
+            description = "Contact when closer than F x the skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
     double contactThreshold;
 
     @Option(names = "--verbose", description = "Print stack traces of errors.")

@@ -38,12 +38,13 @@ public final class RepresentCommand implements Callable<Integer> {
     Path input;
 
     @Option(names = {"-o", "--output"}, paramLabel = "OUT.csv", required = true,
-            description = "Where to write the CSV (written to a temporary file, then moved).")
+            description = "Where to write the CSV (written to a temporary file, then moved). e.g. -o out/walk_rho.csv")
     Path output;
 
     @Option(names = "--ancestors", paramLabel = "RULE", defaultValue = "skip-zero-length",
             description = {"skip-zero-length: ancestors walk past zero-length bones (default);",
-                "literal: the tree parents, coincident or not (angles may be undefined: written as 0)."})
+                "literal: the tree parents, coincident or not (angles may be undefined: written as 0).",
+                "e.g. --ancestors literal"})
     String ancestors;
 
     @Option(names = "--no-end-sites", description = "Leave the End Site rows out.")

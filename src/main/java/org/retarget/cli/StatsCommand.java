@@ -47,35 +47,35 @@ public final class StatsCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "IN", description = "BVH files and folders.")
     List<Path> inputs;
 
-    @Option(names = {"-o", "--output"}, paramLabel = "OUTDIR", required = true, description = "Output folder (created).")
+    @Option(names = {"-o", "--output"}, paramLabel = "OUTDIR", required = true, description = "Output folder (created). e.g. -o out/stats")
     Path output;
 
     @Option(names = "--sample", paramLabel = "P", defaultValue = "0.01",
-            description = "Probability with which each frame is drawn (default: ${DEFAULT-VALUE}, the paper's 1%%).")
+            description = "Probability with which each frame is drawn (default: ${DEFAULT-VALUE}, the paper's 1%%). e.g. --sample 0.2")
     double sample;
 
     @Option(names = "--repeat", paramLabel = "K", defaultValue = "5",
-            description = "Independent samples; the first is the database, all measure stability (default: ${DEFAULT-VALUE}).")
+            description = "Independent samples; the first is the database, all measure stability (default: ${DEFAULT-VALUE}). e.g. --repeat 3")
     int repeat;
 
-    @Option(names = "--seed", paramLabel = "S", defaultValue = "1", description = "Random seed (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", paramLabel = "S", defaultValue = "1", description = "Random seed (default: ${DEFAULT-VALUE}). e.g. --seed 7")
     long seed;
 
     @Option(names = "--bin", paramLabel = "DEGREES", defaultValue = "2",
-            description = "Bin size in degrees, dividing 180 (default: ${DEFAULT-VALUE}).")
+            description = "Bin size in degrees, dividing 180 (default: ${DEFAULT-VALUE}). e.g. --bin 5")
     double bin;
 
     @Option(names = "--ancestors", paramLabel = "RULE", defaultValue = "skip-zero-length",
-            description = "skip-zero-length (default) or literal; see 'retarget represent --help'.")
+            description = "skip-zero-length (default) or literal; see 'retarget represent --help'. e.g. --ancestors literal")
     String ancestors;
 
     @Option(names = "--group", paramLabel = "HOW", defaultValue = "name",
             description = "name: pool joints by exact name (default); normalised: by side and normalised name, "
-                + "so mixamorig:LeftHand, lHand, CC_Base_L_Hand and LeftHand pool as 'left hand'.")
+                + "so mixamorig:LeftHand, lHand, CC_Base_L_Hand and LeftHand pool as 'left hand'. e.g. --group normalised")
     String group;
 
     @Option(names = "--min-samples", paramLabel = "N", defaultValue = "1",
-            description = "Draw a heat map only for joints with at least N samples (default: ${DEFAULT-VALUE}).")
+            description = "Draw a heat map only for joints with at least N samples (default: ${DEFAULT-VALUE}). e.g. --min-samples 100")
     long minSamples;
 
     @Option(names = "--no-png", description = "Write the CSV files only.")

@@ -11,10 +11,14 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
 
 /**
  * What every command owes its user: help that lists the exit codes and formats cleanly, no command
@@ -50,6 +54,28 @@ class CommandSafetyTest {
             System.setErr(systemErr);
         }
         assertEquals("", captured.toString(StandardCharsets.UTF_8));
+    }
+
+    @Test
+    void everyOptionTakingAValueShowsAnExample() {
+        Set<String> dgpOwn = new HashSet<>();
+        for (CommandLine.Model.OptionSpec o : CommandLine.Model.CommandSpec.forAnnotatedObject(new DgpOptions())
+                .options()) {
+            dgpOwn.add(o.longestName());
+        }
+        List<String> missing = new ArrayList<>();
+        CommandLine top = RetargetCommand.commandLine();
+        List<CommandLine> all = new ArrayList<>(List.of(top));
+        all.addAll(top.getSubcommands().values());
+        for (CommandLine c : all) {
+            for (CommandLine.Model.OptionSpec o : c.getCommandSpec().options()) {
+                boolean dgp = c == top && dgpOwn.contains(o.longestName());
+                if (o.arity().max() > 0 && !dgp && !String.join(" ", o.description()).contains("e.g.")) {
+                    missing.add(c.getCommandName() + " " + o.longestName());
+                }
+            }
+        }
+        assertEquals(List.of(), missing);
     }
 
     @Test

@@ -204,7 +204,7 @@ public final class RetargetCommand implements Callable<Integer> {
             try {
                 m = m.scaled(List.of(s));
             } catch (MorphologyException e) {
-                throw new UserError(ExitCode.USAGE, "--scale " + s.name() + ": " + e.getMessage(), e);
+                throw new UserError(ExitCode.USAGE, "--scale " + s + ": " + e.getMessage(), e);
             }
         }
         return m;

@@ -135,6 +135,12 @@ public final class Morphology {
         if (name.startsWith(GROUP_PREFIX) && BoneGroups.GROUP_NAMES.contains(name.substring(GROUP_PREFIX.length()))) {
             return groupBones(name.substring(GROUP_PREFIX.length()));
         }
+        if (name.startsWith(JOINT_PREFIX)) {
+            throw unknown("no joint named \"" + name.substring(JOINT_PREFIX.length()) + "\"");
+        }
+        if (name.startsWith(GROUP_PREFIX)) {
+            throw unknown("no bone group named \"" + name.substring(GROUP_PREFIX.length()) + "\"");
+        }
         boolean isJoint = isJoint(name);
         boolean isGroup = BoneGroups.GROUP_NAMES.contains(name);
         if (isJoint && isGroup) {
@@ -160,13 +166,13 @@ public final class Morphology {
                 }
             }
             if (bones.isEmpty()) {
-                throw unknown(name, "no joint matches the pattern");
+                throw unknown("no joint matches the pattern \"" + name + "\"");
             }
             List<Integer> sorted = new ArrayList<>(bones);
             sorted.sort(null);
             return sorted;
         }
-        throw unknown(name, "no joint or bone group of that name");
+        throw unknown("no joint or bone group named \"" + name + "\"");
     }
 
     private boolean isJoint(String name) {
@@ -193,8 +199,8 @@ public final class Morphology {
         return bones;
     }
 
-    private MorphologyException unknown(String name, String why) {
-        return new MorphologyException("\"" + name + "\": " + why + "; joints are "
+    private MorphologyException unknown(String why) {
+        return new MorphologyException(why + "; joints are "
                 + String.join(", ", source.jointNames()) + "; bone groups are "
                 + String.join(", ", BoneGroups.GROUP_NAMES) + " (resolving here: "
                 + String.join(", ", BoneGroups.of(source).resolvedNames()) + ")");

@@ -19,7 +19,7 @@ public record MorphologySpec(String name, double factor) {
             throw new MorphologyException("a scale needs a name before '=', e.g. shoulders=0.7");
         }
         if (!(factor > 0) || Double.isInfinite(factor)) {
-            throw new MorphologyException("the factor of " + name + " must be a number > 0, was " + factor);
+            throw new MorphologyException("the factor of " + name + " must be a finite number > 0, was " + factor);
         }
     }
 
@@ -38,11 +38,11 @@ public record MorphologySpec(String name, double factor) {
         try {
             factor = Double.parseDouble(number);
         } catch (NumberFormatException e) {
-            throw new MorphologyException("the factor in \"" + text + "\" must be a number > 0, was \""
+            throw new MorphologyException("the factor in \"" + text + "\" must be a finite number > 0, was \""
                     + number + "\"");
         }
         if (!(factor > 0) || Double.isInfinite(factor)) {
-            throw new MorphologyException("the factor in \"" + text + "\" must be a number > 0, was \""
+            throw new MorphologyException("the factor in \"" + text + "\" must be a finite number > 0, was \""
                     + number + "\"");
         }
         return new MorphologySpec(name, factor);

@@ -60,7 +60,7 @@ class RetargetCommandTest {
         CommandRun run = CommandRun.of(small().toString(), "--scale", "Shoulder=0.7", "-o",
                 dir.resolve("out.bvh").toString());
         assertEquals(2, run.exitCode());
-        assertEquals("retarget: --scale Shoulder: \"Shoulder\": no joint or bone group of that name; joints are"
+        assertEquals("retarget: --scale Shoulder=0.7: no joint or bone group named \"Shoulder\"; joints are"
                 + " Hips, Chest, LeftShoulder, LeftArm, Head, LeftUpLeg; bone groups are shoulders, upper-arms,"
                 + " forearms, hands, arms, thighs, shins, feet, legs, spine, neck, head, all (resolving here: head,"
                 + " all)\n", run.err());
@@ -72,7 +72,7 @@ class RetargetCommandTest {
         CommandRun run = CommandRun.of(small().toString(), "--scale", "LeftShoulder=-2", "-o",
                 dir.resolve("out.bvh").toString());
         assertEquals(2, run.exitCode());
-        assertEquals("retarget: --scale: the factor in \"LeftShoulder=-2\" must be a number > 0, was \"-2\"\n",
+        assertEquals("retarget: --scale: the factor in \"LeftShoulder=-2\" must be a finite number > 0, was \"-2\"\n",
                 run.err());
         CommandRun noEquals = CommandRun.of(small().toString(), "--scale", "LeftShoulder", "-o",
                 dir.resolve("out.bvh").toString());

@@ -48,10 +48,12 @@ class MorphologyTest {
     void parseReadsNameAndFactor() {
         assertEquals(new MorphologySpec("mixamorig:LeftArm", 0.7), MorphologySpec.parse("mixamorig:LeftArm=0.7"));
         assertEquals(new MorphologySpec("Left*", 1.1), MorphologySpec.parse(" Left* = 1.1 "));
-        assertEquals("the factor in \"a=0\" must be a number > 0, was \"0\"",
+        assertEquals("the factor in \"a=0\" must be a finite number > 0, was \"0\"",
                 assertThrows(MorphologyException.class, () -> MorphologySpec.parse("a=0")).getMessage());
-        assertEquals("the factor in \"a=NaN\" must be a number > 0, was \"NaN\"",
+        assertEquals("the factor in \"a=NaN\" must be a finite number > 0, was \"NaN\"",
                 assertThrows(MorphologyException.class, () -> MorphologySpec.parse("a=NaN")).getMessage());
+        assertEquals("the factor in \"a=Infinity\" must be a finite number > 0, was \"Infinity\"",
+                assertThrows(MorphologyException.class, () -> MorphologySpec.parse("a=Infinity")).getMessage());
         assertEquals("a scale needs a name before '=', e.g. shoulders=0.7",
                 assertThrows(MorphologyException.class, () -> MorphologySpec.parse("=2")).getMessage());
     }
@@ -98,13 +100,20 @@ class MorphologyTest {
     void unknownNamesListJointsAndGroups() {
         MorphologyException e = assertThrows(MorphologyException.class,
                 () -> Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("Collar=2"))));
-        assertTrue(e.getMessage().startsWith("\"Collar\": no joint or bone group of that name; joints are Hips, Spine,"
+        assertTrue(e.getMessage().startsWith("no joint or bone group named \"Collar\"; joints are Hips, Spine,"
                 + " LeftShoulder,"), e.getMessage());
         assertTrue(e.getMessage().contains("; bone groups are shoulders, upper-arms, forearms, hands, arms, thighs,"
                 + " shins, feet, legs, spine, neck, head, all (resolving here: "), e.getMessage());
         MorphologyException g = assertThrows(MorphologyException.class,
                 () -> Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("Q*=2"))));
-        assertTrue(g.getMessage().startsWith("\"Q*\": no joint matches the pattern; joints are "), g.getMessage());
+        assertTrue(g.getMessage().startsWith("no joint matches the pattern \"Q*\"; joints are "), g.getMessage());
+        MorphologyException j = assertThrows(MorphologyException.class,
+                () -> Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("joint:shoulders=2"))));
+        assertTrue(j.getMessage().startsWith("no joint named \"shoulders\"; joints are Hips, Spine,"), j.getMessage());
+        MorphologyException group = assertThrows(MorphologyException.class,
+                () -> Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("group:Spine=2"))));
+        assertTrue(group.getMessage().startsWith("no bone group named \"Spine\"; joints are Hips, Spine,"),
+                group.getMessage());
     }
 
     @Test

@@ -159,18 +159,8 @@ public final class StickFigureRenderer {
      */
     public static StickFigureRenderer of(List<Panel> panels, Camera camera, int panelWidth, int panelHeight,
             ContactOptions options, int fromFrame, int toFrame) {
-        if (panels.isEmpty()) {
-            throw new IllegalArgumentException("nothing to render: no motions");
-        }
-        if (panelWidth < 120 || panelHeight < 160) {
-            throw new IllegalArgumentException("panels must be at least 120 × 160 pixels, were " + panelWidth + " × "
-                    + panelHeight);
-        }
-        if (fromFrame < 0 || toFrame < fromFrame) {
-            throw new IllegalArgumentException("bad frame range " + fromFrame + ".." + toFrame);
-        }
-        Motion first = panels.get(0).motion();
-        return of(panels, camera, panelWidth, panelHeight, Contacts.detect(first, options), options, fromFrame, toFrame);
+        List<ContactSpan> contacts = panels.isEmpty() ? List.of() : Contacts.detect(panels.get(0).motion(), options);
+        return of(panels, camera, panelWidth, panelHeight, contacts, options, fromFrame, toFrame);
     }
 
     /** As {@link #of(List, Camera, int, int, ContactOptions, int, int)} with contacts detected already. */

@@ -64,9 +64,7 @@ final class BatchRun {
 
         BatchRunner.FileJob work = (in, outPath) -> {
             BvhFile file = BvhReader.read(in);
-            if (!c.quiet) {
-                RetargetCommand.Inputs.printWarnings(file, err);
-            }
+            RetargetCommand.Inputs.printWarnings(file, err);
             Retargeted r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
             int places = c.decimals != null ? c.decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
             RetargetCommand.Outputs.writeBvh(outPath, r.motion(), places);

@@ -57,7 +57,7 @@ public final class RepresentCommand implements Callable<Integer> {
     @Option(names = "--verbose", description = "Print stack traces of errors.")
     boolean verbose;
 
-    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors.")
+    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
     boolean quiet;
 
     @CommandLine.Spec

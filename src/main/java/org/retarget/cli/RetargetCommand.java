@@ -120,7 +120,7 @@ public final class RetargetCommand implements Callable<Integer> {
     @Option(names = "--verbose", description = "Print stack traces of errors and details of the run.")
     boolean verbose;
 
-    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors.")
+    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
     boolean quiet;
 
     @CommandLine.Spec

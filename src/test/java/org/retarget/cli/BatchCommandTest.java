@@ -52,6 +52,17 @@ class BatchCommandTest {
     }
 
     @Test
+    void quietStillNamesRepairedFilesOnStderrAndNothingElse() throws IOException {
+        Path lib = Files.createDirectories(dir.resolve("lib"));
+        Path repaired = Fixtures.write(lib, "short.bvh", Fixtures.SMALL.replace("Frames: 2", "Frames: 3"));
+        CommandRun run = CommandRun.of(lib.toString(), "-d", dir.resolve("out").toString(), "--method", "transfer", "-q");
+        assertEquals(0, run.exitCode(), run.err());
+        assertEquals("", run.out());
+        assertTrue(run.err().startsWith("retarget: warning: " + repaired + ":"), run.err());
+        assertEquals(1, run.err().lines().count(), run.err());
+    }
+
+    @Test
     void skipExistingResumes() throws IOException {
         Path lib = library();
         Files.delete(lib.resolve("sub/broken.bvh"));

@@ -6,11 +6,14 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
 import java.util.concurrent.Callable;
+import java.util.stream.Stream;
 import me.tongfei.progressbar.ConsoleProgressBarConsumer;
 import me.tongfei.progressbar.ProgressBar;
 import me.tongfei.progressbar.ProgressBarBuilder;
@@ -41,8 +44,13 @@ import picocli.CommandLine.Parameters;
         footerHeading = "%nOutput in OUTDIR:%n",
         footer = {"  database.json, summary.csv, histograms/JOINT.csv, heatmaps/JOINT.png,",
             "  overview-Head-Hand-Leg-Foot.png, fig6-Head-Hand.png, fig7-Leg-Foot.png",
+            "  (run again into the same OUTDIR, they replace the earlier run's; its leftover histograms,",
+            "  heat maps and figures are deleted)",
             "%nExample:%n  retarget stats ../shared/data/bvh/cmu -o stats-cmu --sample 0.01 --repeat 5 --seed 1"})
 public final class StatsCommand implements Callable<Integer> {
+    /** The overview figures in OUTDIR, like the paper's Figs. 6-7. */
+    private static final List<String> FIGURES = List.of("overview-Head-Hand-Leg-Foot.png", "fig6-Head-Hand.png",
+            "fig7-Leg-Foot.png");
 
     @Parameters(arity = "1..*", paramLabel = "IN", description = "BVH files and folders.")
     List<Path> inputs;
@@ -147,16 +155,31 @@ public final class StatsCommand implements Callable<Integer> {
         if (db.files() == 0) {
             throw new UserError(ExitCode.BAD_INPUT, "none of the " + files.size() + " files could be read");
         }
+        boolean earlierRun = Files.isRegularFile(output.resolve("database.json"));
         db.write(output);
         double sampleSeconds = (System.nanoTime() - start) / 1e9;
-        int pictures = noPng ? 0 : writePictures(db);
+        Set<Path> pictures = noPng ? Set.of() : writePictures(db);
+        int stale = 0;
+        if (earlierRun) {
+            Set<Path> histograms = new HashSet<>();
+            for (String stem : db.fileStems().values()) {
+                histograms.add(output.resolve("histograms").resolve(stem + ".csv"));
+            }
+            stale = removeStale(output.resolve("histograms"), ".csv", histograms)
+                    + removeStale(output.resolve("heatmaps"), ".png", pictures);
+            for (String figure : FIGURES) {
+                if (!pictures.contains(output.resolve(figure)) && Files.deleteIfExists(output.resolve(figure))) {
+                    stale++;
+                }
+            }
+        }
         double seconds = (System.nanoTime() - start) / 1e9;
         if (!quiet) {
             printSummary(out, db);
             out.printf(Locale.ROOT, "%d files read, %d skipped; %,d frames, %,d drawn (repeat 1); %d joints;"
-                    + " %d pictures; %.1f s (%.1f s sampling, %.1f s pictures)%n", db.files(), skipped,
-                    db.frames(), db.sampledFrames(0), db.joints().size(), pictures, seconds, sampleSeconds,
-                    seconds - sampleSeconds);
+                    + " %d pictures; %.1f s (%.1f s sampling, %.1f s pictures)%s%n", db.files(), skipped,
+                    db.frames(), db.sampledFrames(0), db.joints().size(), pictures.size(), seconds, sampleSeconds,
+                    seconds - sampleSeconds, stale == 0 ? "" : "; " + stale + " files of an earlier run removed");
             out.flush();
             err.printf("retarget: wrote %s%n", output);
         }
@@ -192,7 +215,35 @@ public final class StatsCommand implements Callable<Integer> {
         }
     }
 
-    private int writePictures(AngleDatabase db) throws IOException {
+    /**
+     * Deletes the files {@code folder/*EXT} (not below) that this run did not write: they belong to an
+     * earlier run into the same OUTDIR (another sample, other joints) and would be mistaken for this
+     * one's. Called only when OUTDIR held a {@code database.json} before, so only a folder this command
+     * wrote is touched. Returns how many were deleted.
+     */
+    private static int removeStale(Path folder, String ext, Set<Path> written) throws IOException {
+        if (!Files.isDirectory(folder)) {
+            return 0;
+        }
+        Set<Path> keep = new HashSet<>();
+        for (Path p : written) {
+            keep.add(p.toAbsolutePath().normalize());
+        }
+        int removed = 0;
+        try (Stream<Path> list = Files.list(folder)) {
+            for (Path p : list.toList()) {
+                if (Files.isRegularFile(p) && p.getFileName().toString().endsWith(ext)
+                        && !keep.contains(p.toAbsolutePath().normalize())) {
+                    Files.delete(p);
+                    removed++;
+                }
+            }
+        }
+        return removed;
+    }
+
+    /** Draws the heat maps and the overview figures; returns the files written. */
+    private Set<Path> writePictures(AngleDatabase db) throws IOException {
         String note = String.format(Locale.ROOT, "%s%% of %,d frames, seed %d", percent(db.options().fraction()),
                 db.frames(), db.options().seed());
         HeatMapPlotter plotter = HeatMapPlotter.withNote(note);
@@ -215,16 +266,22 @@ public final class StatsCommand implements Callable<Integer> {
         } catch (java.io.UncheckedIOException e) {
             throw e.getCause();
         }
-        int count = drawn.size();
+        Set<Path> written = new HashSet<>();
+        for (JointStatistics j : drawn) {
+            written.add(output.resolve("heatmaps").resolve(stems.get(j.name()) + ".png"));
+        }
         List<HeatMapPlotter.Panel> panels = new ArrayList<>();
         for (String part : PaperFigures.PARTS) {
             Optional<JointStatistics> j = PaperFigures.choose(db, part);
             panels.add(new HeatMapPlotter.Panel(part, j));
         }
-        plotter.writeFigure(panels, 2, output.resolve("overview-Head-Hand-Leg-Foot.png"));
-        plotter.writeFigure(panels.subList(0, 2), 2, output.resolve("fig6-Head-Hand.png"));
-        plotter.writeFigure(panels.subList(2, 4), 2, output.resolve("fig7-Leg-Foot.png"));
-        return count + 3;
+        plotter.writeFigure(panels, 2, output.resolve(FIGURES.get(0)));
+        plotter.writeFigure(panels.subList(0, 2), 2, output.resolve(FIGURES.get(1)));
+        plotter.writeFigure(panels.subList(2, 4), 2, output.resolve(FIGURES.get(2)));
+        for (String figure : FIGURES) {
+            written.add(output.resolve(figure));
+        }
+        return written;
     }
 
     private static void printSummary(PrintWriter out, AngleDatabase db) {

@@ -1,6 +1,7 @@
 package org.retarget.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
@@ -64,6 +65,31 @@ class StatsCommandTest {
         assertEquals("joint,frames,never,rare,never_share,rare_share,unnatural_share,rare_threshold", rows.get(0));
         assertEquals(1 + 21, rows.size());
         assertTrue(rows.stream().skip(1).allMatch(l -> l.contains(",25,0,0,")), rows.toString());
+    }
+
+    @Test
+    void aSecondRunIntoTheSameFolderLeavesNothingOfTheFirst(@TempDir Path dir) throws Exception {
+        Path first = Fixtures.write(dir, "first.bvh", Fixtures.SMALL);
+        Path second = Fixtures.write(dir, "second.bvh", Fixtures.SMALL.replace("JOINT Head", "JOINT Skull"));
+        Path db = dir.resolve("db");
+        assertEquals(0, run(new StringWriter(), new StringWriter(), "stats", first.toString(), "-o", db.toString(),
+                "--sample", "1", "-q"));
+        assertTrue(Files.isRegularFile(db.resolve("histograms/Head_End.csv")));
+        assertTrue(Files.isRegularFile(db.resolve("heatmaps/Head_End.png")));
+        assertTrue(Files.isRegularFile(db.resolve("fig6-Head-Hand.png")));
+        Path mine = Files.writeString(db.resolve("histograms/notes.txt"), "mine");
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        assertEquals(0, run(out, err, "stats", second.toString(), "-o", db.toString(), "--sample", "1", "--no-png"),
+                err.toString());
+        assertTrue(Files.isRegularFile(db.resolve("histograms/Skull_End.csv")));
+        assertFalse(Files.exists(db.resolve("histograms/Head_End.csv")));
+        try (java.util.stream.Stream<Path> maps = Files.list(db.resolve("heatmaps"))) {
+            assertEquals(List.of(), maps.toList());
+        }
+        assertFalse(Files.exists(db.resolve("fig6-Head-Hand.png")));
+        assertEquals("mine", Files.readString(mine));
+        assertTrue(out.toString().contains("files of an earlier run removed"), out.toString());
     }
 
     @Test

@@ -2,6 +2,7 @@ package org.retarget.analysis;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.ToDoubleFunction;
 import org.retarget.represent.AncestorChains;
 import org.retarget.represent.AngleExtractor;
 import org.retarget.represent.BoneLengths;
@@ -62,30 +63,18 @@ public final class Naturalness {
             joints = List.copyOf(joints);
         }
 
-        /** Mean of the joints' unnatural shares (joints known to the database). */
+        /** Mean of the joints' unnatural shares (joints known to the database); NaN without any. */
         public double meanUnnaturalShare() {
-            double sum = 0;
-            int n = 0;
-            for (Joint j : joints) {
-                if (j.frames() > 0) {
-                    sum += j.unnaturalShare();
-                    n++;
-                }
-            }
-            return n == 0 ? Double.NaN : sum / n;
+            return mean(Joint::unnaturalShare);
         }
 
-        /** Mean of the joints' never-visited shares. */
+        /** Mean of the joints' never-visited shares (joints known to the database); NaN without any. */
         public double meanNeverShare() {
-            double sum = 0;
-            int n = 0;
-            for (Joint j : joints) {
-                if (j.frames() > 0) {
-                    sum += j.neverShare();
-                    n++;
-                }
-            }
-            return n == 0 ? Double.NaN : sum / n;
+            return mean(Joint::neverShare);
+        }
+
+        private double mean(ToDoubleFunction<Joint> share) {
+            return joints.stream().filter(j -> j.frames() > 0).mapToDouble(share).average().orElse(Double.NaN);
         }
     }
 

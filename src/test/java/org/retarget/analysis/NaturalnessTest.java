@@ -42,4 +42,13 @@ class NaturalnessTest {
             assertTrue(j.neverShare() >= 0 && j.neverShare() <= 1);
         }
     }
+
+    @Test
+    void meansAreOverTheJointsTheDatabaseKnows() {
+        Naturalness.Report r = new Naturalness.Report(List.of(new Naturalness.Joint("a", 10, 2, 1, true, 0),
+                new Naturalness.Joint("b", 4, 0, 2, true, 0), new Naturalness.Joint("c", 0, 0, 0, false, 0)), 10, 3);
+        assertEquals(0.4, r.meanUnnaturalShare(), 1e-15);
+        assertEquals(0.1, r.meanNeverShare(), 1e-15);
+        assertTrue(Double.isNaN(new Naturalness.Report(List.of(), 0, 0).meanNeverShare()));
+    }
 }

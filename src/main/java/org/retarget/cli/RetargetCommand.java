@@ -126,7 +126,7 @@ public final class RetargetCommand implements Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
-    /** Whether stderr is (probably) a terminal: set by {@link #main} only, so tests never see progress bars. */
+    /** Whether stderr is a terminal ({@link #stderrIsTerminal}): set by {@link #main} only, so tests never see progress bars. */
     boolean terminal;
 
     private Skeleton otherSkeleton;
@@ -317,10 +317,23 @@ public final class RetargetCommand implements Callable<Integer> {
         return false;
     }
 
+    /**
+     * Whether standard error is a terminal: on Linux from what file descriptor 2 points to, elsewhere
+     * (Java 17 has no direct test) whether the JVM has a console.
+     */
+    static boolean stderrIsTerminal() {
+        try {
+            String target = Files.readSymbolicLink(Path.of("/proc/self/fd/2")).toString();
+            return target.startsWith("/dev/pts/") || target.startsWith("/dev/tty");
+        } catch (IOException | UnsupportedOperationException | SecurityException e) {
+            return System.console() != null;
+        }
+    }
+
     public static void main(String[] args) {
         System.setProperty("java.awt.headless", "true");
         CommandLine cl = commandLine();
-        ((RetargetCommand) cl.getCommand()).terminal = System.console() != null;
+        ((RetargetCommand) cl.getCommand()).terminal = stderrIsTerminal();
         System.exit(cl.execute(args));
     }
 

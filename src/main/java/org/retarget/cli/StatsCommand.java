@@ -129,7 +129,7 @@ public final class StatsCommand implements Callable<Integer> {
         }
         DatabaseSampler sampler = DatabaseSampler.with(options);
         int skipped = 0;
-        ProgressBar bar = !quiet && stderrIsTerminal()
+        ProgressBar bar = !quiet && RetargetCommand.stderrIsTerminal()
                 ? new ProgressBarBuilder().setTaskName("stats").setInitialMax(totalBytes).setUnit(" MB", 1_000_000)
                         .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
                         .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()
@@ -200,19 +200,6 @@ public final class StatsCommand implements Callable<Integer> {
         }
         sampler.add(f.key(), motion);
         return Optional.empty();
-    }
-
-    /**
-     * Whether standard error is a terminal: on Linux from what file descriptor 2 points to, elsewhere
-     * (Java 17 has no direct test) whether the JVM has a console.
-     */
-    static boolean stderrIsTerminal() {
-        try {
-            String target = Files.readSymbolicLink(Path.of("/proc/self/fd/2")).toString();
-            return target.startsWith("/dev/pts/") || target.startsWith("/dev/tty");
-        } catch (IOException | UnsupportedOperationException | SecurityException e) {
-            return System.console() != null;
-        }
     }
 
     /**

@@ -63,7 +63,6 @@ public final class InspectCommand implements Callable<Integer> {
         }
         out.println();
         printBoneGroups(out, s);
-        // Degrees of freedom (helper "represent"):
         RepresentCommand.printDegreesOfFreedom(out, s);
         out.flush();
         return ExitCode.OK.code();

@@ -69,7 +69,10 @@ public final class AtomicFile {
         });
     }
 
-    /** Writes bytes to {@code target} atomically; parent folders are created. */
+    /**
+     * Writes bytes to {@code target} atomically; parent folders are created. A failure while writing
+     * is a {@link FileSystemException} naming {@code target}.
+     */
     public static void writeBytes(Path target, StreamContent content) throws IOException {
         Path absolute = target.toAbsolutePath();
         if (Files.isDirectory(absolute)) {
@@ -84,6 +87,14 @@ public final class AtomicFile {
             givePermissions(tmp, absolute);
             try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
                 content.writeTo(out);
+            } catch (FileSystemException e) {
+                throw e;
+            } catch (IOException e) {
+                // "No space left on device" and the like name no file: name the one being written
+                FileSystemException named = new FileSystemException(target.toString(), null,
+                        e.getMessage() == null ? e.toString() : e.getMessage());
+                named.initCause(e);
+                throw named;
             }
             try {
                 Files.move(tmp, absolute, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);

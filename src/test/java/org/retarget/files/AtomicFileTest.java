@@ -43,6 +43,15 @@ class AtomicFileTest {
     }
 
     @Test
+    void aWriteFailureNamesTheTarget() {
+        Path target = dir.resolve("out.txt");
+        FileSystemException e = assertThrows(FileSystemException.class, () -> AtomicFile.writeText(target, w -> {
+            throw new IOException("No space left on device");
+        }));
+        assertEquals(target + ": No space left on device", e.getMessage());
+    }
+
+    @Test
     void aJvmExitingMidWriteLeavesNoTemporaryFile() throws Exception {
         Path target = dir.resolve("out.txt");
         Path javaBin = Path.of(System.getProperty("java.home"), "bin", "java");

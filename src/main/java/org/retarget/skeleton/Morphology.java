@@ -157,6 +157,11 @@ public final class Morphology {
         if (isGroup) {
             return groupBones(name);
         }
+        if (source.contains(name)) {
+            int end = source.indexOf(name);
+            throw new MorphologyException("\"" + name + "\" is an End Site: no bone starts at it; the bone "
+                    + source.name(source.parent(end)) + "→" + name + " starts at " + source.name(source.parent(end)));
+        }
         if (isGlob(name)) {
             Pattern p = globPattern(name);
             Set<Integer> bones = new LinkedHashSet<>();

@@ -107,6 +107,10 @@ class MorphologyTest {
         MorphologyException g = assertThrows(MorphologyException.class,
                 () -> Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("Q*=2"))));
         assertTrue(g.getMessage().startsWith("no joint matches the pattern \"Q*\"; joints are "), g.getMessage());
+        MorphologyException end = assertThrows(MorphologyException.class,
+                () -> Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("Head_End=2"))));
+        assertEquals("\"Head_End\" is an End Site: no bone starts at it; the bone Head→Head_End starts at Head",
+                end.getMessage());
         MorphologyException j = assertThrows(MorphologyException.class,
                 () -> Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("joint:shoulders=2"))));
         assertTrue(j.getMessage().startsWith("no joint named \"shoulders\"; joints are Hips, Spine,"), j.getMessage());

@@ -74,6 +74,12 @@ public final class ContactsCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "%s: %d contact %s closer than %s x height (%.4g), %d pair spans%n", inputs.get(0),
                 rows.size(), allPairs ? "spans" : "episodes", number(threshold), threshold * source.skeleton().height(),
                 spans.size());
+        if (rows.isEmpty()) {
+            out.printf(Locale.ROOT, "no pair of hand, head, knee or foot vertices (>= 4 bones apart) comes that close;"
+                    + " try a larger --threshold, e.g. --threshold %s%n", number(2 * threshold));
+            out.flush();
+            return ExitCode.OK.code();
+        }
         StringBuilder header = new StringBuilder(String.format(Locale.ROOT, "%-40s %11s", "pair", "frames"));
         for (Path p : inputs) {
             header.append(String.format(Locale.ROOT, "  %-24s", fit(fileName(p), 24)));

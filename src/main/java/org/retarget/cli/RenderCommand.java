@@ -124,9 +124,22 @@ public final class RenderCommand implements Callable<Integer> {
         Arguments.positive("--contact-threshold", contactThreshold);
         Camera camera;
         try {
+            Camera.parse(view, "y");
+        } catch (IllegalArgumentException e) {
+            throw new UserError(ExitCode.USAGE, "--view: " + e.getMessage());
+        }
+        try {
             camera = Camera.parse(view, up);
         } catch (IllegalArgumentException e) {
-            throw new UserError(ExitCode.USAGE, "--view/--up: " + e.getMessage());
+            throw new UserError(ExitCode.USAGE, "--up: " + e.getMessage());
+        }
+        if (output != null && output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gif")) {
+            throw new UserError(ExitCode.USAGE, "-o " + output + " writes PNG pictures; for an animation use --gif "
+                    + output);
+        }
+        if (gif != null && gif.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
+            throw new UserError(ExitCode.USAGE, "--gif " + gif + " writes a GIF animation; for a picture use -o " + gif
+                    + " --frame N");
         }
         if (output != null) {
             RetargetCommand.Outputs.refuseInput("-o", output, inputs);

@@ -31,6 +31,15 @@ class ContactsCommandTest {
     }
 
     @Test
+    void withoutContactsItSaysSoAndSuggestsAThreshold() throws java.io.IOException {
+        Path small = Fixtures.write(dir, "small.bvh", Fixtures.SMALL);
+        CommandRun run = CommandRun.of("contacts", small.toString(), "--threshold", "0.01");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().endsWith("\nno pair of hand, head, knee or foot vertices (>= 4 bones apart) comes that"
+                + " close; try a larger --threshold, e.g. --threshold 0.02\n"), run.out());
+    }
+
+    @Test
     void otherSkeletonsAreRefused() throws java.io.IOException {
         Path small = Fixtures.write(dir, "small.bvh", Fixtures.SMALL);
         CommandRun run = CommandRun.of("contacts", DEMO, small.toString());

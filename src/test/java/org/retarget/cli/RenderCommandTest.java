@@ -1,6 +1,7 @@
 package org.retarget.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
@@ -92,7 +93,15 @@ class RenderCommandTest {
         CommandRun view = CommandRun.of("render", DEMO, "--frame", "3", "--view", "sideways", "-o",
                 dir.resolve("x.png").toString());
         assertEquals(2, view.exitCode());
-        assertTrue(view.err().contains("sideways"), view.err());
+        assertTrue(view.err().startsWith("retarget: --view: ") && view.err().contains("sideways"), view.err());
+        CommandRun up = CommandRun.of("render", DEMO, "--frame", "3", "--up", "x", "-o", dir.resolve("x.png").toString());
+        assertEquals(2, up.exitCode());
+        assertTrue(up.err().startsWith("retarget: --up: "), up.err());
+        Path gif = dir.resolve("x.gif");
+        CommandRun pngAsGif = CommandRun.of("render", DEMO, "--frame", "3", "-o", gif.toString());
+        assertEquals(new CommandRun(2, "", "retarget: -o " + gif + " writes PNG pictures; for an animation use --gif "
+                + gif + "\n"), pngAsGif);
+        assertFalse(Files.exists(gif));
     }
 
     @Test

@@ -101,10 +101,18 @@ public final class StatsCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         System.setProperty("java.awt.headless", "true");
+        org.retarget.analysis.JointGrouping grouping;
+        try {
+            grouping = org.retarget.analysis.JointGrouping.fromOptionName(group);
+        } catch (IllegalArgumentException e) {
+            throw new UserError(ExitCode.USAGE, "--group: " + e.getMessage());
+        }
+        if (minSamples < 0) {
+            throw new UserError(ExitCode.USAGE, "--min-samples must be >= 0, was " + minSamples);
+        }
         SamplingOptions options;
         try {
-            options = new SamplingOptions(sample, repeat, seed, bin, RepresentCommand.parseRule(ancestors),
-                    org.retarget.analysis.JointGrouping.fromOptionName(group));
+            options = new SamplingOptions(sample, repeat, seed, bin, RepresentCommand.parseRule(ancestors), grouping);
         } catch (IllegalArgumentException e) {
             throw new UserError(ExitCode.USAGE, e.getMessage());
         }

@@ -112,5 +112,14 @@ class StatsCommandTest {
         assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", CMU.toString(), "-o",
                 dir.resolve("x").toString(), "--sample", "0"));
         assertTrue(err.toString().contains("--sample must be in (0, 1]"), err.toString());
+        err = new StringWriter();
+        assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", CMU.toString(), "-o",
+                dir.resolve("x").toString(), "--group", "foo"));
+        assertEquals("retarget: --group: unknown grouping \"foo\", expected name or normalised\n", err.toString());
+        err = new StringWriter();
+        assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", CMU.toString(), "-o",
+                dir.resolve("x").toString(), "--min-samples", "-5"));
+        assertEquals("retarget: --min-samples must be >= 0, was -5\n", err.toString());
+        assertFalse(Files.exists(dir.resolve("x")));
     }
 }

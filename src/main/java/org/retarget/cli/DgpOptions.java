@@ -97,6 +97,18 @@ public final class DgpOptions {
             description = "dgp: start a frame from the transfer angles when their stress is lower than the warm start's (escapes a basin that became worse than the baseline; 2 evaluations per frame). On by default; --no-transfer-check is the paper's plain loop.")
     boolean transferCheck;
 
+    @Option(names = "--anchor-weight", paramLabel = "W", defaultValue = "1",
+            description = "dgp: weight of the inter-frame terms (the paper: 1): a number > 0 or 'balanced' (the intra-frame pairs' total path priority over the number of inter-frame terms, ~12 on CMU). Larger: smoother output, higher residual. Default: ${DEFAULT-VALUE}. e.g. --anchor-weight 40")
+    String anchorWeight;
+
+    @Option(names = "--keep-feet", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "dgp: hold feet that are planted in the source (ankle and toe vertices that barely move near their lowest height) where the angle transfer puts them; not in the paper. On by default; --no-keep-feet is the paper's instance.")
+    boolean keepFeet;
+
+    @Option(names = "--foot-weight", paramLabel = "W",
+            description = "dgp: weight of the planted-feet terms of --keep-feet. Default: " + DgpSettings.DEFAULT_FOOT_WEIGHT + ". e.g. --foot-weight 3")
+    Double footWeight;
+
     @Option(names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
             description = "dgp report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}.")
     double contactThreshold;
@@ -134,8 +146,36 @@ public final class DgpOptions {
         if (interactionHorizon != null) {
             s = s.withInteractionHorizon(Arguments.positive("--interaction-horizon", interactionHorizon));
         }
+        s = s.withAnchorWeight(anchorWeight(anchorWeight));
+        double feet = DgpSettings.DEFAULT_FOOT_WEIGHT;
+        if (footWeight != null) {
+            nonNegative("--foot-weight", footWeight);
+            feet = footWeight;
+        }
+        s = s.withFootWeight(keepFeet ? feet : 0);
         Arguments.positive("--contact-threshold", contactThreshold);
         return s;
+    }
+
+    /**
+     * The value of {@code --anchor-weight}: a number > 0, or NaN for {@code balanced}.
+     */
+    static double anchorWeight(String value) {
+        if (value.equalsIgnoreCase("balanced")) {
+            return Double.NaN;
+        }
+        double w;
+        try {
+            w = Double.parseDouble(value);
+        } catch (NumberFormatException e) {
+            throw new UserError(ExitCode.USAGE, "--anchor-weight must be a number > 0 or 'balanced', was '"
+                    + value + "'");
+        }
+        if (!(w > 0) || Double.isInfinite(w)) {
+            throw new UserError(ExitCode.USAGE, "--anchor-weight must be a number > 0 or 'balanced', was '"
+                    + value + "'");
+        }
+        return w;
     }
 
     private static void nonNegative(String option, double value) {

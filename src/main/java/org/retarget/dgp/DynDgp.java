@@ -22,7 +22,7 @@ import org.retarget.skeleton.Skeleton;
  * <li>the interaction distance (ref. [15]; its formula is not in the paper) — the distance at
  *     closest approach if the current relative motion continues — {@link #interactionDistance}.</li>
  * </ul>
- * and, from frame 2 on, one inter-frame term of priority 1 per vertex whose position depends on the
+ * and, from frame 2 on, one inter-frame term of priority 1 (or {@link #withAnchorWeight}) per vertex whose position depends on the
  * angles (τ_{root,u} > 0), in the form chosen by {@link InterFrame}.
  *
  * <p>Positions passed in are world positions, three per vertex, as
@@ -36,6 +36,7 @@ public final class DynDgp {
     private final double delta;
     private final InterFrame interFrame;
     private final double horizonFrames;
+    private final double anchorWeight;
     private final int diameterEdges;
     /** Kept pairs (τ > 0): vertices, shared by every frame's instance; never changed. */
     private final int[] pairA;
@@ -50,7 +51,8 @@ public final class DynDgp {
     private final double[] anchorPriority;
     private final double[] zeroTargets;
 
-    private DynDgp(Skeleton source, Skeleton target, double delta, InterFrame interFrame, double horizonFrames) {
+    private DynDgp(Skeleton source, Skeleton target, double delta, InterFrame interFrame, double horizonFrames,
+            double anchorWeight) {
         if (!source.sameTopology(target)) {
             throw new IllegalArgumentException("source and target skeletons differ in joints or channels");
         }
@@ -60,6 +62,10 @@ public final class DynDgp {
         if (!(horizonFrames > 0)) {
             throw new IllegalArgumentException("interaction horizon must be > 0 frames, was " + horizonFrames);
         }
+        if (!(anchorWeight > 0) || Double.isInfinite(anchorWeight)) {
+            throw new IllegalArgumentException("anchor weight must be > 0, was " + anchorWeight);
+        }
+        this.anchorWeight = anchorWeight;
         this.source = source;
         this.target = target;
         this.paths = TreePaths.of(source);
@@ -120,7 +126,7 @@ public final class DynDgp {
         this.anchorRoot = Arrays.copyOf(ar, anchors);
         this.leverRatio = Arrays.copyOf(lever, anchors);
         this.anchorPriority = new double[anchors];
-        Arrays.fill(anchorPriority, 1.0);
+        Arrays.fill(anchorPriority, anchorWeight);
         this.zeroTargets = new double[anchors];
     }
 
@@ -134,12 +140,40 @@ public final class DynDgp {
      */
     public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame,
             double horizonFrames) {
-        return new DynDgp(source, target, delta, interFrame, horizonFrames);
+        return new DynDgp(source, target, delta, interFrame, horizonFrames, 1.0);
     }
 
     /** {@link #of(Skeleton, Skeleton, double, InterFrame, double)} with an unbounded horizon. */
     public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame) {
-        return new DynDgp(source, target, delta, interFrame, Double.POSITIVE_INFINITY);
+        return new DynDgp(source, target, delta, interFrame, Double.POSITIVE_INFINITY, 1.0);
+    }
+
+    /**
+     * This instance with every inter-frame term weighted {@code weight} instead of the paper's
+     * priority 1. The inter-frame terms are what carries temporal coherence, and there are far fewer
+     * of them than intra-frame pairs (34 against 685 on a CMU skeleton): at weight 1 they are ~1e-3
+     * of the stress, below the resolution of the relative stop. See {@link #balancedAnchorWeight()}
+     * for a weight derived from the instance.
+     */
+    public DynDgp withAnchorWeight(double weight) {
+        return new DynDgp(source, target, delta, interFrame, horizonFrames, weight);
+    }
+
+    /**
+     * The weight that gives the inter-frame group the intra-frame group's total path priority:
+     * Σ_e π_path(e) / (number of inter-frame terms); 1 without inter-frame terms.
+     */
+    public double balancedAnchorWeight() {
+        double sum = 0;
+        for (double p : basePriority) {
+            sum += p;
+        }
+        return anchorVertex.length == 0 ? 1.0 : sum / anchorVertex.length;
+    }
+
+    /** The weight of every inter-frame term (the paper: 1). */
+    public double anchorWeight() {
+        return anchorWeight;
     }
 
     /** The path priority (P_max − |P| + 2) / P_max of Section IV; 1 for a bone (|P| = 2). */

@@ -37,6 +37,11 @@ public final class AngleTransfer implements Retargeter {
         return new AngleTransfer(rootTranslation, upAxis);
     }
 
+    /** The up axis: 0, 1, 2 for x, y, z. */
+    public int upAxis() {
+        return upAxis;
+    }
+
     @Override
     public Retargeted retarget(Motion source, Morphology morphology) {
         return Retargeted.of(transfer(source, morphology));

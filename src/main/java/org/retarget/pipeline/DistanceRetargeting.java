@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import java.util.Arrays;
 import java.util.OptionalDouble;
 import java.util.function.BiFunction;
 import java.util.function.IntConsumer;
@@ -47,19 +48,23 @@ public final class DistanceRetargeting implements Retargeter {
     private final DgpSettings settings;
     private final BiFunction<Motion, Skeleton, Motion> transfer;
 
-    private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
+    private final int upAxis;
+
+    private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer, int upAxis) {
         this.settings = settings;
         this.transfer = transfer;
+        this.upAxis = upAxis;
     }
 
     /**
      * A retargeter.
      *
      * @param transfer angle transfer: the source's channel values on the target skeleton, with the
-     *     root translation copied or scaled (e.g. {@code AngleTransfer}); also used for every stage
+     *     root translation copied or scaled (e.g. {@code AngleTransfer}); also used for every stage;
+     *     the up axis (for {@link DgpSettings#footWeight()}) is y
      */
     public static DistanceRetargeting of(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
-        return new DistanceRetargeting(settings, transfer);
+        return new DistanceRetargeting(settings, transfer, 1);
     }
 
     /**
@@ -68,7 +73,8 @@ public final class DistanceRetargeting implements Retargeter {
      */
     public static DistanceRetargeting of(DgpSettings settings, AngleTransfer transfer) {
         return new DistanceRetargeting(settings, (motion, skeleton) -> transfer.transfer(motion,
-                Morphology.identity(motion.skeleton()).withOffsetsOf(skeleton, "the target skeleton")));
+                Morphology.identity(motion.skeleton()).withOffsetsOf(skeleton, "the target skeleton")),
+                transfer.upAxis());
     }
 
     /** {@link #retarget(Motion, Skeleton, IntConsumer)} as a {@link Retargeter}, with the residuals. */
@@ -168,8 +174,8 @@ public final class DistanceRetargeting implements Retargeter {
         int frames = source.frameCount();
         int channels = target.channelCount();
         Motion base = transfer.apply(source, target);
-        DynDgp dgp = DynDgp.of(source.skeleton(), target, delta, settings.interFrame(),
-                settings.interactionHorizonFrames());
+        DynDgp dgp = instance(source.skeleton(), target, delta);
+        PlantedFeet feet = settings.footWeight() > 0 ? PlantedFeet.of(source, upAxis) : null;
         Stress stress = new Stress(target);
         SpgSolver solver = new SpgSolver(settings.spg());
         Objective objective = stress::valueAndGradient;
@@ -210,6 +216,9 @@ public final class DistanceRetargeting implements Retargeter {
                     theta0[j] = previousTheta[j] + change;
                 }
                 terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
+            }
+            if (feet != null) {
+                terms = withPlantedFeet(terms, feet, t, basePositions, settings.footWeight());
             }
             for (int j = 0; j < n; j++) {
                 lower[j] = theta0[j] - Math.PI;
@@ -262,6 +271,48 @@ public final class DistanceRetargeting implements Retargeter {
         return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
     }
 
+    /** The instance of the settings: inter-frame form, horizon and anchor weight. */
+    private DynDgp instance(Skeleton source, Skeleton target, double delta) {
+        DynDgp dgp = DynDgp.of(source, target, delta, settings.interFrame(), settings.interactionHorizonFrames());
+        double w = settings.anchorWeight();
+        return dgp.withAnchorWeight(Double.isNaN(w) ? dgp.balancedAnchorWeight() : w);
+    }
+
+    /**
+     * {@code terms} plus one anchor per foot vertex planted at frame t ({@link PlantedFeet#weight}
+     * > 0): distance 0 to where the angle transfer puts it ({@code transferPositions}: the source's
+     * feet on the target's legs and root), weight {@code footWeight} × the planted weight.
+     */
+    static FrameInstance withPlantedFeet(FrameInstance terms, PlantedFeet feet, int t, double[] transferPositions,
+            double footWeight) {
+        int extra = 0;
+        for (int i = 0; i < feet.count(); i++) {
+            extra += feet.weight(t, i) > 0 ? 1 : 0;
+        }
+        if (extra == 0) {
+            return terms;
+        }
+        int k = terms.anchorCount();
+        int[] v = Arrays.copyOf(terms.anchorVertex(), k + extra);
+        double[] position = Arrays.copyOf(terms.anchorPosition(), 3 * (k + extra));
+        double[] distance = Arrays.copyOf(terms.anchorTarget(), k + extra);
+        double[] weight = Arrays.copyOf(terms.anchorPriority(), k + extra);
+        int j = k;
+        for (int i = 0; i < feet.count(); i++) {
+            double w = feet.weight(t, i);
+            if (w > 0) {
+                int u = feet.vertex(i);
+                v[j] = u;
+                System.arraycopy(transferPositions, 3 * u, position, 3 * j, 3);
+                distance[j] = 0;
+                weight[j] = footWeight * w;
+                j++;
+            }
+        }
+        return new FrameInstance(terms.pairA(), terms.pairB(), terms.pairTarget(), terms.pairPriority(), v, position,
+                distance, weight);
+    }
+
     /** {@code a} moved by a multiple of 2π into (−π, π]. */
     static double wrap(double a) {
         if (a > -Math.PI && a <= Math.PI) {
@@ -274,8 +325,7 @@ public final class DistanceRetargeting implements Retargeter {
     /** The figures of a K-stage run, measured in a pass of their own against the one-stage instance. */
     private Measures measure(Motion source, Motion output, Motion baseline, double delta, FrameLog log) {
         Skeleton target = output.skeleton();
-        DynDgp dgp = DynDgp.of(source.skeleton(), target, delta, settings.interFrame(),
-                settings.interactionHorizonFrames());
+        DynDgp dgp = instance(source.skeleton(), target, delta);
         Measures measures = new Measures(target, log);
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics outFk = new ForwardKinematics(target);

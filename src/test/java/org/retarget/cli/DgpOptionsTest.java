@@ -2,6 +2,7 @@ package org.retarget.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -12,6 +13,7 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.dgp.InterFrame;
+import org.retarget.pipeline.DgpSettings;
 import org.retarget.pipeline.WarmStart;
 import org.retarget.solve.NonMonotoneRule;
 import picocli.CommandLine;
@@ -98,5 +100,30 @@ class DgpOptionsTest {
         RetargetCommand defaults = new RetargetCommand();
         new CommandLine(defaults).parseArgs("in.bvh", "-o", "x.bvh");
         assertTrue(defaults.dgpOptions.settings().transferCheck());
+    }
+
+    @Test
+    void anchorWeightAndFeetOptions() {
+        DgpOptions o = new DgpOptions();
+        new CommandLine(o).parseArgs();
+        assertEquals(1.0, o.settings().anchorWeight());
+        assertEquals(DgpSettings.DEFAULT_FOOT_WEIGHT, o.settings().footWeight());
+        o = new DgpOptions();
+        new CommandLine(o).parseArgs("--anchor-weight", "balanced", "--foot-weight", "3");
+        assertTrue(Double.isNaN(o.settings().anchorWeight()));
+        assertEquals(3.0, o.settings().footWeight());
+        o = new DgpOptions();
+        new CommandLine(o).parseArgs("--anchor-weight", "40", "--no-keep-feet", "--foot-weight", "3");
+        assertEquals(40.0, o.settings().anchorWeight());
+        assertEquals(0.0, o.settings().footWeight());
+        for (String bad : new String[] {"0", "-2", "heavy", "Infinity"}) {
+            DgpOptions b = new DgpOptions();
+            new CommandLine(b).parseArgs("--anchor-weight", bad);
+            UserError e = assertThrows(UserError.class, b::settings);
+            assertEquals(ExitCode.USAGE, e.exitCode(), bad);
+        }
+        DgpOptions b = new DgpOptions();
+        new CommandLine(b).parseArgs("--foot-weight", "-1");
+        assertThrows(UserError.class, b::settings);
     }
 }

@@ -231,4 +231,32 @@ class DynDgpTest {
     private static double sq(double v) {
         return v * v;
     }
+
+    @Test
+    void anchorWeightScalesEveryInterFrameTermAndBalancedMatchesTheIntraGroupsPathPriority() {
+        DynDgp paper = DynDgp.of(BODY, BODY, 0.1, InterFrame.POSITION);
+        double[] x = rest(BODY);
+        FrameInstance one = paper.nextFrame(x, x, x, x);
+        for (double w : one.anchorPriority()) {
+            assertEquals(1.0, w);
+        }
+        DynDgp heavy = paper.withAnchorWeight(7.5);
+        assertEquals(7.5, heavy.anchorWeight());
+        FrameInstance seven = heavy.nextFrame(x, x, x, x);
+        assertEquals(one.anchorCount(), seven.anchorCount());
+        for (int k = 0; k < seven.anchorCount(); k++) {
+            assertEquals(7.5, seven.anchorPriority()[k]);
+            assertEquals(one.anchorPosition()[3 * k], seven.anchorPosition()[3 * k]);
+        }
+        assertArrayEquals(one.pairPriority(), seven.pairPriority());
+        // balanced: Σ path priorities of the first frame (no interactions: Δ tiny) over the anchor count
+        FrameInstance first = DynDgp.of(BODY, BODY, 1e-9, InterFrame.POSITION).firstFrame(x);
+        double sum = 0;
+        for (double p : first.pairPriority()) {
+            sum += p;
+        }
+        assertEquals(sum / paper.anchorCount(), paper.balancedAnchorWeight(), 1e-12);
+        assertThrows(IllegalArgumentException.class, () -> paper.withAnchorWeight(0));
+        assertThrows(IllegalArgumentException.class, () -> paper.withAnchorWeight(Double.NaN));
+    }
 }

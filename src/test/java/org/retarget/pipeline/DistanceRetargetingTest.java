@@ -200,6 +200,25 @@ class DistanceRetargetingTest {
         assertTrue(largestDeviation(m, run.output(), 2, false) < 1e-9);
     }
 
+    @Test
+    void heavierInterFrameTermsSmoothTheDemoClip() {
+        // the demo clip (in the repository) with clavicles 0.7: the paper's weight 1 leaves ~3x the
+        // source's acceleration; weight 40 brings it to ~1.15x at a slightly higher residual
+        Motion m = BvhReader.read(Path.of("testdata/demo_contact.bvh")).motion();
+        Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.7));
+        RunSummary paper = DistanceRetargeting.of(DgpSettings.defaults(), COPY).retarget(m, target, i -> { })
+                .summary();
+        RunSummary heavy = DistanceRetargeting.of(DgpSettings.defaults().withAnchorWeight(40), COPY)
+                .retarget(m, target, i -> { }).summary();
+        assertTrue(paper.accelerationRatio() > 2, paper.toString());
+        assertTrue(heavy.accelerationRatio() < 1.3, heavy.toString());
+        assertTrue(heavy.residual() < 0.5 * heavy.transferResidual(), heavy.toString());
+        assertTrue(heavy.residual() < 1.2 * paper.residual(), heavy + " vs " + paper);
+        RunSummary balanced = DistanceRetargeting.of(DgpSettings.defaults().withAnchorWeight(Double.NaN), COPY)
+                .retarget(m.frames(0, 50), target, i -> { }).summary();
+        assertEquals(50, balanced.frames());
+    }
+
     private static Motion motion(String relative) {
         Path p = DATA.resolve(relative);
         Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());

@@ -1,0 +1,114 @@
+package org.retarget.pipeline;
+
+import java.util.Arrays;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * Planted feet of a source motion (for {@link DgpSettings#footWeight()}; not in the paper, whose
+ * instance has no ground or foot terms: the rescaled distances between the hands and the feet then
+ * move feet that stand still in the source).
+ *
+ * <p>Foot vertices: the non-root vertices whose rest height (posture 0, along the up axis) is within {@value #FOOT_BAND} × height of
+ * the lowest vertex — on a CMU skeleton the ankles, toe joints and toe End Sites. How planted
+ * vertex f is at frame t is a weight in [0, 1], the product of two ramps (continuous, so the foot
+ * terms fade in and out instead of switching the objective from one frame to the next):
+ * <pre>  w = r(s / (SPEED·h)) · r(z / (LOW_BAND·h)),   r(q) = clamp(2 − q, 0, 1),</pre>
+ * with s the source vertex's displacement since the previous frame (frame 0: to the next) and z its
+ * height above its own lowest height over the clip: 1 while it moves less than {@value #SPEED} × h
+ * per frame within {@value #LOW_BAND} × h of its lowest point, 0 beyond twice either. Immutable.
+ */
+public final class PlantedFeet {
+    /** Foot vertices lie within this fraction of the height above the lowest rest vertex. */
+    public static final double FOOT_BAND = 0.1;
+    /** A planted vertex moves less than this fraction of the height per frame. */
+    public static final double SPEED = 0.002;
+    /** A planted vertex is within this fraction of the height of its lowest height in the clip. */
+    public static final double LOW_BAND = 0.03;
+
+    private final int[] vertices;
+    private final double[] weights;
+    private final int frames;
+
+    private PlantedFeet(int[] vertices, double[] weights, int frames) {
+        this.vertices = vertices;
+        this.weights = weights;
+        this.frames = frames;
+    }
+
+    /** The planted feet of {@code source} whose up axis is {@code up} (0, 1, 2 for x, y, z). */
+    public static PlantedFeet of(Motion source, int up) {
+        if (up < 0 || up > 2) {
+            throw new IllegalArgumentException("up axis must be 0, 1 or 2, was " + up);
+        }
+        Skeleton s = source.skeleton();
+        int n = s.vertexCount();
+        double height = s.height();
+        double[] rest = s.restPositions();
+        double lowest = Double.POSITIVE_INFINITY;
+        for (int v = 0; v < n; v++) {
+            lowest = Math.min(lowest, rest[3 * v + up]);
+        }
+        int[] feet = new int[n];
+        int k = 0;
+        for (int v = 0; v < n; v++) {
+            if (s.parent(v) >= 0 && rest[3 * v + up] <= lowest + FOOT_BAND * height) {
+                feet[k++] = v;
+            }
+        }
+        feet = Arrays.copyOf(feet, k);
+        int frames = source.frameCount();
+        double[] x = ForwardKinematics.positionsOfAllFrames(source);
+        int stride = 3 * n;
+        double[] minUp = new double[k];
+        Arrays.fill(minUp, Double.POSITIVE_INFINITY);
+        for (int t = 0; t < frames; t++) {
+            for (int i = 0; i < k; i++) {
+                minUp[i] = Math.min(minUp[i], x[t * stride + 3 * feet[i] + up]);
+            }
+        }
+        double[] weights = new double[frames * k];
+        for (int t = 0; t < frames; t++) {
+            int other = t > 0 ? t - 1 : Math.min(1, frames - 1);
+            for (int i = 0; i < k; i++) {
+                int a = t * stride + 3 * feet[i];
+                int b = other * stride + 3 * feet[i];
+                double dx = x[a] - x[b];
+                double dy = x[a + 1] - x[b + 1];
+                double dz = x[a + 2] - x[b + 2];
+                double speed = Math.sqrt(dx * dx + dy * dy + dz * dz);
+                weights[t * k + i] = ramp(speed / (SPEED * height)) * ramp((x[a + up] - minUp[i]) / (LOW_BAND * height));
+            }
+        }
+        return new PlantedFeet(feet, weights, frames);
+    }
+
+    /** clamp(2 − q, 0, 1). */
+    static double ramp(double q) {
+        return Math.max(0, Math.min(1, 2 - q));
+    }
+
+    /** The foot vertices, in depth-first order (a copy). */
+    public int[] vertices() {
+        return vertices.clone();
+    }
+
+    /** Number of foot vertices. */
+    public int count() {
+        return vertices.length;
+    }
+
+    /** Foot vertex {@code i}. */
+    public int vertex(int i) {
+        return vertices[i];
+    }
+
+    /** How planted foot vertex {@code i} is at frame {@code t}: in [0, 1], 0 when it is not. */
+    public double weight(int t, int i) {
+        if (t < 0 || t >= frames) {
+            throw new IndexOutOfBoundsException("frame " + t + " of " + frames);
+        }
+        return weights[t * vertices.length + i];
+    }
+}

@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.analysis.AngleDatabase;
+import org.retarget.analysis.JointGrouping;
 import org.retarget.analysis.Naturalness;
 import org.retarget.bvh.BvhFile;
 import org.retarget.files.AtomicFile;
@@ -89,12 +90,28 @@ public final class CheckCommand implements Callable<Integer> {
             out.printf(Locale.ROOT, "%-28s %7d %7.2f%% %7.2f%% %9.2f%%%n", j.joint(), j.frames(), 100 * j.neverShare(),
                     100 * j.rareShare(), 100 * j.unnaturalShare());
         }
+        if (unknown == report.joints().size()) {
+            out.printf(Locale.ROOT, "none of the %d joints is in the database (joints match by %s); use a database of"
+                    + " the same naming convention, or one made with 'retarget stats --group normalised'%n",
+                    unknown, db.options().grouping() == JointGrouping.NAME ? "exact name"
+                            : "normalised name");
+        } else {
+            printMeans(out, report, unknown);
+        }
+        out.flush();
+        writeCsv(report);
+        return ExitCode.OK.code();
+    }
+
+    private static void printMeans(PrintWriter out, Naturalness.Report report, int unknown) {
         out.printf(Locale.ROOT, "mean over %d joints: never %.2f%%, unnatural %.2f%%; frames with a joint in a never-visited"
                 + " bin: %,d of %,d (%.2f%%)%s%n", report.joints().size() - unknown, 100 * report.meanNeverShare(),
                 100 * report.meanUnnaturalShare(), report.framesAnyNever(), report.frames(),
                 report.frames() == 0 ? 0.0 : 100.0 * report.framesAnyNever() / report.frames(),
                 unknown > 0 ? "; " + unknown + " joints not in the database" : "");
-        out.flush();
+    }
+
+    private void writeCsv(Naturalness.Report report) throws IOException {
         if (csv != null) {
             AtomicFile.writeText(csv, w -> {
                 w.write("joint,frames,never,rare,never_share,rare_share,unnatural_share,rare_threshold\n");
@@ -109,7 +126,6 @@ public final class CheckCommand implements Callable<Integer> {
                 }
             });
         }
-        return ExitCode.OK.code();
     }
 
     private static String number(double v) {

@@ -106,6 +106,19 @@ class CommandSafetyTest {
     }
 
     @Test
+    void checkAgainstADatabaseOfOtherJointNamesSaysSo() throws IOException {
+        Path in = small();
+        Path db = dir.resolve("db");
+        assertEquals(0, CommandRun.of("stats", in.toString(), "-o", db.toString(), "--no-png", "-q").exitCode());
+        Path other = Fixtures.write(dir, "other.bvh", Fixtures.SMALL.replace("LeftArm", "Arm_L").replace("Head", "Skull"));
+        CommandRun run = CommandRun.of("check", other.toString(), "--against", db.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().endsWith("\nnone of the 3 joints is in the database (joints match by exact name); use a"
+                + " database of the same naming convention, or one made with 'retarget stats --group normalised'\n"),
+                run.out());
+    }
+
+    @Test
     void checkNamesAnUnreadableDatabaseInOneLine() throws IOException {
         Path in = small();
         Path db = Files.createDirectories(dir.resolve("db"));

@@ -26,6 +26,7 @@ import org.retarget.analysis.SamplingOptions;
 import org.retarget.analysis.plot.HeatMapPlotter;
 import org.retarget.bvh.BvhFormatException;
 import org.retarget.bvh.BvhReader;
+import org.retarget.pipeline.BvhLibrary;
 import org.retarget.skeleton.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;

@@ -19,7 +19,6 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.function.Consumer;
-import java.util.stream.Stream;
 import org.retarget.files.AtomicFile;
 import org.retarget.files.CsvFields;
 
@@ -104,24 +103,12 @@ public final class BatchRunner {
         Path outAbs = outputDir.toAbsolutePath().normalize();
         List<Job> jobs = new ArrayList<>();
         for (Path in : inputs) {
-            if (!Files.exists(in)) {
-                throw new NoSuchFileException(in + ": no such file or folder");
-            }
-            if (Files.isDirectory(in)) {
-                Path inAbs = in.toAbsolutePath().normalize();
-                boolean outputsInside = outAbs.startsWith(inAbs) && !outAbs.equals(inAbs);
-                List<Path> found = new ArrayList<>();
-                try (Stream<Path> walk = Files.walk(in)) {
-                    walk.filter(p -> Files.isRegularFile(p)
-                            && p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".bvh")
-                            && !(outputsInside && p.toAbsolutePath().normalize().startsWith(outAbs)))
-                            .forEach(found::add);
+            Path inAbs = in.toAbsolutePath().normalize();
+            boolean outputsInside = Files.isDirectory(in) && outAbs.startsWith(inAbs) && !outAbs.equals(inAbs);
+            for (BvhLibrary.Entry e : BvhLibrary.under(List.of(in))) {
+                if (!(outputsInside && e.file().toAbsolutePath().normalize().startsWith(outAbs))) {
+                    jobs.add(new Job(e.file(), outputDir.resolve(e.key())));
                 }
-                for (Path p : found) {
-                    jobs.add(new Job(p, outputDir.resolve(in.relativize(p).toString())));
-                }
-            } else {
-                jobs.add(new Job(in, outputDir.resolve(in.getFileName().toString())));
             }
         }
         jobs.sort((a, b) -> a.input().toString().compareTo(b.input().toString()));

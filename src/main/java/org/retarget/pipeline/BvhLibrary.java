@@ -1,8 +1,9 @@
-package org.retarget.cli;
+package org.retarget.pipeline;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -10,11 +11,17 @@ import java.util.Locale;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
 
-/** The BVH files of a library given as files and folders, for {@code retarget stats}. */
-final class BvhLibrary {
+/**
+ * The BVH files of a library given as files and folders: what {@code retarget stats} samples and
+ * what a batch ({@link BatchRunner#plan}) retargets.
+ */
+public final class BvhLibrary {
 
-    /** A file and its key: its path relative to the folder it was found under ('/' separated). */
-    record Entry(Path file, String key) {
+    /**
+     * A file and its key: its path relative to the folder it was found under ('/' separated), or its
+     * name for a file given directly.
+     */
+    public record Entry(Path file, String key) {
     }
 
     private BvhLibrary() {
@@ -23,9 +30,10 @@ final class BvhLibrary {
     /**
      * Every {@code .bvh} file (any case) under the given files and folders, folders searched
      * recursively, each folder's files sorted by path; a file given directly is taken whatever its
-     * extension, keyed by its name.
+     * extension, keyed by its name. A missing input is a {@link NoSuchFileException}
+     * ({@code "X: no such file or folder"}).
      */
-    static List<Entry> under(List<Path> inputs) throws IOException {
+    public static List<Entry> under(List<Path> inputs) throws IOException {
         List<Entry> out = new ArrayList<>();
         for (Path in : inputs) {
             if (Files.isDirectory(in)) {
@@ -42,7 +50,7 @@ final class BvhLibrary {
             } else if (Files.isRegularFile(in)) {
                 out.add(new Entry(in, in.getFileName().toString()));
             } else {
-                throw new IOException(in + ": no such file or folder");
+                throw new NoSuchFileException(in.toString(), null, "no such file or folder");
             }
         }
         return out;

@@ -278,10 +278,11 @@ public final class RetargetCommand implements Callable<Integer> {
                 message = describe(u.getCause());
             } else {
                 code = ExitCode.FAILED;
-                message = "internal error: " + ex;
+                message = "internal error: " + ex + (verbose ? ""
+                        : " (a bug: please run again with --verbose and report the stack trace)");
             }
             err.println("retarget: " + message);
-            if (verbose || code == ExitCode.FAILED) {
+            if (verbose) {
                 ex.printStackTrace(err);
             }
             err.flush();

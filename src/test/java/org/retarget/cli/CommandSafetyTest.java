@@ -167,6 +167,38 @@ class CommandSafetyTest {
         }
     }
 
+    /** A command with a bug, to see what the user gets. */
+    @CommandLine.Command(name = "boom")
+    static final class Boom implements java.util.concurrent.Callable<Integer> {
+        @CommandLine.Option(names = "--verbose")
+        boolean verbose;
+
+        @Override
+        public Integer call() {
+            throw new IllegalStateException("index 3 out of bounds");
+        }
+    }
+
+    @Test
+    void anInternalErrorIsOneLineWithoutVerboseAndAStackTraceWith() {
+        for (boolean verbose : new boolean[] {false, true}) {
+            CommandLine cl = RetargetCommand.commandLine();
+            cl.addSubcommand("boom", new Boom());
+            java.io.StringWriter err = new java.io.StringWriter();
+            cl.setErr(new java.io.PrintWriter(err, true));
+            int code = verbose ? cl.execute("boom", "--verbose") : cl.execute("boom");
+            assertEquals(1, code);
+            if (verbose) {
+                assertTrue(err.toString().startsWith("retarget: internal error: java.lang.IllegalStateException: index 3"
+                        + " out of bounds\njava.lang.IllegalStateException"), err.toString());
+                assertTrue(err.toString().contains("\tat org.retarget.cli.CommandSafetyTest$Boom.call"), err.toString());
+            } else {
+                assertEquals("retarget: internal error: java.lang.IllegalStateException: index 3 out of bounds (a bug:"
+                        + " please run again with --verbose and report the stack trace)\n", err.toString());
+            }
+        }
+    }
+
     @Test
     void describeNamesTheReasonAFileSystemExceptionLeftOut() {
         assertEquals("/a/b: no such file or folder",

@@ -338,7 +338,23 @@ public final class RetargetCommand implements Callable<Integer> {
         System.setProperty("java.awt.headless", "true");
         CommandLine cl = commandLine();
         ((RetargetCommand) cl.getCommand()).terminal = stderrIsTerminal();
-        System.exit(cl.execute(args));
+        System.exit(execute(cl, args));
+    }
+
+    /**
+     * Runs {@code cl}; running out of memory (an {@link Error}, which picocli's handler never sees)
+     * is one line with what to do about it instead of a JVM stack trace.
+     */
+    static int execute(CommandLine cl, String... args) {
+        try {
+            return cl.execute(args);
+        } catch (OutOfMemoryError e) {
+            PrintWriter err = cl.getErr();
+            err.println("retarget: out of memory (" + e.getMessage() + "); give Java more, e.g."
+                    + " JAVA_OPTS=-Xmx4g scripts/retarget ..., or use fewer --jobs");
+            err.flush();
+            return ExitCode.FAILED.code();
+        }
     }
 
     /** {@code transfer} or {@code dgp}, case-insensitively. */

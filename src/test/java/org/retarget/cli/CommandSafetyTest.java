@@ -199,6 +199,25 @@ class CommandSafetyTest {
         }
     }
 
+    @CommandLine.Command(name = "hungry")
+    static final class Hungry implements java.util.concurrent.Callable<Integer> {
+        @Override
+        public Integer call() {
+            throw new OutOfMemoryError("Java heap space");
+        }
+    }
+
+    @Test
+    void runningOutOfMemoryIsOneLineSayingWhatToDo() {
+        CommandLine cl = RetargetCommand.commandLine();
+        cl.addSubcommand("hungry", new Hungry());
+        java.io.StringWriter err = new java.io.StringWriter();
+        cl.setErr(new java.io.PrintWriter(err, true));
+        assertEquals(1, RetargetCommand.execute(cl, "hungry"));
+        assertEquals("retarget: out of memory (Java heap space); give Java more, e.g. JAVA_OPTS=-Xmx4g"
+                + " scripts/retarget ..., or use fewer --jobs\n", err.toString());
+    }
+
     @Test
     void describeNamesTheReasonAFileSystemExceptionLeftOut() {
         assertEquals("/a/b: no such file or folder",

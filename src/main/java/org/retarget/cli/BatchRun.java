@@ -2,6 +2,7 @@ package org.retarget.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
@@ -35,6 +36,9 @@ final class BatchRun {
         if (c.method == RetargetCommand.Method.DGP && c.dgpOptions.report != null) {
             throw new UserError(ExitCode.USAGE, "--report is for one file; a batch writes its summary to "
                     + c.outputDir.resolve("summary.json"));
+        }
+        if (Files.exists(c.outputDir) && !Files.isDirectory(c.outputDir)) {
+            throw new UserError(ExitCode.USAGE, "-d " + c.outputDir + " is a file; expected a folder");
         }
         Retargeter retargeter = c.retargeter(true);
         if (c.targetSkeleton != null) {

@@ -111,6 +111,9 @@ class BatchCommandTest {
                 CommandRun.of(lib.toString(), "-d", out, "--shard", "3/2"));
         assertEquals(new CommandRun(2, "", "retarget: --jobs, --skip-existing and --shard need -d OUTDIR\n"),
                 CommandRun.of(lib.resolve("a.bvh").toString(), "-o", out + "/a.bvh", "--skip-existing"));
+        Path file = Files.writeString(dir.resolve("file.txt"), "x");
+        assertEquals(new CommandRun(2, "", "retarget: -d " + file + " is a file; expected a folder\n"),
+                CommandRun.of(lib.toString(), "-d", file.toString()));
         Path missing = dir.resolve("nothing");
         assertEquals(new CommandRun(4, "", "retarget: " + missing + ": no such file or folder\n"),
                 CommandRun.of(missing.toString(), "-d", out));

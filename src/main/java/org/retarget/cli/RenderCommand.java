@@ -27,7 +27,7 @@ import picocli.CommandLine.Parameters;
             + " dots, End Sites as open circles, one panel per file with its label, one shared scale and a ground"
             + " line. Contacts detected in the FIRST motion are drawn in red in every panel: solid where that"
             + " panel keeps the contact, dashed where it is lost, with the pair's distance in the panel's footer.",
-            "View convention: y up (or --up z), the character facing +z as in CMU files; 'front' looks at its"
+            "View convention: y up (or --up-axis z), the character facing +z as in CMU files; 'front' looks at its"
                 + " face. Frames are counted from 0.", ""},
         footerHeading = "%nExamples:%n",
         footer = {"  retarget render walk.bvh walk_transfer.bvh walk_dgp.bvh --time 1.5 \\",
@@ -55,8 +55,8 @@ public final class RenderCommand implements Callable<Integer> {
                 + " (0 = front, 90 = side). Default: ${DEFAULT-VALUE}. e.g. --view 30")
     String view;
 
-    @Option(names = "--up", paramLabel = "AXIS", defaultValue = "y",
-            description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}. e.g. --up z")
+    @Option(names = {"--up-axis", "--up"}, paramLabel = "AXIS", defaultValue = "y",
+            description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}. e.g. --up-axis z")
     String up;
 
     @Option(names = "--labels", paramLabel = "LABEL", split = ",", splitSynopsisLabel = ",",
@@ -131,7 +131,7 @@ public final class RenderCommand implements Callable<Integer> {
         try {
             camera = Camera.parse(view, up);
         } catch (IllegalArgumentException e) {
-            throw new UserError(ExitCode.USAGE, "--up: " + e.getMessage());
+            throw new UserError(ExitCode.USAGE, "--up-axis: " + e.getMessage());
         }
         if (output != null && output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gif")) {
             throw new UserError(ExitCode.USAGE, "-o " + output + " writes PNG pictures; for an animation use --gif "

@@ -96,7 +96,10 @@ class RenderCommandTest {
         assertTrue(view.err().startsWith("retarget: --view: ") && view.err().contains("sideways"), view.err());
         CommandRun up = CommandRun.of("render", DEMO, "--frame", "3", "--up", "x", "-o", dir.resolve("x.png").toString());
         assertEquals(2, up.exitCode());
-        assertTrue(up.err().startsWith("retarget: --up: "), up.err());
+        assertTrue(up.err().startsWith("retarget: --up-axis: "), up.err());
+        CommandRun upAxis = CommandRun.of("render", DEMO, "--frame", "3", "--up-axis", "x", "-o",
+                dir.resolve("x.png").toString());
+        assertEquals(up, upAxis);
         Path gif = dir.resolve("x.gif");
         CommandRun pngAsGif = CommandRun.of("render", DEMO, "--frame", "3", "-o", gif.toString());
         assertEquals(new CommandRun(2, "", "retarget: -o " + gif + " writes PNG pictures; for an animation use --gif "

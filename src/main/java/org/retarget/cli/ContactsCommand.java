@@ -34,8 +34,8 @@ public final class ContactsCommand implements Callable<Integer> {
             description = "The source motion, then the motions to compare with it, e.g. demo.bvh demo_dgp.bvh.")
     List<Path> inputs = new ArrayList<>();
 
-    @Option(names = "--threshold", paramLabel = "F", defaultValue = "0.05",
-            description = "Contact when closer than F x the source skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --threshold 0.02")
+    @Option(names = {"--threshold", "--contact-threshold"}, paramLabel = "F", defaultValue = "0.05",
+            description = "Contact when closer than F x the source skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --threshold 0.02 (--contact-threshold, as in render and retarget, is the same)")
     double threshold;
 
     @Option(names = "--all-pairs", description = "One row per vertex pair and span instead of per episode.")

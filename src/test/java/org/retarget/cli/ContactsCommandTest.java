@@ -37,6 +37,7 @@ class ContactsCommandTest {
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.out().endsWith("\nno pair of hand, head, knee or foot vertices (>= 4 bones apart) comes that"
                 + " close; try a larger --threshold, e.g. --threshold 0.02\n"), run.out());
+        assertEquals(run, CommandRun.of("contacts", small.toString(), "--contact-threshold", "0.01"));
     }
 
     @Test

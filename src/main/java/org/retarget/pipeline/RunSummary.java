@@ -7,7 +7,8 @@ package org.retarget.pipeline;
  * @param frames frames retargeted
  * @param stages K of {@code --steps}
  * @param pairs intra-frame pairs per frame (τ > 0)
- * @param anchors inter-frame terms per frame
+ * @param anchors inter-frame terms per frame (the most on one frame; with one stage, planted-feet terms
+ *     included)
  * @param delta Δ in file units
  * @param iterations SPG iterations over all frames and stages
  * @param evaluations stress+gradient evaluations over all frames and stages

@@ -13,6 +13,7 @@ import javax.imageio.metadata.IIOInvalidTreeException;
 import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageOutputStream;
+import javax.imageio.stream.MemoryCacheImageOutputStream;
 
 /**
  * Writes an animated GIF with {@code javax.imageio}'s GIF writer: every frame shown for the same
@@ -51,7 +52,8 @@ public final class AnimatedGif implements AutoCloseable {
             throw new IOException("this Java runtime has no GIF writer");
         }
         ImageWriter writer = writers.next();
-        ImageOutputStream stream = ImageIO.createImageOutputStream(out);
+        // in memory, not ImageIO's default file cache (a temporary file in java.io.tmpdir per GIF)
+        ImageOutputStream stream = new MemoryCacheImageOutputStream(out);
         writer.setOutput(stream);
         writer.prepareWriteSequence(null);
         return new AnimatedGif(writer, stream, delayCentiseconds);

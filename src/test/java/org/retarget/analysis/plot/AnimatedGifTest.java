@@ -32,6 +32,26 @@ class AnimatedGifTest {
         return image;
     }
 
+    @Test
+    void noTemporaryCacheFileIsUsedWhileWriting(@org.junit.jupiter.api.io.TempDir java.nio.file.Path cache)
+            throws IOException {
+        java.io.File before = ImageIO.getCacheDirectory();
+        boolean useCache = ImageIO.getUseCache();
+        try {
+            ImageIO.setUseCache(true);
+            ImageIO.setCacheDirectory(cache.toFile());
+            try (AnimatedGif gif = AnimatedGif.start(new ByteArrayOutputStream(), 4)) {
+                gif.add(frame(0));
+                try (java.util.stream.Stream<java.nio.file.Path> files = java.nio.file.Files.list(cache)) {
+                    assertEquals(List.of(), files.toList());
+                }
+            }
+        } finally {
+            ImageIO.setCacheDirectory(before);
+            ImageIO.setUseCache(useCache);
+        }
+    }
+
     /** Stored frames are the changed rectangles; put back together they give every frame exactly. */
     @Test
     void changedRectanglesRebuildEveryFrame() throws IOException {

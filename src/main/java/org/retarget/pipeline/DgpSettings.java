@@ -66,7 +66,10 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
         }
     }
 
-    /** The defaults: Δ = 0.1 × height, target positions, predicted warm start, λ carried, one stage. */
+    /**
+     * The defaults: Δ = 0.1 × height, target positions, predicted warm start, λ carried, one stage,
+     * inter-frame weight 1, planted feet kept with weight 1.
+     */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, Double.NaN, Double.POSITIVE_INFINITY, InterFrame.POSITION,
                 WarmStart.PREDICTED, true, true, 1,

@@ -31,7 +31,13 @@ import org.retarget.solve.SpgSolver;
  *     instead when σ_t is lower there than at the warm start: the warm start follows one basin of
  *     the stress, and on contact-heavy clips that basin can become worse than the baseline before
  *     it disappears (measured on the demo clip: the residual rose from 0.027 to 0.085 over 12
- *     frames, then the solution jumped); the check costs two evaluations per frame, counted.</li>
+ *     frames, then the solution jumped); the check costs two evaluations per frame, counted;</li>
+ * <li>with {@link DgpSettings#footWeight()} &gt; 0 (default 1; not in the paper), the foot vertices
+ *     planted in the source ({@link PlantedFeet}) get one more term each, distance 0 to their
+ *     transfer position, weighted footWeight × how planted they are — without them the rescaled
+ *     hand–foot distances slide feet that stand still (measured: 5.7–7.5 % of height);</li>
+ * <li>the inter-frame terms are weighted {@link DgpSettings#anchorWeight()} (default 1, the paper's
+ *     priority): heavier ones trade contact accuracy for smoothness (README, "jitter").</li>
  * </ul>
  * Position channels are not variables: they come from the angle-transfer baseline (the {@code
  * transfer} function given to {@link #of}), so the root translation is copied or scaled as the user

@@ -337,6 +337,11 @@ public final class RetargetCommand implements Callable<Integer> {
     public static void main(String[] args) {
         System.setProperty("java.awt.headless", "true");
         CommandLine cl = commandLine();
+        // UTF-8 whatever the locale: under LANG=C Java 17 would print '?' for the →, –, ζ of the output
+        cl.setOut(new PrintWriter(new java.io.OutputStreamWriter(System.out, java.nio.charset.StandardCharsets.UTF_8),
+                true));
+        cl.setErr(new PrintWriter(new java.io.OutputStreamWriter(System.err, java.nio.charset.StandardCharsets.UTF_8),
+                true));
         ((RetargetCommand) cl.getCommand()).terminal = stderrIsTerminal();
         System.exit(execute(cl, args));
     }

@@ -219,6 +219,20 @@ class CommandSafetyTest {
     }
 
     @Test
+    void outputIsUtf8EvenUnderTheCLocale() throws Exception {
+        Path in = small();
+        ProcessBuilder pb = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), RetargetCommand.class.getName(), "inspect", in.toString());
+        pb.environment().put("LC_ALL", "C");
+        pb.environment().put("LANG", "C");
+        pb.redirectErrorStream(true);
+        Process p = pb.start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertEquals(0, p.waitFor(), out);
+        assertTrue(out.contains("a bone Parent→Joint is the OFFSET of Joint"), out);
+    }
+
+    @Test
     void describeNamesTheReasonAFileSystemExceptionLeftOut() {
         assertEquals("/a/b: no such file or folder",
                 RetargetCommand.describe(new java.nio.file.NoSuchFileException("/a/b")));

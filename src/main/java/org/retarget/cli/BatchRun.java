@@ -69,6 +69,7 @@ final class BatchRun {
         BatchRunner.FileJob work = (in, outPath) -> {
             BvhFile file = BvhReader.read(in);
             RetargetCommand.Inputs.printWarnings(file, err);
+            c.warnIfUpAxisDoubtful(in, file.motion().skeleton(), err);
             Retargeted r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
             int places = c.decimals != null ? c.decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
             RetargetCommand.Outputs.writeBvh(outPath, r.motion(), places);

@@ -163,6 +163,7 @@ public final class RetargetCommand implements Callable<Integer> {
         Outputs.refuseInput("--output", output, targetSkeleton == null ? inputs : List.of(input, targetSkeleton));
         BvhFile file = Inputs.read(input, spec.commandLine().getErr());
         Motion source = file.motion();
+        warnIfUpAxisDoubtful(input, source.skeleton(), spec.commandLine().getErr());
         Morphology morphology = morphology(source.skeleton(), specs);
         Retargeted result;
         try {
@@ -177,6 +178,35 @@ public final class RetargetCommand implements Callable<Integer> {
                     result.motion().frameCount(), method);
         }
         return ExitCode.OK.code();
+    }
+
+    /**
+     * With {@code --root-translation scale}, a warning when the rest pose's hip height along
+     * {@code --up-axis} is under a fifth of the skeleton's height while another axis gives more: the
+     * root would be scaled by the ratio of two meaningless numbers (a y-up file read with
+     * {@code --up-axis z}, or a rest pose that does not stand, as in LaFAN1 or Rokoko files).
+     */
+    void warnIfUpAxisDoubtful(Path file, Skeleton s, PrintWriter err) {
+        if (rootTranslation != RootTranslation.SCALE || !(s.height() > 0)) {
+            return;
+        }
+        double here = RootTranslation.hipHeight(s, upAxis);
+        int best = upAxis;
+        for (int a = 0; a < 3; a++) {
+            if (RootTranslation.hipHeight(s, a) > RootTranslation.hipHeight(s, best)) {
+                best = a;
+            }
+        }
+        if (here < 0.2 * s.height() && best != upAxis) {
+            synchronized (err) {
+                err.printf(Locale.ROOT, "retarget: warning: %s: the rest pose's hip height along %c is %.3g, %.1f %%"
+                        + " of the skeleton's height (along %c: %.3g), so --root-translation scale uses a doubtful"
+                        + " ratio: check --up-axis (%c?), or keep --root-translation copy%n", file,
+                        "xyz".charAt(upAxis), here, 100 * here / s.height(), "xyz".charAt(best),
+                        RootTranslation.hipHeight(s, best), "xyz".charAt(best));
+                err.flush();
+            }
+        }
     }
 
     /** The method chosen by {@code --method}, configured by the options. */

@@ -233,6 +233,20 @@ class CommandSafetyTest {
     }
 
     @Test
+    void scalingTheRootAlongADoubtfulUpAxisIsWarnedAbout() throws IOException {
+        Path in = Fixtures.write(dir, "feet.bvh", Fixtures.SMALL.replace("OFFSET 0 -8 0", "OFFSET 0 -8 -0.5"));
+        CommandRun z = CommandRun.of(in.toString(), "--method", "transfer", "--root-translation", "scale",
+                "--up-axis", "z", "-q", "-o", dir.resolve("z.bvh").toString());
+        assertEquals(0, z.exitCode(), z.err());
+        assertEquals("retarget: warning: " + in + ": the rest pose's hip height along z is 0.500, 2.9 % of the"
+                + " skeleton's height (along y: 9.00), so --root-translation scale uses a doubtful ratio: check"
+                + " --up-axis (y?), or keep --root-translation copy\n", z.err());
+        CommandRun y = CommandRun.of(in.toString(), "--method", "transfer", "--root-translation", "scale",
+                "-q", "-o", dir.resolve("y.bvh").toString());
+        assertEquals(new CommandRun(0, "", ""), y);
+    }
+
+    @Test
     void describeNamesTheReasonAFileSystemExceptionLeftOut() {
         assertEquals("/a/b: no such file or folder",
                 RetargetCommand.describe(new java.nio.file.NoSuchFileException("/a/b")));

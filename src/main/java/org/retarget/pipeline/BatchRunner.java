@@ -9,11 +9,13 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.OptionalDouble;
+import java.util.Set;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -32,7 +34,8 @@ import org.retarget.files.CsvFields;
  * {@code OUTDIR/sub/x.bvh}; an input file given by name goes to {@code OUTDIR/<its name>}. Two inputs
  * mapping to one output, or an output that is an input, are refused before anything runs. When
  * {@code OUTDIR} lies inside an input folder, the files under {@code OUTDIR} (earlier outputs) are not
- * inputs of that folder; an input folder inside {@code OUTDIR} is read whole.
+ * inputs of that folder; an input folder inside {@code OUTDIR} is read whole. A file reached through
+ * two inputs ({@code lib} and {@code lib/sub}) is one job, as first reached.
  */
 public final class BatchRunner {
 
@@ -102,11 +105,13 @@ public final class BatchRunner {
     public static List<Job> plan(List<Path> inputs, Path outputDir) throws IOException {
         Path outAbs = outputDir.toAbsolutePath().normalize();
         List<Job> jobs = new ArrayList<>();
+        Set<Path> seen = new HashSet<>();
         for (Path in : inputs) {
             Path inAbs = in.toAbsolutePath().normalize();
             boolean outputsInside = Files.isDirectory(in) && outAbs.startsWith(inAbs) && !outAbs.equals(inAbs);
             for (BvhLibrary.Entry e : BvhLibrary.under(List.of(in))) {
-                if (!(outputsInside && e.file().toAbsolutePath().normalize().startsWith(outAbs))) {
+                Path file = e.file().toAbsolutePath().normalize();
+                if (!(outputsInside && file.startsWith(outAbs)) && seen.add(file)) {
                     jobs.add(new Job(e.file(), outputDir.resolve(e.key())));
                 }
             }

@@ -29,6 +29,15 @@ class BvhLibraryTest {
     }
 
     @Test
+    void aFileReachedTwiceIsListedOnce() throws IOException {
+        Path sub = Files.createDirectories(dir.resolve("lib/sub"));
+        Path clip = Files.writeString(sub.resolve("c.bvh"), "x");
+        List<BvhLibrary.Entry> found = BvhLibrary.under(List.of(dir.resolve("lib"), sub, clip));
+        assertEquals(List.of(new BvhLibrary.Entry(clip, "sub/c.bvh")), found);
+        assertEquals(1, BatchRunner.plan(List.of(dir.resolve("lib"), sub), dir.resolve("out")).size());
+    }
+
+    @Test
     void aMissingInputIsNamed() {
         Path missing = dir.resolve("nothing");
         NoSuchFileException e = assertThrows(NoSuchFileException.class, () -> BvhLibrary.under(List.of(missing)));

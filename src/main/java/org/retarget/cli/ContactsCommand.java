@@ -35,7 +35,7 @@ public final class ContactsCommand implements Callable<Integer> {
     List<Path> inputs = new ArrayList<>();
 
     @Option(names = {"--threshold", "--contact-threshold"}, paramLabel = "F", defaultValue = "0.05",
-            description = "Contact when closer than F x the source skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --threshold 0.02 (--contact-threshold, as in render and retarget, is the same)")
+            description = "Contact when closer than F x the source skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --threshold 0.02")
     double threshold;
 
     @Option(names = "--all-pairs", description = "One row per vertex pair and span instead of per episode.")

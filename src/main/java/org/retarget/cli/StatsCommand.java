@@ -128,7 +128,8 @@ public final class StatsCommand implements Callable<Integer> {
             throw new UserError(ExitCode.IO_ERROR, e.getMessage(), e);
         }
         if (files.isEmpty()) {
-            throw new UserError(ExitCode.USAGE, "no .bvh files under " + inputs);
+            throw new UserError(ExitCode.USAGE, "no .bvh files under "
+                    + String.join(", ", inputs.stream().map(Path::toString).toList()));
         }
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter out = spec.commandLine().getOut();

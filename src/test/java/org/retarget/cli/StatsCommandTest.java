@@ -120,6 +120,11 @@ class StatsCommandTest {
         assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", CMU.toString(), "-o",
                 dir.resolve("x").toString(), "--min-samples", "-5"));
         assertEquals("retarget: --min-samples must be >= 0, was -5\n", err.toString());
+        Path empty = java.nio.file.Files.createDirectories(dir.resolve("empty"));
+        err = new StringWriter();
+        assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", empty.toString(), "-o",
+                dir.resolve("x").toString()));
+        assertEquals("retarget: no .bvh files under " + empty + "\n", err.toString());
         assertFalse(Files.exists(dir.resolve("x")));
     }
 }

@@ -45,6 +45,8 @@ class ReadmeTest {
         assertEquals("mvn -q test", testCommand);
         List<String> ci = Files.readAllLines(Path.of(".ci/run")).stream().filter(l -> !l.isBlank()).toList();
         assertEquals(testCommand, ci.get(ci.size() - 1));
-        assertTrue(Files.isRegularFile(Path.of(commands.get(0).split(" ")[5])), commands.get(0));
+        String[] words = commands.get(0).split(" ");
+        assertTrue(Files.isExecutable(Path.of(words[5])), words[5]);
+        assertTrue(Files.isRegularFile(Path.of(words[6])), words[6]);
     }
 }

@@ -72,7 +72,7 @@ public final class RetargetCommand implements Callable<Integer> {
     List<Path> inputs = new ArrayList<>();
 
     @Option(names = {"-o", "--output"}, paramLabel = "OUT.bvh",
-            description = "Where to write the result, e.g. -o out/walk_retargeted.bvh. Never the input; written to a temporary file, then moved into place (parent folders are created).")
+            description = "Where to write the result, e.g. -o out/walk_retargeted.bvh. Never the input; written to a temporary file, then moved into place (parent folders are created; an existing OUT.bvh is replaced, keeping its permissions).")
     Path output;
 
     @Option(names = {"-d", "--output-dir"}, paramLabel = "OUTDIR",

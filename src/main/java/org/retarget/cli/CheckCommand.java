@@ -76,8 +76,9 @@ public final class CheckCommand implements Callable<Integer> {
         BvhFile file = RetargetCommand.Inputs.read(input, spec.commandLine().getErr());
         Naturalness.Report report = Naturalness.check(file.motion(), db, rareMass, coarsen);
         PrintWriter out = spec.commandLine().getOut();
-        out.printf(Locale.ROOT, "%s against %s (%s, bins of %s°, %,d sampled frames from %d files; rare: lowest %s of the mass)%n",
+        out.printf(Locale.ROOT, "%s against %s (%s, bins of %s°, %,d sampled frames from %d file%s; rare: lowest %s of the mass)%n",
                 input, against, db.options().rule(), number(db.options().binDegrees() * coarsen), db.sampledFrames(0), db.files(),
+                db.files() == 1 ? "" : "s",
                 number(rareMass));
         out.printf(Locale.ROOT, "%-28s %7s %8s %8s %10s%n", "joint", "frames", "never", "rare", "unnatural");
         int unknown = 0;

@@ -113,6 +113,7 @@ class CommandSafetyTest {
         Path other = Fixtures.write(dir, "other.bvh", Fixtures.SMALL.replace("LeftArm", "Arm_L").replace("Head", "Skull"));
         CommandRun run = CommandRun.of("check", other.toString(), "--against", db.toString());
         assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().contains(" sampled frames from 1 file; "), run.out());
         assertTrue(run.out().endsWith("\nnone of the 3 joints is in the database (joints match by exact name); use a"
                 + " database of the same naming convention, or one made with 'retarget stats --group normalised'\n"),
                 run.out());

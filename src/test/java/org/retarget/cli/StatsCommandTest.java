@@ -103,7 +103,7 @@ class StatsCommandTest {
     }
 
     @Test
-    void badOptionsAreUsageErrors(@TempDir Path dir) {
+    void badOptionsAreUsageErrors(@TempDir Path dir) throws java.io.IOException {
         StringWriter err = new StringWriter();
         assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", CMU.toString(), "-o",
                 dir.resolve("x").toString(), "--bin", "7"));

@@ -37,6 +37,7 @@ final class BatchRun {
             throw new UserError(ExitCode.USAGE, "--report is for one file; a batch writes its summary to "
                     + c.outputDir.resolve("summary.json"));
         }
+        RetargetCommand.Outputs.refuseDash("-d", c.outputDir);
         if (Files.exists(c.outputDir) && !Files.isDirectory(c.outputDir)) {
             throw new UserError(ExitCode.USAGE, "-d " + c.outputDir + " is a file; expected a folder");
         }
@@ -54,7 +55,7 @@ final class BatchRun {
         }
         if (c.targetSkeleton != null) {
             for (BatchRunner.Job job : jobs) {
-                RetargetCommand.Outputs.refuseInput("-d", job.output(), List.of(c.targetSkeleton));
+                RetargetCommand.Outputs.checkOutput("-d", job.output(), List.of(c.targetSkeleton));
             }
         }
         if (jobs.isEmpty()) {

@@ -71,7 +71,7 @@ public final class CheckCommand implements Callable<Integer> {
                     + number(db.options().binDegrees()) + "° bins), was " + coarsen);
         }
         if (csv != null) {
-            RetargetCommand.Outputs.refuseInput("--csv", csv, List.of(input, against.resolve("database.json")));
+            RetargetCommand.Outputs.checkOutput("--csv", csv, List.of(input, against.resolve("database.json")));
         }
         BvhFile file = RetargetCommand.Inputs.read(input, spec.commandLine().getErr());
         Naturalness.Report report = Naturalness.check(file.motion(), db, rareMass, coarsen);

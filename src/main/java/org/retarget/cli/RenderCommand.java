@@ -142,10 +142,10 @@ public final class RenderCommand implements Callable<Integer> {
                     + " --frame N");
         }
         if (output != null) {
-            RetargetCommand.Outputs.refuseInput("-o", output, inputs);
+            RetargetCommand.Outputs.checkOutput("-o", output, inputs);
         }
         if (gif != null) {
-            RetargetCommand.Outputs.refuseInput("--gif", gif, inputs);
+            RetargetCommand.Outputs.checkOutput("--gif", gif, inputs);
         }
         int[] panelSize = parseSize(size);
         List<StickFigureRenderer.Panel> panels = new ArrayList<>();
@@ -207,7 +207,7 @@ public final class RenderCommand implements Callable<Integer> {
                 StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts,
                         options, t, t);
                 Path out = keyFramePath(output, t);
-                RetargetCommand.Outputs.refuseInput("--key-frames", out, inputs);
+                RetargetCommand.Outputs.checkOutput("--key-frames", out, inputs);
                 renderer.writePng(t, out);
                 report(err, "wrote %s (key frame %d, %.3f s)", out, t, t * frameTime);
             }

@@ -67,7 +67,7 @@ public final class RepresentCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         AncestorRule rule = parseRule(ancestors);
         Arguments.between("--decimals", decimals, 0, 17);
-        RetargetCommand.Outputs.refuseInput("--output", output, List.of(input));
+        RetargetCommand.Outputs.checkOutput("--output", output, List.of(input));
         PrintWriter err = spec.commandLine().getErr();
         BvhFile file = RetargetCommand.Inputs.read(input, err);
         Motion motion = file.motion();

@@ -160,7 +160,7 @@ public final class RetargetCommand implements Callable<Integer> {
         }
         Path input = inputs.get(0);
         Retargeter retargeter = retargeter();
-        Outputs.refuseInput("--output", output, targetSkeleton == null ? inputs : List.of(input, targetSkeleton));
+        Outputs.checkOutput("--output", output, targetSkeleton == null ? inputs : List.of(input, targetSkeleton));
         BvhFile file = Inputs.read(input, spec.commandLine().getErr());
         Motion source = file.motion();
         warnIfUpAxisDoubtful(input, source.skeleton(), spec.commandLine().getErr());
@@ -480,14 +480,24 @@ public final class RetargetCommand implements Callable<Integer> {
 
         /**
          * Refuses (exit code 2) an output of {@code option} that names one of the existing
-         * {@code inputs}, so no command ever replaces what it reads.
+         * {@code inputs}, so no command ever replaces what it reads, and {@code -} (standard output
+         * is not written to: a file named "-" would be a surprise).
          */
-        static void refuseInput(String option, Path output, List<Path> inputs) throws IOException {
+        static void checkOutput(String option, Path output, List<Path> inputs) throws IOException {
+            refuseDash(option, output);
             for (Path in : inputs) {
                 if (Files.exists(in) && AtomicFile.sameFile(in, output)) {
                     throw new UserError(ExitCode.USAGE, option + " " + output + " is the input file"
                             + (in.equals(output) ? "" : " " + in) + "; choose another name");
                 }
+            }
+        }
+
+        /** {@code -} is no output name: standard output is not written to, and a file "-" would surprise. */
+        static void refuseDash(String option, Path output) {
+            if (output.toString().equals("-")) {
+                throw new UserError(ExitCode.USAGE, option + " -: writing to standard output is not supported;"
+                        + " give a file name");
             }
         }
 

@@ -117,6 +117,7 @@ public final class StatsCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new UserError(ExitCode.USAGE, e.getMessage());
         }
+        RetargetCommand.Outputs.refuseDash("--output", output);
         if (Files.exists(output) && !Files.isDirectory(output)) {
             throw new UserError(ExitCode.USAGE, "--output " + output + " is a file; expected a folder");
         }

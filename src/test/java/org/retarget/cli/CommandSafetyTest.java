@@ -90,6 +90,17 @@ class CommandSafetyTest {
     }
 
     @Test
+    void aDashIsNotTakenForAFileName() throws IOException {
+        Path in = small();
+        assertEquals(new CommandRun(2, "", "retarget: --output -: writing to standard output is not supported; give a"
+                + " file name\n"), CommandRun.of(in.toString(), "--method", "transfer", "-o", "-"));
+        assertEquals(2, CommandRun.of("represent", in.toString(), "-o", "-").exitCode());
+        assertEquals(2, CommandRun.of("stats", in.toString(), "-o", "-").exitCode());
+        assertEquals(2, CommandRun.of(in.toString(), "--method", "transfer", "-d", "-").exitCode());
+        assertFalse(Files.exists(Path.of("-")));
+    }
+
+    @Test
     void checkRefusesToWriteItsCsvOverTheMotion() throws IOException {
         Path in = small();
         Path db = dir.resolve("db");

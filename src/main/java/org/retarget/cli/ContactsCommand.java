@@ -14,6 +14,7 @@ import org.retarget.bvh.BvhFile;
 import org.retarget.skeleton.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -41,8 +42,8 @@ public final class ContactsCommand implements Callable<Integer> {
     @Option(names = "--all-pairs", description = "One row per vertex pair and span instead of per episode.")
     boolean allPairs;
 
-    @Option(names = "--verbose", description = "Print stack traces of errors.")
-    boolean verbose;
+    @Mixin
+    VerboseOption verbose;
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;

@@ -33,8 +33,8 @@ public final class InspectCommand implements Callable<Integer> {
             description = "The vertical axis for the hip height: x, y or z (default: y). e.g. --up-axis z")
     int upAxis;
 
-    @CommandLine.Option(names = "--verbose", description = "Print stack traces of errors.")
-    boolean verbose;
+    @CommandLine.Mixin
+    VerboseOption verbose;
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;

@@ -17,6 +17,7 @@ import org.retarget.bvh.BvhFile;
 import org.retarget.skeleton.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -90,8 +91,8 @@ public final class RenderCommand implements Callable<Integer> {
             description = "Contact when closer than F x the skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
     double contactThreshold;
 
-    @Option(names = "--verbose", description = "Print stack traces of errors.")
-    boolean verbose;
+    @Mixin
+    VerboseOption verbose;
 
     @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
     boolean quiet;

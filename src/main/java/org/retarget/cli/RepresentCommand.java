@@ -18,6 +18,7 @@ import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -54,8 +55,8 @@ public final class RepresentCommand implements Callable<Integer> {
             description = "Decimal places of the values, 0 to 17 (default: ${DEFAULT-VALUE}). e.g. --decimals 6")
     int decimals;
 
-    @Option(names = "--verbose", description = "Print stack traces of errors.")
-    boolean verbose;
+    @Mixin
+    VerboseOption verbose;
 
     @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
     boolean quiet;

@@ -30,6 +30,7 @@ import org.retarget.pipeline.BvhLibrary;
 import org.retarget.skeleton.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -90,8 +91,8 @@ public final class StatsCommand implements Callable<Integer> {
     @Option(names = "--no-png", description = "Write the CSV files only.")
     boolean noPng;
 
-    @Option(names = "--verbose", description = "Print stack traces of errors.")
-    boolean verbose;
+    @Mixin
+    VerboseOption verbose;
 
     @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
     boolean quiet;

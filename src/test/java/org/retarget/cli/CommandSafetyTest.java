@@ -192,6 +192,27 @@ class CommandSafetyTest {
     }
 
     @Test
+    void everySubcommandTakesVerboseForTheStackTrace() throws IOException {
+        Path bad = Fixtures.write(dir, "bad.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 zero 0\n");
+        for (String c : List.of("inspect", "represent", "render", "contacts", "stats", "check")) {
+            List<String> args = new ArrayList<>(List.of(c, bad.toString()));
+            args.addAll(switch (c) {
+                case "represent" -> List.of("-o", dir.resolve("r.csv").toString());
+                case "render" -> List.of("--frame", "0", "-o", dir.resolve("r.png").toString());
+                case "stats" -> List.of("-o", bad.toString()); // a file where a folder is expected
+                case "check" -> List.of("--against", dir.resolve("nothing").toString());
+                default -> List.of();
+            });
+            CommandRun quiet = CommandRun.of(args.toArray(String[]::new));
+            args.add("--verbose");
+            CommandRun verbose = CommandRun.of(args.toArray(String[]::new));
+            assertTrue(quiet.exitCode() > 1 && quiet.exitCode() == verbose.exitCode(), c + ": " + quiet + verbose);
+            assertEquals(1, quiet.err().lines().count(), c + ": " + quiet.err());
+            assertTrue(verbose.err().contains("\tat org.retarget."), c + ": " + verbose.err());
+        }
+    }
+
+    @Test
     void anInternalErrorIsOneLineWithoutVerboseAndAStackTraceWith() {
         for (boolean verbose : new boolean[] {false, true}) {
             CommandLine cl = RetargetCommand.commandLine();

@@ -400,8 +400,7 @@ public final class BvhReader {
             List<Channel> channels = new ArrayList<>(count);
             for (int k = 0; k < count; k++) {
                 present = next();
-                Channel c = present ? channel() : null;
-                if (c == null) {
+                if (!present || !isChannel()) {
                     if (!present || isStructure()) {
                         throw error(channelsLine, "expected " + names(count) + " after CHANNELS "
                                 + count + " of \"" + name + "\", found " + k);
@@ -409,6 +408,7 @@ public final class BvhReader {
                     throw error(tokLine, "expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
                             + "Yrotation, Zrotation) in CHANNELS of \"" + name + "\", found " + found(true));
                 }
+                Channel c = channel();
                 if (channels.contains(c)) {
                     throw error(tokLine, "expected each channel once in CHANNELS of \"" + name + "\", found "
                             + c.bvhName() + " twice");
@@ -419,11 +419,11 @@ public final class BvhReader {
                 int lastLine = tokLine;
                 int unread = pos;
                 next();
-                if (tokLine == lastLine && channel() != null) {
+                if (tokLine == lastLine && isChannel()) {
                     int more = count + 1;
                     while (moreOnLine()) {
                         next();
-                        if (channel() == null) {
+                        if (!isChannel()) {
                             break;
                         }
                         more++;
@@ -450,13 +450,24 @@ public final class BvhReader {
             return b[tokStart] - '0';
         }
 
+        /** Whether the current token is a channel name. */
+        private boolean isChannel() {
+            for (Channel c : CHANNELS) {
+                if (is(c.bvhName())) {
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        /** The channel the current token names; call only when {@link #isChannel()}. */
         private Channel channel() {
             for (Channel c : CHANNELS) {
                 if (is(c.bvhName())) {
                     return c;
                 }
             }
-            return null;
+            throw new IllegalStateException("not a channel name at line " + tokLine);
         }
 
         private static final Channel[] CHANNELS = Channel.values();

@@ -70,7 +70,7 @@ public final class DgpOptions {
     NonMonotoneRule rule;
 
     @Option(names = "--memory", paramLabel = "M", defaultValue = "10",
-            description = "dgp: SPG memory M: the GLL window and the window of the relative stop. Default: ${DEFAULT-VALUE}.")
+            description = "dgp: SPG memory M: the GLL window and the window of the relative stop. Default: ${DEFAULT-VALUE}. e.g. --memory 5")
     int memory;
 
     @Option(names = "--tolerance", paramLabel = "REL",
@@ -78,15 +78,15 @@ public final class DgpOptions {
     Double tolerance;
 
     @Option(names = "--gradient-tolerance", paramLabel = "EPS",
-            description = "dgp: also stop when the projected gradient's largest component is <= EPS. Default: " + DgpSettings.DEFAULT_GRADIENT_TOLERANCE + ".")
+            description = "dgp: also stop when the projected gradient's largest component is <= EPS. Default: " + DgpSettings.DEFAULT_GRADIENT_TOLERANCE + ". e.g. --gradient-tolerance 1e-8")
     Double gradientTolerance;
 
     @Option(names = "--max-iterations", paramLabel = "N",
-            description = "dgp: SPG iterations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_ITERATIONS + ".")
+            description = "dgp: SPG iterations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_ITERATIONS + ". e.g. --max-iterations 50")
     Integer maxIterations;
 
     @Option(names = "--max-evaluations", paramLabel = "N",
-            description = "dgp: stress evaluations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_EVALUATIONS + ".")
+            description = "dgp: stress evaluations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_EVALUATIONS + ". e.g. --max-evaluations 100")
     Integer maxEvaluations;
 
     @Option(names = "--fresh-spectral-step",
@@ -110,7 +110,7 @@ public final class DgpOptions {
     Double footWeight;
 
     @Option(names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
-            description = "dgp report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}.")
+            description = "dgp report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
     double contactThreshold;
 
     @Option(names = "--report", paramLabel = "FILE.json",
@@ -194,7 +194,7 @@ public final class DgpOptions {
         return (source, morphology) -> {
             DgpRun run;
             int solves = source.frameCount() * steps;
-            if (!quiet && System.console() != null && solves >= PROGRESS_MIN_SOLVES) {
+            if (!quiet && RetargetCommand.stderrIsTerminal() && solves >= PROGRESS_MIN_SOLVES) {
                 try (ProgressBar bar = new ProgressBarBuilder().setTaskName("dgp").setInitialMax(solves)
                         .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
                         .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()) {

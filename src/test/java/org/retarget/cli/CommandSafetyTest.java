@@ -12,9 +12,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -58,19 +56,13 @@ class CommandSafetyTest {
 
     @Test
     void everyOptionTakingAValueShowsAnExample() {
-        Set<String> dgpOwn = new HashSet<>();
-        for (CommandLine.Model.OptionSpec o : CommandLine.Model.CommandSpec.forAnnotatedObject(new DgpOptions())
-                .options()) {
-            dgpOwn.add(o.longestName());
-        }
         List<String> missing = new ArrayList<>();
         CommandLine top = RetargetCommand.commandLine();
         List<CommandLine> all = new ArrayList<>(List.of(top));
         all.addAll(top.getSubcommands().values());
         for (CommandLine c : all) {
             for (CommandLine.Model.OptionSpec o : c.getCommandSpec().options()) {
-                boolean dgp = c == top && dgpOwn.contains(o.longestName());
-                if (o.arity().max() > 0 && !dgp && !String.join(" ", o.description()).contains("e.g.")) {
+                if (o.arity().max() > 0 && !String.join(" ", o.description()).contains("e.g.")) {
                     missing.add(c.getCommandName() + " " + o.longestName());
                 }
             }

@@ -212,7 +212,7 @@ public final class DgpOptions {
             List<ContactKept> contacts = !quiet || report != null
                     ? RunReport.contacts(source, run, contactOptions) : List.of();
             if (!quiet) {
-                RunReport.printSummary(err, run, contacts, height, 8);
+                RunReport.printSummary(err, run, contacts, RunReport.episodes(source, run, contactOptions), height, 8);
             }
             if (report != null) {
                 try {

@@ -38,7 +38,18 @@ public final class RunReport {
      * the source, the transfer and the dgp result.
      */
     public static List<ContactKept> contacts(Motion source, DgpRun run, ContactOptions options) {
-        List<ContactSpan> spans = Contacts.detect(source, options);
+        return measured(Contacts.detect(source, options), source, run);
+    }
+
+    /**
+     * The source's contact episodes ({@link Contacts#episodes}: one row per two body parts touching
+     * over overlapping frames, by its closest pair) measured like {@link #contacts}.
+     */
+    public static List<ContactKept> episodes(Motion source, DgpRun run, ContactOptions options) {
+        return measured(Contacts.episodes(Contacts.detect(source, options), source.skeleton()), source, run);
+    }
+
+    private static List<ContactKept> measured(List<ContactSpan> spans, Motion source, DgpRun run) {
         List<ContactKept> rows = new ArrayList<>(spans.size());
         for (ContactSpan span : spans) {
             PairDistance s = Contacts.measure(span, source);
@@ -59,9 +70,13 @@ public final class RunReport {
         return contacts.isEmpty() ? 0 : sum / contacts.size();
     }
 
-    /** The stderr summary; with {@code contactRows} > 0 also a table of the first contacts. */
-    public static void printSummary(PrintWriter err, DgpRun run, List<ContactKept> contacts, double height,
-            int contactRows) {
+    /**
+     * The stderr summary: the run's figures, the mean contact error over all contact pairs
+     * ({@code contacts}), and with {@code contactRows} > 0 a table of the first {@code tableRows}
+     * (e.g. the {@link #episodes}).
+     */
+    public static void printSummary(PrintWriter err, DgpRun run, List<ContactKept> contacts,
+            List<ContactKept> tableRows, double height, int contactRows) {
         RunSummary s = run.summary();
         err.printf(Locale.ROOT, "dgp: %d frames, %d stage%s, %d pairs + %d inter-frame terms per frame, delta %.4g%n",
                 s.frames(), s.stages(), s.stages() == 1 ? "" : "s", s.pairs(), s.anchors(), s.delta());
@@ -75,20 +90,20 @@ public final class RunReport {
         if (!contacts.isEmpty()) {
             double dgp = meanContactError(contacts, false);
             double tr = meanContactError(contacts, true);
-            err.printf(Locale.ROOT, "dgp: %d source contacts; mean |distance - source| dgp %.3f (%.2f%% of height),"
+            err.printf(Locale.ROOT, "dgp: %d source contact pairs; mean |distance - source| dgp %.3f (%.2f%% of height),"
                     + " transfer %.3f (%.2f%%)%n", contacts.size(), dgp, 100 * dgp / height, tr, 100 * tr / height);
-            int shown = Math.min(contactRows, contacts.size());
+            int shown = Math.min(contactRows, tableRows.size());
             if (shown > 0) {
-                err.printf(Locale.ROOT, "  %-34s %13s %9s %9s %9s%n", "contact", "frames", "source", "transfer",
-                        "dgp");
+                err.printf(Locale.ROOT, "  %-34s %13s %9s %9s %9s%n", "contact (closest pair)", "frames", "source",
+                        "transfer", "dgp");
                 for (int i = 0; i < shown; i++) {
-                    ContactKept c = contacts.get(i);
+                    ContactKept c = tableRows.get(i);
                     err.printf(Locale.ROOT, "  %-34s %6d-%-6d %9.3f %9.3f %9.3f%n",
                             shorten(c.vertexA() + "-" + c.vertexB(), 34), c.firstFrame(), c.lastFrame(),
                             c.sourceDistance(), c.transferDistance(), c.dgpDistance());
                 }
-                if (shown < contacts.size()) {
-                    err.printf(Locale.ROOT, "  ... %d more (see --report)%n", contacts.size() - shown);
+                if (shown < tableRows.size()) {
+                    err.printf(Locale.ROOT, "  ... %d more (see --report)%n", tableRows.size() - shown);
                 }
             }
         } else {

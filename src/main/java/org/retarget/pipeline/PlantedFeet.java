@@ -59,21 +59,25 @@ public final class PlantedFeet {
         }
         feet = Arrays.copyOf(feet, k);
         int frames = source.frameCount();
-        double[] x = ForwardKinematics.positionsOfAllFrames(source);
-        int stride = 3 * n;
+        // only the foot vertices' positions are kept: 3k numbers per frame, not 3n
+        double[] x = new double[frames * 3 * k];
+        ForwardKinematics fk = new ForwardKinematics(s);
+        double[] row = new double[s.channelCount()];
         double[] minUp = new double[k];
         Arrays.fill(minUp, Double.POSITIVE_INFINITY);
         for (int t = 0; t < frames; t++) {
+            double[] p = fk.compute(source.copyFrame(t, row)).positions();
             for (int i = 0; i < k; i++) {
-                minUp[i] = Math.min(minUp[i], x[t * stride + 3 * feet[i] + up]);
+                System.arraycopy(p, 3 * feet[i], x, 3 * (t * k + i), 3);
+                minUp[i] = Math.min(minUp[i], p[3 * feet[i] + up]);
             }
         }
         double[] weights = new double[frames * k];
         for (int t = 0; t < frames; t++) {
             int other = t > 0 ? t - 1 : Math.min(1, frames - 1);
             for (int i = 0; i < k; i++) {
-                int a = t * stride + 3 * feet[i];
-                int b = other * stride + 3 * feet[i];
+                int a = 3 * (t * k + i);
+                int b = 3 * (other * k + i);
                 double dx = x[a] - x[b];
                 double dy = x[a + 1] - x[b + 1];
                 double dz = x[a + 2] - x[b + 2];

@@ -14,6 +14,7 @@ import me.tongfei.progressbar.ProgressBarBuilder;
 import me.tongfei.progressbar.ProgressBarStyle;
 import org.retarget.analysis.ContactOptions;
 import org.retarget.dgp.InterFrame;
+import org.retarget.pipeline.AnchorWeight;
 import org.retarget.pipeline.AngleTransfer;
 import org.retarget.pipeline.ContactKept;
 import org.retarget.pipeline.DgpRun;
@@ -97,16 +98,20 @@ public final class DgpOptions {
             description = "dgp: start a frame from the transfer angles when their stress is lower than the warm start's (escapes a basin that became worse than the baseline; 2 evaluations per frame). On by default; --no-transfer-check is the paper's plain loop.")
     boolean transferCheck;
 
-    @Option(names = "--anchor-weight", paramLabel = "W", defaultValue = "1",
-            description = "dgp: weight of the inter-frame terms (the paper: 1): a number > 0 or 'balanced' (the intra-frame pairs' total path priority over the number of inter-frame terms, ~12 on CMU). Larger: smoother output, higher residual. Default: ${DEFAULT-VALUE}. e.g. --anchor-weight 40")
+    @Option(names = "--anchor-weight", paramLabel = "W", defaultValue = "3.5x",
+            description = "dgp: weight of the inter-frame terms that tie each frame to the previous one: a number > 0 (the paper: 1), or Nx for N times the balanced weight (the intra-frame pairs' total path priority over the number of inter-frame terms, 11.8 on CMU); 'balanced' is 1x. Larger: smoother output, higher residual; at 1 the output jitters. Default: ${DEFAULT-VALUE} (41 on CMU). e.g. --anchor-weight 1")
     String anchorWeight;
+
+    @Option(names = "--smooth", paramLabel = "FRAMES",
+            description = "dgp: sigma, in frames, of a Gaussian smoothing of what dgp changed relative to the angle transfer (joint rotations, per joint); the source's own motion is not smoothed; 0: off, the paper's output. Default: " + DgpSettings.DEFAULT_SMOOTHING_FRAMES + ". e.g. --smooth 0")
+    Double smooth;
 
     @Option(names = "--keep-feet", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "dgp: hold feet that are planted in the source (ankle and toe vertices that barely move near their lowest height) where the angle transfer puts them; not in the paper. On by default; --no-keep-feet is the paper's instance.")
     boolean keepFeet;
 
     @Option(names = "--foot-weight", paramLabel = "W",
-            description = "dgp: weight of the planted-feet terms of --keep-feet. Default: " + DgpSettings.DEFAULT_FOOT_WEIGHT + ". e.g. --foot-weight 3")
+            description = "dgp: weight of the planted-feet terms of --keep-feet. Default: the weight of the inter-frame terms (--anchor-weight). e.g. --foot-weight 3")
     Double footWeight;
 
     @Option(names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
@@ -147,6 +152,10 @@ public final class DgpOptions {
             s = s.withInteractionHorizon(Arguments.positive("--interaction-horizon", interactionHorizon));
         }
         s = s.withAnchorWeight(anchorWeight(anchorWeight));
+        if (smooth != null) {
+            nonNegative("--smooth", smooth);
+            s = s.withSmoothingFrames(smooth);
+        }
         double feet = DgpSettings.DEFAULT_FOOT_WEIGHT;
         if (footWeight != null) {
             nonNegative("--foot-weight", footWeight);
@@ -157,25 +166,24 @@ public final class DgpOptions {
         return s;
     }
 
-    /**
-     * The value of {@code --anchor-weight}: a number > 0, or NaN for {@code balanced}.
-     */
-    static double anchorWeight(String value) {
-        if (value.equalsIgnoreCase("balanced")) {
-            return Double.NaN;
+    /** The value of {@code --anchor-weight}: a number > 0, {@code Nx} (N × balanced) or {@code balanced}. */
+    static AnchorWeight anchorWeight(String value) {
+        String v = value.trim();
+        if (v.equalsIgnoreCase("balanced")) {
+            return AnchorWeight.balanced(1);
         }
+        boolean relative = v.endsWith("x") || v.endsWith("X");
         double w;
         try {
-            w = Double.parseDouble(value);
+            w = Double.parseDouble(relative ? v.substring(0, v.length() - 1) : v);
         } catch (NumberFormatException e) {
-            throw new UserError(ExitCode.USAGE, "--anchor-weight must be a number > 0 or 'balanced', was '"
-                    + value + "'");
+            w = Double.NaN;
         }
         if (!(w > 0) || Double.isInfinite(w)) {
-            throw new UserError(ExitCode.USAGE, "--anchor-weight must be a number > 0 or 'balanced', was '"
-                    + value + "'");
+            throw new UserError(ExitCode.USAGE, "--anchor-weight must be a number > 0, Nx (N times the balanced"
+                    + " weight, e.g. 3.5x) or 'balanced', was '" + value + "'");
         }
-        return w;
+        return relative ? AnchorWeight.balanced(w) : AnchorWeight.of(w);
     }
 
     private static void nonNegative(String option, double value) {

@@ -19,14 +19,16 @@ import org.retarget.solve.SpgOptions;
  *     lower than the warm start's (see {@link DistanceRetargeting})
  * @param steps K ≥ 1 chained stages with linearly interpolated bone lengths
  * @param spg the solver settings (tolerances, limits, non-monotone rule)
- * @param anchorWeight the weight of every inter-frame term (the paper: 1), or NaN for the balanced
- *     weight Σ π_path / anchors ({@link org.retarget.dgp.DynDgp#balancedAnchorWeight})
+ * @param anchorWeight the weight of every inter-frame term (the paper: 1)
  * @param footWeight weight of the anchors that hold planted feet where the angle transfer puts
- *     them ({@link PlantedFeet}; not in the paper); 0: off, the paper's instance
+ *     them ({@link PlantedFeet}; not in the paper); 0: off, the paper's instance; NaN: the inter-frame
+ *     terms' weight
+ * @param smoothingFrames σ in frames of the smoothing of each stage's correction over the angle
+ *     transfer ({@link DeviationSmoothing}; not in the paper); 0: off
  */
 public record DgpSettings(double deltaHeightFraction, double deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
-        SpgOptions spg, double anchorWeight, double footWeight) {
+        SpgOptions spg, AnchorWeight anchorWeight, double footWeight, double smoothingFrames) {
 
     /**
      * Default relative-decrease tolerance over the last M = 10 iterations, the knee of the measured
@@ -34,9 +36,18 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
      * within 1.5 % of the 1e-4 figure and the acceleration ratio ≤ 1.07, at 24–33 evaluations per
      * frame (1e-3: 35–47 evaluations, ≤ 1.05; 1e-2: 18–22, ≤ 1.11; 1e-4: 81–93, ≤ 1.03).
      */
-    public static final double DEFAULT_RELATIVE_TOLERANCE = 3e-3;
-    /** Default weight of the planted-feet anchors (0 would be off). */
-    public static final double DEFAULT_FOOT_WEIGHT = 1.0;
+    public static final double DEFAULT_RELATIVE_TOLERANCE = 1e-2;
+    /**
+     * Default weight of the inter-frame terms: 3.5 × the balanced weight (41 on a CMU skeleton). At
+     * the paper's 1 they are ~1e-3 of a frame's stress, below what the relative stop resolves, and the
+     * output jitters (demo clip: 3.0× the source's acceleration); measured sweep in the README
+     * ("Jitter").
+     */
+    public static final AnchorWeight DEFAULT_ANCHOR_WEIGHT = AnchorWeight.balanced(3.5);
+    /** Default weight of the planted-feet anchors: NaN, the inter-frame terms' weight (0 would be off). */
+    public static final double DEFAULT_FOOT_WEIGHT = Double.NaN;
+    /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */
+    public static final double DEFAULT_SMOOTHING_FRAMES = 1;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
     public static final double DEFAULT_GRADIENT_TOLERANCE = 1e-8;
     /** Default iteration limit per frame and stage. */
@@ -54,11 +65,14 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
         if (!Double.isNaN(deltaUnits) && !(deltaUnits >= 0)) {
             throw new IllegalArgumentException("--delta must be >= 0, was " + deltaUnits);
         }
-        if (!Double.isNaN(anchorWeight) && (!(anchorWeight > 0) || Double.isInfinite(anchorWeight))) {
-            throw new IllegalArgumentException("anchor weight must be > 0, was " + anchorWeight);
+        if (anchorWeight == null) {
+            throw new IllegalArgumentException("anchor weight missing");
         }
-        if (!(footWeight >= 0) || Double.isInfinite(footWeight)) {
+        if (!Double.isNaN(footWeight) && (!(footWeight >= 0) || Double.isInfinite(footWeight))) {
             throw new IllegalArgumentException("foot weight must be >= 0, was " + footWeight);
+        }
+        if (!(smoothingFrames >= 0) || Double.isInfinite(smoothingFrames)) {
+            throw new IllegalArgumentException("smoothing must be >= 0 frames, was " + smoothingFrames);
         }
         if (!(interactionHorizonFrames > 0)) {
             throw new IllegalArgumentException("interaction horizon must be > 0 frames, was "
@@ -76,7 +90,7 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
                 SpgOptions.defaults().withRelativeDecreaseTolerance(DEFAULT_RELATIVE_TOLERANCE)
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),
-                1.0, DEFAULT_FOOT_WEIGHT);
+                DEFAULT_ANCHOR_WEIGHT, DEFAULT_FOOT_WEIGHT, DEFAULT_SMOOTHING_FRAMES);
     }
 
     /** Δ in file units for a source skeleton of this height. */
@@ -86,53 +100,63 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, units, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, transferCheck, steps, spg, anchorWeight, footWeight);
+                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, check, steps, spg, anchorWeight, footWeight);
+                carrySpectralStep, check, steps, spg, anchorWeight, footWeight, smoothingFrames);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight);
+                carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight, smoothingFrames);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight);
+                carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight, smoothingFrames);
     }
 
-    /** {@code weight} > 0, or NaN for the balanced weight. */
-    public DgpSettings withAnchorWeight(double weight) {
+    public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, weight, footWeight);
+                carrySpectralStep, transferCheck, steps, spg, weight, footWeight, smoothingFrames);
     }
 
-    /** {@code weight} ≥ 0; 0 switches the planted-feet anchors off. */
+    /** The inter-frame weight {@code weight} > 0, or NaN for 1 × the balanced weight. */
+    public DgpSettings withAnchorWeight(double weight) {
+        return withAnchorWeight(Double.isNaN(weight) ? AnchorWeight.balanced(1) : AnchorWeight.of(weight));
+    }
+
+    /** {@code weight} ≥ 0; 0 switches the planted-feet anchors off; NaN: the inter-frame weight. */
     public DgpSettings withFootWeight(double weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight, smoothingFrames);
+    }
+
+    /** σ ≥ 0 frames of the {@link DeviationSmoothing}; 0 switches it off. */
+    public DgpSettings withSmoothingFrames(double frames) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, frames);
     }
 }

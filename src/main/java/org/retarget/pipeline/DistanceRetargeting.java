@@ -154,7 +154,7 @@ public final class DistanceRetargeting implements Retargeter {
         Motion stageInput = source;
         Motion baseline = null;
         // one stage: the figures are measured inside the frame loop, against the same instance
-        Measures inLoop = k == 1 ? new Measures(target, log) : null;
+        Measures inLoop = k == 1 && settings.smoothingFrames() == 0 ? new Measures(target, log) : null;
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(source.skeleton(), target, i, k);
             Stage stage = solveStage(stageInput, stageTarget, delta, log, progress, (i - 1) * frames, inLoop);
@@ -167,6 +167,7 @@ public final class DistanceRetargeting implements Retargeter {
             baseline = transfer.apply(source, target);
             measures = measure(source, stageInput, baseline, delta, log);
         }
+        measures.anchorWeight = instance(source.skeleton(), target, delta).anchorWeight();
         return new DgpRun(stageInput, baseline, log, summary(measures, log, delta, seconds));
     }
 
@@ -181,7 +182,8 @@ public final class DistanceRetargeting implements Retargeter {
         int channels = target.channelCount();
         Motion base = transfer.apply(source, target);
         DynDgp dgp = instance(source.skeleton(), target, delta);
-        PlantedFeet feet = settings.footWeight() > 0 ? PlantedFeet.of(source, upAxis) : null;
+        double footWeight = footWeight(dgp);
+        PlantedFeet feet = footWeight > 0 ? PlantedFeet.of(source, upAxis) : null;
         Stress stress = new Stress(target);
         SpgSolver solver = new SpgSolver(settings.spg());
         Objective objective = stress::valueAndGradient;
@@ -224,7 +226,7 @@ public final class DistanceRetargeting implements Retargeter {
                 terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
             }
             if (feet != null) {
-                terms = withPlantedFeet(terms, feet, t, basePositions, settings.footWeight());
+                terms = withPlantedFeet(terms, feet, t, basePositions, footWeight);
             }
             for (int j = 0; j < n; j++) {
                 lower[j] = theta0[j] - Math.PI;
@@ -274,14 +276,19 @@ public final class DistanceRetargeting implements Retargeter {
             sourceRow = swapRow;
             progress.accept(done + t + 1);
         }
-        return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
+        Motion solved = Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
+        return new Stage(DeviationSmoothing.smooth(solved, base, settings.smoothingFrames()), base);
     }
 
     /** The instance of the settings: inter-frame form, horizon and anchor weight. */
     private DynDgp instance(Skeleton source, Skeleton target, double delta) {
         DynDgp dgp = DynDgp.of(source, target, delta, settings.interFrame(), settings.interactionHorizonFrames());
-        double w = settings.anchorWeight();
-        return dgp.withAnchorWeight(Double.isNaN(w) ? dgp.balancedAnchorWeight() : w);
+        return dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
+    }
+
+    /** The planted-feet weight on {@code dgp}: {@link DgpSettings#footWeight()}, NaN meaning dgp's anchor weight. */
+    private double footWeight(DynDgp dgp) {
+        return Double.isNaN(settings.footWeight()) ? dgp.anchorWeight() : settings.footWeight();
     }
 
     /**
@@ -374,7 +381,8 @@ public final class DistanceRetargeting implements Retargeter {
             maxEvaluations = Math.max(maxEvaluations, log.evaluations(t));
         }
         double perFrame = Math.max(1, frames);
-        return new RunSummary(frames, settings.steps(), m.pairs, m.anchors, delta, iterations, evaluations,
+        return new RunSummary(frames, settings.steps(), m.pairs, m.anchors, m.anchorWeight, delta, iterations,
+                evaluations,
                 iterations / perFrame, maxIterations, evaluations / perFrame, maxEvaluations,
                 m.denominator > 0 ? Math.sqrt(m.numerator / m.denominator) : 0,
                 m.denominator > 0 ? Math.sqrt(m.transferNumerator / m.denominator) : 0, m.boneError,
@@ -399,6 +407,7 @@ public final class DistanceRetargeting implements Retargeter {
         private double boneError;
         private int pairs;
         private int anchors;
+        private double anchorWeight;
 
         Measures(Skeleton target, FrameLog log) {
             this.target = target;

@@ -78,8 +78,9 @@ public final class RunReport {
     public static void printSummary(PrintWriter err, DgpRun run, List<ContactKept> contacts,
             List<ContactKept> tableRows, double height, int contactRows) {
         RunSummary s = run.summary();
-        err.printf(Locale.ROOT, "dgp: %d frames, %d stage%s, %d pairs + %d inter-frame terms per frame, delta %.4g%n",
-                s.frames(), s.stages(), s.stages() == 1 ? "" : "s", s.pairs(), s.anchors(), s.delta());
+        err.printf(Locale.ROOT, "dgp: %d frames, %d stage%s, %d pairs + %d inter-frame terms (weight %.3g) per frame,"
+                + " delta %.4g%n", s.frames(), s.stages(), s.stages() == 1 ? "" : "s", s.pairs(), s.anchors(),
+                s.anchorWeight(), s.delta());
         err.printf(Locale.ROOT, "dgp: iterations/frame mean %.1f max %d; evaluations/frame mean %.1f max %d%n",
                 s.meanIterations(), s.maxIterations(), s.meanEvaluations(), s.maxEvaluations());
         err.printf(Locale.ROOT, "dgp: relative residual %.5f (angle transfer %.5f); largest bone-length error %.2e%n",

@@ -33,7 +33,15 @@ public final class ExperimentsBenchmark {
     public static void main(String[] args) {
         List<DgpCases.Clip> clips = DgpCases.clips("testdata/demo_contact.bvh", "cmu/13_26_gzcommon.bvh",
                 "cmu/05_20.bvh");
-        DgpSettings d = DgpSettings.defaults();
+        List<String> variants = args.length == 0 ? List.of("default") : List.of(args);
+        for (String variant : variants) {
+            DgpSettings d = JitterBenchmark.variant(variant);
+            System.out.println("variant " + variant);
+            run(clips, d);
+        }
+    }
+
+    private static void run(List<DgpCases.Clip> clips, DgpSettings d) {
         System.out.printf(Locale.ROOT, "%-24s %-16s %8s %8s %5s %16s %16s %6s %6s %7s%n", "clip", "case", "residual",
                 "transfer", "cont.", "dgp |d-d0|", "transfer |d-d0|", "acc", "accTr", "eval/f");
         for (DgpCases.Clip clip : clips) {

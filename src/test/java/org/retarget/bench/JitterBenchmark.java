@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.retarget.analysis.ContactOptions;
+import org.retarget.pipeline.AnchorWeight;
 import org.retarget.pipeline.AngleTransfer;
 import org.retarget.pipeline.ContactKept;
 import org.retarget.pipeline.DgpRun;
@@ -38,21 +39,49 @@ public final class JitterBenchmark {
     private JitterBenchmark() {
     }
 
-    /** The named settings variants. */
-    static Map<String, DgpSettings> variants() {
-        DgpSettings d = DgpSettings.defaults();
-        Map<String, DgpSettings> v = new LinkedHashMap<>();
-        v.put("default", d);
-        DgpSettings paper = d.withFootWeight(0);
-        v.put("no-feet", paper);
-        v.put("tol1e-4", d.withSpg(d.spg().withRelativeDecreaseTolerance(1e-4)));
-        v.put("feet3", d.withFootWeight(3));
-        v.put("feet10", d.withFootWeight(10));
-        v.put("aw-balanced", d.withAnchorWeight(Double.NaN));
-        v.put("aw20", d.withAnchorWeight(20));
-        v.put("aw40", d.withAnchorWeight(40));
-        v.put("aw40-feet40", d.withAnchorWeight(40).withFootWeight(40));
-        return v;
+    /**
+     * The settings a variant name stands for: {@code default}, or the defaults changed by
+     * {@code -}-separated tokens — {@code awW} (inter-frame weight W; {@code aw-balanced}),
+     * {@code awNx} (N × the balanced weight), {@code feetW} (planted-feet weight W; {@code feet}: the
+     * inter-frame weight; {@code no-feet}),
+     * {@code tX} (relative stop X), {@code smS} (smoothing σ = S frames), {@code paper} (anchor weight
+     * 1, no feet, no smoothing). Example: {@code aw80-t0.01-feet-sm2}.
+     */
+    static DgpSettings variant(String name) {
+        DgpSettings s = DgpSettings.defaults();
+        if (name.equals("default")) {
+            return s;
+        }
+        boolean feetFollowAnchors = false;
+        for (String token : name.split("-(?=[a-z])")) {
+            if (token.equals("paper")) {
+                s = s.withAnchorWeight(1).withFootWeight(0).withSmoothingFrames(0);
+            } else if (token.equals("aw") || token.equals("balanced")) {
+                s = s.withAnchorWeight(Double.NaN);
+            } else if (token.startsWith("aw") && token.endsWith("x")) {
+                s = s.withAnchorWeight(AnchorWeight.balanced(Double.parseDouble(token.substring(2, token.length() - 1))));
+            } else if (token.startsWith("aw")) {
+                s = s.withAnchorWeight(Double.parseDouble(token.substring(2)));
+            } else if (token.equals("feet")) {
+                feetFollowAnchors = true;
+            } else if (token.equals("no")) {
+                continue;
+            } else if (token.startsWith("feet")) {
+                s = s.withFootWeight(name.contains("no-feet") ? 0 : Double.parseDouble(token.substring(4)));
+            } else if (token.startsWith("t")) {
+                s = s.withSpg(s.spg().withRelativeDecreaseTolerance(Double.parseDouble(token.substring(1))));
+            } else if (token.startsWith("sm")) {
+                s = s.withSmoothingFrames(Double.parseDouble(token.substring(2)));
+            } else {
+                throw new IllegalArgumentException("unknown token " + token + " in variant " + name);
+            }
+        }
+        if (name.contains("no-feet")) {
+            s = s.withFootWeight(0);
+        } else if (feetFollowAnchors) {
+            s = s.withFootWeight(Double.NaN);
+        }
+        return s;
     }
 
     public static void main(String[] args) {
@@ -68,10 +97,7 @@ public final class JitterBenchmark {
             Morphology m = DgpCases.shoulders(clip.motion(), factor);
             double threshold = clip.label().startsWith("demo") ? 0.05 : 0.1;
             for (String name : names) {
-                DgpSettings s = variants().get(name);
-                if (s == null) {
-                    throw new IllegalArgumentException("unknown variant " + name + "; known: " + variants().keySet());
-                }
+                DgpSettings s = variant(name);
                 s = s.withSteps(steps);
                 System.out.println(row(clip, name, m, s, threshold));
                 System.out.flush();
@@ -110,7 +136,19 @@ public final class JitterBenchmark {
         double[] frameExcess = new double[frames];
         double totalSrc = 0;
         double totalOut = 0;
+        boolean[] excluded = new boolean[frames];
+        for (String range : System.getProperty("exclude", "").split(",")) {
+            if (!range.isBlank()) {
+                String[] ab = range.split("-");
+                for (int t = Integer.parseInt(ab[0]); t <= Integer.parseInt(ab[1]) && t < frames; t++) {
+                    excluded[t] = true;
+                }
+            }
+        }
         for (int t = 1; t + 1 < frames; t++) {
+            if (excluded[t]) {
+                continue;
+            }
             for (int v = 0; v < n; v++) {
                 double a = acc(src, t, v);
                 double b = acc(out, t, v);

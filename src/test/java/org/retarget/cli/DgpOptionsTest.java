@@ -13,6 +13,7 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.dgp.InterFrame;
+import org.retarget.pipeline.AnchorWeight;
 import org.retarget.pipeline.DgpSettings;
 import org.retarget.pipeline.WarmStart;
 import org.retarget.solve.NonMonotoneRule;
@@ -103,27 +104,36 @@ class DgpOptionsTest {
     }
 
     @Test
-    void anchorWeightAndFeetOptions() {
+    void anchorWeightSmoothingAndFeetOptions() {
         DgpOptions o = new DgpOptions();
         new CommandLine(o).parseArgs();
-        assertEquals(1.0, o.settings().anchorWeight());
-        assertEquals(DgpSettings.DEFAULT_FOOT_WEIGHT, o.settings().footWeight());
+        // the option's default text and the settings' default are the same weight
+        assertEquals(DgpSettings.DEFAULT_ANCHOR_WEIGHT, o.settings().anchorWeight());
+        assertEquals(AnchorWeight.balanced(3.5), o.settings().anchorWeight());
+        assertTrue(Double.isNaN(o.settings().footWeight()), "feet follow the inter-frame weight");
+        assertEquals(DgpSettings.DEFAULT_SMOOTHING_FRAMES, o.settings().smoothingFrames());
         o = new DgpOptions();
-        new CommandLine(o).parseArgs("--anchor-weight", "balanced", "--foot-weight", "3");
-        assertTrue(Double.isNaN(o.settings().anchorWeight()));
+        new CommandLine(o).parseArgs("--anchor-weight", "balanced", "--foot-weight", "3", "--smooth", "0");
+        assertEquals(AnchorWeight.balanced(1), o.settings().anchorWeight());
         assertEquals(3.0, o.settings().footWeight());
+        assertEquals(0.0, o.settings().smoothingFrames());
         o = new DgpOptions();
         new CommandLine(o).parseArgs("--anchor-weight", "40", "--no-keep-feet", "--foot-weight", "3");
-        assertEquals(40.0, o.settings().anchorWeight());
+        assertEquals(AnchorWeight.of(40), o.settings().anchorWeight());
         assertEquals(0.0, o.settings().footWeight());
-        for (String bad : new String[] {"0", "-2", "heavy", "Infinity"}) {
+        o = new DgpOptions();
+        new CommandLine(o).parseArgs("--anchor-weight", "2.5X");
+        assertEquals(AnchorWeight.balanced(2.5), o.settings().anchorWeight());
+        for (String bad : new String[] {"0", "-2", "heavy", "Infinity", "x", "0x", "-1x"}) {
             DgpOptions b = new DgpOptions();
             new CommandLine(b).parseArgs("--anchor-weight", bad);
             UserError e = assertThrows(UserError.class, b::settings);
             assertEquals(ExitCode.USAGE, e.exitCode(), bad);
         }
-        DgpOptions b = new DgpOptions();
-        new CommandLine(b).parseArgs("--foot-weight", "-1");
-        assertThrows(UserError.class, b::settings);
+        for (String[] bad : new String[][] {{"--foot-weight", "-1"}, {"--smooth", "-1"}, {"--smooth", "Infinity"}}) {
+            DgpOptions b = new DgpOptions();
+            new CommandLine(b).parseArgs(bad);
+            assertEquals(ExitCode.USAGE, assertThrows(UserError.class, b::settings).exitCode(), bad[0]);
+        }
     }
 }

@@ -11,7 +11,9 @@ import java.util.function.BiFunction;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
+import org.retarget.analysis.ContactOptions;
 import org.retarget.bvh.BvhReader;
+import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.InterFrame;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.ForwardKinematics;
@@ -200,23 +202,37 @@ class DistanceRetargetingTest {
         assertTrue(largestDeviation(m, run.output(), 2, false) < 1e-9);
     }
 
+    /**
+     * The paper's experiments on the demo clip (in the repository), default settings: clavicles 0.7,
+     * 1.3, and 0.5 in 5 steps keep the mean acceleration within 1.25× the source's (issue 3's bound),
+     * the residual below half the transfer's and the hand and head contacts within a quarter of the
+     * transfer's error; the paper's weight 1 without smoothing jitters (about 3× on 0.7).
+     */
     @Test
-    void heavierInterFrameTermsSmoothTheDemoClip() {
-        // the demo clip (in the repository) with clavicles 0.7: the paper's weight 1 leaves ~3x the
-        // source's acceleration; weight 40 brings it to ~1.15x at a slightly higher residual
+    void defaultsKeepTheDemoClipSmoothAndItsContacts() {
         Motion m = BvhReader.read(Path.of("testdata/demo_contact.bvh")).motion();
+        for (double[] c : new double[][] {{0.7, 1}, {1.3, 1}, {0.5, 5}}) {
+            Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), c[0]));
+            DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withSteps((int) c[1]), COPY)
+                    .retarget(m, target, i -> { });
+            RunSummary s = run.summary();
+            String label = "clavicles " + c[0] + " in " + (int) c[1] + " steps: " + s;
+            assertTrue(s.accelerationRatio() <= 1.25, label);
+            assertTrue(s.residual() < 0.5 * s.transferResidual(), label);
+            List<ContactKept> contacts = RunReport.contacts(m, run, ContactOptions.defaults());
+            assertTrue(contacts.size() > 10, label);
+            assertTrue(RunReport.meanContactError(contacts, false) < 0.25 * RunReport.meanContactError(contacts, true),
+                    label);
+        }
         Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.7));
-        RunSummary paper = DistanceRetargeting.of(DgpSettings.defaults(), COPY).retarget(m, target, i -> { })
-                .summary();
-        RunSummary heavy = DistanceRetargeting.of(DgpSettings.defaults().withAnchorWeight(40), COPY)
-                .retarget(m, target, i -> { }).summary();
+        RunSummary paper = DistanceRetargeting.of(DgpSettings.defaults().withAnchorWeight(1).withSmoothingFrames(0)
+                .withFootWeight(1), COPY).retarget(m, target, i -> { }).summary();
         assertTrue(paper.accelerationRatio() > 2, paper.toString());
-        assertTrue(heavy.accelerationRatio() < 1.3, heavy.toString());
-        assertTrue(heavy.residual() < 0.5 * heavy.transferResidual(), heavy.toString());
-        assertTrue(heavy.residual() < 1.2 * paper.residual(), heavy + " vs " + paper);
         RunSummary balanced = DistanceRetargeting.of(DgpSettings.defaults().withAnchorWeight(Double.NaN), COPY)
                 .retarget(m.frames(0, 50), target, i -> { }).summary();
         assertEquals(50, balanced.frames());
+        assertEquals(DynDgp.of(m.skeleton(), target, 1, InterFrame.POSITION).balancedAnchorWeight(),
+                balanced.anchorWeight(), 1e-12);
     }
 
     private static Motion motion(String relative) {

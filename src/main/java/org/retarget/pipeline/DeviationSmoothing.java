@@ -1,0 +1,208 @@
+package org.retarget.pipeline;
+
+import org.apache.commons.geometry.euclidean.threed.rotation.AxisAngleSequence;
+import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
+import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
+import org.apache.commons.geometry.euclidean.threed.rotation.QuaternionRotation;
+import org.apache.commons.numbers.quaternion.Quaternion;
+import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * Zero-phase Gaussian smoothing of what the solver changed, not of the motion itself. For every
+ * joint, the deviation of the solved local rotation R̂_t from the angle-transfer rotation R_t,
+ * <pre>  r_t = log(R_t⁻¹ R̂_t)   (a rotation vector, |r_t| ≤ π),</pre>
+ * is replaced by
+ * <pre>  r̃_t = Σ_s g(s − t) r_s / Σ_s g(s − t),   g(k) = exp(−k² / 2σ²),  |s − t| ≤ ⌈3σ⌉,</pre>
+ * (the kernel renormalised at the clip's ends), and the output rotation is R_t · exp(r̃_t), written
+ * back as the joint's Euler angles in its own order — of the two Euler triples of a rotation and
+ * their 2π shifts, the one nearest the solved angles. The deviation is taken between rotations, not
+ * between Euler triples, because near gimbal lock the solver may reach the same rotation through
+ * another triple (measured on cmu/13_26: Euler deviations of the hands up to 3.06 rad jumping by 2.9
+ * rad between frames, for rotations that barely differ). Joints with fewer than three rotation
+ * channels, or a repeated axis, get the same smoothing on each angle's wrapped difference.
+ *
+ * <p>The source's own motion — every frequency of it — is carried by R_t untouched; only the
+ * frame-to-frame noise a per-frame solve leaves in the correction (each frame stops somewhere in a
+ * flat valley of its stress, METHOD.md §3) and the steps where it changes basin are smoothed.
+ * Position channels are copied. Not in the paper.
+ */
+public final class DeviationSmoothing {
+    /** A change of the rotation vector below this many radians leaves a frame's angles as solved. */
+    static final double UNCHANGED = 1e-12;
+
+    private DeviationSmoothing() {
+    }
+
+    /**
+     * {@code solved} with its rotation channels' deviation from {@code transfer} (same skeleton
+     * and frames) smoothed over σ = {@code sigmaFrames}; σ = 0 returns {@code solved}.
+     */
+    public static Motion smooth(Motion solved, Motion transfer, double sigmaFrames) {
+        if (!(sigmaFrames >= 0) || Double.isInfinite(sigmaFrames)) {
+            throw new IllegalArgumentException("smoothing must be >= 0 frames, was " + sigmaFrames);
+        }
+        if (solved.frameCount() != transfer.frameCount()
+                || !solved.skeleton().sameTopology(transfer.skeleton())) {
+            throw new IllegalArgumentException("the solved and transfer motions differ in frames or channels");
+        }
+        int frames = solved.frameCount();
+        if (sigmaFrames == 0 || frames < 2) {
+            return solved;
+        }
+        double[] kernel = kernel(sigmaFrames);
+        Skeleton skeleton = solved.skeleton();
+        int channels = skeleton.channelCount();
+        double[] out = solved.values();
+        double[] base = transfer.values();
+        for (int v = 0; v < skeleton.vertexCount(); v++) {
+            int[] columns = rotationColumns(skeleton, v);
+            AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
+            if (order != null) {
+                smoothRotations(out, base, channels, frames, columns, order, kernel);
+            } else {
+                for (int c : columns) {
+                    smoothAngle(out, base, channels, frames, c, kernel);
+                }
+            }
+        }
+        return Motion.ofOwned(skeleton, solved.frameTimeSeconds(), frames, out);
+    }
+
+    /** g(0..⌈3σ⌉). */
+    private static double[] kernel(double sigma) {
+        int radius = (int) Math.ceil(3 * sigma);
+        double[] g = new double[radius + 1];
+        for (int k = 0; k <= radius; k++) {
+            g[k] = Math.exp(-k * (double) k / (2 * sigma * sigma));
+        }
+        return g;
+    }
+
+    /** Σ_s g(s − t) y_s / Σ_s g(s − t) over the frames within the kernel's radius. */
+    private static double smoothed(double[] y, int t, double[] kernel) {
+        int radius = kernel.length - 1;
+        double sum = 0;
+        double weight = 0;
+        for (int s = Math.max(0, t - radius); s <= Math.min(y.length - 1, t + radius); s++) {
+            double g = kernel[Math.abs(s - t)];
+            sum += g * y[s];
+            weight += g;
+        }
+        return sum / weight;
+    }
+
+    private static int[] rotationColumns(Skeleton skeleton, int v) {
+        int count = 0;
+        for (int k = 0; k < skeleton.channelCount(v); k++) {
+            count += skeleton.channel(v, k).isRotation() ? 1 : 0;
+        }
+        int[] columns = new int[count];
+        int i = 0;
+        for (int k = 0; k < skeleton.channelCount(v); k++) {
+            if (skeleton.channel(v, k).isRotation()) {
+                columns[i++] = skeleton.channelStart(v) + k;
+            }
+        }
+        return columns;
+    }
+
+    /** The joint's three rotation axes as a Tait–Bryan sequence, or null when an axis repeats. */
+    private static AxisSequence order(Skeleton skeleton, int v) {
+        StringBuilder name = new StringBuilder(3);
+        for (int k = 0; k < skeleton.channelCount(v); k++) {
+            Channel c = skeleton.channel(v, k);
+            if (c.isRotation()) {
+                name.append((char) ('X' + c.axis()));
+            }
+        }
+        String s = name.toString();
+        boolean distinct = s.charAt(0) != s.charAt(1) && s.charAt(1) != s.charAt(2) && s.charAt(0) != s.charAt(2);
+        return distinct ? AxisSequence.valueOf(s) : null;
+    }
+
+    private static void smoothAngle(double[] out, double[] base, int channels, int frames, int c, double[] kernel) {
+        double[] deviation = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            int i = t * channels + c;
+            deviation[t] = DistanceRetargeting.wrap(out[i] - base[i]);
+        }
+        for (int t = 0; t < frames; t++) {
+            // next to the solved value: no 2π jump from it
+            out[t * channels + c] += smoothed(deviation, t, kernel) - deviation[t];
+        }
+    }
+
+    private static void smoothRotations(double[] out, double[] base, int channels, int frames, int[] columns,
+            AxisSequence order, double[] kernel) {
+        QuaternionRotation[] transfer = new QuaternionRotation[frames];
+        double[][] deviation = new double[3][frames];
+        for (int t = 0; t < frames; t++) {
+            transfer[t] = rotation(base, t * channels, columns, order);
+            Quaternion d = transfer[t].inverse().multiply(rotation(out, t * channels, columns, order)).getQuaternion();
+            double sign = d.getW() < 0 ? -1 : 1;
+            double w = sign * d.getW();
+            double x = sign * d.getX();
+            double y = sign * d.getY();
+            double z = sign * d.getZ();
+            double sine = Math.sqrt(x * x + y * y + z * z);
+            // log: angle 2·atan2(|v|, w) about v / |v|; 2v in the limit |v| → 0
+            double scale = sine < 1e-12 ? 2 : 2 * Math.atan2(sine, w) / sine;
+            deviation[0][t] = scale * x;
+            deviation[1][t] = scale * y;
+            deviation[2][t] = scale * z;
+        }
+        double[] reference = new double[3];
+        for (int t = 0; t < frames; t++) {
+            double rx = smoothed(deviation[0], t, kernel);
+            double ry = smoothed(deviation[1], t, kernel);
+            double rz = smoothed(deviation[2], t, kernel);
+            double cx = rx - deviation[0][t];
+            double cy = ry - deviation[1][t];
+            double cz = rz - deviation[2][t];
+            if (cx * cx + cy * cy + cz * cz <= UNCHANGED * UNCHANGED) {
+                // nothing to smooth here (e.g. no correction at all): the solved angles, bit for bit
+                continue;
+            }
+            double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            double half = angle / 2;
+            double s = angle < 1e-12 ? 0.5 : Math.sin(half) / angle;
+            QuaternionRotation step = QuaternionRotation.of(Math.cos(half), s * rx, s * ry, s * rz);
+            double[] angles = transfer[t].multiply(step).toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order)
+                    .getAngles();
+            int row = t * channels;
+            for (int k = 0; k < 3; k++) {
+                reference[k] = out[row + columns[k]];
+            }
+            double[] nearest = nearestTriple(angles, reference);
+            for (int k = 0; k < 3; k++) {
+                out[row + columns[k]] = nearest[k];
+            }
+        }
+    }
+
+    private static QuaternionRotation rotation(double[] values, int row, int[] columns, AxisSequence order) {
+        return QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(order,
+                values[row + columns[0]], values[row + columns[1]], values[row + columns[2]]));
+    }
+
+    /**
+     * Of the Tait–Bryan triples (a, b, c) and (a + π, π − b, c + π) of one rotation, each angle moved
+     * by 2π next to {@code reference}, the one nearest {@code reference} (sum of absolute changes).
+     */
+    static double[] nearestTriple(double[] angles, double[] reference) {
+        double[] first = new double[3];
+        double[] second = new double[3];
+        double firstCost = 0;
+        double secondCost = 0;
+        double[] other = {angles[0] + Math.PI, Math.PI - angles[1], angles[2] + Math.PI};
+        for (int k = 0; k < 3; k++) {
+            first[k] = reference[k] + DistanceRetargeting.wrap(angles[k] - reference[k]);
+            second[k] = reference[k] + DistanceRetargeting.wrap(other[k] - reference[k]);
+            firstCost += Math.abs(first[k] - reference[k]);
+            secondCost += Math.abs(second[k] - reference[k]);
+        }
+        return firstCost <= secondCost ? first : second;
+    }
+}

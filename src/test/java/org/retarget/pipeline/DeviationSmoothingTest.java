@@ -1,0 +1,189 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Random;
+import org.apache.commons.geometry.euclidean.threed.Vector3D;
+import org.apache.commons.geometry.euclidean.threed.rotation.AxisAngleSequence;
+import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
+import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
+import org.apache.commons.geometry.euclidean.threed.rotation.QuaternionRotation;
+import org.junit.jupiter.api.Test;
+import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * {@link DeviationSmoothing}: off at σ = 0; a constant correction passes unchanged, in rotation space
+ * even where the Euler triple of the solved rotation is another one than the transfer's (gimbal
+ * lock, 2π shifts); frame-to-frame noise in the correction is removed; the source's own motion and
+ * the position channels are untouched; one- and two-channel joints are smoothed angle by angle.
+ */
+class DeviationSmoothingTest {
+    private static final int FRAMES = 60;
+
+    /** root (position + ZXY rotation) → arm (ZYX) → hinge (one X rotation) → End Site. */
+    private static Skeleton skeleton() {
+        Skeleton.Builder b = Skeleton.builder();
+        int root = b.addJoint("root", -1, 0, 0, 0, List.of(Channel.X_POSITION, Channel.Y_POSITION,
+                Channel.Z_POSITION, Channel.Z_ROTATION, Channel.X_ROTATION, Channel.Y_ROTATION));
+        int arm = b.addJoint("arm", root, 0, 1, 0, List.of(Channel.Z_ROTATION, Channel.Y_ROTATION, Channel.X_ROTATION));
+        int hinge = b.addJoint("hinge", arm, 1, 0, 0, List.of(Channel.X_ROTATION));
+        b.addEndSite(hinge, 0, 0, 1);
+        return b.build();
+    }
+
+    /** A motion of the source's own (large, fast) angles, through the arm's gimbal lock (Y = ±π/2). */
+    private static Motion transfer(Skeleton s) {
+        double[] v = new double[FRAMES * s.channelCount()];
+        for (int t = 0; t < FRAMES; t++) {
+            int r = t * s.channelCount();
+            v[r] = 0.1 * t;
+            v[r + 1] = Math.sin(0.3 * t);
+            v[r + 3] = 0.9 * Math.sin(0.2 * t);
+            v[r + 4] = 0.05 * t;
+            v[r + 6] = 2.5 * Math.sin(0.15 * t);
+            v[r + 7] = Math.PI / 2 * Math.sin(0.1 * t);
+            v[r + 8] = -1.2 + 0.4 * t;
+            v[r + 9] = Math.cos(0.5 * t);
+        }
+        return Motion.ofOwned(s, 1 / 30.0, FRAMES, v);
+    }
+
+    /** {@code transfer} with every local rotation R replaced by R · D_t, and the hinge angle + h_t. */
+    private static Motion corrected(Motion transfer, QuaternionRotation[] d, double[] hinge) {
+        Skeleton s = transfer.skeleton();
+        double[] v = transfer.values();
+        int c = s.channelCount();
+        for (int t = 0; t < FRAMES; t++) {
+            for (int[] joint : new int[][] {{3, 4, 5}, {6, 7, 8}}) {
+                AxisSequence order = joint[0] == 3 ? AxisSequence.ZXY : AxisSequence.ZYX;
+                QuaternionRotation r = QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(order,
+                        v[t * c + joint[0]], v[t * c + joint[1]], v[t * c + joint[2]]));
+                double[] a = r.multiply(d[t]).toAxisAngleSequence(
+                        AxisReferenceFrame.RELATIVE, order)
+                        .getAngles();
+                for (int k = 0; k < 3; k++) {
+                    // a 2π shift: the same rotation through another triple
+                    v[t * c + joint[k]] = a[k] + (t % 2 == 0 ? 2 * Math.PI : 0);
+                }
+            }
+            v[t * c + 9] += hinge[t];
+        }
+        return Motion.ofOwned(s, transfer.frameTimeSeconds(), FRAMES, v);
+    }
+
+    private static double largestPositionDifference(Motion a, Motion b) {
+        double[] x = ForwardKinematics.positionsOfAllFrames(a);
+        double[] y = ForwardKinematics.positionsOfAllFrames(b);
+        double worst = 0;
+        for (int i = 0; i < x.length; i++) {
+            worst = Math.max(worst, Math.abs(x[i] - y[i]));
+        }
+        return worst;
+    }
+
+    @Test
+    void offAtZeroAndRejectsBadSigmas() {
+        Motion t = transfer(skeleton());
+        assertSame(t, DeviationSmoothing.smooth(t, t, 0));
+        assertThrows(IllegalArgumentException.class, () -> DeviationSmoothing.smooth(t, t, -1));
+        assertThrows(IllegalArgumentException.class, () -> DeviationSmoothing.smooth(t, t, Double.NaN));
+        assertThrows(IllegalArgumentException.class, () -> DeviationSmoothing.smooth(t, t.frames(0, 10), 1));
+    }
+
+    @Test
+    void noCorrectionLeavesTheAnglesBitForBit() {
+        Motion t = transfer(skeleton());
+        assertArrayEquals(t.values(), DeviationSmoothing.smooth(t, t, 2).values());
+    }
+
+    @Test
+    void aConstantCorrectionPassesUnchangedThroughGimbalLockAndAnotherEulerTriple() {
+        Motion t = transfer(skeleton());
+        QuaternionRotation[] d = new QuaternionRotation[FRAMES];
+        double[] hinge = new double[FRAMES];
+        for (int i = 0; i < FRAMES; i++) {
+            d[i] = QuaternionRotation.fromAxisAngle(Vector3D.of(1, 2, -1), 0.4);
+            hinge[i] = 0.3;
+        }
+        Motion solved = corrected(t, d, hinge);
+        Motion out = DeviationSmoothing.smooth(solved, t, 3);
+        assertTrue(largestPositionDifference(solved, out) < 1e-9, "moved by " + largestPositionDifference(solved, out));
+        // the angles stay next to the solved ones: no 2π jump introduced
+        double[] a = solved.values();
+        double[] b = out.values();
+        for (int i = 0; i < a.length; i++) {
+            assertTrue(Math.abs(a[i] - b[i]) < 1e-6, "column " + i % 10 + ": " + a[i] + " vs " + b[i]);
+        }
+    }
+
+    @Test
+    void removesFrameToFrameNoiseOfTheCorrectionButNotTheSourcesMotion() {
+        Motion t = transfer(skeleton());
+        QuaternionRotation[] d = new QuaternionRotation[FRAMES];
+        double[] hinge = new double[FRAMES];
+        for (int i = 0; i < FRAMES; i++) {
+            // a steady correction plus alternating noise of 0.05 rad
+            double noise = (i % 2 == 0 ? 1 : -1) * 0.05;
+            d[i] = QuaternionRotation.fromAxisAngle(Vector3D.of(0, 0, 1), 0.2)
+                    .multiply(QuaternionRotation.fromAxisAngle(Vector3D.of(0.3, 1, 0), noise));
+            hinge[i] = 0.2 + noise;
+        }
+        Motion solved = corrected(t, d, hinge);
+        double[] steadyD = new double[FRAMES];
+        QuaternionRotation[] steady = new QuaternionRotation[FRAMES];
+        for (int i = 0; i < FRAMES; i++) {
+            steady[i] = QuaternionRotation.fromAxisAngle(Vector3D.of(0, 0, 1), 0.2);
+            steadyD[i] = 0.2;
+        }
+        Motion clean = corrected(t, steady, steadyD);
+        Motion out = DeviationSmoothing.smooth(solved, t, 1);
+        double before = largestPositionDifference(solved.frames(5, FRAMES - 5), clean.frames(5, FRAMES - 5));
+        double after = largestPositionDifference(out.frames(5, FRAMES - 5), clean.frames(5, FRAMES - 5));
+        // alternating noise through a σ = 1 Gaussian keeps 1.4 % of its amplitude (plus the
+        // curvature of the noise-free correction, none here)
+        assertTrue(before > 0.05, "noise " + before);
+        assertTrue(after < 0.05 * before, before + " -> " + after);
+        // position channels copied
+        for (int f = 0; f < FRAMES; f++) {
+            for (int c = 0; c < 3; c++) {
+                assertEquals(solved.value(f, c), out.value(f, c));
+            }
+        }
+    }
+
+    @Test
+    void nearestTripleIsTheSameRotationClosestToTheReference() {
+        Random random = new Random(3);
+        for (AxisSequence order : new AxisSequence[] {AxisSequence.XYZ, AxisSequence.ZXY, AxisSequence.YZX,
+            AxisSequence.ZYX}) {
+            for (int i = 0; i < 200; i++) {
+                double[] reference = {random.nextGaussian() * 3, random.nextGaussian(), random.nextGaussian() * 3};
+                QuaternionRotation q = QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(order,
+                        reference[0] + 0.01, reference[1] - 0.01, reference[2] + 0.01));
+                double[] angles = q.toAxisAngleSequence(
+                        AxisReferenceFrame.RELATIVE, order)
+                        .getAngles();
+                double[] nearest = DeviationSmoothing.nearestTriple(angles, reference);
+                QuaternionRotation back = QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(
+                        order, nearest[0], nearest[1], nearest[2]));
+                for (Vector3D v : new Vector3D[] {Vector3D.of(1, 0, 0), Vector3D.of(0, 1, 0), Vector3D.of(0, 0, 1)}) {
+                    assertTrue(back.apply(v).distance(q.apply(v)) < 1e-9, order + " " + i);
+                }
+                for (int k = 0; k < 3; k++) {
+                    // the triple near the reference is the one we perturbed (|middle| < π/2 unless near lock)
+                    if (Math.abs(Math.cos(reference[1])) > 0.1) {
+                        assertEquals(0.01 * (k == 1 ? -1 : 1), nearest[k] - reference[k], 1e-6, order + " " + i);
+                    }
+                }
+            }
+        }
+    }
+}

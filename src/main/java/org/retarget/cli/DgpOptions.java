@@ -94,8 +94,8 @@ public final class DgpOptions {
             description = "dgp: restart SPG's spectral step on every frame instead of carrying it over from the previous frame.")
     boolean freshSpectralStep;
 
-    @Option(names = "--transfer-check", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "dgp: start a frame from the transfer angles when their stress is lower than the warm start's (escapes a basin that became worse than the baseline; 2 evaluations per frame). On by default; --no-transfer-check is the paper's plain loop.")
+    @Option(names = "--transfer-check", negatable = true, defaultValue = "false", fallbackValue = "true",
+            description = "dgp: start a frame from the transfer angles when their stress is lower than the warm start's (escapes a basin that became worse than the baseline; 2 evaluations per frame; useful with --anchor-weight 1). Off by default, the paper's plain loop. e.g. --transfer-check")
     boolean transferCheck;
 
     @Option(names = "--anchor-weight", paramLabel = "W", defaultValue = "3.5x",

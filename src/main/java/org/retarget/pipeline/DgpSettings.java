@@ -81,12 +81,13 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
     }
 
     /**
-     * The defaults: Δ = 0.1 × height, target positions, predicted warm start, λ carried, one stage,
-     * inter-frame weight 1, planted feet kept with weight 1.
+     * The defaults: Δ = 0.1 × height, target positions, predicted warm start, λ carried, no transfer
+     * check, one stage, relative stop 1e-2, inter-frame weight 3.5 × balanced, planted feet kept with
+     * the same weight, the correction smoothed over σ = 1 frame.
      */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, Double.NaN, Double.POSITIVE_INFINITY, InterFrame.POSITION,
-                WarmStart.PREDICTED, true, true, 1,
+                WarmStart.PREDICTED, true, false, 1,
                 SpgOptions.defaults().withRelativeDecreaseTolerance(DEFAULT_RELATIVE_TOLERANCE)
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),

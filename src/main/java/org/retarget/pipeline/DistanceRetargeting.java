@@ -27,17 +27,23 @@ import org.retarget.solve.SpgSolver;
  * <li>the spectral step λ of frame t − 1 starts frame t (unless switched off), and the relative
  *     stop of {@link org.retarget.solve.SpgOptions} ends a frame once the stress stops falling —
  *     an absolute tolerance is never met on this flat stress (METHOD.md §3);</li>
- * <li>with {@link DgpSettings#transferCheck()} (default), frame t starts from the transfer angles θ_t
- *     instead when σ_t is lower there than at the warm start: the warm start follows one basin of
- *     the stress, and on contact-heavy clips that basin can become worse than the baseline before
- *     it disappears (measured on the demo clip: the residual rose from 0.027 to 0.085 over 12
- *     frames, then the solution jumped); the check costs two evaluations per frame, counted;</li>
- * <li>with {@link DgpSettings#footWeight()} &gt; 0 (default 1; not in the paper), the foot vertices
- *     planted in the source ({@link PlantedFeet}) get one more term each, distance 0 to their
- *     transfer position, weighted footWeight × how planted they are — without them the rescaled
- *     hand–foot distances slide feet that stand still (measured: 5.7–7.5 % of height);</li>
- * <li>the inter-frame terms are weighted {@link DgpSettings#anchorWeight()} (default 1, the paper's
- *     priority): heavier ones trade contact accuracy for smoothness (README, "jitter").</li>
+ * <li>with {@link DgpSettings#transferCheck()} (off by default), frame t starts from the transfer
+ *     angles θ_t instead when σ_t is lower there than at the warm start: the warm start follows one
+ *     basin of the stress, and with the paper's inter-frame weight 1 that basin can become worse
+ *     than the baseline before it disappears (demo clip: the residual rose from 0.027 to 0.085 over
+ *     12 frames, then the solution jumped); the check costs two evaluations per frame, counted;
+ *     with the default weight it changes no residual of the paper's experiments;</li>
+ * <li>with {@link DgpSettings#footWeight()} &gt; 0 (default: the inter-frame weight; not in the
+ *     paper), the foot vertices planted in the source ({@link PlantedFeet}) get one more term each,
+ *     distance 0 to their transfer position, weighted footWeight × how planted they are — without
+ *     them the rescaled hand–foot distances slide feet that stand still (measured: 5.7–7.5 % of
+ *     height);</li>
+ * <li>the inter-frame terms are weighted {@link DgpSettings#anchorWeight()} (default 3.5 × the
+ *     balanced weight, 41 on CMU; the paper: 1): at 1 they are ~1e-3 of the stress, below the
+ *     relative stop's resolution, and the output jitters (README, "Jitter");</li>
+ * <li>each stage's output is {@link DeviationSmoothing smoothed}: what the solver changed relative to
+ *     the transfer, over σ = {@link DgpSettings#smoothingFrames()} frames (default 1; 0: the paper's
+ *     output).</li>
  * </ul>
  * Position channels are not variables: they come from the angle-transfer baseline (the {@code
  * transfer} function given to {@link #of}), so the root translation is copied or scaled as the user

@@ -19,7 +19,8 @@ import org.retarget.skeleton.Motion;
  * group resolves, else {@code all=1.1}) and prints per file the residual of dgp and transfer, the
  * acceleration ratio, evaluations per frame and the largest bone-length error, flagging CHECK when
  * the residual is not below transfer's, a bone is off by more than 1e-6 of height, or the
- * acceleration ratio is 1.5 or more; FAIL on an exception.
+ * acceleration ratio is 1.5 or more; FAIL on an exception. An argument names other settings
+ * ({@link JitterBenchmark#variant}, e.g. {@code scripts/bench DgpSweep nocheck}).
  */
 public final class DgpSweepBenchmark {
     private DgpSweepBenchmark() {
@@ -30,7 +31,9 @@ public final class DgpSweepBenchmark {
         try (Stream<Path> s = Files.walk(Path.of("../shared/data/bvh"))) {
             files = s.filter(p -> p.toString().endsWith(".bvh") && !p.toString().contains("/edge/")).sorted().toList();
         }
-        var dgp = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        // an optional variant name of JitterBenchmark#variant, e.g. paper or default-no-check
+        DgpSettings settings = args.length == 0 ? DgpSettings.defaults() : JitterBenchmark.variant(args[0]);
+        var dgp = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1));
         for (Path p : files) {
             try {
                 Motion m = BvhReader.read(p).motion();

@@ -44,7 +44,7 @@ public final class JitterBenchmark {
      * {@code -}-separated tokens — {@code awW} (inter-frame weight W; {@code aw-balanced}),
      * {@code awNx} (N × the balanced weight), {@code feetW} (planted-feet weight W; {@code feet}: the
      * inter-frame weight; {@code no-feet}),
-     * {@code tX} (relative stop X), {@code smS} (smoothing σ = S frames), {@code paper} (anchor weight
+     * {@code tX} (relative stop X), {@code smS} (smoothing σ = S frames), {@code check} / {@code nocheck} (transfer check), {@code paper} (anchor weight
      * 1, no feet, no smoothing). Example: {@code aw80-t0.01-feet-sm2}.
      */
     static DgpSettings variant(String name) {
@@ -66,6 +66,10 @@ public final class JitterBenchmark {
                 feetFollowAnchors = true;
             } else if (token.equals("no")) {
                 continue;
+            } else if (token.equals("nocheck")) {
+                s = s.withTransferCheck(false);
+            } else if (token.equals("check")) {
+                s = s.withTransferCheck(true);
             } else if (token.startsWith("feet")) {
                 s = s.withFootWeight(name.contains("no-feet") ? 0 : Double.parseDouble(token.substring(4)));
             } else if (token.startsWith("t")) {

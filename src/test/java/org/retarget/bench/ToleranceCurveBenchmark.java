@@ -12,7 +12,8 @@ import org.retarget.solve.NonMonotoneRule;
  * The quality-versus-speed curve behind the dgp defaults: {@code scripts/bench ToleranceCurve}.
  * On cmu/01_03, cmu/05_20 and cmu/13_26 (clavicles × 0.7) and the demo clip if present, for
  * relative tolerances 3e-2 … 1e-4 (the other settings at their defaults) and then the paper's
- * literal choices one at a time at the default tolerance (and {@code --anchor-weight 40}): residual
+ * literal choices one at a time at the default tolerance (and our additions switched off: planted
+ * feet, the smoothing, the inter-frame weight back to the paper's 1): residual
  * (dgp, transfer), acceleration ratio (output and transfer over source), evaluations and iterations per frame, contacts (count,
  * mean |distance − source| in % of height for dgp and transfer), frames/s of thread CPU time.
  * Figures are machine-independent except frames/s.
@@ -43,13 +44,18 @@ public final class ToleranceCurveBenchmark {
                     new Object[] {"inter-frame distance-unscaled", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)},
                     new Object[] {"warm-start plain", d.withWarmStart(WarmStart.PLAIN)},
                     new Object[] {"fresh spectral step", d.withCarrySpectralStep(false)},
-                    new Object[] {"no transfer check", d.withTransferCheck(false)},
+                    new Object[] {"transfer check", d.withTransferCheck(true)},
                     new Object[] {"nonmonotone zh", d.withSpg(d.spg().withRule(NonMonotoneRule.ZHANG_HAGER))},
                     new Object[] {"no keep-feet", d.withFootWeight(0)},
-                    new Object[] {"anchor weight 40", d.withAnchorWeight(40)},
-                    new Object[] {"paper literal (5 above)", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)
+                    new Object[] {"no smoothing", d.withSmoothingFrames(0)},
+                    new Object[] {"anchor weight 1", d.withAnchorWeight(1).withFootWeight(1)},
+                    new Object[] {"anchor 1, no smoothing", d.withAnchorWeight(1).withFootWeight(1)
+                            .withSmoothingFrames(0)},
+                    new Object[] {"anchor 1, no smoothing, tol 3e-3", d.withAnchorWeight(1).withFootWeight(1)
+                            .withSmoothingFrames(0).withSpg(d.spg().withRelativeDecreaseTolerance(3e-3))},
+                    new Object[] {"paper literal (8 above)", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)
                             .withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false).withTransferCheck(false)
-                            .withFootWeight(0)});
+                            .withFootWeight(0).withAnchorWeight(1).withSmoothingFrames(0)});
             for (Object[] v : variants) {
                 System.out.println(DgpCases.run(clip.motion(), m, (DgpSettings) v[1], RootTranslation.COPY)
                         .row(clip.label(), (String) v[0]));

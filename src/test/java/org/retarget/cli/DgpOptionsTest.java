@@ -84,7 +84,7 @@ class DgpOptionsTest {
         RetargetCommand command = new RetargetCommand();
         new CommandLine(command).parseArgs("in.bvh", "-o", "x.bvh", "--inter-frame", "distance-unscaled",
                 "--warm-start", "plain", "--nonmonotone", "zh", "--tolerance", "1e-4", "--max-iterations", "50",
-                "--max-evaluations", "70", "--delta", "3", "--fresh-spectral-step", "--steps", "5", "--memory", "5", "--no-transfer-check", "--interaction-horizon", "30");
+                "--max-evaluations", "70", "--delta", "3", "--fresh-spectral-step", "--steps", "5", "--memory", "5", "--transfer-check", "--interaction-horizon", "30");
         var s = command.dgpOptions.settings();
         assertEquals(InterFrame.DISTANCE_UNSCALED, s.interFrame());
         assertEquals(WarmStart.PLAIN, s.warmStart());
@@ -96,11 +96,11 @@ class DgpOptionsTest {
         assertEquals(3, s.delta(100));
         assertFalse(s.carrySpectralStep());
         assertEquals(5, s.steps());
-        assertFalse(s.transferCheck());
+        assertTrue(s.transferCheck());
         assertEquals(30, s.interactionHorizonFrames());
         RetargetCommand defaults = new RetargetCommand();
         new CommandLine(defaults).parseArgs("in.bvh", "-o", "x.bvh");
-        assertTrue(defaults.dgpOptions.settings().transferCheck());
+        assertFalse(defaults.dgpOptions.settings().transferCheck());
     }
 
     @Test

@@ -1,10 +1,8 @@
 package org.retarget.pipeline;
 
-import org.apache.commons.geometry.euclidean.threed.rotation.AxisAngleSequence;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
 import org.apache.commons.geometry.euclidean.threed.rotation.QuaternionRotation;
-import org.apache.commons.numbers.quaternion.Quaternion;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -136,16 +134,29 @@ public final class DeviationSmoothing {
 
     private static void smoothRotations(double[] out, double[] base, int channels, int frames, int[] columns,
             AxisSequence order, double[] kernel) {
-        QuaternionRotation[] transfer = new QuaternionRotation[frames];
+        int[] axes = new int[3];
+        for (int k = 0; k < 3; k++) {
+            axes[k] = order.name().charAt(k) - 'X';
+        }
+        double[] transfer = new double[4 * frames];
         double[][] deviation = new double[3][frames];
+        double[] q = new double[4];
+        double[] solved = new double[4];
+        double[] d = new double[4];
         for (int t = 0; t < frames; t++) {
-            transfer[t] = rotation(base, t * channels, columns, order);
-            Quaternion d = transfer[t].inverse().multiply(rotation(out, t * channels, columns, order)).getQuaternion();
-            double sign = d.getW() < 0 ? -1 : 1;
-            double w = sign * d.getW();
-            double x = sign * d.getX();
-            double y = sign * d.getY();
-            double z = sign * d.getZ();
+            eulerQuaternion(base, t * channels, columns, axes, q);
+            System.arraycopy(q, 0, transfer, 4 * t, 4);
+            eulerQuaternion(out, t * channels, columns, axes, solved);
+            // d = conj(q) · solved
+            q[1] = -q[1];
+            q[2] = -q[2];
+            q[3] = -q[3];
+            multiply(q, 0, solved, d);
+            double sign = d[0] < 0 ? -1 : 1;
+            double w = sign * d[0];
+            double x = sign * d[1];
+            double y = sign * d[2];
+            double z = sign * d[3];
             double sine = Math.sqrt(x * x + y * y + z * z);
             // log: angle 2·atan2(|v|, w) about v / |v|; 2v in the limit |v| → 0
             double scale = sine < 1e-12 ? 2 : 2 * Math.atan2(sine, w) / sine;
@@ -154,6 +165,8 @@ public final class DeviationSmoothing {
             deviation[2][t] = scale * z;
         }
         double[] reference = new double[3];
+        double[] step = new double[4];
+        double[] result = new double[4];
         for (int t = 0; t < frames; t++) {
             double rx = smoothed(deviation[0], t, kernel);
             double ry = smoothed(deviation[1], t, kernel);
@@ -168,9 +181,13 @@ public final class DeviationSmoothing {
             double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
             double half = angle / 2;
             double s = angle < 1e-12 ? 0.5 : Math.sin(half) / angle;
-            QuaternionRotation step = QuaternionRotation.of(Math.cos(half), s * rx, s * ry, s * rz);
-            double[] angles = transfer[t].multiply(step).toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order)
-                    .getAngles();
+            step[0] = Math.cos(half);
+            step[1] = s * rx;
+            step[2] = s * ry;
+            step[3] = s * rz;
+            multiply(transfer, 4 * t, step, result);
+            double[] angles = QuaternionRotation.of(result[0], result[1], result[2], result[3])
+                    .toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order).getAngles();
             int row = t * channels;
             for (int k = 0; k < 3; k++) {
                 reference[k] = out[row + columns[k]];
@@ -182,9 +199,40 @@ public final class DeviationSmoothing {
         }
     }
 
-    private static QuaternionRotation rotation(double[] values, int row, int[] columns, AxisSequence order) {
-        return QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(order,
-                values[row + columns[0]], values[row + columns[1]], values[row + columns[2]]));
+    /**
+     * The unit quaternion of the intrinsic rotation R_{a1}(θ1) R_{a2}(θ2) R_{a3}(θ3) — the product
+     * of (cos θk/2, sin θk/2 · e_ak) — of the angles in {@code columns} of the row at {@code row}.
+     * The same rotation as Commons Geometry's {@code AxisAngleSequence.createRelative} (tested).
+     */
+    static void eulerQuaternion(double[] values, int row, int[] columns, int[] axes, double[] q) {
+        q[0] = 1;
+        q[1] = 0;
+        q[2] = 0;
+        q[3] = 0;
+        double[] factor = new double[4];
+        double[] product = new double[4];
+        for (int k = 0; k < 3; k++) {
+            double half = values[row + columns[k]] / 2;
+            factor[0] = Math.cos(half);
+            factor[1] = 0;
+            factor[2] = 0;
+            factor[3] = 0;
+            factor[1 + axes[k]] = Math.sin(half);
+            multiply(q, 0, factor, product);
+            System.arraycopy(product, 0, q, 0, 4);
+        }
+    }
+
+    /** out = a[from..from+3] · b, Hamilton product (w, x, y, z). */
+    private static void multiply(double[] a, int from, double[] b, double[] out) {
+        double aw = a[from];
+        double ax = a[from + 1];
+        double ay = a[from + 2];
+        double az = a[from + 3];
+        out[0] = aw * b[0] - ax * b[1] - ay * b[2] - az * b[3];
+        out[1] = aw * b[1] + ax * b[0] + ay * b[3] - az * b[2];
+        out[2] = aw * b[2] - ax * b[3] + ay * b[0] + az * b[1];
+        out[3] = aw * b[3] + ax * b[2] - ay * b[1] + az * b[0];
     }
 
     /**

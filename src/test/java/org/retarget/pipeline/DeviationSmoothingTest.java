@@ -186,4 +186,30 @@ class DeviationSmoothingTest {
             }
         }
     }
+
+    @Test
+    void eulerQuaternionIsCommonsGeometrysRelativeSequence() {
+        Random random = new Random(11);
+        for (AxisSequence order : new AxisSequence[] {AxisSequence.XYZ, AxisSequence.XZY, AxisSequence.YXZ,
+            AxisSequence.YZX, AxisSequence.ZXY, AxisSequence.ZYX}) {
+            int[] axes = new int[3];
+            for (int k = 0; k < 3; k++) {
+                axes[k] = order.name().charAt(k) - 'X';
+            }
+            for (int i = 0; i < 100; i++) {
+                double[] row = {random.nextGaussian(), 4 * random.nextGaussian(), 2 * random.nextGaussian(),
+                    random.nextGaussian()};
+                double[] q = new double[4];
+                DeviationSmoothing.eulerQuaternion(row, 1, new int[] {0, 1, 2}, axes, q);
+                var expected = QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(order,
+                        row[1], row[2], row[3])).getQuaternion();
+                double sign = Math.signum(q[0] * expected.getW() + q[1] * expected.getX() + q[2] * expected.getY()
+                        + q[3] * expected.getZ());
+                assertEquals(expected.getW(), sign * q[0], 1e-12, order + " " + i);
+                assertEquals(expected.getX(), sign * q[1], 1e-12, order + " " + i);
+                assertEquals(expected.getY(), sign * q[2], 1e-12, order + " " + i);
+                assertEquals(expected.getZ(), sign * q[3], 1e-12, order + " " + i);
+            }
+        }
+    }
 }

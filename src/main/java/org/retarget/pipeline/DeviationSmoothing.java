@@ -45,15 +45,31 @@ public final class DeviationSmoothing {
                 || !solved.skeleton().sameTopology(transfer.skeleton())) {
             throw new IllegalArgumentException("the solved and transfer motions differ in frames or channels");
         }
-        int frames = solved.frameCount();
-        if (sigmaFrames == 0 || frames < 2) {
+        if (sigmaFrames == 0 || solved.frameCount() < 2) {
             return solved;
         }
-        double[] kernel = kernel(sigmaFrames);
-        Skeleton skeleton = solved.skeleton();
-        int channels = skeleton.channelCount();
         double[] out = solved.values();
-        double[] base = transfer.values();
+        smoothInPlace(out, transfer, sigmaFrames);
+        return Motion.ofOwned(solved.skeleton(), solved.frameTimeSeconds(), solved.frameCount(), out);
+    }
+
+    /**
+     * {@link #smooth} on {@code solved}, the rows of a motion on {@code transfer}'s skeleton with as
+     * many frames, changed in place (a long clip is not copied).
+     */
+    static void smoothInPlace(double[] solved, Motion transfer, double sigmaFrames) {
+        Skeleton skeleton = transfer.skeleton();
+        int channels = skeleton.channelCount();
+        int frames = transfer.frameCount();
+        if (solved.length != frames * channels) {
+            throw new IllegalArgumentException("the solved and transfer motions differ in frames or channels");
+        }
+        if (sigmaFrames == 0 || frames < 2) {
+            return;
+        }
+        double[] kernel = kernel(sigmaFrames);
+        double[] out = solved;
+        Motion base = transfer;
         for (int v = 0; v < skeleton.vertexCount(); v++) {
             int[] columns = rotationColumns(skeleton, v);
             AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
@@ -65,7 +81,6 @@ public final class DeviationSmoothing {
                 }
             }
         }
-        return Motion.ofOwned(skeleton, solved.frameTimeSeconds(), frames, out);
     }
 
     /** g(0..⌈3σ⌉). */
@@ -120,11 +135,11 @@ public final class DeviationSmoothing {
         return distinct ? AxisSequence.valueOf(s) : null;
     }
 
-    private static void smoothAngle(double[] out, double[] base, int channels, int frames, int c, double[] kernel) {
+    private static void smoothAngle(double[] out, Motion base, int channels, int frames, int c, double[] kernel) {
         double[] deviation = new double[frames];
         for (int t = 0; t < frames; t++) {
             int i = t * channels + c;
-            deviation[t] = DistanceRetargeting.wrap(out[i] - base[i]);
+            deviation[t] = DistanceRetargeting.wrap(out[i] - base.value(t, c));
         }
         for (int t = 0; t < frames; t++) {
             // next to the solved value: no 2π jump from it
@@ -132,7 +147,7 @@ public final class DeviationSmoothing {
         }
     }
 
-    private static void smoothRotations(double[] out, double[] base, int channels, int frames, int[] columns,
+    private static void smoothRotations(double[] out, Motion base, int channels, int frames, int[] columns,
             AxisSequence order, double[] kernel) {
         int[] axes = new int[3];
         for (int k = 0; k < 3; k++) {
@@ -143,8 +158,13 @@ public final class DeviationSmoothing {
         double[] q = new double[4];
         double[] solved = new double[4];
         double[] d = new double[4];
+        double[] baseAngles = new double[3];
+        int[] first3 = {0, 1, 2};
         for (int t = 0; t < frames; t++) {
-            eulerQuaternion(base, t * channels, columns, axes, q);
+            for (int k = 0; k < 3; k++) {
+                baseAngles[k] = base.value(t, columns[k]);
+            }
+            eulerQuaternion(baseAngles, 0, first3, axes, q);
             System.arraycopy(q, 0, transfer, 4 * t, 4);
             eulerQuaternion(out, t * channels, columns, axes, solved);
             // d = conj(q) · solved

@@ -170,7 +170,10 @@ public final class DistanceRetargeting implements Retargeter {
         double seconds = (System.nanoTime() - start) / 1e9;
         Measures measures = inLoop;
         if (measures == null) {
-            baseline = transfer.apply(source, target);
+            if (k > 1) {
+                // the last stage's baseline is the transfer of stage K − 1's output: measure against the source's
+                baseline = transfer.apply(source, target);
+            }
             measures = measure(source, stageInput, baseline, delta, log);
         }
         measures.anchorWeight = instance(source.skeleton(), target, delta).anchorWeight();
@@ -282,8 +285,8 @@ public final class DistanceRetargeting implements Retargeter {
             sourceRow = swapRow;
             progress.accept(done + t + 1);
         }
-        Motion solved = Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
-        return new Stage(DeviationSmoothing.smooth(solved, base, settings.smoothingFrames()), base);
+        DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames());
+        return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
     }
 
     /** The instance of the settings: inter-frame form, horizon and anchor weight. */

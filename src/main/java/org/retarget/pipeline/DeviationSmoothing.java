@@ -68,16 +68,14 @@ public final class DeviationSmoothing {
             return;
         }
         double[] kernel = kernel(sigmaFrames);
-        double[] out = solved;
-        Motion base = transfer;
         for (int v = 0; v < skeleton.vertexCount(); v++) {
             int[] columns = rotationColumns(skeleton, v);
             AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
             if (order != null) {
-                smoothRotations(out, base, channels, frames, columns, order, kernel);
+                smoothRotations(solved, transfer, channels, frames, columns, order, kernel);
             } else {
                 for (int c : columns) {
-                    smoothAngle(out, base, channels, frames, c, kernel);
+                    smoothAngle(solved, transfer, channels, frames, c, kernel);
                 }
             }
         }

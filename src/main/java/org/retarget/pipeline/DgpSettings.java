@@ -31,10 +31,11 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
         SpgOptions spg, AnchorWeight anchorWeight, double footWeight, double smoothingFrames) {
 
     /**
-     * Default relative-decrease tolerance over the last M = 10 iterations, the knee of the measured
-     * curve (ToleranceCurveBenchmark, clavicles × 0.7): on cmu/01_03, 05_20 and 13_26 the residual is
-     * within 1.5 % of the 1e-4 figure and the acceleration ratio ≤ 1.07, at 24–33 evaluations per
-     * frame (1e-3: 35–47 evaluations, ≤ 1.05; 1e-2: 18–22, ≤ 1.11; 1e-4: 81–93, ≤ 1.03).
+     * Default relative-decrease tolerance over the last M = 10 iterations, from the measured curve
+     * (ToleranceCurveBenchmark, clavicles × 0.7, the other defaults): on cmu/01_03, 05_20, 13_26 and
+     * the demo clip the residual is within 4–10 % of the 1e-4 figure and the acceleration ratio
+     * 0.98–1.00, at 18.6–25.4 evaluations per frame (3e-3: 22–39 evaluations, residual −1.3–3.4 %;
+     * 1e-3: 28–60; 1e-4: 78–162; 3e-2: 16–18, residual +0.7–3.7 %).
      */
     public static final double DEFAULT_RELATIVE_TOLERANCE = 1e-2;
     /**

@@ -176,7 +176,10 @@ public final class DistanceRetargeting implements Retargeter {
             }
             measures = measure(source, stageInput, baseline, delta, log);
         }
-        measures.anchorWeight = instance(source.skeleton(), target, delta).anchorWeight();
+        DynDgp finalInstance = instance(source.skeleton(), target, delta);
+        measures.pairs = finalInstance.pairCount();
+        measures.anchors = finalInstance.anchorCount();
+        measures.anchorWeight = finalInstance.anchorWeight();
         return new DgpRun(stageInput, baseline, log, summary(measures, log, delta, seconds));
     }
 
@@ -372,8 +375,6 @@ public final class DistanceRetargeting implements Retargeter {
             previousO = o;
             o = swap;
         }
-        measures.pairs = dgp.pairCount();
-        measures.anchors = dgp.anchorCount();
         return measures;
     }
 
@@ -424,8 +425,6 @@ public final class DistanceRetargeting implements Retargeter {
         }
 
         void frame(int t, FrameInstance terms, double[] s, double[] o, double[] b) {
-            pairs = terms.pairCount();
-            anchors = Math.max(anchors, terms.anchorCount());
             double den = DynDgp.weightedTargetSquares(terms);
             double num = DynDgp.weightedSquaredErrors(terms, o);
             double tnum = DynDgp.weightedSquaredErrors(terms, b);

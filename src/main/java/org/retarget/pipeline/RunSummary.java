@@ -7,8 +7,7 @@ package org.retarget.pipeline;
  * @param frames frames retargeted
  * @param stages K of {@code --steps}
  * @param pairs intra-frame pairs per frame (τ > 0)
- * @param anchors inter-frame terms per frame (the most on one frame; with one stage, planted-feet terms
- *     included)
+ * @param anchors inter-frame terms per frame from the second on (planted-feet terms not counted)
  * @param anchorWeight the weight of each inter-frame term ({@link DgpSettings#anchorWeight()} resolved)
  * @param delta Δ in file units
  * @param iterations SPG iterations over all frames and stages
@@ -29,8 +28,8 @@ package org.retarget.pipeline;
  * @param solveSeconds wall time of the frame loops
  * @param framesPerSecond frames / solveSeconds
  */
-public record RunSummary(int frames, int stages, int pairs, int anchors, double anchorWeight, double delta, long iterations,
-        long evaluations, double meanIterations, int maxIterations, double meanEvaluations, int maxEvaluations,
+public record RunSummary(int frames, int stages, int pairs, int anchors, double anchorWeight, double delta,
+        long iterations, long evaluations, double meanIterations, int maxIterations, double meanEvaluations, int maxEvaluations,
         double residual, double transferResidual, double maxBoneLengthError, double sourceAcceleration,
         double accelerationRatio,
         double transferAccelerationRatio, double solveSeconds, double framesPerSecond) {

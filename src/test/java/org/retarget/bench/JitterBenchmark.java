@@ -2,10 +2,8 @@ package org.retarget.bench;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import org.retarget.analysis.ContactOptions;
 import org.retarget.pipeline.AnchorWeight;
 import org.retarget.pipeline.AngleTransfer;
@@ -32,7 +30,8 @@ import org.retarget.skeleton.Skeleton;
  * transfer keeps the source's legs and root). All counts, no timings. JVM properties (via
  * {@code JAVA_OPTS}): {@code -Dclips=a,b} (paths under ../shared/data/bvh, or testdata/...),
  * {@code -Dfactor=0.7}, {@code -Dsteps=1}, {@code -Dframes=true} (print the 20 frames with the
- * largest excess). Example: {@code scripts/bench Jitter no-feet default aw40}.
+ * largest excess), {@code -Dexclude=300-315,130-150} (frames left out of the acceleration sums).
+ * Variants: {@link #variant}. Example: {@code scripts/bench Jitter default aw1-feet1-t0.003-check-sm0}.
  */
 public final class JitterBenchmark {
 
@@ -41,37 +40,36 @@ public final class JitterBenchmark {
 
     /**
      * The settings a variant name stands for: {@code default}, or the defaults changed by
-     * {@code -}-separated tokens — {@code awW} (inter-frame weight W; {@code aw-balanced}),
-     * {@code awNx} (N × the balanced weight), {@code feetW} (planted-feet weight W; {@code feet}: the
-     * inter-frame weight; {@code no-feet}),
-     * {@code tX} (relative stop X), {@code smS} (smoothing σ = S frames), {@code check} / {@code nocheck} (transfer check), {@code paper} (anchor weight
-     * 1, no feet, no smoothing). Example: {@code aw80-t0.01-feet-sm2}.
+     * {@code -}-separated tokens, applied in order: {@code awW} (inter-frame weight W), {@code awNx}
+     * (N × the balanced weight), {@code aw-balanced}, {@code feetW} (planted-feet weight W),
+     * {@code feet} (the inter-frame weight), {@code no-feet}, {@code tX} (relative stop X),
+     * {@code smS} (smoothing σ = S frames), {@code check} / {@code nocheck} (transfer check),
+     * {@code paper} (weight 1, no feet, no smoothing). Example: {@code aw80-t0.01-feet-sm2}; the old
+     * defaults: {@code aw1-feet1-t0.003-check-sm0}.
      */
     static DgpSettings variant(String name) {
         DgpSettings s = DgpSettings.defaults();
         if (name.equals("default")) {
             return s;
         }
-        boolean feetFollowAnchors = false;
-        for (String token : name.split("-(?=[a-z])")) {
+        String normalised = name.replace("no-feet", "nofeet").replace("aw-balanced", "awbalanced");
+        for (String token : normalised.split("-(?=[a-z])")) {
             if (token.equals("paper")) {
                 s = s.withAnchorWeight(1).withFootWeight(0).withSmoothingFrames(0);
-            } else if (token.equals("aw") || token.equals("balanced")) {
-                s = s.withAnchorWeight(Double.NaN);
+            } else if (token.equals("awbalanced")) {
+                s = s.withAnchorWeight(AnchorWeight.balanced(1));
             } else if (token.startsWith("aw") && token.endsWith("x")) {
                 s = s.withAnchorWeight(AnchorWeight.balanced(Double.parseDouble(token.substring(2, token.length() - 1))));
             } else if (token.startsWith("aw")) {
                 s = s.withAnchorWeight(Double.parseDouble(token.substring(2)));
             } else if (token.equals("feet")) {
-                feetFollowAnchors = true;
-            } else if (token.equals("no")) {
-                continue;
-            } else if (token.equals("nocheck")) {
-                s = s.withTransferCheck(false);
-            } else if (token.equals("check")) {
-                s = s.withTransferCheck(true);
+                s = s.withFootWeight(Double.NaN);
+            } else if (token.equals("nofeet")) {
+                s = s.withFootWeight(0);
             } else if (token.startsWith("feet")) {
-                s = s.withFootWeight(name.contains("no-feet") ? 0 : Double.parseDouble(token.substring(4)));
+                s = s.withFootWeight(Double.parseDouble(token.substring(4)));
+            } else if (token.equals("check") || token.equals("nocheck")) {
+                s = s.withTransferCheck(token.equals("check"));
             } else if (token.startsWith("t")) {
                 s = s.withSpg(s.spg().withRelativeDecreaseTolerance(Double.parseDouble(token.substring(1))));
             } else if (token.startsWith("sm")) {
@@ -79,11 +77,6 @@ public final class JitterBenchmark {
             } else {
                 throw new IllegalArgumentException("unknown token " + token + " in variant " + name);
             }
-        }
-        if (name.contains("no-feet")) {
-            s = s.withFootWeight(0);
-        } else if (feetFollowAnchors) {
-            s = s.withFootWeight(Double.NaN);
         }
         return s;
     }

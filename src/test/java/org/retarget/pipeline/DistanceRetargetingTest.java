@@ -235,6 +235,26 @@ class DistanceRetargetingTest {
                 balanced.anchorWeight(), 1e-12);
     }
 
+    /**
+     * The paper's experiments on the shared CMU clips 13_26 and 05_20, default settings: clavicles
+     * 0.7, 1.3, and 0.5 in 5 steps keep the residual below angle transfer's and the mean acceleration
+     * within 1.25× the source's (issue 3's bound).
+     */
+    @Test
+    void defaultsKeepTheCmuExperimentsSmoothAndBelowTransfer() {
+        for (String clip : List.of("cmu/13_26_gzcommon.bvh", "cmu/05_20.bvh")) {
+            Motion m = motion(clip);
+            for (double[] c : new double[][] {{0.7, 1}, {1.3, 1}, {0.5, 5}}) {
+                Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), c[0]));
+                RunSummary s = DistanceRetargeting.of(DgpSettings.defaults().withSteps((int) c[1]), COPY)
+                        .retarget(m, target, i -> { }).summary();
+                String label = clip + ", clavicles " + c[0] + " in " + (int) c[1] + " steps: " + s;
+                assertTrue(s.accelerationRatio() <= 1.25, label);
+                assertTrue(s.residual() < 0.75 * s.transferResidual(), label);
+            }
+        }
+    }
+
     private static Motion motion(String relative) {
         Path p = DATA.resolve(relative);
         Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());

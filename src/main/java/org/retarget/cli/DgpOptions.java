@@ -99,7 +99,7 @@ public final class DgpOptions {
     boolean transferCheck;
 
     @Option(names = "--anchor-weight", paramLabel = "W", defaultValue = "3.5x",
-            description = "dgp: weight of the inter-frame terms that tie each frame to the previous one: a number > 0 (the paper: 1), or Nx for N times the balanced weight (the intra-frame pairs' total path priority over the number of inter-frame terms, 11.8 on CMU); 'balanced' is 1x. Larger: smoother output, higher residual; at 1 the output jitters. Default: ${DEFAULT-VALUE} (41 on CMU). e.g. --anchor-weight 1")
+            description = "dgp: weight of the inter-frame terms that tie each frame to the previous one: a number > 0 (the paper: 1), or Nx for N times the balanced weight (the intra-frame pairs' total path priority over the number of inter-frame terms, 11.8 on CMU); 'balanced' is 1x. Larger: smoother output, higher residual; at 1 the output jitters (use --smooth 0 with it: smoothing light terms blends basins). Default: ${DEFAULT-VALUE} (41 on CMU). e.g. --anchor-weight 1 --smooth 0")
     String anchorWeight;
 
     @Option(names = "--smooth", paramLabel = "FRAMES",

@@ -67,7 +67,7 @@ public final class DeviationSmoothing {
         if (sigmaFrames == 0 || frames < 2) {
             return;
         }
-        double[] kernel = kernel(sigmaFrames);
+        double[] kernel = kernel(sigmaFrames, frames - 1);
         for (int v = 0; v < skeleton.vertexCount(); v++) {
             int[] columns = rotationColumns(skeleton, v);
             AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
@@ -81,11 +81,15 @@ public final class DeviationSmoothing {
         }
     }
 
-    /** g(0..⌈3σ⌉). */
-    private static double[] kernel(double sigma) {
-        int radius = (int) Math.ceil(3 * sigma);
+    /**
+     * g(0..⌈3σ⌉), no further than {@code maxRadius} (the clip's last frame: a wider kernel reads
+     * nothing more); g(0) = 1 even where 2σ² underflows to 0.
+     */
+    private static double[] kernel(double sigma, int maxRadius) {
+        int radius = (int) Math.min(Math.ceil(3 * sigma), maxRadius);
         double[] g = new double[radius + 1];
-        for (int k = 0; k <= radius; k++) {
+        g[0] = 1;
+        for (int k = 1; k <= radius; k++) {
             g[k] = Math.exp(-k * (double) k / (2 * sigma * sigma));
         }
         return g;

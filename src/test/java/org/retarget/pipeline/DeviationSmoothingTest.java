@@ -160,6 +160,24 @@ class DeviationSmoothingTest {
     }
 
     @Test
+    void extremeButValidSigmasGiveFiniteAngles() {
+        Motion t = transfer(skeleton());
+        QuaternionRotation[] d = new QuaternionRotation[FRAMES];
+        double[] hinge = new double[FRAMES];
+        for (int i = 0; i < FRAMES; i++) {
+            d[i] = QuaternionRotation.fromAxisAngle(Vector3D.of(0.3, 1, 0), 0.1 * Math.sin(i));
+            hinge[i] = 0.1 * Math.cos(i);
+        }
+        Motion solved = corrected(t, d, hinge);
+        // σ so small that 2σ² underflows to 0: the kernel is g(0) alone, the solved angles stay
+        assertArrayEquals(solved.values(), DeviationSmoothing.smooth(solved, t, 1e-200).values(), 1e-12);
+        // σ far beyond the clip: the kernel is flat over all its frames (not an array of 3σ entries)
+        Motion flat = DeviationSmoothing.smooth(solved, t, 1e12);
+        Motion wide = DeviationSmoothing.smooth(solved, t, 1e5);
+        assertArrayEquals(wide.values(), flat.values(), 1e-6);
+    }
+
+    @Test
     void nearestTripleIsTheSameRotationClosestToTheReference() {
         Random random = new Random(3);
         for (AxisSequence order : new AxisSequence[] {AxisSequence.XYZ, AxisSequence.ZXY, AxisSequence.YZX,

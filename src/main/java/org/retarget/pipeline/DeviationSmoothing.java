@@ -18,8 +18,10 @@ import org.retarget.skeleton.Skeleton;
  * their 2π shifts, the one nearest the solved angles. The deviation is taken between rotations, not
  * between Euler triples, because near gimbal lock the solver may reach the same rotation through
  * another triple (measured on cmu/13_26: Euler deviations of the hands up to 3.06 rad jumping by 2.9
- * rad between frames, for rotations that barely differ). Joints with fewer than three rotation
+ * rad between frames, for rotations that barely differ). Joints with other than three rotation
  * channels, or a repeated axis, get the same smoothing on each angle's wrapped difference.
+ * A deviation near π is not handled specially (r and −r would average out); the largest measured on
+ * the demo clip, cmu/13_26 and cmu/05_20 (clavicles × 0.7) is 0.41 rad.
  *
  * <p>The source's own motion — every frequency of it — is carried by R_t untouched; only the
  * frame-to-frame noise a per-frame solve leaves in the correction (each frame stops somewhere in a

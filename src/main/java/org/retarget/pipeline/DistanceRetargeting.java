@@ -32,7 +32,7 @@ import org.retarget.solve.SpgSolver;
  *     basin of the stress, and with the paper's inter-frame weight 1 that basin can become worse
  *     than the baseline before it disappears (demo clip: the residual rose from 0.027 to 0.085 over
  *     12 frames, then the solution jumped); the check costs two evaluations per frame, counted;
- *     with the default weight it changes no residual of the paper's experiments;</li>
+ *     with the default weight it changes the residuals of the paper's experiments by ≤ 0.3 %;</li>
  * <li>with {@link DgpSettings#footWeight()} &gt; 0 (default: the inter-frame weight; not in the
  *     paper), the foot vertices planted in the source ({@link PlantedFeet}) get one more term each,
  *     distance 0 to their transfer position, weighted footWeight × how planted they are — without
@@ -347,7 +347,10 @@ public final class DistanceRetargeting implements Retargeter {
         return r <= -Math.PI ? r + 2 * Math.PI : r;
     }
 
-    /** The figures of a K-stage run, measured in a pass of their own against the one-stage instance. */
+    /**
+     * The figures of a run with K stages or with smoothing — of the written output, not of the frame
+     * loop's — measured in a pass of their own against the one-stage instance.
+     */
     private Measures measure(Motion source, Motion output, Motion baseline, double delta, FrameLog log) {
         Skeleton target = output.skeleton();
         DynDgp dgp = instance(source.skeleton(), target, delta);

@@ -24,9 +24,10 @@ import org.retarget.skeleton.Motion;
  * (frames streamed, so a long clip does not build a tree in memory). {@code summary} holds the
  * fields of {@link RunSummary} (among them {@code frames}, {@code iterations}, {@code evaluations},
  * {@code solveSeconds}) plus {@code microsecondsPerEvaluation}, {@code height}, {@code contacts}
- * and the mean contact errors; each frame has {@code frame} (from 0), {@code stress},
- * {@code residual}, {@code transferResidual}, {@code iterations}, {@code evaluations} and
- * {@code stopReason}.
+ * and the mean contact errors; each frame has {@code frame} (from 0), {@code stress} (the solver's
+ * value at the frame's last stage, before the {@link DeviationSmoothing smoothing}),
+ * {@code residual} and {@code transferResidual} (of the written output, after it),
+ * {@code iterations}, {@code evaluations} and {@code stopReason}.
  */
 public final class RunReport {
 

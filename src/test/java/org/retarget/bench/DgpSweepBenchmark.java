@@ -31,7 +31,7 @@ public final class DgpSweepBenchmark {
         try (Stream<Path> s = Files.walk(Path.of("../shared/data/bvh"))) {
             files = s.filter(p -> p.toString().endsWith(".bvh") && !p.toString().contains("/edge/")).sorted().toList();
         }
-        // an optional variant name of JitterBenchmark#variant, e.g. paper or default-no-check
+        // an optional variant name of JitterBenchmark#variant, e.g. paper or nocheck
         DgpSettings settings = args.length == 0 ? DgpSettings.defaults() : JitterBenchmark.variant(args[0]);
         var dgp = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1));
         for (Path p : files) {

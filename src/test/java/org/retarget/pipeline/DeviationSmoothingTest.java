@@ -69,9 +69,14 @@ class DeviationSmoothingTest {
                 double[] a = r.multiply(d[t]).toAxisAngleSequence(
                         AxisReferenceFrame.RELATIVE, order)
                         .getAngles();
+                // the same rotation through another triple: 2π shifts, or the other Tait–Bryan triple
+                double[] written = switch (t % 3) {
+                    case 0 -> new double[] {a[0] + 2 * Math.PI, a[1], a[2] - 2 * Math.PI};
+                    case 1 -> new double[] {a[0] + Math.PI, Math.PI - a[1], a[2] + Math.PI};
+                    default -> a;
+                };
                 for (int k = 0; k < 3; k++) {
-                    // a 2π shift: the same rotation through another triple
-                    v[t * c + joint[k]] = a[k] + (t % 2 == 0 ? 2 * Math.PI : 0);
+                    v[t * c + joint[k]] = written[k];
                 }
             }
             v[t * c + 9] += hinge[t];
@@ -122,6 +127,46 @@ class DeviationSmoothingTest {
         for (int i = 0; i < a.length; i++) {
             assertTrue(Math.abs(a[i] - b[i]) < 1e-6, "column " + i % 10 + ": " + a[i] + " vs " + b[i]);
         }
+    }
+
+    /**
+     * A correction growing as c·(t − t0)² about a fixed axis: a symmetric kernel adds exactly its
+     * second moment m2 = Σ k² g(k) / Σ g(k) times c away from the clip's ends — so the rotations the
+     * smoothing writes back (through another Euler triple than the solver's on most frames) are known.
+     */
+    @Test
+    void aQuadraticCorrectionGainsTheKernelsSecondMomentThroughEveryEulerTriple() {
+        double sigma = 1.5;
+        int radius = (int) Math.ceil(3 * sigma);
+        double sum = 0;
+        double moment = 0;
+        for (int k = -radius; k <= radius; k++) {
+            double g = Math.exp(-k * (double) k / (2 * sigma * sigma));
+            sum += g;
+            moment += g * k * k;
+        }
+        double m2 = moment / sum;
+        double c = 4e-4;
+        Motion t = transfer(skeleton());
+        QuaternionRotation[] d = new QuaternionRotation[FRAMES];
+        QuaternionRotation[] expected = new QuaternionRotation[FRAMES];
+        double[] hinge = new double[FRAMES];
+        double[] expectedHinge = new double[FRAMES];
+        Vector3D axis = Vector3D.of(1, -2, 0.5);
+        for (int i = 0; i < FRAMES; i++) {
+            double q = c * (i - 25.0) * (i - 25.0);
+            d[i] = QuaternionRotation.fromAxisAngle(axis, q);
+            expected[i] = QuaternionRotation.fromAxisAngle(axis, q + c * m2);
+            hinge[i] = -q;
+            expectedHinge[i] = -(q + c * m2);
+        }
+        Motion out = DeviationSmoothing.smooth(corrected(t, d, hinge), t, sigma);
+        Motion want = corrected(t, expected, expectedHinge);
+        double worst = largestPositionDifference(out.frames(radius, FRAMES - radius),
+                want.frames(radius, FRAMES - radius));
+        assertTrue(worst < 1e-9, "off by " + worst);
+        // and not trivially: the smoothing did move the solved rotations
+        assertTrue(largestPositionDifference(out, corrected(t, d, hinge)) > 1e-4);
     }
 
     @Test
@@ -180,8 +225,8 @@ class DeviationSmoothingTest {
     @Test
     void nearestTripleIsTheSameRotationClosestToTheReference() {
         Random random = new Random(3);
-        for (AxisSequence order : new AxisSequence[] {AxisSequence.XYZ, AxisSequence.ZXY, AxisSequence.YZX,
-            AxisSequence.ZYX}) {
+        for (AxisSequence order : new AxisSequence[] {AxisSequence.XYZ, AxisSequence.XZY, AxisSequence.YXZ,
+            AxisSequence.YZX, AxisSequence.ZXY, AxisSequence.ZYX}) {
             for (int i = 0; i < 200; i++) {
                 double[] reference = {random.nextGaussian() * 3, random.nextGaussian(), random.nextGaussian() * 3};
                 QuaternionRotation q = QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(order,

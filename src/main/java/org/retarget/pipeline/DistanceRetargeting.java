@@ -41,6 +41,10 @@ import org.retarget.solve.SpgSolver;
  * <li>the inter-frame terms are weighted {@link DgpSettings#anchorWeight()} (default 3.5 × the
  *     balanced weight, 41 on CMU; the paper: 1): at 1 they are ~1e-3 of the stress, below the
  *     relative stop's resolution, and the output jitters (README, "Jitter");</li>
+ * <li>a frame whose source channel values equal the previous frame's, bit for bit, repeats the
+ *     previous output frame without a solve (0 evaluations; a held pose stays held instead of
+ *     creeping as each solve carries on from where the last stopped: ≤ 0.18 % of height over a
+ *     static 60-frame clip);</li>
  * <li>each stage's output is {@link DeviationSmoothing smoothed}: what the solver changed relative to
  *     the transfer, over σ = {@link DgpSettings#smoothingFrames()} frames (default 1; 0: the paper's
  *     output).</li>
@@ -244,39 +248,51 @@ public final class DistanceRetargeting implements Retargeter {
                 lower[j] = theta0[j] - Math.PI;
                 upper[j] = theta0[j] + Math.PI;
             }
-            stress.setFrame(terms, baseRow);
-            int extraEvaluations = 0;
-            if (t > 0 && settings.transferCheck()) {
-                // escape a basin that has become worse than the baseline: start from the transfer angles
-                // when they have the lower stress (two evaluations, counted)
+            boolean repeated = t > 0 && Arrays.equals(sourceRow, previousSourceRow);
+            if (repeated) {
+                // the same input frame: the same output frame (a fresh solve would only carry on
+                // descending from where the last one stopped, and a held pose would creep)
+                log.record(t, log.stress(t - 1), 0, 0, null);
                 for (int j = 0; j < n; j++) {
-                    transferTheta[j] = baseRow[columns[j]];
+                    baseRow[columns[j]] = previousTheta[j];
                 }
-                if (stress.valueAndGradient(transferTheta, scratchGradient)
-                        < stress.valueAndGradient(theta0, scratchGradient)) {
-                    System.arraycopy(transferTheta, 0, theta0, 0, n);
+            } else {
+                stress.setFrame(terms, baseRow);
+                int extraEvaluations = 0;
+                if (t > 0 && settings.transferCheck()) {
+                    // escape a basin that has become worse than the baseline: start from the transfer angles
+                    // when they have the lower stress (two evaluations, counted)
                     for (int j = 0; j < n; j++) {
-                        lower[j] = theta0[j] - Math.PI;
-                        upper[j] = theta0[j] + Math.PI;
+                        transferTheta[j] = baseRow[columns[j]];
                     }
+                    if (stress.valueAndGradient(transferTheta, scratchGradient)
+                            < stress.valueAndGradient(theta0, scratchGradient)) {
+                        System.arraycopy(transferTheta, 0, theta0, 0, n);
+                        for (int j = 0; j < n; j++) {
+                            lower[j] = theta0[j] - Math.PI;
+                            upper[j] = theta0[j] + Math.PI;
+                        }
+                    }
+                    extraEvaluations = 2;
                 }
-                extraEvaluations = 2;
-            }
-            SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
-                    settings.carrySpectralStep() ? lambda : Double.NaN);
-            if (settings.carrySpectralStep()) {
-                lambda = r.lastSpectralStep();
-            }
-            log.record(t, r.value(), r.iterations(), r.evaluations() + extraEvaluations, r.stopReason());
-            double[] theta = r.x();
-            for (int j = 0; j < n; j++) {
-                // the same rotation, written next to the source's angle (no drift by 2π)
-                double source0 = sourceRow[columns[j]];
-                previousTheta[j] = source0 + wrap(theta[j] - source0);
-                baseRow[columns[j]] = previousTheta[j];
+                SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
+                        settings.carrySpectralStep() ? lambda : Double.NaN);
+                if (settings.carrySpectralStep()) {
+                    lambda = r.lastSpectralStep();
+                }
+                log.record(t, r.value(), r.iterations(), r.evaluations() + extraEvaluations, r.stopReason());
+                double[] theta = r.x();
+                for (int j = 0; j < n; j++) {
+                    // the same rotation, written next to the source's angle (no drift by 2π)
+                    double source0 = sourceRow[columns[j]];
+                    previousTheta[j] = source0 + wrap(theta[j] - source0);
+                    baseRow[columns[j]] = previousTheta[j];
+                }
             }
             System.arraycopy(baseRow, 0, out, t * channels, channels);
-            System.arraycopy(targetFk.compute(baseRow).positions(), 0, solvedPrevious, 0, x.length);
+            if (!repeated) {
+                System.arraycopy(targetFk.compute(baseRow).positions(), 0, solvedPrevious, 0, x.length);
+            }
             if (measures != null) {
                 measures.frame(t, terms, x, solvedPrevious, basePositions);
             }

@@ -30,7 +30,7 @@ public final class FrameLog {
         return stress.length;
     }
 
-    /** σ_t at the solution of the last stage. */
+    /** σ_t at the solution of the last stage (a repeated frame: the previous frame's value). */
     public double stress(int t) {
         return stress[t];
     }
@@ -55,6 +55,10 @@ public final class FrameLog {
         return evaluations[t];
     }
 
+    /**
+     * Why the last stage's solve of frame t stopped; null when that frame's source repeated the
+     * previous frame's channel values and the previous output was repeated without a solve.
+     */
     public StopReason stopReason(int t) {
         return stopReason[t];
     }

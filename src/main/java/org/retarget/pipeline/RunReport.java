@@ -17,6 +17,7 @@ import org.retarget.analysis.Contacts;
 import org.retarget.analysis.PairDistance;
 import org.retarget.files.AtomicFile;
 import org.retarget.skeleton.Motion;
+import org.retarget.solve.StopReason;
 
 /**
  * The run report of {@code --method dgp}: a short summary on stderr and, with {@code --report},
@@ -27,7 +28,8 @@ import org.retarget.skeleton.Motion;
  * and the mean contact errors; each frame has {@code frame} (from 0), {@code stress} (the solver's
  * value at the frame's last stage, before the {@link DeviationSmoothing smoothing}),
  * {@code residual} and {@code transferResidual} (of the written output, after it),
- * {@code iterations}, {@code evaluations} and {@code stopReason}.
+ * {@code iterations}, {@code evaluations} and {@code stopReason} ({@code REPEATED_FRAME} where the
+ * source repeated its previous frame and so does the output, unsolved).
  */
 public final class RunReport {
 
@@ -146,7 +148,8 @@ public final class RunReport {
                     g.writeNumberField("transferResidual", log.transferResidual(t));
                     g.writeNumberField("iterations", log.iterations(t));
                     g.writeNumberField("evaluations", log.evaluations(t));
-                    g.writeStringField("stopReason", String.valueOf(log.stopReason(t)));
+                    StopReason reason = log.stopReason(t);
+                    g.writeStringField("stopReason", reason == null ? "REPEATED_FRAME" : reason.name());
                     g.writeEndObject();
                 }
                 g.writeEndArray();

@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -253,6 +254,43 @@ class DistanceRetargetingTest {
                 assertTrue(s.residual() < 0.75 * s.transferResidual(), label);
             }
         }
+    }
+
+    /** A held pose (the same channel values on consecutive frames) stays held, without a solve. */
+    @Test
+    void repeatedSourceFramesRepeatTheOutputUnsolved() {
+        Motion m = motion("cmu/05_20.bvh").frames(0, 120);
+        int c = m.skeleton().channelCount();
+        double[] v = m.values();
+        for (int t = 41; t < 80; t++) {
+            System.arraycopy(v, 40 * c, v, t * c, c);
+        }
+        Motion held = Motion.ofOwned(m.skeleton(), m.frameTimeSeconds(), 120, v);
+        Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.7));
+        for (DgpSettings settings : List.of(DgpSettings.defaults().withSmoothingFrames(0), DgpSettings.defaults())) {
+            DgpRun run = DistanceRetargeting.of(settings, COPY).retarget(held, target, i -> { });
+            for (int t = 41; t < 80; t++) {
+                assertEquals(0, run.frames().evaluations(t), "frame " + t);
+                assertEquals(null, run.frames().stopReason(t));
+            }
+            assertTrue(run.frames().evaluations(40) > 0 && run.frames().evaluations(80) > 0);
+            // unsmoothed: the output repeats exactly; smoothed: away from the held span's ends too
+            int margin = settings.smoothingFrames() == 0 ? 0 : 4;
+            for (int t = 41 + margin; t < 80 - margin; t++) {
+                assertArrayEquals(run.output().frame(40 + margin), run.output().frame(t), "frame " + t);
+            }
+        }
+        // a clip that does not move at all gives one that does not move at all
+        double[] still = new double[50 * c];
+        for (int t = 0; t < 50; t++) {
+            System.arraycopy(v, 0, still, t * c, c);
+        }
+        Motion statue = Motion.ofOwned(m.skeleton(), m.frameTimeSeconds(), 50, still);
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), COPY).retarget(statue, target, i -> { });
+        for (int t = 1; t < 50; t++) {
+            assertArrayEquals(run.output().frame(0), run.output().frame(t), "frame " + t);
+        }
+        assertTrue(run.frames().evaluations(0) > 0);
     }
 
     private static Motion motion(String relative) {

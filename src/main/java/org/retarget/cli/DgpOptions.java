@@ -43,6 +43,10 @@ public final class DgpOptions {
     /** Runs with at least this many frame solves show a progress bar (on a terminal). */
     static final int PROGRESS_MIN_SOLVES = 2000;
 
+    @Option(names = "--paper",
+            description = "dgp: the paper's literal method, to compare with: the unscaled inter-frame distance, plain warm start, SPG2's initial step on every frame, inter-frame weight 1, no planted feet, no smoothing, no transfer check. Overrides those options; --steps, --delta, the stop rule and the limits still apply. e.g. --paper")
+    boolean paper;
+
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
             description = "dgp: reach the target in K stages of linearly interpolated bone lengths, each retargeting the previous stage's output (the paper: 5 steps for -50%%). Default: ${DEFAULT-VALUE}. e.g. --steps 5")
     int steps;
@@ -163,7 +167,7 @@ public final class DgpOptions {
         }
         s = s.withFootWeight(keepFeet ? feet : 0);
         Arguments.positive("--contact-threshold", contactThreshold);
-        return s;
+        return paper ? s.paperLiteral() : s;
     }
 
     /** The value of {@code --anchor-weight}: a number > 0, {@code Nx} (N × balanced) or {@code balanced}. */

@@ -95,6 +95,18 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
                 DEFAULT_ANCHOR_WEIGHT, DEFAULT_FOOT_WEIGHT, DEFAULT_SMOOTHING_FRAMES);
     }
 
+    /**
+     * These settings with the paper's literal choices wherever the defaults depart from them: the
+     * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
+     * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check. Δ, the stop
+     * rule, the limits and the stages are kept (the paper gives no stop rule; an absolute tolerance
+     * is never met on this stress, METHOD.md §3).
+     */
+    public DgpSettings paperLiteral() {
+        return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
+                .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false);
+    }
+
     /** Δ in file units for a source skeleton of this height. */
     public double delta(double height) {
         return Double.isNaN(deltaUnits) ? deltaHeightFraction * height : deltaUnits;

@@ -53,9 +53,7 @@ public final class ToleranceCurveBenchmark {
                             .withSmoothingFrames(0)},
                     new Object[] {"anchor 1, no smoothing, tol 3e-3", d.withAnchorWeight(1).withFootWeight(1)
                             .withSmoothingFrames(0).withSpg(d.spg().withRelativeDecreaseTolerance(3e-3))},
-                    new Object[] {"paper literal (8 above)", d.withInterFrame(InterFrame.DISTANCE_UNSCALED)
-                            .withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false).withTransferCheck(false)
-                            .withFootWeight(0).withAnchorWeight(1).withSmoothingFrames(0)});
+                    new Object[] {"paper literal (--paper)", d.paperLiteral()});
             for (Object[] v : variants) {
                 System.out.println(DgpCases.run(clip.motion(), m, (DgpSettings) v[1], RootTranslation.COPY)
                         .row(clip.label(), (String) v[0]));

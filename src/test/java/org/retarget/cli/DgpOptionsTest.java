@@ -104,6 +104,22 @@ class DgpOptionsTest {
     }
 
     @Test
+    void paperSelectsTheLiteralChoicesAndKeepsTheRest() {
+        DgpOptions o = new DgpOptions();
+        new CommandLine(o).parseArgs("--paper", "--steps", "5", "--tolerance", "1e-3", "--smooth", "2");
+        DgpSettings s = o.settings();
+        assertEquals(InterFrame.DISTANCE_UNSCALED, s.interFrame());
+        assertEquals(WarmStart.PLAIN, s.warmStart());
+        assertFalse(s.carrySpectralStep());
+        assertEquals(AnchorWeight.of(1), s.anchorWeight());
+        assertEquals(0.0, s.footWeight());
+        assertEquals(0.0, s.smoothingFrames());
+        assertFalse(s.transferCheck());
+        assertEquals(5, s.steps());
+        assertEquals(1e-3, s.spg().relativeDecreaseTolerance());
+    }
+
+    @Test
     void anchorWeightSmoothingAndFeetOptions() {
         DgpOptions o = new DgpOptions();
         new CommandLine(o).parseArgs();

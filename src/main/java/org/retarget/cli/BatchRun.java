@@ -86,7 +86,7 @@ final class BatchRun {
             }
         };
         BatchRunner.Summary summary;
-        if (c.terminal && !c.quiet) {
+        if (c.terminal && !c.quietOption.quiet) {
             try (ProgressBar bar = new ProgressBarBuilder().setTaskName("files").setInitialMax(jobs.size())
                     .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(500)
                     .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()) {
@@ -100,7 +100,7 @@ final class BatchRun {
         }
         String base = shard == null ? "summary" : "summary-shard-" + shard[0] + "-of-" + shard[1];
         BatchRunner.writeSummary(summary, c.outputDir, base);
-        if (!c.quiet) {
+        if (!c.quietOption.quiet) {
             out.print(BatchRunner.table(summary));
             if (shard != null) {
                 out.printf("shard %d/%d: %d of %d files%n", shard[0], shard[1], jobs.size(), total);

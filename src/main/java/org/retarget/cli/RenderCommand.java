@@ -94,8 +94,8 @@ public final class RenderCommand implements Callable<Integer> {
     @Mixin
     VerboseOption verbose;
 
-    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
-    boolean quiet;
+    @Mixin
+    QuietOption quietOption;
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
@@ -226,7 +226,7 @@ public final class RenderCommand implements Callable<Integer> {
     }
 
     private void report(PrintWriter err, String format, Object... args) {
-        if (!quiet) {
+        if (!quietOption.quiet) {
             err.println("retarget: " + String.format(Locale.ROOT, format, args));
             err.flush();
         }

@@ -58,8 +58,8 @@ public final class RepresentCommand implements Callable<Integer> {
     @Mixin
     VerboseOption verbose;
 
-    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
-    boolean quiet;
+    @Mixin
+    QuietOption quietOption;
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
@@ -86,7 +86,7 @@ public final class RepresentCommand implements Callable<Integer> {
         long[] rows = new long[1];
         AtomicFile.writeText(output, out -> rows[0] = RepresentationCsv.withDecimals(decimals)
                 .write(rep, !noEndSites, out));
-        if (!quiet) {
+        if (!quietOption.quiet) {
             err.printf("retarget: wrote %s (%d frames, %d rows; %d of %d vertices in R)%n", output,
                     rep.frameCount(), rows[0], rep.chains().sizeOfR(), rep.skeleton().vertexCount());
         }

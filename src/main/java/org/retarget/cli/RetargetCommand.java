@@ -123,8 +123,8 @@ public final class RetargetCommand implements Callable<Integer> {
     @Option(names = "--verbose", description = "Print stack traces of errors and details of the run.")
     boolean verbose;
 
-    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
-    boolean quiet;
+    @Mixin
+    QuietOption quietOption;
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
@@ -173,7 +173,7 @@ public final class RetargetCommand implements Callable<Integer> {
         }
         int places = decimals != null ? decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
         Outputs.writeBvh(output, result.motion(), places);
-        if (!quiet) {
+        if (!quietOption.quiet) {
             spec.commandLine().getErr().printf("retarget: wrote %s (%d frames, method %s)%n", output,
                     result.motion().frameCount(), method);
         }
@@ -211,7 +211,7 @@ public final class RetargetCommand implements Callable<Integer> {
 
     /** The method chosen by {@code --method}, configured by the options. */
     Retargeter retargeter() {
-        return retargeter(quiet);
+        return retargeter(quietOption.quiet);
     }
 
     /** The method; {@code quietRun} silences per-run reports (a batch prints its own summary). */

@@ -94,8 +94,8 @@ public final class StatsCommand implements Callable<Integer> {
     @Mixin
     VerboseOption verbose;
 
-    @Option(names = {"-q", "--quiet"}, description = "Print nothing but errors and warnings about the input.")
-    boolean quiet;
+    @Mixin
+    QuietOption quietOption;
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
@@ -141,7 +141,7 @@ public final class StatsCommand implements Callable<Integer> {
         }
         DatabaseSampler sampler = DatabaseSampler.with(options);
         int skipped = 0;
-        ProgressBar bar = !quiet && RetargetCommand.stderrIsTerminal()
+        ProgressBar bar = !quietOption.quiet && RetargetCommand.stderrIsTerminal()
                 ? new ProgressBarBuilder().setTaskName("stats").setInitialMax(totalBytes).setUnit(" MB", 1_000_000)
                         .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
                         .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()
@@ -186,7 +186,7 @@ public final class StatsCommand implements Callable<Integer> {
             }
         }
         double seconds = (System.nanoTime() - start) / 1e9;
-        if (!quiet) {
+        if (!quietOption.quiet) {
             printSummary(out, db);
             out.printf(Locale.ROOT, "%d files read, %d skipped; %,d frames, %,d drawn (repeat 1); %d joints;"
                     + " %d pictures; %.1f s (%.1f s sampling, %.1f s pictures)%s%n", db.files(), skipped,

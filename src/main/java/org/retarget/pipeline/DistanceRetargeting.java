@@ -165,9 +165,12 @@ public final class DistanceRetargeting implements Retargeter {
         Motion baseline = null;
         // one stage: the figures are measured inside the frame loop, against the same instance
         Measures inLoop = k == 1 && settings.smoothingFrames() == 0 ? new Measures(target, log) : null;
+        // the instance from the source to the final target: the one stage's, and the figures'
+        DynDgp oneStage = instance(source.skeleton(), target, delta);
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(source.skeleton(), target, i, k);
-            Stage stage = solveStage(stageInput, stageTarget, delta, log, progress, (i - 1) * frames, inLoop);
+            DynDgp dgp = k == 1 ? oneStage : instance(stageInput.skeleton(), stageTarget, delta);
+            Stage stage = solveStage(stageInput, stageTarget, dgp, log, progress, (i - 1) * frames, inLoop);
             stageInput = stage.output();
             baseline = stage.transfer();
         }
@@ -178,12 +181,11 @@ public final class DistanceRetargeting implements Retargeter {
                 // the last stage's baseline is the transfer of stage K − 1's output: measure against the source's
                 baseline = transfer.apply(source, target);
             }
-            measures = measure(source, stageInput, baseline, delta, log);
+            measures = measure(source, stageInput, baseline, oneStage, log);
         }
-        DynDgp finalInstance = instance(source.skeleton(), target, delta);
-        measures.pairs = finalInstance.pairCount();
-        measures.anchors = finalInstance.anchorCount();
-        measures.anchorWeight = finalInstance.anchorWeight();
+        measures.pairs = oneStage.pairCount();
+        measures.anchors = oneStage.anchorCount();
+        measures.anchorWeight = oneStage.anchorWeight();
         return new DgpRun(stageInput, baseline, log, summary(measures, log, delta, seconds));
     }
 
@@ -191,13 +193,12 @@ public final class DistanceRetargeting implements Retargeter {
     private record Stage(Motion output, Motion transfer) {
     }
 
-    /** Solves one stage. */
-    private Stage solveStage(Motion source, Skeleton target, double delta, FrameLog log, IntConsumer progress,
+    /** Solves one stage: {@code dgp} is the instance from {@code source}'s skeleton to {@code target}. */
+    private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, FrameLog log, IntConsumer progress,
             int done, Measures measures) {
         int frames = source.frameCount();
         int channels = target.channelCount();
         Motion base = transfer.apply(source, target);
-        DynDgp dgp = instance(source.skeleton(), target, delta);
         double footWeight = footWeight(dgp);
         PlantedFeet feet = footWeight > 0 ? PlantedFeet.of(source, upAxis) : null;
         Stress stress = new Stress(target);
@@ -367,9 +368,8 @@ public final class DistanceRetargeting implements Retargeter {
      * The figures of a run with K stages or with smoothing — of the written output, not of the frame
      * loop's — measured in a pass of their own against the one-stage instance.
      */
-    private Measures measure(Motion source, Motion output, Motion baseline, double delta, FrameLog log) {
+    private Measures measure(Motion source, Motion output, Motion baseline, DynDgp dgp, FrameLog log) {
         Skeleton target = output.skeleton();
-        DynDgp dgp = instance(source.skeleton(), target, delta);
         Measures measures = new Measures(target, log);
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics outFk = new ForwardKinematics(target);

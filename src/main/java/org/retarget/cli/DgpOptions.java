@@ -200,8 +200,8 @@ public final class DgpOptions {
      * The distance-based retargeter of {@code --method dgp}: runs, prints the summary and the
      * contacts table on {@code err} unless {@code quiet}, writes {@code --report}.
      */
-    Retargeter retargeter(RootTranslation rootTranslation, int upAxis, PrintWriter err, boolean quiet) {
-        DistanceRetargeting dgp = DistanceRetargeting.of(settings(), AngleTransfer.of(rootTranslation, upAxis));
+    Retargeter retargeter(AngleTransfer transfer, PrintWriter err, boolean quiet) {
+        DistanceRetargeting dgp = DistanceRetargeting.of(settings(), transfer);
         ContactOptions contactOptions = ContactOptions.defaults().withThresholdFraction(contactThreshold);
         return (source, morphology) -> {
             DgpRun run;

@@ -26,6 +26,8 @@ import org.retarget.pipeline.AngleTransfer;
 import org.retarget.pipeline.Retargeted;
 import org.retarget.pipeline.Retargeter;
 import org.retarget.pipeline.RootTranslation;
+import org.retarget.skeleton.Correspondence;
+import org.retarget.skeleton.MapFormatException;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.MorphologyException;
 import org.retarget.skeleton.MorphologySpec;
@@ -40,7 +42,7 @@ import picocli.CommandLine.Parameters;
 /** {@code retarget IN.bvh -o OUT.bvh}: adapts a motion to a changed morphology. */
 @Command(name = "retarget", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
-        subcommands = {InspectCommand.class, RepresentCommand.class, RenderCommand.class, ContactsCommand.class, StatsCommand.class,
+        subcommands = {MapCommand.class, InspectCommand.class, RepresentCommand.class, RenderCommand.class, ContactsCommand.class, StatsCommand.class,
             CheckCommand.class},
         synopsisSubcommandLabel = "[COMMAND]",
         customSynopsis = {"retarget IN.bvh -o OUT.bvh [--method transfer|dgp] [--scale NAME=FACTOR]... [options]",
@@ -51,7 +53,8 @@ import picocli.CommandLine.Parameters;
         footerHeading = "%nExamples:%n",
         footer = {"  retarget walk.bvh --scale shoulders=0.7 -o walk_short_clavicles.bvh",
             "  retarget walk.bvh --scale Left*=1.1 --scale forearms=0.9 -o walk_edit.bvh",
-            "  retarget walk.bvh --target-skeleton other_actor.bvh --root-translation scale -o walk_other.bvh",
+            "  retarget walk.bvh --target-skeleton my_character.bvh -o walk_on_character.bvh",
+            "  retarget walk.bvh --scale shoulders=0.7 --steps 5 -o walk_short_clavicles_5_steps.bvh",
             "  retarget ../mocap/cmu -d out/cmu_short --scale shoulders=0.7 --jobs 2 --skip-existing",
             "  retarget inspect walk.bvh"},
         exitCodeListHeading = "%nExit codes:%n")
@@ -100,18 +103,26 @@ public final class RetargetCommand implements Callable<Integer> {
             description = "A morphology edit NAME=FACTOR, repeatable, applied in order; each multiplies the current bone lengths. NAME is a joint (the bones starting at it, i.e. the offsets of its children), a glob over joint names (* ? [..]), or a bone group: shoulders upper-arms forearms hands arms thighs shins feet legs spine neck head all ('retarget inspect' shows what each resolves to); joint:NAME / group:NAME force a reading. e.g. --scale shoulders=0.7 --scale LeftForeArm=1.2 --scale 'Left*=1.1'")
     List<String> scales = new ArrayList<>();
 
-    @Option(names = "--target-skeleton", paramLabel = "OTHER.bvh",
-            description = "Take every offset from another BVH file with the same joint names (another character); --scale edits apply after it. e.g. --target-skeleton actor2.bvh")
+    @Option(names = "--target-skeleton", paramLabel = "CHARACTER.bvh",
+            description = "Retarget onto another character's rig (its hierarchy is read; MOTION optional): other joint names, joint counts, rest pose (T/A), channel orders and units are fine; OUT gets CHARACTER's hierarchy exactly. Joints are matched automatically ('retarget map' shows how); --scale edits apply to the character after it. e.g. --target-skeleton my_character.bvh")
     Path targetSkeleton;
 
-    @Option(names = "--root-translation", paramLabel = "MODE", defaultValue = "copy",
+    @Option(names = "--map", paramLabel = "MAP.tsv",
+            description = "With --target-skeleton: the joint correspondence from a file (CHARACTER_JOINT<TAB>CLIP_JOINT per line, '-' unmapped; write one with 'retarget map CLIP CHARACTER -o MAP.tsv' and edit it). e.g. --map map.tsv")
+    Path mapFile;
+
+    @Option(names = "--root-translation", paramLabel = "MODE",
             converter = RootTranslationConverter.class,
-            description = "copy: the root's position channels unchanged (default); scale: multiplied by the ratio of target to source hip height (root height above the lowest point of the rest pose along --up-axis), vertical about 0, horizontal about frame 0. e.g. --root-translation scale")
+            description = "copy: the root's position channels unchanged (default on one rig); scale: multiplied by the ratio of target to source hip height (the pelvis above the lowest point of the rest pose along the up axis), vertical about 0, horizontal about frame 0 (default onto another rig: units usually differ). e.g. --root-translation scale")
     RootTranslation rootTranslation;
 
     @Option(names = "--up-axis", paramLabel = "AXIS", defaultValue = "y", converter = AxisConverter.class,
-            description = "The vertical axis for hip heights: x, y or z (default: y, as in CMU files). e.g. --up-axis z")
+            description = "The clip's vertical axis: x, y or z (default: y, as in CMU files). e.g. --up-axis z")
     int upAxis;
+
+    @Option(names = "--target-up-axis", paramLabel = "AXIS", defaultValue = "y", converter = AxisConverter.class,
+            description = "With --target-skeleton: the character's vertical axis (default: y). e.g. --target-up-axis z")
+    int targetUpAxis;
 
     @Option(names = "--decimals", paramLabel = "N",
             description = "Decimal places of written motion values, 0 to " + BvhWriter.MAX_DECIMALS + " (default: as many as the input used, at least 6, so unchanged values survive). e.g. --decimals 4")
@@ -149,6 +160,9 @@ public final class RetargetCommand implements Callable<Integer> {
         if (outputDir != null) {
             return BatchRun.run(this, specs);
         }
+        if (mapFile != null && targetSkeleton == null) {
+            throw new UserError(ExitCode.USAGE, "--map needs --target-skeleton CHARACTER.bvh");
+        }
         if (jobs != null || skipExisting || shard != null) {
             throw new UserError(ExitCode.USAGE, "--jobs, --skip-existing and --shard need -d OUTDIR");
         }
@@ -160,7 +174,14 @@ public final class RetargetCommand implements Callable<Integer> {
         }
         Path input = inputs.get(0);
         Retargeter retargeter = retargeter();
-        Outputs.checkOutput("--output", output, targetSkeleton == null ? inputs : List.of(input, targetSkeleton));
+        List<Path> read = new ArrayList<>(List.of(input));
+        if (targetSkeleton != null) {
+            read.add(targetSkeleton);
+        }
+        if (mapFile != null) {
+            read.add(mapFile);
+        }
+        Outputs.checkOutput("--output", output, read);
         BvhFile file = Inputs.read(input, spec.commandLine().getErr());
         Motion source = file.motion();
         warnIfUpAxisDoubtful(input, source.skeleton(), spec.commandLine().getErr());
@@ -216,21 +237,31 @@ public final class RetargetCommand implements Callable<Integer> {
 
     /** The method; {@code quietRun} silences per-run reports (a batch prints its own summary). */
     Retargeter retargeter(boolean quietRun) {
+        AngleTransfer transfer = AngleTransfer.of(rootTranslation == null ? RootTranslation.COPY : rootTranslation, upAxis)
+                .acrossRigs(rootTranslation == null ? RootTranslation.SCALE : rootTranslation, targetUpAxis);
         return switch (method) {
-            case TRANSFER -> AngleTransfer.of(rootTranslation, upAxis);
-            case DGP -> dgpOptions.retargeter(rootTranslation, upAxis, spec.commandLine().getErr(), quietRun);
+            case TRANSFER -> transfer;
+            case DGP -> dgpOptions.retargeter(transfer, spec.commandLine().getErr(), quietRun);
         };
     }
 
-    /** The target morphology: {@code --target-skeleton} first, then every {@code --scale} in order. */
+    /**
+     * The target morphology: {@code --target-skeleton} first (the same tree: its offsets; another rig:
+     * the character, along the automatic or {@code --map} correspondence), then every {@code --scale}
+     * in order, on the target's bones.
+     */
     Morphology morphology(Skeleton skeleton, List<MorphologySpec> specs) {
         Morphology m = Morphology.identity(skeleton);
         if (targetSkeleton != null) {
             Skeleton other = otherSkeleton();
-            try {
-                m = m.withOffsetsOf(other, targetSkeleton.toString());
-            } catch (MorphologyException e) {
-                throw new UserError(ExitCode.USAGE, "--target-skeleton: " + e.getMessage(), e);
+            if (Correspondence.sameTree(skeleton, other)) {
+                try {
+                    m = m.withOffsetsOf(other, targetSkeleton.toString());
+                } catch (MorphologyException e) {
+                    throw new UserError(ExitCode.USAGE, "--target-skeleton: " + e.getMessage(), e);
+                }
+            } else {
+                m = Morphology.onto(correspondence(skeleton, other, mapFile, "--target-skeleton " + targetSkeleton));
             }
         }
         for (MorphologySpec s : specs) {
@@ -249,6 +280,38 @@ public final class RetargetCommand implements Callable<Integer> {
             otherSkeleton = Inputs.readSkeleton(targetSkeleton);
         }
         return otherSkeleton;
+    }
+
+    /**
+     * The correspondence from {@code source} to {@code target}: automatic, or read from
+     * {@code mapFile} (errors as {@code FILE:LINE: expected …}, exit code 3). An automatic one that
+     * leaves a core joint of the target unmapped fails (exit code 2) naming the joints and the fix.
+     */
+    static Correspondence correspondence(Skeleton source, Skeleton target, Path mapFile, String context) {
+        if (mapFile == null) {
+            Correspondence c = Correspondence.automatic(source, target);
+            List<String> missing = c.unmappedCore();
+            if (!missing.isEmpty() && !context.startsWith("retarget map")) {
+                throw new UserError(ExitCode.USAGE, context + ": no joint of the clip was found for the character's "
+                        + String.join(", ", missing) + "; write the correspondence with 'retarget map CLIP.bvh"
+                        + " CHARACTER.bvh -o map.tsv', fill in the clip joints, and pass --map map.tsv");
+            }
+            return c;
+        }
+        String text;
+        try {
+            if (!Files.exists(mapFile)) {
+                throw new UserError(ExitCode.IO_ERROR, mapFile + ": no such file");
+            }
+            text = Files.readString(mapFile, java.nio.charset.StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new UserError(ExitCode.IO_ERROR, describe(e), e);
+        }
+        try {
+            return Correspondence.parse(text, mapFile.toString(), source, target);
+        } catch (MapFormatException e) {
+            throw new UserError(ExitCode.BAD_INPUT, e.getMessage(), e);
+        }
     }
 
     static List<MorphologySpec> parseScales(List<String> texts) {

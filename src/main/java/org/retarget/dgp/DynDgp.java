@@ -1,13 +1,19 @@
 package org.retarget.dgp;
 
 import java.util.Arrays;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Skeleton;
 
 /**
- * The dynDGP instance of Section IV between a source morphology χ and a target χ̂ of the same
- * anatomy, handed out one frame at a time so that memory does not grow with pairs × frames.
+ * The dynDGP instance of Section IV between a source morphology χ and a target χ̂, handed out one
+ * frame at a time so that memory does not grow with pairs × frames.
  *
- * <p>Vertices are all joints and End Sites. For every pair {u, v} in one tree with τ_uv > 0 (pairs
+ * <p>On one tree ({@link #of}) the vertices are all joints and End Sites; across two rigs
+ * ({@link #across}) they are the mapped vertex pairs, and tree paths are those of the reduced tree
+ * (see there), τ and τ̂ the path lengths on each rig's own tree. For every pair {u, v} in one tree with τ_uv > 0 (pairs
  * joined only by zero-length OFFSETs are skipped: their source distance is 0 on every frame and the
  * ratio below is undefined):
  * <ul>
@@ -32,30 +38,35 @@ import org.retarget.skeleton.Skeleton;
 public final class DynDgp {
     private final Skeleton source;
     private final Skeleton target;
+    /** The mapped vertex pairs: source and target vertex of pair i, in ascending source order. */
+    private final int[] pairSource;
+    private final int[] pairTarget;
     private final TreePaths paths;
     private final double delta;
     private final InterFrame interFrame;
     private final double horizonFrames;
     private final double anchorWeight;
     private final int diameterEdges;
-    /** Kept pairs (τ > 0): vertices, shared by every frame's instance; never changed. */
+    /** Kept pairs (τ > 0): source vertices, for the distances of the source motion; never changed. */
+    private final int[] sourceA;
+    private final int[] sourceB;
+    /** The same pairs' target vertices, shared by every frame's instance; never changed. */
     private final int[] pairA;
     private final int[] pairB;
     private final double[] ratio;
     private final double[] basePriority;
     private final boolean[] bone;
-    /** Vertices with an inter-frame term, their tree root and lever ratio; arrays shared, never changed. */
+    /** Inter-frame terms: source and target vertex, their tree root's, the lever ratio; shared, never changed. */
+    private final int[] anchorSource;
+    private final int[] anchorRootSource;
     private final int[] anchorVertex;
     private final int[] anchorRoot;
     private final double[] leverRatio;
     private final double[] anchorPriority;
     private final double[] zeroTargets;
 
-    private DynDgp(Skeleton source, Skeleton target, double delta, InterFrame interFrame, double horizonFrames,
-            double anchorWeight) {
-        if (!source.sameTopology(target)) {
-            throw new IllegalArgumentException("source and target skeletons differ in joints or channels");
-        }
+    private DynDgp(Skeleton source, Skeleton target, int[] pairSource, int[] pairTarget, double delta,
+            InterFrame interFrame, double horizonFrames, double anchorWeight) {
         if (!(delta >= 0)) {
             throw new IllegalArgumentException("delta must be >= 0, was " + delta);
         }
@@ -68,66 +79,191 @@ public final class DynDgp {
         this.anchorWeight = anchorWeight;
         this.source = source;
         this.target = target;
-        this.paths = TreePaths.of(source);
+        this.pairSource = pairSource;
+        this.pairTarget = pairTarget;
         this.delta = delta;
         this.interFrame = interFrame;
         this.horizonFrames = horizonFrames;
+        int count = pairSource.length;
+        // the reduced tree: pair i's parent is the pair of its nearest mapped ancestor (the same on both
+        // trees for a tree-consistent correspondence); its edge is the tree path between the two
+        int[] pairOfSource = new int[source.vertexCount()];
+        int[] pairOfTarget = new int[target.vertexCount()];
+        Arrays.fill(pairOfSource, -1);
+        Arrays.fill(pairOfTarget, -1);
+        for (int i = 0; i < count; i++) {
+            pairOfSource[pairSource[i]] = i;
+            pairOfTarget[pairTarget[i]] = i;
+        }
+        int[] reducedParent = new int[count];
+        double[] edgeSource = new double[count];
+        double[] edgeTarget = new double[count];
+        Skeleton.Builder reduced = org.retarget.skeleton.Skeleton.builder();
+        for (int i = 0; i < count; i++) {
+            int ps = nearestMapped(source, pairSource[i], pairOfSource);
+            int pt = nearestMapped(target, pairTarget[i], pairOfTarget);
+            int parentPair = ps < 0 ? -1 : pairOfSource[ps];
+            if (parentPair != (pt < 0 ? -1 : pairOfTarget[pt])) {
+                throw new IllegalArgumentException("the vertex pairs are not tree-consistent at "
+                        + source.name(pairSource[i]) + " / " + target.name(pairTarget[i]));
+            }
+            reducedParent[i] = parentPair;
+            edgeSource[i] = parentPair < 0 ? 0 : pathDown(source, ps, pairSource[i]);
+            edgeTarget[i] = parentPair < 0 ? 0 : pathDown(target, pt, pairTarget[i]);
+            reduced.addJoint(source.name(pairSource[i]), parentPair, 0, 0, 0, List.of());
+        }
+        this.paths = TreePaths.of(reduced.build());
         this.diameterEdges = paths.diameterEdges();
-        double[] lengths = TreePaths.boneLengths(source);
-        double[] targetLengths = TreePaths.boneLengths(target);
         int m = paths.pairCount();
+        int[] sa = new int[m];
+        int[] sb = new int[m];
         int[] a = new int[m];
         int[] b = new int[m];
         double[] r = new double[m];
         double[] prio = new double[m];
         boolean[] isBone = new boolean[m];
+        double[] rootSource = rootDistances(reducedParent, edgeSource);
+        double[] rootTarget = rootDistances(reducedParent, edgeTarget);
+        int[] depth = new int[count];
+        for (int i = 0; i < count; i++) {
+            depth[i] = reducedParent[i] < 0 ? 0 : depth[reducedParent[i]] + 1;
+        }
         int kept = 0;
         for (int e = 0; e < m; e++) {
-            double tau = paths.weight(e, lengths);
+            double tau = paths.weight(e, edgeSource) - branchCorrection(e, source, pairSource, depth);
             if (!(tau > 0)) {
                 continue;
             }
-            a[kept] = paths.a(e);
-            b[kept] = paths.b(e);
-            r[kept] = paths.weight(e, targetLengths) / tau;
+            double tauTarget = paths.weight(e, edgeTarget) - branchCorrection(e, target, pairTarget, depth);
+            sa[kept] = pairSource[paths.a(e)];
+            sb[kept] = pairSource[paths.b(e)];
+            a[kept] = pairTarget[paths.a(e)];
+            b[kept] = pairTarget[paths.b(e)];
+            r[kept] = tauTarget / tau;
             isBone[kept] = paths.isBone(e);
             prio[kept] = isBone[kept] ? 1.0 : pathPriority(paths.pathVertexCount(e), diameterEdges);
             kept++;
         }
+        this.sourceA = Arrays.copyOf(sa, kept);
+        this.sourceB = Arrays.copyOf(sb, kept);
         this.pairA = Arrays.copyOf(a, kept);
         this.pairB = Arrays.copyOf(b, kept);
         this.ratio = Arrays.copyOf(r, kept);
         this.basePriority = Arrays.copyOf(prio, kept);
         this.bone = Arrays.copyOf(isBone, kept);
 
-        int n = source.vertexCount();
-        int[] root = new int[n];
-        double[] rootDistance = new double[n];
-        double[] rootDistanceTarget = new double[n];
-        for (int v = 0; v < n; v++) {
-            int p = source.parent(v);
-            root[v] = p < 0 ? v : root[p];
-            rootDistance[v] = p < 0 ? 0 : rootDistance[p] + lengths[v];
-            rootDistanceTarget[v] = p < 0 ? 0 : rootDistanceTarget[p] + targetLengths[v];
+        int[] root = new int[count];
+        for (int i = 0; i < count; i++) {
+            root[i] = reducedParent[i] < 0 ? i : root[reducedParent[i]];
         }
-        int[] av = new int[n];
-        int[] ar = new int[n];
-        double[] lever = new double[n];
+        int[] as = new int[count];
+        int[] ars = new int[count];
+        int[] av = new int[count];
+        int[] ar = new int[count];
+        double[] lever = new double[count];
         int anchors = 0;
-        for (int v = 0; v < n; v++) {
-            if (rootDistance[v] > 0) {
-                av[anchors] = v;
-                ar[anchors] = root[v];
-                lever[anchors] = rootDistanceTarget[v] / rootDistance[v];
+        for (int i = 0; i < count; i++) {
+            if (rootSource[i] > 0) {
+                as[anchors] = pairSource[i];
+                ars[anchors] = pairSource[root[i]];
+                av[anchors] = pairTarget[i];
+                ar[anchors] = pairTarget[root[i]];
+                lever[anchors] = rootTarget[i] / rootSource[i];
                 anchors++;
             }
         }
+        this.anchorSource = Arrays.copyOf(as, anchors);
+        this.anchorRootSource = Arrays.copyOf(ars, anchors);
         this.anchorVertex = Arrays.copyOf(av, anchors);
         this.anchorRoot = Arrays.copyOf(ar, anchors);
         this.leverRatio = Arrays.copyOf(lever, anchors);
         this.anchorPriority = new double[anchors];
         Arrays.fill(anchorPriority, anchorWeight);
         this.zeroTargets = new double[anchors];
+    }
+
+    /** The nearest proper ancestor of {@code v} that is in a pair, or −1. */
+    private static int nearestMapped(Skeleton s, int v, int[] pairOf) {
+        for (int p = s.parent(v); p >= 0; p = s.parent(p)) {
+            if (pairOf[p] >= 0) {
+                return p;
+            }
+        }
+        return -1;
+    }
+
+    /** The length of the tree path from ancestor {@code top} down to {@code v}: its bone lengths summed from v up. */
+    private static double pathDown(Skeleton s, int top, int v) {
+        double sum = 0;
+        for (int w = v; w != top; w = s.parent(w)) {
+            sum += s.parent(w) < 0 ? 0 : s.boneLength(w);
+        }
+        return sum;
+    }
+
+    private static double[] rootDistances(int[] parent, double[] edge) {
+        double[] d = new double[parent.length];
+        for (int i = 0; i < parent.length; i++) {
+            d[i] = parent[i] < 0 ? 0 : d[parent[i]] + edge[i];
+        }
+        return d;
+    }
+
+    /**
+     * What the reduced path of pair {@code e} counts twice: where the true lowest common ancestor of
+     * its two vertices is not itself mapped, the stretch from it up to the reduced one, on each side
+     * (0 on one tree and whenever the branch point is mapped).
+     */
+    private double branchCorrection(int e, Skeleton s, int[] vertexOfPair, int[] reducedDepth) {
+        int top = paths.a(e);
+        for (int i = 1; i < paths.pathVertexCount(e); i++) {
+            int w = paths.pathVertex(e, i);
+            if (reducedDepth[w] < reducedDepth[top]) {
+                top = w;
+            }
+        }
+        int lca = lowestCommonAncestor(s, vertexOfPair[paths.a(e)], vertexOfPair[paths.b(e)]);
+        int reducedLca = vertexOfPair[top];
+        if (lca < 0 || lca == reducedLca) {
+            return 0;
+        }
+        return 2 * pathDown(s, reducedLca, lca);
+    }
+
+    private static int lowestCommonAncestor(Skeleton s, int u, int v) {
+        Set<Integer> above = new HashSet<>();
+        for (int p = u; p >= 0; p = s.parent(p)) {
+            above.add(p);
+        }
+        for (int p = v; p >= 0; p = s.parent(p)) {
+            if (above.contains(p)) {
+                return p;
+            }
+        }
+        return -1;
+    }
+
+    private static int[] allVertices(Skeleton s) {
+        int[] v = new int[s.vertexCount()];
+        for (int i = 0; i < v.length; i++) {
+            v[i] = i;
+        }
+        return v;
+    }
+
+    /**
+     * The instance across two rigs: its vertices are the pairs of {@code map} (source vertex ↔ target
+     * vertex); for a pair of pairs the target distance is the source distance times τ̂/τ, the ratio of
+     * tree path lengths between the corresponding vertices on each tree; priorities and path counts
+     * are those of the <em>reduced</em> tree, in which a pair's parent is the pair of its nearest
+     * mapped ancestor (for one tree, the tree itself). Positions passed in are the source's (source
+     * vertex indices) and the target's (target vertex indices); the instances handed out name target
+     * vertices.
+     */
+    public static DynDgp across(Correspondence map, double delta, InterFrame interFrame,
+            double horizonFrames) {
+        return new DynDgp(map.source(), map.target(), map.pairSources(), map.pairTargets(), delta, interFrame,
+                horizonFrames, 1.0);
     }
 
     /**
@@ -140,12 +276,16 @@ public final class DynDgp {
      */
     public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame,
             double horizonFrames) {
-        return new DynDgp(source, target, delta, interFrame, horizonFrames, 1.0);
+        if (!source.sameTopology(target)) {
+            throw new IllegalArgumentException("source and target skeletons differ in joints or channels");
+        }
+        return new DynDgp(source, target, allVertices(source), allVertices(target), delta, interFrame,
+                horizonFrames, 1.0);
     }
 
     /** {@link #of(Skeleton, Skeleton, double, InterFrame, double)} with an unbounded horizon. */
     public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame) {
-        return new DynDgp(source, target, delta, interFrame, Double.POSITIVE_INFINITY, 1.0);
+        return of(source, target, delta, interFrame, Double.POSITIVE_INFINITY);
     }
 
     /**
@@ -156,7 +296,7 @@ public final class DynDgp {
      * for a weight derived from the instance.
      */
     public DynDgp withAnchorWeight(double weight) {
-        return new DynDgp(source, target, delta, interFrame, horizonFrames, weight);
+        return new DynDgp(source, target, pairSource, pairTarget, delta, interFrame, horizonFrames, weight);
     }
 
     /**
@@ -271,19 +411,21 @@ public final class DynDgp {
         double[] position = new double[3 * k];
         double[] distance = interFrame == InterFrame.POSITION ? zeroTargets : new double[k];
         for (int i = 0; i < k; i++) {
-            int u = 3 * anchorVertex[i];
-            int r = 3 * anchorRoot[i];
+            int u = 3 * anchorSource[i];
+            int r = 3 * anchorRootSource[i];
+            int ut = 3 * anchorVertex[i];
+            int rt = 3 * anchorRoot[i];
             double lever = leverRatio[i];
             double sq = 0;
             double sourceSq = 0;
             for (int c = 0; c < 3; c++) {
-                double rootShift = targetRoots[r + c] - solvedPrevious[r + c];
+                double rootShift = targetRoots[rt + c] - solvedPrevious[rt + c];
                 double relative = (x[u + c] - x[r + c]) - (xPrevious[u + c] - xPrevious[r + c]);
                 double step = rootShift + lever * relative;
                 double sourceStep = x[u + c] - xPrevious[u + c];
                 sq += step * step;
                 sourceSq += sourceStep * sourceStep;
-                position[3 * i + c] = solvedPrevious[u + c] + (interFrame == InterFrame.POSITION ? step : 0);
+                position[3 * i + c] = solvedPrevious[ut + c] + (interFrame == InterFrame.POSITION ? step : 0);
             }
             if (interFrame == InterFrame.DISTANCE) {
                 distance[i] = Math.sqrt(sq);
@@ -301,8 +443,8 @@ public final class DynDgp {
         double[] priorities = new double[m];
         double deltaSquared = delta * delta;
         for (int e = 0; e < m; e++) {
-            int u = 3 * pairA[e];
-            int v = 3 * pairB[e];
+            int u = 3 * sourceA[e];
+            int v = 3 * sourceB[e];
             double rx = x[u] - x[v];
             double ry = x[u + 1] - x[v + 1];
             double rz = x[u + 2] - x[v + 2];

@@ -19,22 +19,49 @@ import org.retarget.skeleton.Skeleton;
  * </ul>
  * With the identity morphology and {@link RootTranslation#COPY} the output equals the input value
  * for value.
+ *
+ * <p>Onto another rig ({@link Morphology#acrossRigs()}) the angles mean nothing on the other tree:
+ * the transfer is then the world-space {@link PoseTransfer}, with its own root treatment (by default
+ * the pelvis-height ratio: the rigs' units usually differ) and the character's up axis.
  */
 public final class AngleTransfer implements Retargeter {
     private final RootTranslation rootTranslation;
     private final int upAxis;
+    private final RootTranslation crossRigRootTranslation;
+    private final int targetUpAxis;
 
-    private AngleTransfer(RootTranslation rootTranslation, int upAxis) {
+    private AngleTransfer(RootTranslation rootTranslation, int upAxis, RootTranslation crossRigRootTranslation,
+            int targetUpAxis) {
         this.rootTranslation = rootTranslation;
         this.upAxis = upAxis;
+        this.crossRigRootTranslation = crossRigRootTranslation;
+        this.targetUpAxis = targetUpAxis;
     }
 
-    /** Angle transfer with the given root treatment; {@code upAxis} 0, 1, 2 for x, y, z. */
+    /**
+     * Angle transfer with the given root treatment; {@code upAxis} 0, 1, 2 for x, y, z. Onto another
+     * rig: the pelvis-height ratio, the character's up axis y.
+     */
     public static AngleTransfer of(RootTranslation rootTranslation, int upAxis) {
-        if (upAxis < 0 || upAxis > 2) {
-            throw new IllegalArgumentException("up axis must be 0, 1 or 2, was " + upAxis);
+        checkAxis(upAxis);
+        return new AngleTransfer(rootTranslation, upAxis, RootTranslation.SCALE, 1);
+    }
+
+    /** This transfer with the root treatment and the character's up axis for runs onto another rig. */
+    public AngleTransfer acrossRigs(RootTranslation rootTranslation, int targetUpAxis) {
+        checkAxis(targetUpAxis);
+        return new AngleTransfer(this.rootTranslation, upAxis, rootTranslation, targetUpAxis);
+    }
+
+    private static void checkAxis(int axis) {
+        if (axis < 0 || axis > 2) {
+            throw new IllegalArgumentException("up axis must be 0, 1 or 2, was " + axis);
         }
-        return new AngleTransfer(rootTranslation, upAxis);
+    }
+
+    /** The world-space transfer onto another rig along {@code morphology}'s correspondence. */
+    public PoseTransfer poseTransfer(Morphology morphology) {
+        return PoseTransfer.of(morphology.correspondence(), crossRigRootTranslation, upAxis, targetUpAxis);
     }
 
     /** The up axis: 0, 1, 2 for x, y, z. */
@@ -49,6 +76,9 @@ public final class AngleTransfer implements Retargeter {
 
     /** The motion with the source's channel values on {@code morphology.target()}. */
     public Motion transfer(Motion source, Morphology morphology) {
+        if (morphology.acrossRigs()) {
+            return poseTransfer(morphology).transfer(source);
+        }
         Skeleton from = morphology.source();
         Skeleton to = morphology.target();
         if (!from.sameTopology(source.skeleton())) {

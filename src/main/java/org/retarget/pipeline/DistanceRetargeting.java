@@ -7,6 +7,7 @@ import java.util.function.IntConsumer;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.dgp.Stress;
+import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.Motion;
@@ -63,12 +64,16 @@ import org.retarget.solve.SpgSolver;
 public final class DistanceRetargeting implements Retargeter {
     private final DgpSettings settings;
     private final BiFunction<Motion, Skeleton, Motion> transfer;
+    /** The transfer onto another rig along a correspondence; null: one tree only. */
+    private final BiFunction<Motion, Correspondence, Motion> rigTransfer;
 
     private final int upAxis;
 
-    private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer, int upAxis) {
+    private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer,
+            BiFunction<Motion, Correspondence, Motion> rigTransfer, int upAxis) {
         this.settings = settings;
         this.transfer = transfer;
+        this.rigTransfer = rigTransfer;
         this.upAxis = upAxis;
     }
 
@@ -80,7 +85,7 @@ public final class DistanceRetargeting implements Retargeter {
      *     the up axis (for {@link DgpSettings#footWeight()}) is y
      */
     public static DistanceRetargeting of(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
-        return new DistanceRetargeting(settings, transfer, 1);
+        return new DistanceRetargeting(settings, transfer, null, 1);
     }
 
     /**
@@ -90,7 +95,7 @@ public final class DistanceRetargeting implements Retargeter {
     public static DistanceRetargeting of(DgpSettings settings, AngleTransfer transfer) {
         return new DistanceRetargeting(settings, (motion, skeleton) -> transfer.transfer(motion,
                 Morphology.identity(motion.skeleton()).withOffsetsOf(skeleton, "the target skeleton")),
-                transfer.upAxis());
+                (motion, map) -> transfer.poseTransfer(Morphology.onto(map)).transfer(motion), transfer.upAxis());
     }
 
     /** {@link #retarget(Motion, Skeleton, IntConsumer)} as a {@link Retargeter}, with the residuals. */
@@ -105,6 +110,9 @@ public final class DistanceRetargeting implements Retargeter {
     public DgpRun run(Motion source, Morphology morphology, IntConsumer progress) {
         if (!morphology.source().sameTopology(source.skeleton())) {
             throw new IllegalArgumentException("the morphology was made for another skeleton");
+        }
+        if (morphology.acrossRigs()) {
+            return retarget(source, morphology.correspondence(), progress);
         }
         return retarget(source, morphology.target(), progress);
     }
@@ -156,6 +164,23 @@ public final class DistanceRetargeting implements Retargeter {
      * @param progress called with the number of frame solves done so far (of frames × steps)
      */
     public DgpRun retarget(Motion source, Skeleton target, IntConsumer progress) {
+        return retarget(source, Correspondence.identity(source.skeleton()).withTarget(target), progress);
+    }
+
+    /**
+     * Retargets {@code source} onto {@code map.target()}, another rig or the same tree. Across rigs
+     * the stages run from the character with the clip's proportions ({@link #proportioned}) to the
+     * character: stage 1 is the rig change ({@link DynDgp#across}, started from the {@link PoseTransfer}),
+     * stages 2…K change only bone lengths on the character's tree.
+     *
+     * @param progress called with the number of frame solves done so far (of frames × steps)
+     */
+    public DgpRun retarget(Motion source, Correspondence map, IntConsumer progress) {
+        boolean acrossRigs = !map.isIdentity();
+        if (acrossRigs && rigTransfer == null) {
+            throw new IllegalArgumentException("this retargeter was made without a transfer across rigs");
+        }
+        Skeleton target = map.target();
         int frames = source.frameCount();
         int k = settings.steps();
         double delta = settings.delta(source.skeleton().height());
@@ -164,13 +189,24 @@ public final class DistanceRetargeting implements Retargeter {
         Motion stageInput = source;
         Motion baseline = null;
         // one stage: the figures are measured inside the frame loop, against the same instance
-        Measures inLoop = k == 1 && settings.smoothingFrames() == 0 ? new Measures(target, log) : null;
+        Measures inLoop = k == 1 && settings.smoothingFrames() == 0 ? new Measures(map, log) : null;
         // the instance from the source to the final target: the one stage's, and the figures'
-        DynDgp oneStage = instance(source.skeleton(), target, delta);
+        DynDgp oneStage = instance(map, delta);
+        Skeleton from = acrossRigs ? proportioned(map) : source.skeleton();
         for (int i = 1; i <= k; i++) {
-            Skeleton stageTarget = intermediate(source.skeleton(), target, i, k);
-            DynDgp dgp = k == 1 ? oneStage : instance(stageInput.skeleton(), stageTarget, delta);
-            Stage stage = solveStage(stageInput, stageTarget, dgp, log, progress, (i - 1) * frames, inLoop);
+            Skeleton stageTarget = intermediate(from, target, i, k);
+            Stage stage;
+            if (i == 1 && acrossRigs) {
+                Correspondence stageMap = map.withTarget(stageTarget);
+                DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta);
+                stage = solveStage(stageInput, stageTarget, dgp, rigTransfer.apply(stageInput, stageMap), stageMap, log,
+                        progress, 0, inLoop);
+            } else {
+                Correspondence stageMap = Correspondence.identity(stageInput.skeleton()).withTarget(stageTarget);
+                DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta);
+                stage = solveStage(stageInput, stageTarget, dgp, transfer.apply(stageInput, stageTarget), stageMap, log,
+                        progress, (i - 1) * frames, inLoop);
+            }
             stageInput = stage.output();
             baseline = stage.transfer();
         }
@@ -179,28 +215,93 @@ public final class DistanceRetargeting implements Retargeter {
         if (measures == null) {
             if (k > 1) {
                 // the last stage's baseline is the transfer of stage K − 1's output: measure against the source's
-                baseline = transfer.apply(source, target);
+                baseline = acrossRigs ? rigTransfer.apply(source, map) : transfer.apply(source, target);
             }
-            measures = measure(source, stageInput, baseline, oneStage, log);
+            measures = measure(source, stageInput, baseline, oneStage, map, log);
         }
         measures.pairs = oneStage.pairCount();
         measures.anchors = oneStage.anchorCount();
         measures.anchorWeight = oneStage.anchorWeight();
-        return new DgpRun(stageInput, baseline, log, summary(measures, log, delta, seconds));
+        return new DgpRun(stageInput, baseline, log, summary(measures, log, delta, seconds), map);
+    }
+
+    /**
+     * The character of {@code map} with the clip's proportions: every character bone on the tree path
+     * between two mapped vertices scaled by τ/τ̂ of that path (the mean where paths share a bone),
+     * the other bones (below the mapped ones) by their parent bone's factor. Stage 1 of a K-stage
+     * run across rigs retargets onto this skeleton moved 1/K of the way to the character.
+     */
+    public static Skeleton proportioned(Correspondence map) {
+        Skeleton s = map.source();
+        Skeleton t = map.target();
+        int n = t.vertexCount();
+        double[] sum = new double[n];
+        int[] count = new int[n];
+        int[] sourceOf = new int[n];
+        for (int v = 0; v < n; v++) {
+            sourceOf[v] = map.sourceOf(v);
+        }
+        for (int v = 0; v < n; v++) {
+            if (sourceOf[v] < 0) {
+                continue;
+            }
+            int top = -1;
+            for (int p = t.parent(v); p >= 0; p = t.parent(p)) {
+                if (sourceOf[p] >= 0) {
+                    top = p;
+                    break;
+                }
+            }
+            if (top < 0) {
+                continue;
+            }
+            double here = 0;
+            for (int w = v; w != top; w = t.parent(w)) {
+                here += t.boneLength(w);
+            }
+            double there = 0;
+            for (int w = sourceOf[v]; w != sourceOf[top] && w >= 0; w = s.parent(w)) {
+                there += s.boneLength(w);
+            }
+            if (here > 0 && there > 0) {
+                for (int w = v; w != top; w = t.parent(w)) {
+                    sum[w] += there / here;
+                    count[w]++;
+                }
+            }
+        }
+        double[] factor = new double[n];
+        double[] offsets = t.offsets();
+        for (int v = 0; v < n; v++) {
+            int p = t.parent(v);
+            factor[v] = count[v] > 0 ? sum[v] / count[v] : p >= 0 ? factor[p] : 1.0;
+            if (p >= 0) {
+                for (int a = 0; a < 3; a++) {
+                    offsets[3 * v + a] *= factor[v];
+                }
+            }
+        }
+        return t.withOffsets(offsets);
     }
 
     /** The output of one stage and the angle-transfer baseline it started from. */
     private record Stage(Motion output, Motion transfer) {
     }
 
-    /** Solves one stage: {@code dgp} is the instance from {@code source}'s skeleton to {@code target}. */
-    private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, FrameLog log, IntConsumer progress,
-            int done, Measures measures) {
+    /**
+     * Solves one stage: {@code dgp} is the instance from {@code source}'s skeleton to {@code target}
+     * along {@code map}, {@code base} the transfer it starts from.
+     */
+    private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map, FrameLog log,
+            IntConsumer progress, int done, Measures measures) {
         int frames = source.frameCount();
         int channels = target.channelCount();
-        Motion base = transfer.apply(source, target);
         double footWeight = footWeight(dgp);
         PlantedFeet feet = footWeight > 0 ? PlantedFeet.of(source, upAxis) : null;
+        int[] footTarget = feet == null ? new int[0] : new int[feet.count()];
+        for (int i = 0; i < footTarget.length; i++) {
+            footTarget[i] = map.targetOf(feet.vertex(i));
+        }
         Stress stress = new Stress(target);
         SpgSolver solver = new SpgSolver(settings.spg());
         Objective objective = stress::valueAndGradient;
@@ -209,13 +310,15 @@ public final class DistanceRetargeting implements Retargeter {
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics targetFk = new ForwardKinematics(target);
         double[] out = new double[frames * channels];
-        double[] sourceRow = new double[channels];
-        double[] previousSourceRow = new double[channels];
+        double[] sourceRow = new double[source.skeleton().channelCount()];
+        double[] previousSourceRow = new double[sourceRow.length];
         double[] baseRow = new double[channels];
+        double[] transferRow = new double[channels];
+        double[] previousTransferRow = new double[channels];
         double[] x = new double[3 * source.skeleton().vertexCount()];
         double[] previousX = new double[x.length];
-        double[] solvedPrevious = new double[x.length];
-        double[] basePositions = new double[x.length];
+        double[] solvedPrevious = new double[3 * target.vertexCount()];
+        double[] basePositions = new double[solvedPrevious.length];
         double[] theta0 = new double[n];
         double[] previousTheta = new double[n];
         double[] lower = new double[n];
@@ -226,8 +329,9 @@ public final class DistanceRetargeting implements Retargeter {
         for (int t = 0; t < frames; t++) {
             source.copyFrame(t, sourceRow);
             base.copyFrame(t, baseRow);
+            System.arraycopy(baseRow, 0, transferRow, 0, channels);
             System.arraycopy(sourceFk.compute(sourceRow).positions(), 0, x, 0, x.length);
-            System.arraycopy(targetFk.compute(baseRow).positions(), 0, basePositions, 0, x.length);
+            System.arraycopy(targetFk.compute(baseRow).positions(), 0, basePositions, 0, basePositions.length);
             FrameInstance terms;
             if (t == 0) {
                 for (int j = 0; j < n; j++) {
@@ -236,14 +340,15 @@ public final class DistanceRetargeting implements Retargeter {
                 terms = dgp.firstFrame(x);
             } else {
                 for (int j = 0; j < n; j++) {
+                    // the transfer's change of angle: on one tree the source's own
                     double change = settings.warmStart() == WarmStart.PREDICTED
-                            ? wrap(sourceRow[columns[j]] - previousSourceRow[columns[j]]) : 0;
+                            ? wrap(transferRow[columns[j]] - previousTransferRow[columns[j]]) : 0;
                     theta0[j] = previousTheta[j] + change;
                 }
                 terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
             }
             if (feet != null) {
-                terms = withPlantedFeet(terms, feet, t, basePositions, footWeight);
+                terms = withPlantedFeet(terms, feet, footTarget, t, basePositions, footWeight);
             }
             for (int j = 0; j < n; j++) {
                 lower[j] = theta0[j] - Math.PI;
@@ -284,15 +389,15 @@ public final class DistanceRetargeting implements Retargeter {
                 log.record(t, r.value(), r.iterations(), r.evaluations() + extraEvaluations, r.stopReason());
                 double[] theta = r.x();
                 for (int j = 0; j < n; j++) {
-                    // the same rotation, written next to the source's angle (no drift by 2π)
-                    double source0 = sourceRow[columns[j]];
+                    // the same rotation, written next to the transfer's angle (no drift by 2π)
+                    double source0 = transferRow[columns[j]];
                     previousTheta[j] = source0 + wrap(theta[j] - source0);
                     baseRow[columns[j]] = previousTheta[j];
                 }
             }
             System.arraycopy(baseRow, 0, out, t * channels, channels);
             if (!repeated) {
-                System.arraycopy(targetFk.compute(baseRow).positions(), 0, solvedPrevious, 0, x.length);
+                System.arraycopy(targetFk.compute(baseRow).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
             }
             if (measures != null) {
                 measures.frame(t, terms, x, solvedPrevious, basePositions);
@@ -303,15 +408,20 @@ public final class DistanceRetargeting implements Retargeter {
             double[] swapRow = previousSourceRow;
             previousSourceRow = sourceRow;
             sourceRow = swapRow;
+            swapRow = previousTransferRow;
+            previousTransferRow = transferRow;
+            transferRow = swapRow;
             progress.accept(done + t + 1);
         }
         DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames());
         return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
     }
 
-    /** The instance of the settings: inter-frame form, horizon and anchor weight. */
-    private DynDgp instance(Skeleton source, Skeleton target, double delta) {
-        DynDgp dgp = DynDgp.of(source, target, delta, settings.interFrame(), settings.interactionHorizonFrames());
+    /** The instance of the settings along {@code map}: inter-frame form, horizon and anchor weight. */
+    private DynDgp instance(Correspondence map, double delta) {
+        DynDgp dgp = map.isIdentity()
+                ? DynDgp.of(map.source(), map.target(), delta, settings.interFrame(), settings.interactionHorizonFrames())
+                : DynDgp.across(map, delta, settings.interFrame(), settings.interactionHorizonFrames());
         return dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
     }
 
@@ -325,11 +435,11 @@ public final class DistanceRetargeting implements Retargeter {
      * > 0): distance 0 to where the angle transfer puts it ({@code transferPositions}: the source's
      * feet on the target's legs and root), weight {@code footWeight} × the planted weight.
      */
-    static FrameInstance withPlantedFeet(FrameInstance terms, PlantedFeet feet, int t, double[] transferPositions,
-            double footWeight) {
+    static FrameInstance withPlantedFeet(FrameInstance terms, PlantedFeet feet, int[] footTarget, int t,
+            double[] transferPositions, double footWeight) {
         int extra = 0;
         for (int i = 0; i < feet.count(); i++) {
-            extra += feet.weight(t, i) > 0 ? 1 : 0;
+            extra += feet.weight(t, i) > 0 && footTarget[i] >= 0 ? 1 : 0;
         }
         if (extra == 0) {
             return terms;
@@ -342,8 +452,8 @@ public final class DistanceRetargeting implements Retargeter {
         int j = k;
         for (int i = 0; i < feet.count(); i++) {
             double w = feet.weight(t, i);
-            if (w > 0) {
-                int u = feet.vertex(i);
+            if (w > 0 && footTarget[i] >= 0) {
+                int u = footTarget[i];
                 v[j] = u;
                 System.arraycopy(transferPositions, 3 * u, position, 3 * j, 3);
                 distance[j] = 0;
@@ -368,21 +478,24 @@ public final class DistanceRetargeting implements Retargeter {
      * The figures of a run with K stages or with smoothing — of the written output, not of the frame
      * loop's — measured in a pass of their own against the one-stage instance.
      */
-    private Measures measure(Motion source, Motion output, Motion baseline, DynDgp dgp, FrameLog log) {
+    private Measures measure(Motion source, Motion output, Motion baseline, DynDgp dgp, Correspondence map,
+            FrameLog log) {
         Skeleton target = output.skeleton();
-        Measures measures = new Measures(target, log);
+        Measures measures = new Measures(map, log);
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics outFk = new ForwardKinematics(target);
         ForwardKinematics baseFk = new ForwardKinematics(target);
+        int sourceSize = 3 * source.skeleton().vertexCount();
         int size = 3 * target.vertexCount();
-        double[] s = new double[size];
-        double[] previousS = new double[size];
+        double[] s = new double[sourceSize];
+        double[] previousS = new double[sourceSize];
         double[] o = new double[size];
         double[] previousO = new double[size];
         double[] b = new double[size];
+        double[] sourceRow = new double[source.skeleton().channelCount()];
         double[] row = new double[target.channelCount()];
         for (int t = 0; t < source.frameCount(); t++) {
-            System.arraycopy(sourceFk.compute(source.copyFrame(t, row)).positions(), 0, s, 0, size);
+            System.arraycopy(sourceFk.compute(source.copyFrame(t, sourceRow)).positions(), 0, s, 0, sourceSize);
             System.arraycopy(outFk.compute(output.copyFrame(t, row)).positions(), 0, o, 0, size);
             System.arraycopy(baseFk.compute(baseline.copyFrame(t, row)).positions(), 0, b, 0, size);
             FrameInstance terms = t == 0 ? dgp.firstFrame(s) : dgp.nextFrame(previousS, s, previousO, o);
@@ -422,14 +535,15 @@ public final class DistanceRetargeting implements Retargeter {
     /**
      * Accumulates, frame by frame, the residuals of the output and of the transfer against one
      * frame's terms, the largest bone-length error and the mean accelerations of source, output and
-     * transfer.
+     * transfer, over the mapped vertices (on one tree: all), the source's in units of the target
+     * (times the ratio of heights; 1 on one tree).
      */
     private static final class Measures {
         private final Skeleton target;
         private final FrameLog log;
-        private final Acceleration source = new Acceleration();
-        private final Acceleration output = new Acceleration();
-        private final Acceleration transfer = new Acceleration();
+        private final Acceleration source;
+        private final Acceleration output;
+        private final Acceleration transfer;
         private double numerator;
         private double transferNumerator;
         private double denominator;
@@ -438,9 +552,15 @@ public final class DistanceRetargeting implements Retargeter {
         private int anchors;
         private double anchorWeight;
 
-        Measures(Skeleton target, FrameLog log) {
-            this.target = target;
+        Measures(Correspondence map, FrameLog log) {
+            this.target = map.target();
             this.log = log;
+            int[] sourceVertices = map.pairSources();
+            int[] targetVertices = map.pairTargets();
+            double scale = map.isIdentity() ? 1.0 : map.target().height() / map.source().height();
+            this.source = new Acceleration(sourceVertices, scale);
+            this.output = new Acceleration(targetVertices, 1.0);
+            this.transfer = new Acceleration(targetVertices, 1.0);
         }
 
         void frame(int t, FrameInstance terms, double[] s, double[] o, double[] b) {
@@ -472,13 +592,23 @@ public final class DistanceRetargeting implements Retargeter {
         }
     }
 
-    /** Running mean of ‖x^{t+1} − 2x^t + x^{t−1}‖ over vertices and frames, fed one frame at a time. */
+    /**
+     * Running mean of ‖x^{t+1} − 2x^t + x^{t−1}‖ over the given vertices and frames, times
+     * {@code scale}, fed one frame at a time.
+     */
     private static final class Acceleration {
+        private final int[] vertices;
+        private final double scale;
         private double sum;
         private long count;
         private double[] before;
         private double[] now;
         private int seen;
+
+        Acceleration(int[] vertices, double scale) {
+            this.vertices = vertices;
+            this.scale = scale;
+        }
 
         void add(double[] next) {
             if (before == null) {
@@ -486,11 +616,12 @@ public final class DistanceRetargeting implements Retargeter {
                 now = new double[next.length];
             }
             if (seen >= 2) {
-                for (int i = 0; i < next.length; i += 3) {
+                for (int v : vertices) {
+                    int i = 3 * v;
                     double ax = next[i] - 2 * now[i] + before[i];
                     double ay = next[i + 1] - 2 * now[i + 1] + before[i + 1];
                     double az = next[i + 2] - 2 * now[i + 2] + before[i + 2];
-                    sum += Math.sqrt(ax * ax + ay * ay + az * az);
+                    sum += scale * Math.sqrt(ax * ax + ay * ay + az * az);
                     count++;
                 }
             }

@@ -16,7 +16,9 @@ import org.retarget.analysis.ContactSpan;
 import org.retarget.analysis.Contacts;
 import org.retarget.analysis.PairDistance;
 import org.retarget.files.AtomicFile;
+import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
 import org.retarget.solve.StopReason;
 
 /**
@@ -52,16 +54,47 @@ public final class RunReport {
         return measured(Contacts.episodes(Contacts.detect(source, options), source.skeleton()), source, run);
     }
 
+    /**
+     * Each span measured in the source, the transfer and the output. Across rigs a vertex stands for
+     * its corresponding target vertex (the nearest mapped ancestor where it has none), and target
+     * distances are given in source units (times the ratio of heights).
+     */
     private static List<ContactKept> measured(List<ContactSpan> spans, Motion source, DgpRun run) {
         List<ContactKept> rows = new ArrayList<>(spans.size());
+        Correspondence map = run.map();
+        boolean identity = map.isIdentity();
+        double scale = identity ? 1.0 : source.skeleton().height() / run.output().skeleton().height();
         for (ContactSpan span : spans) {
+            ContactSpan there = identity ? span : onTarget(span, map);
             PairDistance s = Contacts.measure(span, source);
-            PairDistance t = Contacts.measure(span, run.transfer());
-            PairDistance d = Contacts.measure(span, run.output());
+            PairDistance t = scaled(Contacts.measure(there, run.transfer()), scale);
+            PairDistance d = scaled(Contacts.measure(there, run.output()), scale);
             rows.add(new ContactKept(span.nameA(), span.nameB(), span.firstFrame(), span.lastFrame(), s.mean(),
                     t.mean(), d.mean(), s.min(), t.min(), d.min()));
         }
         return rows;
+    }
+
+    private static ContactSpan onTarget(ContactSpan span, Correspondence map) {
+        int a = targetStandIn(span.vertexA(), map);
+        int b = targetStandIn(span.vertexB(), map);
+        Skeleton t = map.target();
+        return new ContactSpan(a, b, t.name(a), t.name(b), span.firstFrame(), span.lastFrame(), span.minDistance(),
+                span.minFrame());
+    }
+
+    private static int targetStandIn(int v, Correspondence map) {
+        for (int u = v; u >= 0; u = map.source().parent(u)) {
+            int w = map.targetOf(u);
+            if (w >= 0) {
+                return w;
+            }
+        }
+        return 0;
+    }
+
+    private static PairDistance scaled(PairDistance d, double scale) {
+        return scale == 1.0 ? d : new PairDistance(d.min() * scale, d.mean() * scale, d.max() * scale, d.minFrame());
     }
 
     /** Mean of |dgp − source| (or |transfer − source| when {@code transfer}) over the contacts; 0 if none. */

@@ -18,6 +18,10 @@ import java.util.regex.Pattern;
  * ratio of each bone, by which such channel values are scaled when a motion is moved to the target
  * (see {@code pipeline.AngleTransfer}).
  *
+ * <p>Across rigs ({@link #onto}) the target is another character's skeleton, with its own tree, and a
+ * {@link Correspondence} says which source vertex each target vertex stands for; {@code --scale}
+ * edits then apply to the character's bones. For one tree the correspondence is the identity.
+ *
  * <p>Immutable; every edit returns a new instance.
  */
 public final class Morphology {
@@ -27,18 +31,44 @@ public final class Morphology {
     private final Skeleton source;
     private final Skeleton target;
     private final double[] factors;
+    /** Null for one tree (the identity). */
+    private final Correspondence correspondence;
 
-    private Morphology(Skeleton source, Skeleton target, double[] factors) {
+    private Morphology(Skeleton source, Skeleton target, double[] factors, Correspondence correspondence) {
         this.source = source;
         this.target = target;
         this.factors = factors;
+        this.correspondence = correspondence;
     }
 
     /** The unchanged morphology of {@code source}. */
     public static Morphology identity(Skeleton source) {
         double[] f = new double[source.vertexCount()];
         Arrays.fill(f, 1.0);
-        return new Morphology(source, source, f);
+        return new Morphology(source, source, f, null);
+    }
+
+    /**
+     * The morphology of another character: {@code map.target()}, a skeleton of its own tree, whose
+     * vertices stand for the source's as {@code map} says. Factors are 1 (they describe one tree).
+     */
+    public static Morphology onto(Correspondence map) {
+        if (map.isIdentity()) {
+            return identity(map.source());
+        }
+        double[] f = new double[map.target().vertexCount()];
+        Arrays.fill(f, 1.0);
+        return new Morphology(map.source(), map.target(), f, map);
+    }
+
+    /** Whether the target is another rig (its own tree), not the source tree with other offsets. */
+    public boolean acrossRigs() {
+        return correspondence != null;
+    }
+
+    /** Which source vertex each target vertex stands for (the identity for one tree). */
+    public Correspondence correspondence() {
+        return correspondence != null ? correspondence : Correspondence.identity(source);
     }
 
     public Skeleton source() {
@@ -64,7 +94,7 @@ public final class Morphology {
         return !Arrays.equals(source.offsets(), target.offsets());
     }
 
-    /** Applies the edits in order; each multiplies the current length of its bones. */
+    /** Applies the edits in order to the target's bones; each multiplies the current length of its bones. */
     public Morphology scaled(List<MorphologySpec> specs) {
         double[] offsets = target.offsets();
         double[] f = factors.clone();
@@ -76,7 +106,8 @@ public final class Morphology {
                 f[v] *= spec.factor();
             }
         }
-        return new Morphology(source, target.withOffsets(offsets), f);
+        Skeleton scaled = target.withOffsets(offsets);
+        return new Morphology(source, scaled, f, correspondence == null ? null : correspondence.withTarget(scaled));
     }
 
     /**
@@ -85,6 +116,9 @@ public final class Morphology {
      * {@code other} lacks, or those whose parent differs.
      */
     public Morphology withOffsetsOf(Skeleton other, String otherName) {
+        if (correspondence != null) {
+            throw new IllegalStateException("withOffsetsOf is for one tree");
+        }
         List<String> missing = new ArrayList<>();
         List<String> reparented = new ArrayList<>();
         double[] offsets = target.offsets();
@@ -121,12 +155,12 @@ public final class Morphology {
         if (!reparented.isEmpty()) {
             throw new MorphologyException(otherName + " has another tree: " + String.join(", ", reparented));
         }
-        return new Morphology(source, target.withOffsets(offsets), f);
+        return new Morphology(source, target.withOffsets(offsets), f, null);
     }
 
     /**
-     * The bones (child vertices) a NAME of a {@link MorphologySpec} denotes on the source skeleton, in
-     * vertex order; fails listing the joints and groups that exist.
+     * The bones (child vertices) a NAME of a {@link MorphologySpec} denotes on the target skeleton (for
+     * one tree the source's names and tree), in vertex order; fails listing the joints and groups that exist.
      */
     public List<Integer> bones(String name) {
         if (name.startsWith(JOINT_PREFIX) && isJoint(name.substring(JOINT_PREFIX.length()))) {
@@ -145,7 +179,7 @@ public final class Morphology {
         boolean isGroup = BoneGroups.GROUP_NAMES.contains(name);
         if (isJoint && isGroup) {
             List<Integer> asJoint = bonesStartingAt(name);
-            if (!asJoint.equals(BoneGroups.of(source).bones(name))) {
+            if (!asJoint.equals(BoneGroups.of(target).bones(name))) {
                 throw new MorphologyException("\"" + name + "\" is both a joint and a bone group; write "
                         + JOINT_PREFIX + name + " or " + GROUP_PREFIX + name);
             }
@@ -157,17 +191,17 @@ public final class Morphology {
         if (isGroup) {
             return groupBones(name);
         }
-        if (source.contains(name)) {
-            int end = source.indexOf(name);
+        if (target.contains(name)) {
+            int end = target.indexOf(name);
             throw new MorphologyException("\"" + name + "\" is an End Site: no bone starts at it; the bone "
-                    + source.name(source.parent(end)) + "→" + name + " starts at " + source.name(source.parent(end)));
+                    + target.name(target.parent(end)) + "→" + name + " starts at " + target.name(target.parent(end)));
         }
         if (isGlob(name)) {
             Pattern p = globPattern(name);
             Set<Integer> bones = new LinkedHashSet<>();
-            for (int v = 0; v < source.vertexCount(); v++) {
-                if (!source.isEndSite(v) && p.matcher(source.name(v)).matches()) {
-                    bones.addAll(bonesStartingAt(source.name(v)));
+            for (int v = 0; v < target.vertexCount(); v++) {
+                if (!target.isEndSite(v) && p.matcher(target.name(v)).matches()) {
+                    bones.addAll(bonesStartingAt(target.name(v)));
                 }
             }
             if (bones.isEmpty()) {
@@ -181,34 +215,34 @@ public final class Morphology {
     }
 
     private boolean isJoint(String name) {
-        return source.contains(name) && !source.isEndSite(source.indexOf(name));
+        return target.contains(name) && !target.isEndSite(target.indexOf(name));
     }
 
     private List<Integer> bonesStartingAt(String joint) {
-        int j = source.indexOf(joint);
+        int j = target.indexOf(joint);
         List<Integer> bones = new ArrayList<>();
-        for (int k = 0; k < source.childCount(j); k++) {
-            bones.add(source.child(j, k));
+        for (int k = 0; k < target.childCount(j); k++) {
+            bones.add(target.child(j, k));
         }
         return bones;
     }
 
     private List<Integer> groupBones(String group) {
-        BoneGroups groups = BoneGroups.of(source);
+        BoneGroups groups = BoneGroups.of(target);
         List<Integer> bones = groups.bones(group);
         if (bones.isEmpty()) {
             throw new MorphologyException("the bone group \"" + group + "\" does not resolve on this skeleton;"
                     + " groups that do: " + String.join(", ", groups.resolvedNames()) + "; joints are "
-                    + String.join(", ", source.jointNames()));
+                    + String.join(", ", target.jointNames()));
         }
         return bones;
     }
 
     private MorphologyException unknown(String why) {
         return new MorphologyException(why + "; joints are "
-                + String.join(", ", source.jointNames()) + "; bone groups are "
+                + String.join(", ", target.jointNames()) + "; bone groups are "
                 + String.join(", ", BoneGroups.GROUP_NAMES) + " (resolving here: "
-                + String.join(", ", BoneGroups.of(source).resolvedNames()) + ")");
+                + String.join(", ", BoneGroups.of(target).resolvedNames()) + ")");
     }
 
     static boolean isGlob(String name) {

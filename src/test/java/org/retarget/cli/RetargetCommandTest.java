@@ -192,12 +192,21 @@ class RetargetCommandTest {
         assertArrayEquals(BvhReader.read(otherFile).motion().skeleton().offsets(),
                 BvhReader.read(out).motion().skeleton().offsets(), 0.0);
 
-        Path lacking = Fixtures.write(dir, "lacking.bvh", Fixtures.SMALL.replace("JOINT Head", "JOINT Skull"));
-        CommandRun bad = CommandRun.of(small().toString(), "--target-skeleton", lacking.toString(), "-o",
+        // another name for the head is another rig: its own hierarchy, the head found by name
+        Path renamed = Fixtures.write(dir, "renamed.bvh", Fixtures.SMALL.replace("JOINT Head", "JOINT Skull"));
+        CommandRun other = CommandRun.of(small().toString(), "--target-skeleton", renamed.toString(), "-o",
+                out.toString());
+        assertEquals(0, other.exitCode(), other.err());
+        assertTrue(BvhReader.read(out).motion().skeleton().contains("Skull"));
+
+        // a clip whose head cannot be recognised cannot drive the character's head
+        Path kopf = Fixtures.write(dir, "kopf.bvh", Fixtures.SMALL.replace("JOINT Head", "JOINT Kopf"));
+        CommandRun bad = CommandRun.of(kopf.toString(), "--target-skeleton", small().toString(), "-o",
                 out.toString());
         assertEquals(2, bad.exitCode());
-        assertEquals("retarget: --target-skeleton: " + lacking
-                + " lacks 2 of the 9 joints and End Sites: Head, Head_End\n", bad.err());
+        assertEquals("retarget: --target-skeleton " + small() + ": no joint of the clip was found for the character's"
+                + " head Head; write the correspondence with 'retarget map CLIP.bvh CHARACTER.bvh -o map.tsv', fill in"
+                + " the clip joints, and pass --map map.tsv\n", bad.err());
     }
 
     @Test
@@ -258,11 +267,15 @@ class RetargetCommandTest {
                 / org.retarget.pipeline.RootTranslation.hipHeight(source.skeleton(), 1);
         assertEquals(source.value(10, 1) * ratio, result.value(10, 1), 1e-6);
 
+        // the same take converted for Daz: another rig (hip, abdomen, lThigh, ...), so its own hierarchy
         Path daz = data.resolve("variants/05_20_daz.bvh");
-        CommandRun mismatch = CommandRun.of(data.resolve("05_20.bvh").toString(), "--method", "transfer",
-                "--target-skeleton", daz.toString(), "-o", dir.resolve("x.bvh").toString());
-        assertEquals(2, mismatch.exitCode());
-        assertTrue(mismatch.err().startsWith("retarget: --target-skeleton: " + daz + " lacks 38 of the 38 joints and"
-                + " End Sites: Hips, LHipJoint, LeftUpLeg,"), mismatch.err());
+        Path onDaz = dir.resolve("on_daz.bvh");
+        CommandRun across = CommandRun.of(data.resolve("05_20.bvh").toString(), "--method", "transfer",
+                "--target-skeleton", daz.toString(), "-q", "-o", onDaz.toString());
+        assertEquals(0, across.exitCode(), across.err());
+        Skeleton dazRig = BvhReader.readSkeleton(daz);
+        Skeleton written = BvhReader.read(onDaz).motion().skeleton();
+        assertTrue(org.retarget.skeleton.Correspondence.sameTree(dazRig, written));
+        assertArrayEquals(dazRig.offsets(), written.offsets(), 0.0);
     }
 }

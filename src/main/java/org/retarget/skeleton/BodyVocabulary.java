@@ -1,0 +1,119 @@
+package org.retarget.skeleton;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import java.util.regex.Pattern;
+
+/**
+ * The project's one body-part vocabulary, parsed from {@code body-parts.tsv} (next to this class):
+ * how joint names are normalised, which tokens mark a side or a helper joint, the patterns that
+ * recognise a limb's middle joint, wrist, ankle and head, and the {@code --scale} bone groups.
+ * {@link BodyMap} (landmarks and sides), {@link BoneGroups} and {@link Correspondence} read it.
+ */
+final class BodyVocabulary {
+    static final BodyVocabulary TABLE = load();
+
+    final Set<String> drop = new HashSet<>();
+    final Set<String> left = new HashSet<>();
+    final Set<String> right = new HashSet<>();
+    final Set<String> helper = new HashSet<>();
+    final Set<String> stemIgnore = new HashSet<>();
+    final Map<String, Pattern> patterns = new LinkedHashMap<>();
+    final Map<String, String[]> groups = new LinkedHashMap<>();
+
+    private BodyVocabulary() {
+    }
+
+    /**
+     * The tokens of a joint name: the part after the last {@code ':'} (any namespace), split at
+     * non-alphanumerics and camelCase humps, lower-cased, leading zeros of all-digit tokens dropped
+     * ({@code index_01 → index 1}); side and prefix tokens are kept ({@link #drop} says which to ignore).
+     */
+    static List<String> rawTokens(String name) {
+        String s = name.substring(name.lastIndexOf(':') + 1);
+        List<String> tokens = new ArrayList<>();
+        for (String part : s.split("[^A-Za-z0-9]+")) {
+            for (String t : part.split("(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")) {
+                String lower = t.toLowerCase(Locale.ROOT);
+                if (!lower.isEmpty()) {
+                    tokens.add(lower.matches("0+[0-9]+") ? lower.replaceFirst("^0+", "") : lower);
+                }
+            }
+        }
+        return tokens;
+    }
+
+    /** {@link #rawTokens} without side, prefix and namespace tokens. */
+    List<String> tokens(String name) {
+        List<String> out = new ArrayList<>();
+        for (String t : rawTokens(name)) {
+            if (!drop.contains(t) && !left.contains(t) && !right.contains(t)) {
+                out.add(t);
+            }
+        }
+        return out;
+    }
+
+    /** The normalised name: {@link #tokens} joined, e.g. {@code mixamorig1:LeftForeArm → forearm}. */
+    String normalise(String name) {
+        return String.join("", tokens(name));
+    }
+
+    /** +1 when a token of the name marks the left side, −1 the right, 0 when none or both do. */
+    int side(String name) {
+        boolean l = false;
+        boolean r = false;
+        for (String t : rawTokens(name)) {
+            l |= left.contains(t);
+            r |= right.contains(t);
+        }
+        return l == r ? 0 : l ? 1 : -1;
+    }
+
+    private static BodyVocabulary load() {
+        BodyVocabulary t = new BodyVocabulary();
+        try (InputStream in = BodyVocabulary.class.getResourceAsStream("body-parts.tsv")) {
+            if (in == null) {
+                throw new IllegalStateException("body-parts.tsv is missing from the class path");
+            }
+            BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
+            for (String line = r.readLine(); line != null; line = r.readLine()) {
+                if (line.isBlank() || line.startsWith("#")) {
+                    continue;
+                }
+                String[] f = line.split("\t");
+                switch (f[0]) {
+                    case "tokens" -> {
+                        Set<String> target = switch (f[1]) {
+                            case "drop" -> t.drop;
+                            case "left" -> t.left;
+                            case "right" -> t.right;
+                            case "helper" -> t.helper;
+                            case "stem-ignore" -> t.stemIgnore;
+                            default -> throw new IllegalStateException("body-parts.tsv: tokens " + f[1]);
+                        };
+                        target.addAll(Arrays.asList(f[2].trim().split(" +")));
+                    }
+                    case "pattern" -> t.patterns.put(f[1], Pattern.compile(f[2]));
+                    case "group" -> t.groups.put(f[1], Arrays.copyOfRange(f, 2, f.length));
+                    default -> throw new IllegalStateException("body-parts.tsv: unknown line " + line);
+                }
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return t;
+    }
+}

@@ -37,8 +37,10 @@ import org.retarget.skeleton.Skeleton;
  * <p>Channels: a joint's local rotation W_parentᵀ · W_j is written as the Euler triple of its own
  * channel order nearest the previous frame's (no 2π jumps); joints with fewer than three distinct
  * rotation axes keep 0. Non-root position channels take the character's OFFSET. The pelvis goes to
- * U · p, with p the source pelvis position copied or scaled by the ratio of pelvis heights
- * ({@link RootTranslation}; vertical about 0, horizontal about frame 0), set through the position
+ * U · k · p, with p the source pelvis position and k = 1 ({@link RootTranslation#COPY}) or the
+ * ratio of pelvis heights ({@link RootTranslation#SCALE}, the default across rigs), about the
+ * origin on every axis (the rigs' units usually differ: a clip in centimetres starting 2 m from the
+ * origin starts 2 m from it on a character in metres too), set through the position
  * channels of the pelvis or, when it has none, of its nearest ancestor that has them.
  *
  * <p>Same-tree correspondences never come here: there the rest alignment is the identity and this
@@ -136,15 +138,11 @@ public final class PoseTransfer {
         double[] local = new double[9];
         double[] tmp = new double[9];
         double[] reference = new double[3];
-        double[] origin = new double[3];
         double[] previous = new double[width];
         for (int t = 0; t < frames; t++) {
             sourceFk.compute(motion.copyFrame(t, sourceRow));
             double[] rs = sourceFk.rotations();
             double[] xs = sourceFk.positions();
-            if (t == 0) {
-                System.arraycopy(xs, 3 * sourcePelvis, origin, 0, 3);
-            }
             int row = t * width;
             for (int v = 0; v < n; v++) {
                 int p = target.parent(v);
@@ -178,19 +176,17 @@ public final class PoseTransfer {
                 }
             }
             if (translationJoint >= 0) {
-                placePelvis(out, row, xs, origin, targetFk);
+                placePelvis(out, row, xs, targetFk);
             }
             System.arraycopy(out, row, previous, 0, width);
         }
         return Motion.ofOwned(target, motion.frameTimeSeconds(), frames, out);
     }
 
-    private void placePelvis(double[] out, int row, double[] xs, double[] origin, ForwardKinematics fk) {
+    private void placePelvis(double[] out, int row, double[] xs, ForwardKinematics fk) {
         double[] p = new double[3];
         for (int a = 0; a < 3; a++) {
-            double x = xs[3 * sourcePelvis + a];
-            double anchor = a == sourceUpAxis ? 0 : origin[a];
-            p[a] = anchor + rootFactor * (x - anchor);
+            p[a] = rootFactor * xs[3 * sourcePelvis + a];
         }
         double[] wanted = new double[3];
         for (int a = 0; a < 3; a++) {

@@ -194,9 +194,9 @@ class RetargetCommandTest {
 
         // another name for the head is another rig: its own hierarchy, the head found by name
         Path renamed = Fixtures.write(dir, "renamed.bvh", Fixtures.SMALL.replace("JOINT Head", "JOINT Skull"));
-        CommandRun other = CommandRun.of(small().toString(), "--target-skeleton", renamed.toString(), "-o",
+        CommandRun acrossRigs = CommandRun.of(small().toString(), "--target-skeleton", renamed.toString(), "-o",
                 out.toString());
-        assertEquals(0, other.exitCode(), other.err());
+        assertEquals(0, acrossRigs.exitCode(), acrossRigs.err());
         assertTrue(BvhReader.read(out).motion().skeleton().contains("Skull"));
 
         // a clip whose head cannot be recognised cannot drive the character's head

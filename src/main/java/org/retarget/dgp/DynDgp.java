@@ -41,6 +41,9 @@ public final class DynDgp {
     /** The mapped vertex pairs: source and target vertex of pair i, in ascending source order. */
     private final int[] pairSource;
     private final int[] pairTarget;
+    /** Posture 0 of the source and the same pose on the target (across rigs, else null). */
+    private final double[] restSource;
+    private final double[] restTarget;
     private final TreePaths paths;
     private final double delta;
     private final InterFrame interFrame;
@@ -65,8 +68,8 @@ public final class DynDgp {
     private final double[] anchorPriority;
     private final double[] zeroTargets;
 
-    private DynDgp(Skeleton source, Skeleton target, int[] pairSource, int[] pairTarget, double delta,
-            InterFrame interFrame, double horizonFrames, double anchorWeight) {
+    private DynDgp(Skeleton source, Skeleton target, int[] pairSource, int[] pairTarget, double[] restSource,
+            double[] restTarget, double delta, InterFrame interFrame, double horizonFrames, double anchorWeight) {
         if (!(delta >= 0)) {
             throw new IllegalArgumentException("delta must be >= 0, was " + delta);
         }
@@ -81,6 +84,8 @@ public final class DynDgp {
         this.target = target;
         this.pairSource = pairSource;
         this.pairTarget = pairTarget;
+        this.restSource = restSource;
+        this.restTarget = restTarget;
         this.delta = delta;
         this.interFrame = interFrame;
         this.horizonFrames = horizonFrames;
@@ -140,6 +145,13 @@ public final class DynDgp {
             a[kept] = pairTarget[paths.a(e)];
             b[kept] = pairTarget[paths.b(e)];
             r[kept] = tauTarget / tau;
+            if (restSource != null) {
+                double ds = distance(restSource, sa[kept], sb[kept]);
+                double dt = distance(restTarget, a[kept], b[kept]);
+                if (ds >= REST_RATIO_MIN * tau && dt >= REST_RATIO_MIN * tauTarget) {
+                    r[kept] = dt / ds;
+                }
+            }
             isBone[kept] = paths.isBone(e);
             prio[kept] = isBone[kept] ? 1.0 : pathPriority(paths.pathVertexCount(e), diameterEdges);
             kept++;
@@ -180,6 +192,16 @@ public final class DynDgp {
         this.anchorPriority = new double[anchors];
         Arrays.fill(anchorPriority, anchorWeight);
         this.zeroTargets = new double[anchors];
+    }
+
+    /** Below this fraction of its path length a pair's rest distance is too short to give a ratio. */
+    static final double REST_RATIO_MIN = 0.05;
+
+    private static double distance(double[] x, int a, int b) {
+        double dx = x[3 * a] - x[3 * b];
+        double dy = x[3 * a + 1] - x[3 * b + 1];
+        double dz = x[3 * a + 2] - x[3 * b + 2];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
     /** The nearest proper ancestor of {@code v} that is in a pair, or −1. */
@@ -262,8 +284,24 @@ public final class DynDgp {
      */
     public static DynDgp across(Correspondence map, double delta, InterFrame interFrame,
             double horizonFrames) {
-        return new DynDgp(map.source(), map.target(), map.pairSources(), map.pairTargets(), delta, interFrame,
-                horizonFrames, 1.0);
+        return new DynDgp(map.source(), map.target(), map.pairSources(), map.pairTargets(), null, null, delta,
+                interFrame, horizonFrames, 1.0);
+    }
+
+    /**
+     * {@link #across(Correspondence, double, InterFrame, double)} with each pair's ratio taken from a
+     * common pose instead of the tree paths: δ = (‖x̂_u − x̂_v‖ / ‖x_u − x_v‖)_rest · ‖x_u^t − x_v^t‖,
+     * where {@code restSource} is the source's posture 0 and {@code restTarget} the same pose on the
+     * target (the rest-aligned transfer of it). For a bone, and for any straight chain, this is τ̂/τ
+     * again; where the two rigs' rest geometry differs (clavicles angled otherwise, a hip joint set
+     * wider) it is the ratio the two bodies really have, so δ does not ask the solver to bend one rig
+     * into the other's shape. Pairs whose rest distance is under {@value #REST_RATIO_MIN} of their
+     * path keep τ̂/τ.
+     */
+    public static DynDgp across(Correspondence map, double[] restSource, double[] restTarget, double delta,
+            InterFrame interFrame, double horizonFrames) {
+        return new DynDgp(map.source(), map.target(), map.pairSources(), map.pairTargets(), restSource.clone(),
+                restTarget.clone(), delta, interFrame, horizonFrames, 1.0);
     }
 
     /**
@@ -279,7 +317,7 @@ public final class DynDgp {
         if (!source.sameTopology(target)) {
             throw new IllegalArgumentException("source and target skeletons differ in joints or channels");
         }
-        return new DynDgp(source, target, allVertices(source), allVertices(target), delta, interFrame,
+        return new DynDgp(source, target, allVertices(source), allVertices(target), null, null, delta, interFrame,
                 horizonFrames, 1.0);
     }
 
@@ -296,7 +334,8 @@ public final class DynDgp {
      * for a weight derived from the instance.
      */
     public DynDgp withAnchorWeight(double weight) {
-        return new DynDgp(source, target, pairSource, pairTarget, delta, interFrame, horizonFrames, weight);
+        return new DynDgp(source, target, pairSource, pairTarget, restSource, restTarget, delta, interFrame,
+                horizonFrames, weight);
     }
 
     /**

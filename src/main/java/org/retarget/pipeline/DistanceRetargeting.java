@@ -419,9 +419,19 @@ public final class DistanceRetargeting implements Retargeter {
 
     /** The instance of the settings along {@code map}: inter-frame form, horizon and anchor weight. */
     private DynDgp instance(Correspondence map, double delta) {
-        DynDgp dgp = map.isIdentity()
-                ? DynDgp.of(map.source(), map.target(), delta, settings.interFrame(), settings.interactionHorizonFrames())
-                : DynDgp.across(map, delta, settings.interFrame(), settings.interactionHorizonFrames());
+        DynDgp dgp;
+        if (map.isIdentity()) {
+            dgp = DynDgp.of(map.source(), map.target(), delta, settings.interFrame(), settings.interactionHorizonFrames());
+        } else {
+            // across rigs the pair ratios come from the rest pose both bodies share (DynDgp.across):
+            // the tree-path ratio bent the character into the clip's shape (docs/cross-rig.md)
+            Skeleton s = map.source();
+            Motion rest = Motion.ofOwned(s, 1, 1, new double[s.channelCount()]);
+            double[] restTarget = new ForwardKinematics(map.target())
+                    .compute(rigTransfer.apply(rest, map).frame(0)).positions();
+            dgp = DynDgp.across(map, s.restPositions(), restTarget, delta, settings.interFrame(),
+                    settings.interactionHorizonFrames());
+        }
         return dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
     }
 
@@ -536,7 +546,7 @@ public final class DistanceRetargeting implements Retargeter {
      * Accumulates, frame by frame, the residuals of the output and of the transfer against one
      * frame's terms, the largest bone-length error and the mean accelerations of source, output and
      * transfer, over the mapped vertices (on one tree: all), the source's in units of the target
-     * (times the ratio of heights; 1 on one tree).
+     * (times {@link Correspondence#sizeRatio()}; 1 on one tree).
      */
     private static final class Measures {
         private final Skeleton target;
@@ -557,7 +567,7 @@ public final class DistanceRetargeting implements Retargeter {
             this.log = log;
             int[] sourceVertices = map.pairSources();
             int[] targetVertices = map.pairTargets();
-            double scale = map.isIdentity() ? 1.0 : map.target().height() / map.source().height();
+            double scale = map.sizeRatio();
             this.source = new Acceleration(sourceVertices, scale);
             this.output = new Acceleration(targetVertices, 1.0);
             this.transfer = new Acceleration(targetVertices, 1.0);

@@ -38,7 +38,8 @@ import org.retarget.skeleton.Skeleton;
  * channel order nearest the previous frame's (no 2π jumps); joints with fewer than three distinct
  * rotation axes keep 0. Non-root position channels take the character's OFFSET. The pelvis goes to
  * U · k · p, with p the source pelvis position and k = 1 ({@link RootTranslation#COPY}) or the
- * ratio of pelvis heights ({@link RootTranslation#SCALE}, the default across rigs), about the
+ * ratio of leg lengths ({@link RootTranslation#SCALE}, the default across rigs; see
+ * {@link #legRatio}), about the
  * origin on every axis (the rigs' units usually differ: a clip in centimetres starting 2 m from the
  * origin starts 2 m from it on a character in metres too), set through the position
  * channels of the pelvis or, when it has none, of its nearest ancestor that has them.
@@ -71,8 +72,43 @@ public final class PoseTransfer {
         this.targetPelvis = map.targetOf(sourcePelvis) >= 0 ? map.targetOf(sourcePelvis) : pelvisOrRoot(target);
         this.translationJoint = translationJoint(target, targetPelvis);
         this.alignment = restAlignment();
-        this.rootFactor = rootTranslation == RootTranslation.COPY ? 1.0
-                : pelvisHeight(target, targetPelvis, targetUpAxis) / pelvisHeight(source, sourcePelvis, sourceUpAxis);
+        this.rootFactor = rootTranslation == RootTranslation.COPY ? 1.0 : legRatio(map);
+    }
+
+    /**
+     * The scale of the pelvis translation across rigs: Σ over the legs of the tree path length
+     * pelvis → foot on the character over the clip's, the leg length that sets the hip height —
+     * unlike a rest-pose height it does not depend on the rest pose (LaFAN1 and Rokoko rigs lie down
+     * at posture 0); {@link Correspondence#sizeRatio()} for rigs without mapped legs.
+     */
+    static double legRatio(Correspondence map) {
+        Skeleton s = map.source();
+        Skeleton t = map.target();
+        BodyMap sm = BodyMap.of(s);
+        int pelvis = sm.pelvis();
+        double here = 0;
+        double there = 0;
+        for (BodyMap.Leg leg : sm.legs()) {
+            int foot = leg.foot();
+            if (pelvis < 0 || foot < 0 || map.targetOf(pelvis) < 0 || map.targetOf(foot) < 0) {
+                continue;
+            }
+            there += pathLength(s, pelvis, foot);
+            here += pathLength(t, map.targetOf(pelvis), map.targetOf(foot));
+        }
+        return there > 0 && here > 0 ? here / there : map.sizeRatio();
+    }
+
+    /** The tree path length from ancestor {@code top} down to {@code v} (0 if top is not above v). */
+    private static double pathLength(Skeleton s, int top, int v) {
+        double sum = 0;
+        for (int w = v; w != top; w = s.parent(w)) {
+            if (w < 0) {
+                return 0;
+            }
+            sum += s.boneLength(w);
+        }
+        return sum;
     }
 
     /**
@@ -87,22 +123,6 @@ public final class PoseTransfer {
     /** The ratio applied to the pelvis translation (1 for copy). */
     public double rootFactor() {
         return rootFactor;
-    }
-
-    /** The pelvis height along {@code upAxis}: the pelvis above the lowest vertex of posture 0. */
-    public static double pelvisHeight(Skeleton s, int pelvis, int upAxis) {
-        double[] x = s.restPositions();
-        double lowest = Double.POSITIVE_INFINITY;
-        for (int v = 0; v < s.vertexCount(); v++) {
-            lowest = Math.min(lowest, x[3 * v + upAxis]);
-        }
-        double h = x[3 * pelvis + upAxis] - lowest;
-        if (!(h > 0)) {
-            throw new org.retarget.skeleton.MorphologyException("the pelvis " + s.name(pelvis)
-                    + " is not above the lowest point of the rest pose along " + "xyz".charAt(upAxis)
-                    + " (height " + h + "): check the up axis, or use --root-translation copy");
-        }
-        return h;
     }
 
     private static int pelvisOrRoot(Skeleton s) {

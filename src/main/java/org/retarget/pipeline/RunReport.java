@@ -57,13 +57,13 @@ public final class RunReport {
     /**
      * Each span measured in the source, the transfer and the output. Across rigs a vertex stands for
      * its corresponding target vertex (the nearest mapped ancestor where it has none), and target
-     * distances are given in source units (times the ratio of heights).
+     * distances are given in source units (divided by {@link Correspondence#sizeRatio()}).
      */
     private static List<ContactKept> measured(List<ContactSpan> spans, Motion source, DgpRun run) {
         List<ContactKept> rows = new ArrayList<>(spans.size());
         Correspondence map = run.map();
         boolean identity = map.isIdentity();
-        double scale = identity ? 1.0 : source.skeleton().height() / run.output().skeleton().height();
+        double scale = 1 / map.sizeRatio();
         for (ContactSpan span : spans) {
             ContactSpan there = identity ? span : onTarget(span, map);
             PairDistance s = Contacts.measure(span, source);

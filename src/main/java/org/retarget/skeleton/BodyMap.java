@@ -32,8 +32,9 @@ import java.util.Set;
  *     the thighs and the chest, so that a floor-level root above the hips is not the pelvis;</li>
  * <li>spine = the joints strictly between pelvis and chest, neck = strictly between chest and head;</li>
  * <li>tips: hand and toe tip = the End Site farthest (in posture 0) from the hand or foot in its
- *     subtree; head top = the End Site of the head's subtree farthest along the chest → head
- *     direction; toe = the first joint below the foot on the way to the toe tip;</li>
+ *     subtree; head top = the head's End Site, or the end of a {@code HeadTop}-like chain (none
+ *     on heads with only face joints); toe = the first joint below the foot on the way to the toe
+ *     tip;</li>
  * <li>side: from the left/right tokens of the limb's joint names ({@code Left}, {@code l_},
  *     {@code _R}, {@code lShldr}, {@code CC_Base_L_}), else from posture 0: left is +x (CMU and most
  *     BVH files face +z with y up).</li>
@@ -514,38 +515,32 @@ public final class BodyMap {
         return -1;
     }
 
+    /**
+     * The head's End Site child, else the End Site at the end of a single-child chain from a child
+     * of the head named like a head top ({@code HeadTop}, {@code head_end}); −1 for heads with only
+     * face joints (eyes, jaw, brows are not the top of the head).
+     */
     private int headTopOf() {
         if (head < 0) {
             return -1;
         }
-        int base = chest >= 0 ? chest : s.parent(head);
-        if (base < 0) {
-            return farthestEndSite(head);
-        }
-        double[] up = new double[3];
-        double norm = 0;
-        for (int a = 0; a < 3; a++) {
-            up[a] = rest[3 * head + a] - rest[3 * base + a];
-            norm += up[a] * up[a];
-        }
-        norm = Math.sqrt(norm);
-        if (!(norm > 0)) {
-            return farthestEndSite(head);
-        }
-        int best = -1;
-        double highest = 0;
-        for (int v = head + 1; v < s.vertexCount(); v++) {
-            if (s.isEndSite(v) && isAncestor(head, v)) {
-                double along = 0;
-                for (int a = 0; a < 3; a++) {
-                    along += (rest[3 * v + a] - rest[3 * head + a]) * up[a] / norm;
-                }
-                if (along > highest) {
-                    highest = along;
-                    best = v;
-                }
+        for (int k = 0; k < s.childCount(head); k++) {
+            if (s.isEndSite(s.child(head, k))) {
+                return s.child(head, k);
             }
         }
-        return best;
+        for (int k = 0; k < s.childCount(head); k++) {
+            int c = s.child(head, k);
+            if (!normal[c].matches(".*(top|head|end).*")) {
+                continue;
+            }
+            while (!s.isEndSite(c) && s.childCount(c) == 1) {
+                c = s.child(c, 0);
+            }
+            if (s.isEndSite(c)) {
+                return c;
+            }
+        }
+        return -1;
     }
 }

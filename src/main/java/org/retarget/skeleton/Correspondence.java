@@ -231,6 +231,35 @@ public final class Correspondence {
         return k;
     }
 
+    /**
+     * How much bigger the target is: Σ τ̂ / Σ τ over the reduced tree's edges (the tree paths from each
+     * mapped vertex to its nearest mapped ancestor), a size ratio that does not depend on the rest
+     * poses; exactly 1 for the identity.
+     */
+    public double sizeRatio() {
+        if (isIdentity()) {
+            return 1.0;
+        }
+        double here = 0;
+        double there = 0;
+        for (int v = 0; v < sourceOf.length; v++) {
+            if (sourceOf[v] < 0) {
+                continue;
+            }
+            int p = mappedAncestor(target, v, sourceOf);
+            if (p < 0) {
+                continue;
+            }
+            for (int w = v; w != p; w = target.parent(w)) {
+                here += target.boneLength(w);
+            }
+            for (int w = sourceOf[v]; w != sourceOf[p] && w >= 0; w = source.parent(w)) {
+                there += source.boneLength(w);
+            }
+        }
+        return there > 0 ? here / there : 1.0;
+    }
+
     /** Whether source and target are the same tree with every vertex mapped to itself. */
     public boolean isIdentity() {
         if (!sameTree(source, target)) {
@@ -350,6 +379,9 @@ public final class Correspondence {
         private final boolean[] used;
         private final double[] sourceRootDistance;
         private final double[] targetRootDistance;
+        /** Per vertex: a bit per landmark at or below it (which landmarks its subtree holds). */
+        private final long[] sourceBelow;
+        private final long[] targetBelow;
 
         Builder(Skeleton source, Skeleton target) {
             this.source = source;
@@ -363,6 +395,24 @@ public final class Correspondence {
             Arrays.fill(why, "unmapped: no joint of the clip found for it");
             this.sourceRootDistance = rootDistances(source);
             this.targetRootDistance = rootDistances(target);
+            this.sourceBelow = landmarksBelow(source, sourceMap, targetMap);
+            this.targetBelow = landmarksBelow(target, targetMap, sourceMap);
+        }
+
+        /** Per vertex of {@code s}: a bit per landmark (of those both rigs have) at or below it. */
+        private static long[] landmarksBelow(Skeleton s, BodyMap map, BodyMap other) {
+            long[] below = new long[s.vertexCount()];
+            int bit = 0;
+            Map<String, Integer> there = other.landmarks();
+            for (Map.Entry<String, Integer> e : map.landmarks().entrySet()) {
+                if (there.get(e.getKey()) >= 0) {
+                    for (int w = e.getValue(); w >= 0; w = s.parent(w)) {
+                        below[w] |= 1L << bit;
+                    }
+                }
+                bit++;
+            }
+            return below;
         }
 
         Correspondence build() {
@@ -450,12 +500,12 @@ public final class Correspondence {
                         cost[i][j] = (i + j) * SKIP_COST;
                         continue;
                     }
-                    double pairCost = cost[i - 1][j - 1] + Math.abs(f[i - 1] - g[j - 1]);
+                    double pairCost = cost[i - 1][j - 1] + pairCost(a.get(i - 1), b.get(j - 1), f[i - 1], g[j - 1]);
                     cost[i][j] = Math.min(pairCost, Math.min(cost[i - 1][j], cost[i][j - 1]) + SKIP_COST);
                 }
             }
             for (int i = n, j = m; i > 0 && j > 0;) {
-                double pairCost = cost[i - 1][j - 1] + Math.abs(f[i - 1] - g[j - 1]);
+                double pairCost = cost[i - 1][j - 1] + pairCost(a.get(i - 1), b.get(j - 1), f[i - 1], g[j - 1]);
                 if (cost[i][j] == pairCost) {
                     pair(b.get(j - 1), a.get(i - 1), String.format(Locale.ROOT,
                             "chain %s by arc length (%.2f here, %.2f in the clip)", chain, g[j - 1], f[i - 1]));
@@ -473,6 +523,14 @@ public final class Correspondence {
                             + " arc length %.2f", chain, g[b.indexOf(v)]);
                 }
             }
+        }
+
+        /**
+         * |f − g|, or infinite when the two joints hold other landmarks below them (a joint shared
+         * by both legs never pairs with one leg's hip joint).
+         */
+        private double pairCost(int sourceVertex, int targetVertex, double f, double g) {
+            return sourceBelow[sourceVertex] == targetBelow[targetVertex] ? Math.abs(f - g) : Double.POSITIVE_INFINITY;
         }
 
         private static double[] fractions(List<Integer> chain, int top, int bottom, double[] rootDistance) {

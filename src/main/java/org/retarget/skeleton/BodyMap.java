@@ -33,8 +33,9 @@ import java.util.Set;
  * <li>spine = the joints strictly between pelvis and chest, neck = strictly between chest and head;</li>
  * <li>tips: hand and toe tip = the End Site farthest (in posture 0) from the hand or foot in its
  *     subtree; head top = the head's End Site, or the end of a {@code HeadTop}-like chain (none
- *     on heads with only face joints); toe = the first joint below the foot on the way to the toe
- *     tip;</li>
+ *     on heads with only face joints); tips closer than 0.1 % of the height to their landmark are
+ *     none (LaFAN1's End Sites have offset 0); toe = the first joint below the foot on the way to
+ *     the toe tip;</li>
  * <li>side: from the left/right tokens of the limb's joint names ({@code Left}, {@code l_},
  *     {@code _R}, {@code lShldr}, {@code CC_Base_L_}), else from posture 0: left is +x (CMU and most
  *     BVH files face +z with y up).</li>
@@ -43,6 +44,8 @@ import java.util.Set;
  */
 public final class BodyMap {
     private static final BodyVocabulary TABLE = BodyVocabulary.TABLE;
+    /** A tip (End Site) must be this fraction of the height away from its landmark. */
+    static final double TIP_MIN = 1e-3;
 
     /** A side of the body. */
     public enum Side {
@@ -485,10 +488,13 @@ public final class BodyMap {
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
-    /** The End Site of the subtree of {@code top} farthest from it in posture 0, or −1. */
+    /**
+     * The End Site of the subtree of {@code top} farthest from it in posture 0, or −1; End Sites
+     * within {@link #TIP_MIN} of the height of it are no tips (LaFAN1's have offset 0).
+     */
     private int farthestEndSite(int top) {
         int best = -1;
-        double far = -1;
+        double far = TIP_MIN * s.height();
         for (int v = top + 1; v < s.vertexCount(); v++) {
             if (s.isEndSite(v) && isAncestor(top, v)) {
                 double d = restDistance(top, v);
@@ -525,7 +531,7 @@ public final class BodyMap {
             return -1;
         }
         for (int k = 0; k < s.childCount(head); k++) {
-            if (s.isEndSite(s.child(head, k))) {
+            if (s.isEndSite(s.child(head, k)) && s.boneLength(s.child(head, k)) > TIP_MIN * s.height()) {
                 return s.child(head, k);
             }
         }
@@ -537,7 +543,7 @@ public final class BodyMap {
             while (!s.isEndSite(c) && s.childCount(c) == 1) {
                 c = s.child(c, 0);
             }
-            if (s.isEndSite(c)) {
+            if (s.isEndSite(c) && restDistance(head, c) > TIP_MIN * s.height()) {
                 return c;
             }
         }

@@ -21,6 +21,7 @@ import org.retarget.analysis.ContactPart;
 import org.retarget.analysis.ContactSpan;
 import org.retarget.analysis.Contacts;
 import org.retarget.files.AtomicFile;
+import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -69,6 +70,13 @@ public final class StickFigureRenderer {
     private final double ground;
     private final double scale;
     private final int[] headEnd;
+    /**
+     * Per panel: its size relative to the first (1 on the first motion's tree; another rig's panel
+     * is drawn at the first's size, whatever its units), and which of its vertices stands for each
+     * vertex of the first motion (for the contact lines; the identity on the same tree).
+     */
+    private final double[] unit;
+    private final int[][] standIn;
 
     private StickFigureRenderer(List<Panel> panels, Camera camera, int panelWidth, int panelHeight,
             List<ContactSpan> contacts, ContactOptions options, int fromFrame, int toFrame) {
@@ -83,11 +91,30 @@ public final class StickFigureRenderer {
         this.thresholds = new double[n];
         this.fks = new ForwardKinematics[n];
         this.headEnd = new int[n];
+        this.unit = new double[n];
+        this.standIn = new int[n][];
         for (int i = 0; i < n; i++) {
             Skeleton s = panels.get(i).motion().skeleton();
             thresholds[i] = Contacts.threshold(s, options);
             fks[i] = new ForwardKinematics(s);
             headEnd[i] = headEndSite(s);
+            standIn[i] = new int[first.vertexCount()];
+            if (Correspondence.sameTree(first, s)) {
+                unit[i] = 1;
+                for (int v = 0; v < first.vertexCount(); v++) {
+                    standIn[i][v] = v;
+                }
+            } else {
+                Correspondence map = Correspondence.automatic(first, s);
+                unit[i] = 1 / map.sizeRatio();
+                for (int v = 0; v < first.vertexCount(); v++) {
+                    int w = -1;
+                    for (int u = v; u >= 0 && w < 0; u = first.parent(u)) {
+                        w = map.targetOf(u);
+                    }
+                    standIn[i][v] = Math.max(w, 0);
+                }
+            }
         }
         // each panel is centred on its root's mean picture-x over the range; the scale is shared
         double[] p = new double[3];
@@ -106,8 +133,9 @@ public final class StickFigureRenderer {
             for (int t = Math.min(fromFrame, last); t <= last; t += t == last ? 1 : Math.min(step, last - t)) {
                 double[] x = fks[i].compute(m.copyFrame(t, row)).positions();
                 double[] projected = new double[2 * s.vertexCount()];
+                double k = unit[i];
                 for (int v = 0; v < s.vertexCount(); v++) {
-                    camera.project(x[3 * v], x[3 * v + 1], x[3 * v + 2], p);
+                    camera.project(k * x[3 * v], k * x[3 * v + 1], k * x[3 * v + 2], p);
                     projected[2 * v] = p[0];
                     projected[2 * v + 1] = p[1];
                     minY = Math.min(minY, p[1]);
@@ -132,8 +160,9 @@ public final class StickFigureRenderer {
             int every = Math.max(1, m.frameCount() / SCALE_SAMPLES);
             for (int t = 0; t < m.frameCount(); t += every) {
                 double[] x = fks[i].compute(m.copyFrame(t, row)).positions();
+                double k = unit[i];
                 for (int v = 0; v < m.skeleton().vertexCount(); v++) {
-                    camera.project(x[3 * v], x[3 * v + 1], x[3 * v + 2], p);
+                    camera.project(k * x[3 * v], k * x[3 * v + 1], k * x[3 * v + 2], p);
                     lowest = Math.min(lowest, p[1]);
                 }
             }
@@ -314,8 +343,9 @@ public final class StickFigureRenderer {
         int left = i * panelWidth;
         double midX = panelMidX(i);
         double midY = panelMidY();
+        double k = unit[i];
         for (int v = 0; v < n; v++) {
-            camera.project(x[3 * v], x[3 * v + 1], x[3 * v + 2], p);
+            camera.project(k * x[3 * v], k * x[3 * v + 1], k * x[3 * v + 2], p);
             sx[v] = midX + (p[0] - centreX[i]) * scale;
             sy[v] = midY - (p[1] - centreY) * scale;
             depth[v] = p[2];
@@ -382,11 +412,11 @@ public final class StickFigureRenderer {
         }
 
         List<String> notes = new ArrayList<>();
-        for (int[] pair : active) {
+        for (int[] firstPair : active) {
+            int[] pair = {standIn[i][firstPair[0]], standIn[i][firstPair[1]]};
             int a = pair[0];
             int b = pair[1];
-            Skeleton firstSkeleton = panels.get(0).motion().skeleton();
-            if (a >= n || b >= n || !s.name(a).equals(firstSkeleton.name(a)) || !s.name(b).equals(firstSkeleton.name(b))) {
+            if (a >= n || b >= n || a == b) {
                 continue;
             }
             double d = distance(x, a, b);

@@ -1,0 +1,104 @@
+package org.retarget.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.Correspondence;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/** {@code retarget map} and {@code --target-skeleton} onto another rig, end to end on shared files. */
+class CrossRigCommandTest {
+    private static final Path DATA = Path.of("../shared/data/bvh");
+    private static final Path CLIP = Path.of("testdata/demo_contact.bvh");
+
+    @TempDir
+    Path dir;
+
+    private static Path rig(String file) {
+        Path p = DATA.resolve(file);
+        Assumptions.assumeTrue(Files.isRegularFile(p), "skipped: shared test data absent (" + p + ")");
+        return p;
+    }
+
+    @Test
+    void outputHasTheCharactersHierarchyAndTheClipsFrames() throws IOException {
+        Path character = rig("other/rokoko/animdrawings_rokoko_jesse_dance.bvh");
+        for (String method : List.of("transfer", "dgp")) {
+            Path out = dir.resolve(method + ".bvh");
+            CommandRun run = CommandRun.of(CLIP.toString(), "--target-skeleton", character.toString(), "--method",
+                    method, "-q", "-o", out.toString());
+            assertEquals(0, run.exitCode(), run.err());
+            Skeleton rig = BvhReader.readSkeleton(character);
+            Motion written = BvhReader.read(out).motion();
+            Motion clip = BvhReader.read(CLIP).motion();
+            assertTrue(Correspondence.sameTree(rig, written.skeleton()), method);
+            assertArrayEquals(rig.offsets(), written.skeleton().offsets(), 0.0, method);
+            for (int v = 0; v < rig.vertexCount(); v++) {
+                assertEquals(rig.channels(v), written.skeleton().channels(v), rig.name(v));
+            }
+            assertEquals(clip.frameCount(), written.frameCount());
+            assertEquals(clip.frameTimeSeconds(), written.frameTimeSeconds(), 1e-12);
+        }
+    }
+
+    @Test
+    void mapPrintsOneLinePerCharacterVertexAndAnEditedCopyDrivesTheRun() throws IOException {
+        Path character = rig("other/lafan1/bvhio_file1_lafan1.bvh");
+        CommandRun map = CommandRun.of("map", CLIP.toString(), character.toString());
+        assertEquals(0, map.exitCode(), map.err());
+        Skeleton rig = BvhReader.readSkeleton(character);
+        List<String> lines = map.out().lines().filter(l -> !l.startsWith("#")).toList();
+        assertEquals(rig.vertexCount(), lines.size());
+        assertTrue(lines.contains("LeftForeArm\tLeftForeArm"), map.out());
+        assertTrue(map.out().contains("# landmark left-forearm: LeftForeArm\nLeftForeArm\tLeftForeArm\n"));
+
+        Path file = dir.resolve("map.tsv");
+        assertEquals(0, CommandRun.of("map", CLIP.toString(), character.toString(), "-o", file.toString()).exitCode());
+        assertEquals(map.out(), Files.readString(file));
+        // unmap the left hand by hand: the run still works (a deliberate '-')
+        Files.writeString(file, Files.readString(file).replace("LeftHand\tLeftHand\n", "LeftHand\t-\n"));
+        Path out = dir.resolve("out.bvh");
+        CommandRun run = CommandRun.of(CLIP.toString(), "--target-skeleton", character.toString(), "--map",
+                file.toString(), "--method", "transfer", "-q", "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+
+        Files.writeString(file, "Hips\tHips\nLeftHand LeftHand\n");
+        CommandRun bad = CommandRun.of(CLIP.toString(), "--target-skeleton", character.toString(), "--map",
+                file.toString(), "-o", out.toString());
+        assertEquals(3, bad.exitCode());
+        assertEquals("retarget: " + file + ":2: expected TARGET<TAB>SOURCE (a joint of the character, a tab, a joint"
+                + " of the clip or -), found \"LeftHand LeftHand\"\n", bad.err());
+
+        CommandRun noRig = CommandRun.of(CLIP.toString(), "--map", file.toString(), "-o", out.toString());
+        assertEquals(2, noRig.exitCode());
+        assertEquals("retarget: --map needs --target-skeleton CHARACTER.bvh\n", noRig.err());
+    }
+
+    @Test
+    void batchRetargetsALibraryOntoOneCharacter() throws IOException {
+        Path character = rig("other/mocopi/mcp_persor_jump.bvh");
+        Path lib = dir.resolve("lib");
+        Files.createDirectories(lib);
+        Files.copy(CLIP, lib.resolve("a.bvh"));
+        Files.writeString(lib.resolve("broken.bvh"), "HIERARCHY\nROOT Hips\n{\n");
+        Path out = dir.resolve("out");
+        CommandRun run = CommandRun.of(lib.toString(), "-d", out.toString(), "--target-skeleton", character.toString(),
+                "--scale", "arms=1.1", "--method", "transfer", "--jobs", "1", "-q");
+        assertEquals(5, run.exitCode(), run.err());
+        Skeleton written = BvhReader.read(out.resolve("a.bvh")).motion().skeleton();
+        Skeleton rig = BvhReader.readSkeleton(character);
+        assertTrue(Correspondence.sameTree(rig, written));
+        int forearm = rig.indexOf("l_low_arm");
+        assertEquals(1.1 * rig.boneLength(forearm), written.boneLength(forearm), 1e-9);
+    }
+}

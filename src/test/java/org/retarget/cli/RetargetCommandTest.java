@@ -205,7 +205,7 @@ class RetargetCommandTest {
                 out.toString());
         assertEquals(2, bad.exitCode());
         assertEquals("retarget: --target-skeleton " + small() + ": no joint of the clip was found for the character's"
-                + " head Head; write the correspondence with 'retarget map CLIP.bvh CHARACTER.bvh -o map.tsv', fill in"
+                + " pelvis Hips, head Head; write the correspondence with 'retarget map CLIP.bvh CHARACTER.bvh -o map.tsv', fill in"
                 + " the clip joints, and pass --map map.tsv\n", bad.err());
     }
 

@@ -46,6 +46,7 @@ import picocli.CommandLine.Parameters;
             CheckCommand.class},
         synopsisSubcommandLabel = "[COMMAND]",
         customSynopsis = {"retarget IN.bvh -o OUT.bvh [--method transfer|dgp] [--scale NAME=FACTOR]... [options]",
+            "       retarget IN.bvh --target-skeleton CHARACTER.bvh [--map MAP.tsv] -o OUT.bvh [options]",
             "       retarget IN... -d OUTDIR [--jobs N] [--skip-existing] [--shard I/N] [options]",
             "       retarget COMMAND [options]   (see Commands below; retarget COMMAND --help)"},
         description = {"Adapts a BVH motion to a character of another morphology, keeping contacts.",

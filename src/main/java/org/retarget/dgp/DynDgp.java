@@ -1,9 +1,7 @@
 package org.retarget.dgp;
 
 import java.util.Arrays;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Skeleton;
 
@@ -113,8 +111,8 @@ public final class DynDgp {
                         + source.name(pairSource[i]) + " / " + target.name(pairTarget[i]));
             }
             reducedParent[i] = parentPair;
-            edgeSource[i] = parentPair < 0 ? 0 : pathDown(source, ps, pairSource[i]);
-            edgeTarget[i] = parentPair < 0 ? 0 : pathDown(target, pt, pairTarget[i]);
+            edgeSource[i] = parentPair < 0 ? 0 : source.pathLengthDown(ps, pairSource[i]);
+            edgeTarget[i] = parentPair < 0 ? 0 : target.pathLengthDown(pt, pairTarget[i]);
             reduced.addJoint(source.name(pairSource[i]), parentPair, 0, 0, 0, List.of());
         }
         this.paths = TreePaths.of(reduced.build());
@@ -214,15 +212,6 @@ public final class DynDgp {
         return -1;
     }
 
-    /** The length of the tree path from ancestor {@code top} down to {@code v}: its bone lengths summed from v up. */
-    private static double pathDown(Skeleton s, int top, int v) {
-        double sum = 0;
-        for (int w = v; w != top; w = s.parent(w)) {
-            sum += s.parent(w) < 0 ? 0 : s.boneLength(w);
-        }
-        return sum;
-    }
-
     private static double[] rootDistances(int[] parent, double[] edge) {
         double[] d = new double[parent.length];
         for (int i = 0; i < parent.length; i++) {
@@ -244,25 +233,12 @@ public final class DynDgp {
                 top = w;
             }
         }
-        int lca = lowestCommonAncestor(s, vertexOfPair[paths.a(e)], vertexOfPair[paths.b(e)]);
+        int lca = s.lowestCommonAncestor(vertexOfPair[paths.a(e)], vertexOfPair[paths.b(e)]);
         int reducedLca = vertexOfPair[top];
         if (lca < 0 || lca == reducedLca) {
             return 0;
         }
-        return 2 * pathDown(s, reducedLca, lca);
-    }
-
-    private static int lowestCommonAncestor(Skeleton s, int u, int v) {
-        Set<Integer> above = new HashSet<>();
-        for (int p = u; p >= 0; p = s.parent(p)) {
-            above.add(p);
-        }
-        for (int p = v; p >= 0; p = s.parent(p)) {
-            if (above.contains(p)) {
-                return p;
-            }
-        }
-        return -1;
+        return 2 * s.pathLengthDown(reducedLca, lca);
     }
 
     private static int[] allVertices(Skeleton s) {

@@ -58,15 +58,11 @@ public final class PoseTransfer {
     private final int targetPelvis;
     private final int translationJoint;
     private final double rootFactor;
-    private final RootTranslation rootTranslation;
-    private final int sourceUpAxis;
 
     private PoseTransfer(Correspondence map, RootTranslation rootTranslation, int sourceUpAxis, int targetUpAxis) {
         this.map = map;
         this.source = map.source();
         this.target = map.target();
-        this.rootTranslation = rootTranslation;
-        this.sourceUpAxis = sourceUpAxis;
         this.up = upRotation(sourceUpAxis, targetUpAxis);
         this.sourcePelvis = pelvisOrRoot(source);
         this.targetPelvis = map.targetOf(sourcePelvis) >= 0 ? map.targetOf(sourcePelvis) : pelvisOrRoot(target);
@@ -93,26 +89,18 @@ public final class PoseTransfer {
             if (pelvis < 0 || foot < 0 || map.targetOf(pelvis) < 0 || map.targetOf(foot) < 0) {
                 continue;
             }
-            there += pathLength(s, pelvis, foot);
-            here += pathLength(t, map.targetOf(pelvis), map.targetOf(foot));
+            double a = s.pathLengthDown(pelvis, foot);
+            double b = t.pathLengthDown(map.targetOf(pelvis), map.targetOf(foot));
+            if (a > 0 && b > 0) {
+                there += a;
+                here += b;
+            }
         }
         return there > 0 && here > 0 ? here / there : map.sizeRatio();
     }
 
-    /** The tree path length from ancestor {@code top} down to {@code v} (0 if top is not above v). */
-    private static double pathLength(Skeleton s, int top, int v) {
-        double sum = 0;
-        for (int w = v; w != top; w = s.parent(w)) {
-            if (w < 0) {
-                return 0;
-            }
-            sum += s.boneLength(w);
-        }
-        return sum;
-    }
-
     /**
-     * The transfer along {@code map}; the root translation copied or scaled by the pelvis-height
+     * The transfer along {@code map}; the root translation copied or scaled by the leg-length
      * ratio, up axes 0, 1, 2 for x, y, z of the clip and of the character.
      */
     public static PoseTransfer of(Correspondence map, RootTranslation rootTranslation, int sourceUpAxis,

@@ -1,12 +1,10 @@
 package org.retarget.skeleton;
 
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import java.util.Set;
 
 /**
  * The humanoid landmarks of one skeleton, whatever its joints are called: the pelvis, the spine and
@@ -418,7 +416,7 @@ public final class BodyMap {
         }
         int lca = tops.get(0);
         for (int t : tops.subList(1, tops.size())) {
-            lca = commonAncestor(lca, t);
+            lca = s.lowestCommonAncestor(lca, t);
         }
         return lca;
     }
@@ -445,7 +443,7 @@ public final class BodyMap {
         }
         int lca = points.get(0);
         for (int p : points.subList(1, points.size())) {
-            lca = commonAncestor(lca, p);
+            lca = s.lowestCommonAncestor(lca, p);
         }
         return lca;
     }
@@ -466,19 +464,6 @@ public final class BodyMap {
             }
         }
         return false;
-    }
-
-    private int commonAncestor(int a, int b) {
-        Set<Integer> above = new HashSet<>();
-        for (int p = a; p >= 0; p = s.parent(p)) {
-            above.add(p);
-        }
-        for (int p = b; p >= 0; p = s.parent(p)) {
-            if (above.contains(p)) {
-                return p;
-            }
-        }
-        return -1;
     }
 
     private double restDistance(int a, int b) {

@@ -61,14 +61,19 @@ public final class Correspondence {
 
     /** Every vertex of {@code skeleton} to itself. */
     public static Correspondence identity(Skeleton skeleton) {
-        int n = skeleton.vertexCount();
+        return sameTreePairs(skeleton, skeleton);
+    }
+
+    /** Every vertex of {@code target} to the source vertex of the same index (same tree). */
+    private static Correspondence sameTreePairs(Skeleton source, Skeleton target) {
+        int n = source.vertexCount();
         int[] map = new int[n];
         String[] why = new String[n];
         for (int v = 0; v < n; v++) {
             map[v] = v;
             why[v] = "same tree";
         }
-        return new Correspondence(skeleton, skeleton, map, why);
+        return new Correspondence(source, target, map, why);
     }
 
     /** Whether the two skeletons have the same tree: names, parents and End Sites. */
@@ -87,14 +92,7 @@ public final class Correspondence {
     /** The correspondence found from names and trees (see the class comment). */
     public static Correspondence automatic(Skeleton source, Skeleton target) {
         if (sameTree(source, target)) {
-            int n = source.vertexCount();
-            int[] map = new int[n];
-            String[] why = new String[n];
-            for (int v = 0; v < n; v++) {
-                map[v] = v;
-                why[v] = "same tree";
-            }
-            return new Correspondence(source, target, map, why);
+            return sameTreePairs(source, target);
         }
         return new Builder(source, target).build();
     }
@@ -250,11 +248,11 @@ public final class Correspondence {
             if (p < 0) {
                 continue;
             }
-            for (int w = v; w != p; w = target.parent(w)) {
-                here += target.boneLength(w);
-            }
-            for (int w = sourceOf[v]; w != sourceOf[p] && w >= 0; w = source.parent(w)) {
-                there += source.boneLength(w);
+            double a = target.pathLengthDown(p, v);
+            double b = source.pathLengthDown(sourceOf[p], sourceOf[v]);
+            if (a >= 0 && b >= 0) {
+                here += a;
+                there += b;
             }
         }
         return there > 0 ? here / there : 1.0;

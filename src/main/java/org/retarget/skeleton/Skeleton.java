@@ -163,6 +163,33 @@ public final class Skeleton {
         return result;
     }
 
+    /** The lowest common ancestor of {@code a} and {@code b} (either may be it), or −1 in different trees. */
+    public int lowestCommonAncestor(int a, int b) {
+        for (int p = a; p >= 0; p = parents[p]) {
+            for (int q = b; q >= 0; q = parents[q]) {
+                if (p == q) {
+                    return p;
+                }
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * The tree path length from {@code ancestor} down to {@code v}: the bone lengths summed from v
+     * up; 0 when they are the same vertex, NaN when {@code ancestor} is not above {@code v}.
+     */
+    public double pathLengthDown(int ancestor, int v) {
+        double sum = 0;
+        for (int w = v; w != ancestor; w = parents[w]) {
+            if (w < 0) {
+                return Double.NaN;
+            }
+            sum += parents[w] < 0 ? 0 : boneLength(w);
+        }
+        return sum;
+    }
+
     /** The same tree with other offsets (three per vertex, copied). */
     public Skeleton withOffsets(double[] newOffsets) {
         if (newOffsets.length != offsets.length) {

@@ -44,7 +44,10 @@ class ReadmeTest {
         String testCommand = commands.get(1);
         assertEquals("mvn -q test", testCommand);
         List<String> ci = Files.readAllLines(Path.of(".ci/run")).stream().filter(l -> !l.isBlank()).toList();
-        assertEquals(testCommand, ci.get(ci.size() - 1));
+        // .ci/run runs exactly that command (one mvn line), then prints Surefire's count of tests run
+        assertEquals(List.of(testCommand), ci.stream().filter(l -> l.startsWith("mvn ")).toList());
+        assertTrue(ci.stream().anyMatch(l -> l.contains("Tests run: %d, Failures: %d, Errors: %d, Skipped: %d")),
+                "prints the test count");
         String[] words = commands.get(0).split(" ");
         assertTrue(Files.isExecutable(Path.of(words[5])), words[5]);
         assertTrue(Files.isRegularFile(Path.of(words[6])), words[6]);

@@ -39,9 +39,9 @@ public final class DynDgp {
     /** The mapped vertex pairs: source and target vertex of pair i, in ascending source order. */
     private final int[] pairSource;
     private final int[] pairTarget;
-    /** Posture 0 of the source and the same pose on the target (across rigs, else null). */
-    private final double[] restSource;
-    private final double[] restTarget;
+    /** Sample poses of the source and the same poses on the target, for the pair ratios (null: τ̂/τ). */
+    private final double[][] sampleSource;
+    private final double[][] sampleTarget;
     private final TreePaths paths;
     private final double delta;
     private final InterFrame interFrame;
@@ -66,8 +66,8 @@ public final class DynDgp {
     private final double[] anchorPriority;
     private final double[] zeroTargets;
 
-    private DynDgp(Skeleton source, Skeleton target, int[] pairSource, int[] pairTarget, double[] restSource,
-            double[] restTarget, double delta, InterFrame interFrame, double horizonFrames, double anchorWeight) {
+    private DynDgp(Skeleton source, Skeleton target, int[] pairSource, int[] pairTarget, double[][] sampleSource,
+            double[][] sampleTarget, double delta, InterFrame interFrame, double horizonFrames, double anchorWeight) {
         if (!(delta >= 0)) {
             throw new IllegalArgumentException("delta must be >= 0, was " + delta);
         }
@@ -82,8 +82,8 @@ public final class DynDgp {
         this.target = target;
         this.pairSource = pairSource;
         this.pairTarget = pairTarget;
-        this.restSource = restSource;
-        this.restTarget = restTarget;
+        this.sampleSource = sampleSource;
+        this.sampleTarget = sampleTarget;
         this.delta = delta;
         this.interFrame = interFrame;
         this.horizonFrames = horizonFrames;
@@ -143,12 +143,8 @@ public final class DynDgp {
             a[kept] = pairTarget[paths.a(e)];
             b[kept] = pairTarget[paths.b(e)];
             r[kept] = tauTarget / tau;
-            if (restSource != null) {
-                double ds = distance(restSource, sa[kept], sb[kept]);
-                double dt = distance(restTarget, a[kept], b[kept]);
-                if (ds >= REST_RATIO_MIN * tau && dt >= REST_RATIO_MIN * tauTarget) {
-                    r[kept] = dt / ds;
-                }
+            if (sampleSource != null) {
+                r[kept] = sampledRatio(sa[kept], sb[kept], a[kept], b[kept], tau, tauTarget, r[kept]);
             }
             isBone[kept] = paths.isBone(e);
             prio[kept] = isBone[kept] ? 1.0 : pathPriority(paths.pathVertexCount(e), diameterEdges);
@@ -192,8 +188,30 @@ public final class DynDgp {
         this.zeroTargets = new double[anchors];
     }
 
-    /** Below this fraction of its path length a pair's rest distance is too short to give a ratio. */
-    static final double REST_RATIO_MIN = 0.05;
+    /** Below this fraction of its path length a pair's distance in a sample pose is too short to give a ratio. */
+    static final double SAMPLE_RATIO_MIN = 0.05;
+
+    /**
+     * The median over the sample poses of ‖x̂_a − x̂_b‖ / ‖x_a − x_b‖, over the samples where both
+     * distances are at least {@link #SAMPLE_RATIO_MIN} of their path length; {@code pathRatio} when
+     * none is.
+     */
+    private double sampledRatio(int sa, int sb, int ta, int tb, double tau, double tauTarget, double pathRatio) {
+        double[] ratios = new double[sampleSource.length];
+        int k = 0;
+        for (int i = 0; i < sampleSource.length; i++) {
+            double ds = distance(sampleSource[i], sa, sb);
+            double dt = distance(sampleTarget[i], ta, tb);
+            if (ds >= SAMPLE_RATIO_MIN * tau && dt >= SAMPLE_RATIO_MIN * tauTarget) {
+                ratios[k++] = dt / ds;
+            }
+        }
+        if (k == 0) {
+            return pathRatio;
+        }
+        Arrays.sort(ratios, 0, k);
+        return k % 2 == 1 ? ratios[k / 2] : 0.5 * (ratios[k / 2 - 1] + ratios[k / 2]);
+    }
 
     private static double distance(double[] x, int a, int b) {
         double dx = x[3 * a] - x[3 * b];
@@ -265,19 +283,25 @@ public final class DynDgp {
     }
 
     /**
-     * {@link #across(Correspondence, double, InterFrame, double)} with each pair's ratio taken from a
-     * common pose instead of the tree paths: δ = (‖x̂_u − x̂_v‖ / ‖x_u − x_v‖)_rest · ‖x_u^t − x_v^t‖,
-     * where {@code restSource} is the source's posture 0 and {@code restTarget} the same pose on the
-     * target (the rest-aligned transfer of it). For a bone, and for any straight chain, this is τ̂/τ
-     * again; where the two rigs' rest geometry differs (clavicles angled otherwise, a hip joint set
-     * wider) it is the ratio the two bodies really have, so δ does not ask the solver to bend one rig
-     * into the other's shape. Pairs whose rest distance is under {@value #REST_RATIO_MIN} of their
-     * path keep τ̂/τ.
+     * {@link #across(Correspondence, double, InterFrame, double)} with each pair's ratio taken from
+     * poses both bodies share instead of the tree paths:
+     * <pre>  δ_uv^t = median_i (‖x̂_u − x̂_v‖ / ‖x_u − x_v‖)_{pose i} · ‖x_u^t − x_v^t‖,</pre>
+     * where {@code sampleSource[i]} are source poses (world positions, three per source vertex) and
+     * {@code sampleTarget[i]} the same poses on the target (their rest-aligned transfer). For a bone,
+     * and any chain that keeps its shape, this is τ̂/τ again; where the rigs' geometry differs
+     * (clavicles angled otherwise, hips set wider) it is the ratio the two bodies really have in the
+     * clip's own poses, so δ does not ask the solver to bend one rig into the other's shape. Samples
+     * where a pair's distance is under {@value #SAMPLE_RATIO_MIN} of its path (folded, touching) give
+     * no ratio; a pair with none keeps τ̂/τ. The arrays are not copied.
      */
-    public static DynDgp across(Correspondence map, double[] restSource, double[] restTarget, double delta,
+    public static DynDgp across(Correspondence map, double[][] sampleSource, double[][] sampleTarget, double delta,
             InterFrame interFrame, double horizonFrames) {
-        return new DynDgp(map.source(), map.target(), map.pairSources(), map.pairTargets(), restSource.clone(),
-                restTarget.clone(), delta, interFrame, horizonFrames, 1.0);
+        if (sampleSource.length != sampleTarget.length) {
+            throw new IllegalArgumentException("expected as many target as source samples, was "
+                    + sampleTarget.length + " and " + sampleSource.length);
+        }
+        return new DynDgp(map.source(), map.target(), map.pairSources(), map.pairTargets(), sampleSource,
+                sampleTarget, delta, interFrame, horizonFrames, 1.0);
     }
 
     /**
@@ -310,7 +334,7 @@ public final class DynDgp {
      * for a weight derived from the instance.
      */
     public DynDgp withAnchorWeight(double weight) {
-        return new DynDgp(source, target, pairSource, pairTarget, restSource, restTarget, delta, interFrame,
+        return new DynDgp(source, target, pairSource, pairTarget, sampleSource, sampleTarget, delta, interFrame,
                 horizonFrames, weight);
     }
 
@@ -380,6 +404,11 @@ public final class DynDgp {
     /** P_max, the diameter of G in edges. */
     public int diameterEdges() {
         return diameterEdges;
+    }
+
+    /** The target vertices of the mapped pairs (on one tree: all), ascending in source order; a copy. */
+    public int[] targetVertices() {
+        return pairTarget.clone();
     }
 
     /** Number of intra-frame pairs (τ > 0) per frame. */

@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import java.util.Arrays;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
 import org.apache.commons.geometry.euclidean.threed.rotation.QuaternionRotation;
@@ -70,17 +71,61 @@ public final class DeviationSmoothing {
             return;
         }
         double[] kernel = kernel(sigmaFrames, frames - 1);
+        int[] segment = segments(transfer);
         for (int v = 0; v < skeleton.vertexCount(); v++) {
             int[] columns = rotationColumns(skeleton, v);
             AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
             if (order != null) {
-                smoothRotations(solved, transfer, channels, frames, columns, order, kernel);
+                smoothRotations(solved, transfer, channels, frames, columns, order, kernel, segment);
             } else {
                 for (int c : columns) {
-                    smoothAngle(solved, transfer, channels, frames, c, kernel);
+                    smoothAngle(solved, transfer, channels, frames, c, kernel, segment);
                 }
             }
         }
+    }
+
+    /** A cut: a frame whose change of angles is this many times the clip's median change. */
+    static final double CUT_FACTOR = 20;
+    /** ... and at least this many radians summed over the rotation channels. */
+    static final double CUT_RADIANS = 1.0;
+
+    /**
+     * The segment of every frame: a new one starts where the motion jumps (the T-pose first frame of
+     * many CMU files, a cut between takes): the summed change of the rotation channels from the
+     * previous frame is over {@value #CUT_FACTOR} × the clip's median and over {@value #CUT_RADIANS}
+     * rad. The smoothing does not average across a cut.
+     */
+    static int[] segments(Motion motion) {
+        Skeleton skeleton = motion.skeleton();
+        int frames = motion.frameCount();
+        int channels = skeleton.channelCount();
+        double[] values = motion.values();
+        boolean[] rotation = new boolean[channels];
+        for (int v = 0; v < skeleton.vertexCount(); v++) {
+            for (int k = 0; k < skeleton.channelCount(v); k++) {
+                rotation[skeleton.channelStart(v) + k] = skeleton.channel(v, k).isRotation();
+            }
+        }
+        double[] change = new double[frames];
+        for (int t = 1; t < frames; t++) {
+            double sum = 0;
+            for (int c = 0; c < channels; c++) {
+                if (rotation[c]) {
+                    sum += Math.abs(DistanceRetargeting.wrap(values[t * channels + c] - values[(t - 1) * channels + c]));
+                }
+            }
+            change[t] = sum;
+        }
+        double[] sorted = Arrays.copyOfRange(change, 1, frames);
+        Arrays.sort(sorted);
+        double median = sorted.length == 0 ? 0 : sorted[sorted.length / 2];
+        int[] segment = new int[frames];
+        for (int t = 1; t < frames; t++) {
+            boolean cut = change[t] > CUT_FACTOR * median && change[t] > CUT_RADIANS;
+            segment[t] = segment[t - 1] + (cut ? 1 : 0);
+        }
+        return segment;
     }
 
     /**
@@ -97,12 +142,15 @@ public final class DeviationSmoothing {
         return g;
     }
 
-    /** Σ_s g(s − t) y_s / Σ_s g(s − t) over the frames within the kernel's radius. */
-    private static double smoothed(double[] y, int t, double[] kernel) {
+    /** Σ_s g(s − t) y_s / Σ_s g(s − t) over the frames of t's segment within the kernel's radius. */
+    private static double smoothed(double[] y, int t, double[] kernel, int[] segment) {
         int radius = kernel.length - 1;
         double sum = 0;
         double weight = 0;
         for (int s = Math.max(0, t - radius); s <= Math.min(y.length - 1, t + radius); s++) {
+            if (segment[s] != segment[t]) {
+                continue;
+            }
             double g = kernel[Math.abs(s - t)];
             sum += g * y[s];
             weight += g;
@@ -139,7 +187,8 @@ public final class DeviationSmoothing {
         return distinct ? AxisSequence.valueOf(s) : null;
     }
 
-    private static void smoothAngle(double[] out, Motion base, int channels, int frames, int c, double[] kernel) {
+    private static void smoothAngle(double[] out, Motion base, int channels, int frames, int c, double[] kernel,
+            int[] segment) {
         double[] deviation = new double[frames];
         for (int t = 0; t < frames; t++) {
             int i = t * channels + c;
@@ -147,12 +196,12 @@ public final class DeviationSmoothing {
         }
         for (int t = 0; t < frames; t++) {
             // next to the solved value: no 2π jump from it
-            out[t * channels + c] += smoothed(deviation, t, kernel) - deviation[t];
+            out[t * channels + c] += smoothed(deviation, t, kernel, segment) - deviation[t];
         }
     }
 
     private static void smoothRotations(double[] out, Motion base, int channels, int frames, int[] columns,
-            AxisSequence order, double[] kernel) {
+            AxisSequence order, double[] kernel, int[] segment) {
         int[] axes = new int[3];
         for (int k = 0; k < 3; k++) {
             axes[k] = order.name().charAt(k) - 'X';
@@ -192,9 +241,9 @@ public final class DeviationSmoothing {
         double[] step = new double[4];
         double[] result = new double[4];
         for (int t = 0; t < frames; t++) {
-            double rx = smoothed(deviation[0], t, kernel);
-            double ry = smoothed(deviation[1], t, kernel);
-            double rz = smoothed(deviation[2], t, kernel);
+            double rx = smoothed(deviation[0], t, kernel, segment);
+            double ry = smoothed(deviation[1], t, kernel, segment);
+            double rz = smoothed(deviation[2], t, kernel, segment);
             double cx = rx - deviation[0][t];
             double cy = ry - deviation[1][t];
             double cz = rz - deviation[2][t];

@@ -62,6 +62,12 @@ import org.retarget.solve.SpgSolver;
  * a few numbers per frame ({@link FrameLog}). This is the one stateful place of the method.
  */
 public final class DistanceRetargeting implements Retargeter {
+    /** The proximal weight across rigs, per squared target height (see solveStage). */
+    static final double PROXIMAL = 1e-2;
+
+    /** Frames of the clip whose poses give the pair ratios across rigs. */
+    static final int RATIO_SAMPLES = 64;
+
     private final DgpSettings settings;
     private final BiFunction<Motion, Skeleton, Motion> transfer;
     /** The transfer onto another rig along a correspondence; null: one tree only. */
@@ -191,19 +197,20 @@ public final class DistanceRetargeting implements Retargeter {
         // one stage: the figures are measured inside the frame loop, against the same instance
         Measures inLoop = k == 1 && settings.smoothingFrames() == 0 ? new Measures(map, log) : null;
         // the instance from the source to the final target: the one stage's, and the figures'
-        DynDgp oneStage = instance(map, delta);
+        Motion crossBase = acrossRigs ? rigTransfer.apply(source, map) : null;
+        DynDgp oneStage = instance(map, delta, source, crossBase);
         Skeleton from = acrossRigs ? proportioned(map) : source.skeleton();
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(from, target, i, k);
             Stage stage;
             if (i == 1 && acrossRigs) {
                 Correspondence stageMap = map.withTarget(stageTarget);
-                DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta);
-                stage = solveStage(stageInput, stageTarget, dgp, rigTransfer.apply(stageInput, stageMap), stageMap, log,
-                        progress, 0, inLoop);
+                Motion base = k == 1 ? crossBase : rigTransfer.apply(stageInput, stageMap);
+                DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, base);
+                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, log, progress, 0, inLoop);
             } else {
                 Correspondence stageMap = Correspondence.identity(stageInput.skeleton()).withTarget(stageTarget);
-                DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta);
+                DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, null);
                 stage = solveStage(stageInput, stageTarget, dgp, transfer.apply(stageInput, stageTarget), stageMap, log,
                         progress, (i - 1) * frames, inLoop);
             }
@@ -215,7 +222,7 @@ public final class DistanceRetargeting implements Retargeter {
         if (measures == null) {
             if (k > 1) {
                 // the last stage's baseline is the transfer of stage K − 1's output: measure against the source's
-                baseline = acrossRigs ? rigTransfer.apply(source, map) : transfer.apply(source, target);
+                baseline = acrossRigs ? crossBase : transfer.apply(source, target);
             }
             measures = measure(source, stageInput, baseline, oneStage, map, log);
         }
@@ -304,9 +311,22 @@ public final class DistanceRetargeting implements Retargeter {
         }
         Stress stress = new Stress(target);
         SpgSolver solver = new SpgSolver(settings.spg());
-        Objective objective = stress::valueAndGradient;
         int[] columns = stress.variableColumns();
         int n = columns.length;
+        double[] theta0 = new double[n];
+        // across rigs: a proximal term μ‖θ − θ0‖² (not in the paper) holds the directions no distance
+        // sees (a twist about a bone with nothing off its axis) where the frame starts; on one tree none
+        double mu = map.isIdentity() ? 0 : PROXIMAL * target.height() * target.height();
+        Objective objective = mu == 0 ? stress::valueAndGradient : (theta, gradient) -> {
+            double f = stress.valueAndGradient(theta, gradient);
+            for (int j = 0; j < theta.length; j++) {
+                double d = theta[j] - theta0[j];
+                f += mu * d * d;
+                gradient[j] += 2 * mu * d;
+            }
+            return f;
+        };
+        boolean[] pinned = pinnedVariables(target, columns, dgp.targetVertices());
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics targetFk = new ForwardKinematics(target);
         double[] out = new double[frames * channels];
@@ -319,7 +339,6 @@ public final class DistanceRetargeting implements Retargeter {
         double[] previousX = new double[x.length];
         double[] solvedPrevious = new double[3 * target.vertexCount()];
         double[] basePositions = new double[solvedPrevious.length];
-        double[] theta0 = new double[n];
         double[] previousTheta = new double[n];
         double[] lower = new double[n];
         double[] upper = new double[n];
@@ -351,8 +370,15 @@ public final class DistanceRetargeting implements Retargeter {
                 terms = withPlantedFeet(terms, feet, footTarget, t, basePositions, footWeight);
             }
             for (int j = 0; j < n; j++) {
-                lower[j] = theta0[j] - Math.PI;
-                upper[j] = theta0[j] + Math.PI;
+                if (pinned[j]) {
+                    // nothing below this joint is in the instance: it stays where the transfer puts it
+                    theta0[j] = transferRow[columns[j]];
+                    lower[j] = theta0[j];
+                    upper[j] = theta0[j];
+                } else {
+                    lower[j] = theta0[j] - Math.PI;
+                    upper[j] = theta0[j] + Math.PI;
+                }
             }
             boolean repeated = t > 0 && Arrays.equals(sourceRow, previousSourceRow);
             if (repeated) {
@@ -417,19 +443,29 @@ public final class DistanceRetargeting implements Retargeter {
         return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
     }
 
-    /** The instance of the settings along {@code map}: inter-frame form, horizon and anchor weight. */
-    private DynDgp instance(Correspondence map, double delta) {
+    /**
+     * The instance of the settings along {@code map}: inter-frame form, horizon and anchor weight;
+     * across rigs with the pair ratios sampled from {@value #RATIO_SAMPLES} frames of {@code source}
+     * and their transfer {@code base} ({@link DynDgp#across(Correspondence, double[][], double[][],
+     * double, org.retarget.dgp.InterFrame, double)}).
+     */
+    private DynDgp instance(Correspondence map, double delta, Motion source, Motion base) {
         DynDgp dgp;
         if (map.isIdentity()) {
             dgp = DynDgp.of(map.source(), map.target(), delta, settings.interFrame(), settings.interactionHorizonFrames());
         } else {
-            // across rigs the pair ratios come from the rest pose both bodies share (DynDgp.across):
-            // the tree-path ratio bent the character into the clip's shape (docs/cross-rig.md)
-            Skeleton s = map.source();
-            Motion rest = Motion.ofOwned(s, 1, 1, new double[s.channelCount()]);
-            double[] restTarget = new ForwardKinematics(map.target())
-                    .compute(rigTransfer.apply(rest, map).frame(0)).positions();
-            dgp = DynDgp.across(map, s.restPositions(), restTarget, delta, settings.interFrame(),
+            int frames = source.frameCount();
+            int count = Math.min(RATIO_SAMPLES, frames);
+            double[][] sampleSource = new double[count][];
+            double[][] sampleTarget = new double[count][];
+            ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
+            ForwardKinematics targetFk = new ForwardKinematics(base.skeleton());
+            for (int i = 0; i < count; i++) {
+                int t = count == 1 ? 0 : (int) ((long) i * (frames - 1) / (count - 1));
+                sampleSource[i] = sourceFk.compute(source.frame(t)).positions().clone();
+                sampleTarget[i] = targetFk.compute(base.frame(t)).positions().clone();
+            }
+            dgp = DynDgp.across(map, sampleSource, sampleTarget, delta, settings.interFrame(),
                     settings.interactionHorizonFrames());
         }
         return dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
@@ -473,6 +509,31 @@ public final class DistanceRetargeting implements Retargeter {
         }
         return new FrameInstance(terms.pairA(), terms.pairB(), terms.pairTarget(), terms.pairPriority(), v, position,
                 distance, weight);
+    }
+
+    /**
+     * The variables (rotation channels in {@code columns}) of joints with no vertex of the instance
+     * ({@code vertices}) strictly below them: their gradient is identically 0, and a spectral step
+     * grown in flat directions would move them by rounding noise times a huge λ. On one tree no
+     * joint is pinned (every vertex is in the instance and every joint has a child).
+     */
+    static boolean[] pinnedVariables(Skeleton target, int[] columns, int[] vertices) {
+        int n = target.vertexCount();
+        boolean[] below = new boolean[n];
+        for (int v : vertices) {
+            for (int p = target.parent(v); p >= 0 && !below[p]; p = target.parent(p)) {
+                below[p] = true;
+            }
+        }
+        boolean[] pinned = new boolean[columns.length];
+        int v = 0;
+        for (int j = 0; j < columns.length; j++) {
+            while (target.channelStart(v) + target.channelCount(v) <= columns[j]) {
+                v++;
+            }
+            pinned[j] = !below[v];
+        }
+        return pinned;
     }
 
     /** {@code a} moved by a multiple of 2π into (−π, π]. */

@@ -30,7 +30,8 @@ import java.util.regex.Pattern;
  * <li>fingers below the hands by finger word and number ({@code LeftHandIndex1}, {@code index_01_l},
  *     {@code Index1_L} are all index 1; {@code LeftInHandIndex} index 0);</li>
  * <li>any other joint whose normalised name and side equal a source joint's under the same mapped
- *     parent; and an End Site that is the only End Site child of a mapped joint on both sides.</li>
+ *     parent; and an End Site that is the only End Site child of a mapped joint on both sides (and
+ *     not at its joint: LaFAN1's End Sites have offset 0).</li>
  * </ol>
  * Immutable.
  */
@@ -619,7 +620,9 @@ public final class Correspondence {
             }
             int te = onlyEndSiteChild(target, tp);
             int se = onlyEndSiteChild(source, sp);
-            if (te == tv && se >= 0) {
+            // an End Site at its joint (offset 0, as in LaFAN1) is no point of its own to pair
+            if (te == tv && se >= 0 && target.boneLength(te) > BodyMap.TIP_MIN * target.height()
+                    && source.boneLength(se) > BodyMap.TIP_MIN * source.height()) {
                 pair(tv, se, "the End Site of " + target.name(tp));
             }
         }

@@ -18,7 +18,7 @@ import java.util.Optional;
  *     elbow or knee pattern ({@code LeftForeArm}, {@code lowerarm_l}, {@code CC_Base_L_Calf},
  *     {@code LeftElbow}, {@code l_low_leg}, …);</li>
  * <li>upper arm / thigh = the middle joint's parent, walking up past twist/roll helpers and joints of
- *     the same stem ({@code upperleg01 → upperleg02}); so in 3ds Max/Biped-style
+ *     the same stem on the bone's line ({@code upperleg01 → upperleg02}); so in 3ds Max/Biped-style
  *     {@code LeftCollar → LeftShoulder → LeftElbow} the "shoulder" is the upper arm, in CMU's
  *     {@code LeftShoulder → LeftArm → LeftForeArm} the clavicle;</li>
  * <li>hand / foot = below the middle joint, the child matching the wrist/ankle pattern, else through
@@ -328,17 +328,36 @@ public final class BodyMap {
         return b.toString().replaceAll("[0-9]", "");
     }
 
-    /** The joint that starts the segment ending at {@code middle}: its parent, past helpers and same-stem joints. */
+    /**
+     * The joint that starts the segment ending at {@code middle}: its parent, past helpers and
+     * same-stem joints that lie on the segment's line ({@code upperleg01 → upperleg02}); a same-stem
+     * parent set off sideways (MakeHuman's {@code __UpLeg_L} at the pelvis's centre line above
+     * {@code UpLeg_L}) is not the start of the bone.
+     */
     private int upperOf(int middle) {
         int u = s.parent(middle);
         while (u >= 0 && isHelper(u) && s.parent(u) >= 0) {
             u = s.parent(u);
         }
         while (u >= 0 && s.parent(u) >= 0 && s.childCount(s.parent(u)) == 1
-                && stem(s.parent(u)).equals(stem(u))) {
+                && stem(s.parent(u)).equals(stem(u)) && onTheLine(s.parent(u), u, middle)) {
             u = s.parent(u);
         }
         return u;
+    }
+
+    /** Whether {@code a → b} is short (under a tenth of {@code b → c}) or within 45° of {@code b → c}. */
+    private boolean onTheLine(int a, int b, int c) {
+        double ab = restDistance(a, b);
+        double bc = restDistance(b, c);
+        if (ab < 0.1 * bc || bc == 0) {
+            return true;
+        }
+        double dot = 0;
+        for (int k = 0; k < 3; k++) {
+            dot += (rest[3 * b + k] - rest[3 * a + k]) * (rest[3 * c + k] - rest[3 * b + k]);
+        }
+        return dot > Math.cos(Math.PI / 4) * ab * bc;
     }
 
     /** The joint ending the segment that starts at {@code middle} (see the class comment). */

@@ -34,7 +34,7 @@ class CorrespondenceRealFilesTest {
                 Arguments.of("other/daz/bvhfilesjl_DAZ3D_genesis_1frame.bvh", "lShldrBend", "lForearmBend", "rThighBend", "rFoot"),
                 Arguments.of("other/reallusion_cc/iclone_cmu_002_01.bvh", "CC_Base_L_Upperarm", "CC_Base_L_Forearm", "CC_Base_R_Thigh", "CC_Base_R_Foot"),
                 Arguments.of("other/mocopi/mcp_persor_jump.bvh", "l_up_arm", "l_low_arm", "r_up_leg", "r_foot"),
-                Arguments.of("other/makehuman/mh_walk1.bvh", "UpArm_L", "LoArm_L", "__UpLeg_R", "Foot_R"),
+                Arguments.of("other/makehuman/mh_walk1.bvh", "UpArm_L", "LoArm_L", "UpLeg_R", "Foot_R"),
                 Arguments.of("cmu/variants/131_01_max.bvh", "LeftShoulder", "LeftElbow", "RightHip", "RightAnkle"));
     }
 

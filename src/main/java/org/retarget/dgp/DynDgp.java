@@ -175,6 +175,11 @@ public final class DynDgp {
                 av[anchors] = pairTarget[i];
                 ar[anchors] = pairTarget[root[i]];
                 lever[anchors] = rootTarget[i] / rootSource[i];
+                if (sampleSource != null) {
+                    // the same ratio as the pair (root, u): intra and inter-frame terms ask one size
+                    lever[anchors] = sampledRatio(ars[anchors], as[anchors], ar[anchors], av[anchors], rootSource[i],
+                            rootTarget[i], lever[anchors]);
+                }
                 anchors++;
             }
         }

@@ -1,6 +1,7 @@
 package org.retarget.pipeline;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
@@ -38,8 +39,8 @@ import org.retarget.skeleton.Skeleton;
  * channel order nearest the previous frame's (no 2π jumps); joints with fewer than three distinct
  * rotation axes keep 0. Non-root position channels take the character's OFFSET. The pelvis goes to
  * U · k · p, with p the source pelvis position and k = 1 ({@link RootTranslation#COPY}) or the
- * ratio of leg lengths ({@link RootTranslation#SCALE}, the default across rigs; see
- * {@link #legRatio}), about the
+ * hip-height ratio in the clip's own poses ({@link RootTranslation#SCALE}, the default across rigs;
+ * see {@link #hipRatio}), about the
  * origin on every axis (the rigs' units usually differ: a clip in centimetres starting 2 m from the
  * origin starts 2 m from it on a character in metres too), set through the position
  * channels of the pelvis or, when it has none, of its nearest ancestor that has them.
@@ -57,7 +58,9 @@ public final class PoseTransfer {
     private final int sourcePelvis;
     private final int targetPelvis;
     private final int translationJoint;
-    private final double rootFactor;
+    private final boolean scaleRoot;
+    private final int sourceUpAxis;
+    private final int targetUpAxis;
 
     private PoseTransfer(Correspondence map, RootTranslation rootTranslation, int sourceUpAxis, int targetUpAxis) {
         this.map = map;
@@ -68,14 +71,14 @@ public final class PoseTransfer {
         this.targetPelvis = map.targetOf(sourcePelvis) >= 0 ? map.targetOf(sourcePelvis) : pelvisOrRoot(target);
         this.translationJoint = translationJoint(target, targetPelvis);
         this.alignment = restAlignment();
-        this.rootFactor = rootTranslation == RootTranslation.COPY ? 1.0 : legRatio(map);
+        this.scaleRoot = rootTranslation == RootTranslation.SCALE;
+        this.sourceUpAxis = sourceUpAxis;
+        this.targetUpAxis = targetUpAxis;
     }
 
     /**
-     * The scale of the pelvis translation across rigs: Σ over the legs of the tree path length
-     * pelvis → foot on the character over the clip's, the leg length that sets the hip height —
-     * unlike a rest-pose height it does not depend on the rest pose (LaFAN1 and Rokoko rigs lie down
-     * at posture 0); {@link Correspondence#sizeRatio()} for rigs without mapped legs.
+     * Σ over the legs of the tree path length pelvis → foot on the character over the clip's (the
+     * fallback of {@link #hipRatio}); {@link Correspondence#sizeRatio()} for rigs without mapped legs.
      */
     static double legRatio(Correspondence map) {
         Skeleton s = map.source();
@@ -108,11 +111,6 @@ public final class PoseTransfer {
         return new PoseTransfer(map, rootTranslation, sourceUpAxis, targetUpAxis);
     }
 
-    /** The ratio applied to the pelvis translation (1 for copy). */
-    public double rootFactor() {
-        return rootFactor;
-    }
-
     private static int pelvisOrRoot(Skeleton s) {
         int p = BodyMap.of(s).pelvis();
         return p >= 0 ? p : 0;
@@ -137,64 +135,138 @@ public final class PoseTransfer {
         }
         int frames = motion.frameCount();
         int width = target.channelCount();
-        int n = target.vertexCount();
         double[] out = new double[frames * width];
         ForwardKinematics sourceFk = new ForwardKinematics(source);
         ForwardKinematics targetFk = new ForwardKinematics(target);
         double[] sourceRow = new double[source.channelCount()];
-        double[] world = new double[9 * n];
-        double[] local = new double[9];
-        double[] tmp = new double[9];
-        double[] reference = new double[3];
+        Scratch scratch = new Scratch(target.vertexCount());
+        double factor = scaleRoot ? hipRatio(motion, sourceFk, targetFk, scratch) : 1.0;
         double[] previous = new double[width];
         for (int t = 0; t < frames; t++) {
             sourceFk.compute(motion.copyFrame(t, sourceRow));
-            double[] rs = sourceFk.rotations();
-            double[] xs = sourceFk.positions();
             int row = t * width;
-            for (int v = 0; v < n; v++) {
-                int p = target.parent(v);
-                int s = map.sourceOf(v);
-                if (target.isEndSite(v)) {
-                    continue;
-                }
-                if (s >= 0 && !source.isEndSite(s)) {
-                    // W = U · R_s · Uᵀ · A
-                    multiply(up, 0, rs, 9 * s, tmp, 0);
-                    multiplyTransposedRight(tmp, 0, up, 0, local, 0);
-                    multiply(local, 0, alignment, 9 * v, world, 9 * v);
-                } else if (p >= 0) {
-                    System.arraycopy(world, 9 * p, world, 9 * v, 9);
-                } else {
-                    identity(world, 9 * v);
-                }
-                // local = W_pᵀ · W_v
-                if (p >= 0) {
-                    multiplyTransposedLeft(world, 9 * p, world, 9 * v, local, 0);
-                } else {
-                    System.arraycopy(world, 9 * v, local, 0, 9);
-                }
-                writeRotation(v, local, out, row, t == 0 ? null : previous, reference);
-                int start = target.channelStart(v);
-                for (int k = 0; k < target.channelCount(v); k++) {
-                    Channel c = target.channel(v, k);
-                    if (!c.isRotation()) {
-                        out[row + start + k] = target.offset(v, c.axis());
-                    }
-                }
-            }
+            rotations(sourceFk.rotations(), out, row, t == 0 ? null : previous, scratch);
             if (translationJoint >= 0) {
-                placePelvis(out, row, xs, targetFk);
+                placePelvis(out, row, sourceFk.positions(), targetFk, factor);
             }
             System.arraycopy(out, row, previous, 0, width);
         }
         return Motion.ofOwned(target, motion.frameTimeSeconds(), frames, out);
     }
 
-    private void placePelvis(double[] out, int row, double[] xs, ForwardKinematics fk) {
+    /** Work arrays of one transfer. */
+    private static final class Scratch {
+        final double[] world;
+        final double[] local = new double[9];
+        final double[] tmp = new double[9];
+        final double[] reference = new double[3];
+
+        Scratch(int vertices) {
+            world = new double[9 * vertices];
+        }
+    }
+
+    /**
+     * The frame's target row at {@code out[row..]} from the source world rotations {@code rs}: every
+     * joint's rotation channels (the triple nearest {@code previous}, or any when null) and non-root
+     * position channels (the character's OFFSETs); the translation joint at its OFFSET.
+     */
+    private void rotations(double[] rs, double[] out, int row, double[] previous, Scratch w) {
+        double[] world = w.world;
+        double[] local = w.local;
+        for (int v = 0; v < target.vertexCount(); v++) {
+            int p = target.parent(v);
+            int s = map.sourceOf(v);
+            if (target.isEndSite(v)) {
+                continue;
+            }
+            if (s >= 0 && !source.isEndSite(s)) {
+                // W = U · R_s · Uᵀ · A
+                multiply(up, 0, rs, 9 * s, w.tmp, 0);
+                multiplyTransposedRight(w.tmp, 0, up, 0, local, 0);
+                multiply(local, 0, alignment, 9 * v, world, 9 * v);
+            } else if (p >= 0) {
+                System.arraycopy(world, 9 * p, world, 9 * v, 9);
+            } else {
+                identity(world, 9 * v);
+            }
+            // local = W_pᵀ · W_v
+            if (p >= 0) {
+                multiplyTransposedLeft(world, 9 * p, world, 9 * v, local, 0);
+            } else {
+                System.arraycopy(world, 9 * v, local, 0, 9);
+            }
+            writeRotation(v, local, out, row, previous, w.reference);
+            int start = target.channelStart(v);
+            for (int k = 0; k < target.channelCount(v); k++) {
+                Channel c = target.channel(v, k);
+                if (!c.isRotation()) {
+                    out[row + start + k] = target.offset(v, c.axis());
+                }
+            }
+        }
+    }
+
+    /** Frames whose poses give the hip-height ratio. */
+    static final int HIP_SAMPLES = 16;
+
+    /**
+     * The scale of the pelvis translation across rigs: the median over {@value #HIP_SAMPLES} frames
+     * of the pelvis's height above the lowest mapped foot vertex along the up axis, on the character
+     * posed like the clip over the clip's own — the hip-height ratio in the clip's poses, whatever the
+     * rest poses (LaFAN1 and Rokoko rigs lie down at posture 0); the leg-length ratio
+     * {@link #legRatio} where no frame stands (a crawl, a lying clip).
+     */
+    private double hipRatio(Motion motion, ForwardKinematics sourceFk, ForwardKinematics targetFk, Scratch scratch) {
+        List<int[]> feet = new ArrayList<>();
+        for (BodyMap.Leg leg : BodyMap.of(source).legs()) {
+            for (int v : new int[] {leg.foot(), leg.toe(), leg.toeTip()}) {
+                if (v >= 0 && map.targetOf(v) >= 0) {
+                    feet.add(new int[] {v, map.targetOf(v)});
+                }
+            }
+        }
+        double legs = legRatio(map);
+        int frames = motion.frameCount();
+        int count = Math.min(HIP_SAMPLES, frames);
+        double[] ratios = new double[count];
+        int valid = 0;
+        double[] row = new double[target.channelCount()];
+        double[] sourceRow = new double[source.channelCount()];
+        double legLength = 0;
+        for (BodyMap.Leg leg : BodyMap.of(source).legs()) {
+            if (leg.foot() >= 0 && sourcePelvis >= 0) {
+                legLength = Math.max(legLength, source.pathLengthDown(sourcePelvis, leg.foot()));
+            }
+        }
+        for (int i = 0; i < count && !feet.isEmpty(); i++) {
+            int t = count == 1 ? 0 : (int) ((long) i * (frames - 1) / (count - 1));
+            double[] xs = sourceFk.compute(motion.copyFrame(t, sourceRow)).positions();
+            rotations(sourceFk.rotations(), row, 0, null, scratch);
+            double[] xt = targetFk.compute(row).positions();
+            double lowS = Double.POSITIVE_INFINITY;
+            double lowT = Double.POSITIVE_INFINITY;
+            for (int[] f : feet) {
+                lowS = Math.min(lowS, xs[3 * f[0] + sourceUpAxis]);
+                lowT = Math.min(lowT, xt[3 * f[1] + targetUpAxis]);
+            }
+            double hs = xs[3 * sourcePelvis + sourceUpAxis] - lowS;
+            double ht = xt[3 * targetPelvis + targetUpAxis] - lowT;
+            if (hs > 0.5 * legLength && ht > 0) {
+                ratios[valid++] = ht / hs;
+            }
+        }
+        if (valid == 0) {
+            return legs;
+        }
+        Arrays.sort(ratios, 0, valid);
+        return valid % 2 == 1 ? ratios[valid / 2] : 0.5 * (ratios[valid / 2 - 1] + ratios[valid / 2]);
+    }
+
+    private void placePelvis(double[] out, int row, double[] xs, ForwardKinematics fk, double factor) {
         double[] p = new double[3];
         for (int a = 0; a < 3; a++) {
-            p[a] = rootFactor * xs[3 * sourcePelvis + a];
+            p[a] = factor * xs[3 * sourcePelvis + a];
         }
         double[] wanted = new double[3];
         for (int a = 0; a < 3; a++) {

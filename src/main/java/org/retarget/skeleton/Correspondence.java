@@ -20,7 +20,9 @@ import java.util.regex.Pattern;
  * <ol>
  * <li>the same tree (names and parents): every vertex is itself ({@link #identity});</li>
  * <li>the {@link BodyMap} landmarks both rigs have: pelvis, chest, head, head top, and per side
- *     clavicle, upper arm, forearm, hand, fingertip, thigh, shin, foot, toe, toe tip;</li>
+ *     clavicle, upper arm, forearm, hand, fingertip, thigh, shin, foot, toe, toe tip — where one
+ *     rig's fingertip (toe tip) reaches over 1.3 × as far from the hand (foot), relative to the
+ *     forearm (shin), as the other's, its tip is the vertex on the way there at the other's reach;</li>
  * <li>the joints strictly between two consecutive landmarks (spine between pelvis and chest, neck
  *     between chest and head, twist or hip joints inside a limb, …), matched along the chain by arc
  *     length: each chain's joints sit at fractions τ(top, v) / τ(top, bottom), and an
@@ -415,12 +417,18 @@ public final class Correspondence {
         }
 
         Correspondence build() {
-            Map<String, Integer> s = sourceMap.landmarks();
-            Map<String, Integer> t = targetMap.landmarks();
+            Map<String, Integer> s = new LinkedHashMap<>(sourceMap.landmarks());
+            Map<String, Integer> t = new LinkedHashMap<>(targetMap.landmarks());
+            Map<String, String> tipReason = new HashMap<>();
+            for (BodyMap.Side side : BodyMap.Side.values()) {
+                String p = side.word() + "-";
+                matchTips(s, t, p + "forearm", p + "hand", p + "hand-tip", tipReason);
+                matchTips(s, t, p + "shin", p + "foot", p + "toe-tip", tipReason);
+            }
             for (Map.Entry<String, Integer> e : t.entrySet()) {
                 int sv = s.get(e.getKey());
                 if (e.getValue() >= 0 && sv >= 0) {
-                    pair(e.getValue(), sv, "landmark " + e.getKey());
+                    pair(e.getValue(), sv, tipReason.getOrDefault(e.getKey(), "landmark " + e.getKey()));
                 }
             }
             for (String[] chain : chains(s, t)) {
@@ -446,6 +454,63 @@ public final class Correspondence {
             }
             dropInconsistent();
             return new Correspondence(source, target, map, why);
+        }
+
+        /** How much longer one rig's tip may reach, relative to its limb, before the tips do not pair. */
+        private static final double TIP_REACH = 1.3;
+
+        /**
+         * Where one rig's tip reaches much farther from its base landmark ({@code base}, the hand or
+         * foot) than the other's, relative to the limb segment above ({@code limb} → base) — CMU's
+         * hand "tip" is a knuckle-length stub, 0.33–0.37 forearms from the wrist, a Rokoko or CC
+         * fingertip 0.6–0.8 —, the longer rig's tip landmark becomes the vertex on its way to the tip
+         * at the shorter one's reach.
+         */
+        private void matchTips(Map<String, Integer> s, Map<String, Integer> t, String limb, String base, String tip,
+                Map<String, String> reasons) {
+            if (s.get(limb) < 0 || s.get(base) < 0 || s.get(tip) < 0 || t.get(limb) < 0 || t.get(base) < 0
+                    || t.get(tip) < 0) {
+                return;
+            }
+            double reachS = reach(source, s.get(limb), s.get(base), s.get(tip));
+            double reachT = reach(target, t.get(limb), t.get(base), t.get(tip));
+            if (reachT > TIP_REACH * reachS) {
+                int v = atReach(target, t.get(limb), t.get(base), t.get(tip), reachS);
+                reasons.put(tip, String.format(Locale.ROOT, "%s at the clip's reach (%.2f of the limb above; this"
+                        + " rig's tip reaches %.2f)", tip, reachS, reachT));
+                t.put(tip, v);
+            } else if (reachS > TIP_REACH * reachT) {
+                s.put(tip, atReach(source, s.get(limb), s.get(base), s.get(tip), reachT));
+                reasons.put(tip, String.format(Locale.ROOT, "%s at this rig's reach (%.2f of the limb above; the"
+                        + " clip's tip reaches %.2f)", tip, reachT, reachS));
+            }
+        }
+
+        private static double reach(Skeleton sk, int limb, int base, int tip) {
+            double[] x = sk.restPositions();
+            double segment = distance(x, limb, base);
+            return segment > 0 ? distance(x, base, tip) / segment : 0;
+        }
+
+        /** The vertex on the path base → tip (the tip included) whose reach is nearest {@code wanted}. */
+        private static int atReach(Skeleton sk, int limb, int base, int tip, double wanted) {
+            int best = tip;
+            double bestGap = Double.POSITIVE_INFINITY;
+            for (int v = tip; v != base && v >= 0; v = sk.parent(v)) {
+                double gap = Math.abs(reach(sk, limb, base, v) - wanted);
+                if (gap < bestGap) {
+                    bestGap = gap;
+                    best = v;
+                }
+            }
+            return best;
+        }
+
+        private static double distance(double[] x, int a, int b) {
+            double dx = x[3 * a] - x[3 * b];
+            double dy = x[3 * a + 1] - x[3 * b + 1];
+            double dz = x[3 * a + 2] - x[3 * b + 2];
+            return Math.sqrt(dx * dx + dy * dy + dz * dz);
         }
 
         private void pair(int tv, int sv, String reason) {

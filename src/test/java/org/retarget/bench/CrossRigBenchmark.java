@@ -76,9 +76,9 @@ public final class CrossRigBenchmark {
             pairs.add(new String[] {DATA.resolve("other/lafan1/bvhio_file1_lafan1.bvh").toString(),
                 DATA.resolve("cmu/01_03.bvh").toString()});
         }
-        System.out.println("| clip → character | method | dir° | hand-hand % | hand-head % | foot z % | slide %/f"
+        System.out.println("| clip → character | arms | method | dir° | hand-hand % | hand-head % | foot z % | slide %/f"
                 + " | acc | residual | ev/f | same-rig ev/f |");
-        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|");
+        System.out.println("|---|---|---|---|---|---|---|---|---|---|---|---|");
         for (String[] p : pairs) {
             run(Path.of(p[0]), Path.of(p[1]), frames);
         }
@@ -96,7 +96,7 @@ public final class CrossRigBenchmark {
         Correspondence map = Correspondence.automatic(clip.skeleton(), rig);
         String label = name(clipFile) + " → " + name(rigFile);
         if (!map.unmappedCore().isEmpty()) {
-            System.out.println("| " + label + " | refused: " + map.unmappedCore() + " |");
+            System.out.println("| " + label + " | | refused: " + map.unmappedCore() + " |");
             return;
         }
         AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1);
@@ -107,13 +107,35 @@ public final class CrossRigBenchmark {
                 .scaled(List.of(MorphologySpec.parse("shoulders=0.7"))), done -> { });
         Figures t = Figures.of(clip, run.transfer(), map);
         Figures d = Figures.of(clip, run.output(), map);
-        System.out.printf(Locale.ROOT, "| %s | transfer | %.1f | %s | %s | %.2f | %.3f | %.2f× | %.4f | | |%n", label,
+        System.out.printf(Locale.ROOT, "| %s | %.2f | transfer | %.1f | %s | %s | %.2f | %.3f | %.2f× | %.4f | | |%n",
+                label, armProportion(rig) / armProportion(clip.skeleton()),
                 t.direction, percent(t.handHand), percent(t.handHead), t.footHeight, t.slide,
                 run.summary().transferAccelerationRatio(), run.summary().transferResidual());
-        System.out.printf(Locale.ROOT, "| | dgp | %.1f | %s | %s | %.2f | %.3f | %.2f× | %.4f | %.1f | %.1f |%n",
+        System.out.printf(Locale.ROOT, "| | | dgp | %.1f | %s | %s | %.2f | %.3f | %.2f× | %.4f | %.1f | %.1f |%n",
                 d.direction, percent(d.handHand), percent(d.handHead), d.footHeight, d.slide,
                 run.summary().accelerationRatio(), run.summary().residual(), run.summary().meanEvaluations(),
                 sameRig.summary().meanEvaluations());
+    }
+
+    /**
+     * The arms' length against the legs': Σ of the tree paths clavicle (or upper arm) → hand over Σ
+     * pelvis → foot; the {@code arms} column is the character's over the clip's (1: same proportions).
+     */
+    static double armProportion(Skeleton s) {
+        Map<String, Integer> lm = BodyMap.of(s).landmarks();
+        double arms = 0;
+        double legs = 0;
+        for (String side : List.of("left-", "right-")) {
+            int top = lm.get(side + "clavicle") >= 0 ? lm.get(side + "clavicle") : lm.get(side + "upper-arm");
+            int hand = lm.get(side + "hand");
+            if (top >= 0 && hand >= 0) {
+                arms += s.pathLengthDown(top, hand);
+            }
+            if (lm.get("pelvis") >= 0 && lm.get(side + "foot") >= 0) {
+                legs += s.pathLengthDown(lm.get("pelvis"), lm.get(side + "foot"));
+            }
+        }
+        return legs > 0 ? arms / legs : Double.NaN;
     }
 
     private static void roundTrip(Path clipFile, Path rigFile, int frames) {

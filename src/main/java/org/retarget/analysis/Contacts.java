@@ -6,6 +6,7 @@ import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
 import java.util.Set;
+import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -16,7 +17,10 @@ import org.retarget.skeleton.Skeleton;
  * distance-based retargeting should keep and angle transfer loses (METHOD.md, issue 3 item 7).
  *
  * <h2>Which vertices are contact-prone</h2>
- * A vertex belongs to a {@link ContactPart} by its name, whatever the naming convention (CMU
+ * First by the project's one body-part vocabulary, {@link BodyMap} (the landmarks the joint
+ * correspondence and the {@code --scale} groups use): the subtree of each hand is HAND, of each foot
+ * FOOT, of the head HEAD, and each shin joint KNEE. Where that finds nothing, a vertex belongs to a
+ * {@link ContactPart} by its name, whatever the naming convention (CMU
  * MotionBuilder and 3dsMax style, ASF names, Daz, Mixamo {@code mixamorig:}, Perception Neuron,
  * Rokoko, …): the name is split into lower-case words at separators, case changes and digits,
  * namespaces before {@code :} dropped; torso words (spine, chest, neck, back, hip, pelvis, shoulder,
@@ -72,9 +76,11 @@ public final class Contacts {
         int n = s.vertexCount();
         ContactPart[] parts = new ContactPart[n];
         boolean[] excluded = new boolean[n];
+        ContactPart[] landmarks = partsByLandmarks(s);
         for (int v = 0; v < n; v++) {
-            parts[v] = partByName(s.name(v));
             excluded[v] = isExcludedName(s.name(v));
+            parts[v] = excluded[v] ? ContactPart.NONE
+                    : landmarks[v] != ContactPart.NONE ? landmarks[v] : partByName(s.name(v));
         }
         ContactPart[] roles = partsByTreeRole(s);
         for (int v = 0; v < n; v++) {
@@ -83,6 +89,40 @@ public final class Contacts {
             }
         }
         return parts;
+    }
+
+    /**
+     * The parts the project's body-part vocabulary ({@link BodyMap}) finds: the subtrees of the hands
+     * and the feet, of the head, and each knee (the shin joint); NONE elsewhere.
+     */
+    static ContactPart[] partsByLandmarks(Skeleton s) {
+        ContactPart[] parts = new ContactPart[s.vertexCount()];
+        java.util.Arrays.fill(parts, ContactPart.NONE);
+        BodyMap map = BodyMap.of(s);
+        for (BodyMap.Arm arm : map.arms()) {
+            markSubtree(s, arm.hand(), ContactPart.HAND, parts);
+        }
+        for (BodyMap.Leg leg : map.legs()) {
+            markSubtree(s, leg.foot(), ContactPart.FOOT, parts);
+            if (leg.shin() >= 0) {
+                parts[leg.shin()] = ContactPart.KNEE;
+            }
+        }
+        markSubtree(s, map.head(), ContactPart.HEAD, parts);
+        return parts;
+    }
+
+    private static void markSubtree(Skeleton s, int top, ContactPart part, ContactPart[] parts) {
+        if (top < 0) {
+            return;
+        }
+        parts[top] = part;
+        for (int v = top + 1; v < s.vertexCount(); v++) {
+            int p = s.parent(v);
+            if (p >= top && parts[p] == part && isInSubtree(s, v, top)) {
+                parts[v] = part;
+            }
+        }
     }
 
     /** The part a vertex name alone implies, or {@link ContactPart#NONE}. */

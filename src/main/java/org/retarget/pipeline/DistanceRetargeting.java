@@ -74,15 +74,13 @@ public final class DistanceRetargeting implements Retargeter {
     private final BiFunction<Motion, Correspondence, Motion> rigTransfer;
 
     private final int upAxis;
-    private final int targetUpAxis;
 
     private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer,
-            BiFunction<Motion, Correspondence, Motion> rigTransfer, int upAxis, int targetUpAxis) {
+            BiFunction<Motion, Correspondence, Motion> rigTransfer, int upAxis) {
         this.settings = settings;
         this.transfer = transfer;
         this.rigTransfer = rigTransfer;
         this.upAxis = upAxis;
-        this.targetUpAxis = targetUpAxis;
     }
 
     /**
@@ -93,7 +91,7 @@ public final class DistanceRetargeting implements Retargeter {
      *     the up axis (for {@link DgpSettings#footWeight()}) is y
      */
     public static DistanceRetargeting of(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
-        return new DistanceRetargeting(settings, transfer, null, 1, 1);
+        return new DistanceRetargeting(settings, transfer, null, 1);
     }
 
     /**
@@ -103,8 +101,7 @@ public final class DistanceRetargeting implements Retargeter {
     public static DistanceRetargeting of(DgpSettings settings, AngleTransfer transfer) {
         return new DistanceRetargeting(settings, (motion, skeleton) -> transfer.transfer(motion,
                 Morphology.identity(motion.skeleton()).withOffsetsOf(skeleton, "the target skeleton")),
-                (motion, map) -> transfer.poseTransfer(Morphology.onto(map)).transfer(motion), transfer.upAxis(),
-                transfer.targetUpAxis());
+                (motion, map) -> transfer.poseTransfer(Morphology.onto(map)).transfer(motion), transfer.upAxis());
     }
 
     /** {@link #retarget(Motion, Skeleton, IntConsumer)} as a {@link Retargeter}, with the residuals. */
@@ -312,8 +309,6 @@ public final class DistanceRetargeting implements Retargeter {
         for (int i = 0; i < footTarget.length; i++) {
             footTarget[i] = map.targetOf(feet.vertex(i));
         }
-        double[] footPositions = new double[3 * footTarget.length];
-        boolean[] holding = new boolean[footTarget.length];
         Stress stress = new Stress(target);
         SpgSolver solver = new SpgSolver(settings.spg());
         int[] columns = stress.variableColumns();
@@ -372,9 +367,7 @@ public final class DistanceRetargeting implements Retargeter {
                 terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
             }
             if (feet != null) {
-                holdFeet(feet, footTarget, t, basePositions, map.isIdentity() ? -1 : targetUpAxis, footPositions,
-                        holding);
-                terms = withPlantedFeet(terms, feet, footTarget, t, footPositions, footWeight);
+                terms = withPlantedFeet(terms, feet, footTarget, t, basePositions, footWeight);
             }
             for (int j = 0; j < n; j++) {
                 if (pinned[j]) {
@@ -484,35 +477,12 @@ public final class DistanceRetargeting implements Retargeter {
     }
 
     /**
-     * Where each planted foot vertex is held at frame t ({@code positions}, three per foot): on one
-     * tree ({@code up} = −1) where the transfer puts it; across rigs, horizontally where the transfer
-     * put it when the plant began, for as long as it lasts ({@code holding} says which plants go on),
-     * and along the character's up axis {@code up} where the transfer puts it now — the transfer of a
-     * clip to other proportions slides planted feet (0.05 % of the height per frame on CMU 05_20
-     * onto Rokoko), a held foot does not.
-     */
-    static void holdFeet(PlantedFeet feet, int[] footTarget, int t, double[] transferPositions, int up,
-            double[] positions, boolean[] holding) {
-        for (int i = 0; i < footTarget.length; i++) {
-            boolean planted = feet.weight(t, i) > 0 && footTarget[i] >= 0;
-            if (planted) {
-                for (int a = 0; a < 3; a++) {
-                    if (up < 0 || a == up || !holding[i]) {
-                        positions[3 * i + a] = transferPositions[3 * footTarget[i] + a];
-                    }
-                }
-            }
-            holding[i] = planted;
-        }
-    }
-
-    /**
      * {@code terms} plus one anchor per foot vertex planted at frame t ({@link PlantedFeet#weight}
-     * > 0): distance 0 to {@code footPositions} (three per foot; see {@link #holdFeet}), weight
-     * {@code footWeight} × the planted weight.
+     * > 0): distance 0 to where the angle transfer puts it ({@code transferPositions}: the source's
+     * feet on the target's legs and root), weight {@code footWeight} × the planted weight.
      */
     static FrameInstance withPlantedFeet(FrameInstance terms, PlantedFeet feet, int[] footTarget, int t,
-            double[] footPositions, double footWeight) {
+            double[] transferPositions, double footWeight) {
         int extra = 0;
         for (int i = 0; i < feet.count(); i++) {
             extra += feet.weight(t, i) > 0 && footTarget[i] >= 0 ? 1 : 0;
@@ -531,7 +501,7 @@ public final class DistanceRetargeting implements Retargeter {
             if (w > 0 && footTarget[i] >= 0) {
                 int u = footTarget[i];
                 v[j] = u;
-                System.arraycopy(footPositions, 3 * i, position, 3 * j, 3);
+                System.arraycopy(transferPositions, 3 * u, position, 3 * j, 3);
                 distance[j] = 0;
                 weight[j] = footWeight * w;
                 j++;

@@ -96,7 +96,7 @@ class PlantedFeetTest {
         double[] x = new ForwardKinematics(m.skeleton()).compute(m.frame(1)).positions().clone();
         FrameInstance none = new FrameInstance(new int[0], new int[0], new double[0], new double[0], new int[] {1},
                 new double[] {1, 2, 3}, new double[] {0.5}, new double[] {1});
-        FrameInstance with = DistanceRetargeting.withPlantedFeet(none, feet, identityFeet(feet), 1, footPositions(feet, x), 3.0);
+        FrameInstance with = DistanceRetargeting.withPlantedFeet(none, feet, identityFeet(feet), 1, x, 3.0);
         assertEquals(1 + feet.count(), with.anchorCount());
         assertEquals(1, with.anchorVertex()[0]);
         assertEquals(0.5, with.anchorTarget()[0]);
@@ -146,13 +146,5 @@ class PlantedFeetTest {
             v[i] = feet.vertex(i);
         }
         return v;
-    }
-
-    private static double[] footPositions(PlantedFeet feet, double[] x) {
-        double[] p = new double[3 * feet.count()];
-        for (int i = 0; i < feet.count(); i++) {
-            System.arraycopy(x, 3 * feet.vertex(i), p, 3 * i, 3);
-        }
-        return p;
     }
 }

@@ -31,8 +31,9 @@ import org.retarget.skeleton.Skeleton;
  * <li>{@code dir°}: mean angle between the world directions of the main bones (the reduced edges
  *     between the landmarks pelvis, chest, head, clavicle, upper arm, forearm, hand, thigh, shin,
  *     foot, toe) in the source and in the output, over bones and frames;</li>
- * <li>{@code hand-hand}, {@code hand-head}: mean |distance − source's| of the two hands, and of each
- *     hand and the head, over the frames where the source has them within 10 % of its height;</li>
+ * <li>{@code hand-hand}, {@code hand-head}: mean |distance − source's| of the two wrists, and of each
+ *     fingertip and the top of the head (where both rigs pair them; else wrist and head joint), over
+ *     the frames where the source has them within 10 % of its height;</li>
  * <li>{@code foot z}, {@code slide}: over the frames where a source foot is planted
  *     ({@link PlantedFeet}), the mean |height above the floor − source's| and the mean horizontal
  *     travel per frame of the output's foot;</li>
@@ -202,7 +203,16 @@ public final class CrossRigBenchmark {
             List<int[]> bones = mainBones(lm, map);
             int handL = mapped(lm, map, "left-hand");
             int handR = mapped(lm, map, "right-hand");
-            int head = mapped(lm, map, "head");
+            // hand–head: the fingertips and the top of the head where both rigs pair them (the demo's
+            // hands touch the head top), else the wrists and the head joint
+            boolean tips = mapped(lm, map, "head-top") >= 0 && mapped(lm, map, "left-hand-tip") >= 0
+                    && mapped(lm, map, "right-hand-tip") >= 0;
+            String headName = tips ? "head-top" : "head";
+            String leftName = tips ? "left-hand-tip" : "left-hand";
+            String rightName = tips ? "right-hand-tip" : "right-hand";
+            int head = mapped(lm, map, headName);
+            int tipL = mapped(lm, map, leftName);
+            int tipR = mapped(lm, map, rightName);
             PlantedFeet feet = PlantedFeet.of(source, 1);
             ForwardKinematics sf = new ForwardKinematics(s);
             ForwardKinematics of = new ForwardKinematics(t);
@@ -234,11 +244,11 @@ public final class CrossRigBenchmark {
                     closeness(xs, xo, lm.get("left-hand"), lm.get("right-hand"), handL, handR, ratio, size, contact, 0);
                 }
                 if (head >= 0) {
-                    if (handL >= 0) {
-                        closeness(xs, xo, lm.get("left-hand"), lm.get("head"), handL, head, ratio, size, contact, 2);
+                    if (tipL >= 0) {
+                        closeness(xs, xo, lm.get(leftName), lm.get(headName), tipL, head, ratio, size, contact, 2);
                     }
-                    if (handR >= 0) {
-                        closeness(xs, xo, lm.get("right-hand"), lm.get("head"), handR, head, ratio, size, contact, 2);
+                    if (tipR >= 0) {
+                        closeness(xs, xo, lm.get(rightName), lm.get(headName), tipR, head, ratio, size, contact, 2);
                     }
                 }
                 for (int i = 0; i < feet.count(); i++) {

@@ -389,7 +389,7 @@ public final class StickFigureRenderer {
             double cx = (sx[e] + sx[h]) / 2;
             double cy = (sy[e] + sy[h]) / 2;
             double r = 0.5 * Math.hypot(sx[e] - sx[h], sy[e] - sy[h]);
-            double worldR = 0.5 * s.boneLength(e) * scale;
+            double worldR = 0.5 * s.boneLength(e) * scale * unit[i];
             double radius = Math.max(r, 0.8 * worldR);
             g.setColor(shade(colour, depthRange > 0 ? (depth[e] - farthest) / depthRange : 1));
             g.setStroke(new BasicStroke(width * 0.8f));

@@ -63,7 +63,7 @@ import org.retarget.solve.SpgSolver;
  */
 public final class DistanceRetargeting implements Retargeter {
     /** The proximal weight across rigs, per squared target height (see solveStage). */
-    static final double PROXIMAL = 1e-2;
+    static final double PROXIMAL = 3e-2;
 
     /** Frames of the clip whose poses give the pair ratios across rigs. */
     static final int RATIO_SAMPLES = 64;
@@ -314,13 +314,14 @@ public final class DistanceRetargeting implements Retargeter {
         int[] columns = stress.variableColumns();
         int n = columns.length;
         double[] theta0 = new double[n];
-        // across rigs: a proximal term μ‖θ − θ0‖² (not in the paper) holds the directions no distance
-        // sees (a twist about a bone with nothing off its axis) where the frame starts; on one tree none
+        double[] proximalCentre = new double[n];
+        // across rigs: a proximal term μ‖θ − θ_transfer‖² (not in the paper) holds the directions no
+        // distance sees (a twist about a bone with nothing off its axis) at the transfer's; on one tree none
         double mu = map.isIdentity() ? 0 : PROXIMAL * target.height() * target.height();
         Objective objective = mu == 0 ? stress::valueAndGradient : (theta, gradient) -> {
             double f = stress.valueAndGradient(theta, gradient);
             for (int j = 0; j < theta.length; j++) {
-                double d = theta[j] - theta0[j];
+                double d = wrap(theta[j] - proximalCentre[j]);
                 f += mu * d * d;
                 gradient[j] += 2 * mu * d;
             }
@@ -370,6 +371,7 @@ public final class DistanceRetargeting implements Retargeter {
                 terms = withPlantedFeet(terms, feet, footTarget, t, basePositions, footWeight);
             }
             for (int j = 0; j < n; j++) {
+                proximalCentre[j] = transferRow[columns[j]];
                 if (pinned[j]) {
                     // nothing below this joint is in the instance: it stays where the transfer puts it
                     theta0[j] = transferRow[columns[j]];

@@ -50,11 +50,13 @@ public final class Morphology {
 
     /**
      * The morphology of another character: {@code map.target()}, a skeleton of its own tree, whose
-     * vertices stand for the source's as {@code map} says. Factors are 1 (they describe one tree).
+     * vertices stand for the source's as {@code map} says (factors 1: they describe one tree); for
+     * the identity correspondence of one tree, the target's offsets on it ({@link #withOffsetsOf}).
      */
     public static Morphology onto(Correspondence map) {
         if (map.isIdentity()) {
-            return identity(map.source());
+            // the same tree: the target's offsets on the source tree
+            return identity(map.source()).withOffsetsOf(map.target(), "the target skeleton");
         }
         double[] f = new double[map.target().vertexCount()];
         Arrays.fill(f, 1.0);

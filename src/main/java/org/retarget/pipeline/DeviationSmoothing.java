@@ -87,14 +87,17 @@ public final class DeviationSmoothing {
 
     /** A cut: a frame whose change of angles is this many times the clip's median change. */
     static final double CUT_FACTOR = 20;
-    /** ... and at least this many radians summed over the rotation channels. */
+    /** ... and at least this many radians summed over the rotation channels ... */
     static final double CUT_RADIANS = 1.0;
+    /** ... and this many times the larger change of the frames before and after (fast motion is no cut). */
+    static final double CUT_ISOLATION = 5;
 
     /**
      * The segment of every frame: a new one starts where the motion jumps (the T-pose first frame of
      * many CMU files, a cut between takes): the summed change of the rotation channels from the
-     * previous frame is over {@value #CUT_FACTOR} × the clip's median and over {@value #CUT_RADIANS}
-     * rad. The smoothing does not average across a cut.
+     * previous frame is over {@value #CUT_FACTOR} × the clip's median, over {@value #CUT_RADIANS} rad,
+     * and over {@value #CUT_ISOLATION} × the changes just before and after it (a jump in a clip, not
+     * a fast movement). The smoothing does not average across a cut.
      */
     static int[] segments(Motion motion) {
         Skeleton skeleton = motion.skeleton();
@@ -122,7 +125,9 @@ public final class DeviationSmoothing {
         double median = sorted.length == 0 ? 0 : sorted[sorted.length / 2];
         int[] segment = new int[frames];
         for (int t = 1; t < frames; t++) {
-            boolean cut = change[t] > CUT_FACTOR * median && change[t] > CUT_RADIANS;
+            double neighbours = Math.max(t >= 2 ? change[t - 1] : 0, t + 1 < frames ? change[t + 1] : 0);
+            boolean cut = change[t] > CUT_FACTOR * median && change[t] > CUT_RADIANS
+                    && change[t] > CUT_ISOLATION * neighbours;
             segment[t] = segment[t - 1] + (cut ? 1 : 0);
         }
         return segment;

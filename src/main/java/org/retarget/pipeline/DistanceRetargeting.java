@@ -328,6 +328,8 @@ public final class DistanceRetargeting implements Retargeter {
             return f;
         };
         boolean[] pinned = pinnedVariables(target, columns, dgp.targetVertices());
+        boolean acrossRigs = !map.isIdentity();
+        int[] segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics targetFk = new ForwardKinematics(target);
         double[] out = new double[frames * channels];
@@ -353,11 +355,16 @@ public final class DistanceRetargeting implements Retargeter {
             System.arraycopy(sourceFk.compute(sourceRow).positions(), 0, x, 0, x.length);
             System.arraycopy(targetFk.compute(baseRow).positions(), 0, basePositions, 0, basePositions.length);
             FrameInstance terms;
-            if (t == 0) {
+            // across rigs a cut (the T-pose first frame of many CMU files, a jump between takes)
+            // starts over like frame 0: tied to the frame before it, the solution would carry that
+            // pose's deviation from the transfer for dozens of frames
+            boolean restart = t == 0 || (acrossRigs && segment[t] != segment[t - 1]);
+            if (restart) {
                 for (int j = 0; j < n; j++) {
                     theta0[j] = baseRow[columns[j]];
                 }
                 terms = dgp.firstFrame(x);
+                lambda = Double.NaN;
             } else {
                 for (int j = 0; j < n; j++) {
                     // the transfer's change of angle: on one tree the source's own

@@ -83,10 +83,12 @@ public final class CrossRigSweepBenchmark {
                     DgpRun run = dgp.run(source, Morphology.onto(map), done -> { });
                     boolean finite = finite(run.output()) && finite(run.transfer());
                     ran++;
-                    double ratio = run.summary().residual() / Math.max(run.summary().transferResidual(), 1e-300);
-                    residualRatios.add(ratio);
-                    accelerations.add(run.summary().accelerationRatio());
-                    evaluations.add(run.summary().meanEvaluations());
+                    if (!map.isIdentity()) {
+                        // the spread over the runs across rigs (on one tree the transfer can be exact)
+                        residualRatios.add(run.summary().residual() / run.summary().transferResidual());
+                        accelerations.add(run.summary().accelerationRatio());
+                        evaluations.add(run.summary().meanEvaluations());
+                    }
                     System.out.printf(Locale.ROOT, "| %s | %s | %d/%d | %.4f / %.4f | %.2f× | %.1f | %s |%n", name,
                             direction, map.mappedCount(), target.vertexCount(), run.summary().residual(),
                             run.summary().transferResidual(), run.summary().accelerationRatio(),
@@ -97,9 +99,9 @@ public final class CrossRigSweepBenchmark {
                 }
             }
         }
-        System.out.printf(Locale.ROOT, "%d runs, %d refused, %d failed; dgp/transfer residual %s; acceleration %s;"
-                + " evaluations per frame %s%n", ran, refused, failed, spread(residualRatios), spread(accelerations),
-                spread(evaluations));
+        System.out.printf(Locale.ROOT, "%d runs (%d across rigs), %d refused, %d failed; across rigs: dgp/transfer"
+                + " residual %s; acceleration %s; evaluations per frame %s%n", ran, accelerations.size(), refused, failed,
+                spread(residualRatios), spread(accelerations), spread(evaluations));
     }
 
     private static boolean finite(Motion m) {

@@ -8,6 +8,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.bvh.BvhFile;
 import org.retarget.pipeline.RootTranslation;
+import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.BoneGroups;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
@@ -63,9 +64,26 @@ public final class InspectCommand implements Callable<Integer> {
         }
         out.println();
         printBoneGroups(out, s);
+        printLandmarks(out, s);
         RepresentCommand.printDegreesOfFreedom(out, s);
         out.flush();
         return ExitCode.OK.code();
+    }
+
+    /** The body landmarks a retarget onto or from another rig matches (see {@code retarget map}). */
+    static void printLandmarks(PrintWriter out, Skeleton s) {
+        out.println("body landmarks (matched across rigs by --target-skeleton; 'retarget map' shows the pairs):");
+        StringBuilder line = new StringBuilder();
+        for (var e : BodyMap.of(s).landmarks().entrySet()) {
+            String item = e.getKey() + " " + (e.getValue() < 0 ? "-" : s.name(e.getValue()));
+            if (line.length() > 0 && line.length() + item.length() > 96) {
+                out.println("  " + line);
+                line.setLength(0);
+            }
+            line.append(line.length() > 0 ? ", " : "").append(item);
+        }
+        out.println("  " + line);
+        out.println();
     }
 
     /** One line per group: its bones as {@code Parent→Child}, or that it does not resolve here. */

@@ -255,14 +255,20 @@ public final class RetargetCommand implements Callable<Integer> {
         Morphology m = Morphology.identity(skeleton);
         if (targetSkeleton != null) {
             Skeleton other = otherSkeleton();
-            if (Correspondence.sameTree(skeleton, other)) {
+            if (skeleton.sameTopology(other)) {
                 try {
                     m = m.withOffsetsOf(other, targetSkeleton.toString());
                 } catch (MorphologyException e) {
                     throw new UserError(ExitCode.USAGE, "--target-skeleton: " + e.getMessage(), e);
                 }
             } else {
-                m = Morphology.onto(correspondence(skeleton, other, mapFile, "--target-skeleton " + targetSkeleton));
+                Correspondence map = correspondence(skeleton, other, mapFile, "--target-skeleton " + targetSkeleton,
+                        quietOption.quiet ? null : spec.commandLine().getErr());
+                try {
+                    m = Morphology.onto(map);
+                } catch (MorphologyException e) {
+                    throw new UserError(ExitCode.USAGE, "--target-skeleton " + targetSkeleton + ": " + e.getMessage(), e);
+                }
             }
         }
         for (MorphologySpec s : specs) {
@@ -289,6 +295,12 @@ public final class RetargetCommand implements Callable<Integer> {
      * leaves a core joint of the target unmapped fails (exit code 2) naming the joints and the fix.
      */
     static Correspondence correspondence(Skeleton source, Skeleton target, Path mapFile, String context) {
+        return correspondence(source, target, mapFile, context, null);
+    }
+
+    /** {@link #correspondence(Skeleton, Skeleton, Path, String)}, warning on {@code warnings} (if not null). */
+    static Correspondence correspondence(Skeleton source, Skeleton target, Path mapFile, String context,
+            PrintWriter warnings) {
         if (mapFile == null) {
             Correspondence c = Correspondence.automatic(source, target);
             List<String> missing = c.unmappedCore();
@@ -304,15 +316,32 @@ public final class RetargetCommand implements Callable<Integer> {
             if (!Files.exists(mapFile)) {
                 throw new UserError(ExitCode.IO_ERROR, mapFile + ": no such file");
             }
-            text = Files.readString(mapFile, java.nio.charset.StandardCharsets.UTF_8);
+            byte[] bytes = Files.readAllBytes(mapFile);
+            try {
+                text = java.nio.charset.StandardCharsets.UTF_8.newDecoder()
+                        .decode(java.nio.ByteBuffer.wrap(bytes)).toString();
+            } catch (java.nio.charset.CharacterCodingException notUtf8) {
+                // as the BVH reader does: names that are not UTF-8 are read as ISO-8859-1
+                text = new String(bytes, java.nio.charset.StandardCharsets.ISO_8859_1);
+            }
         } catch (IOException e) {
             throw new UserError(ExitCode.IO_ERROR, describe(e), e);
         }
+        Correspondence c;
         try {
-            return Correspondence.parse(text, mapFile.toString(), source, target);
+            c = Correspondence.parse(text, mapFile.toString(), source, target);
         } catch (MapFormatException e) {
             throw new UserError(ExitCode.BAD_INPUT, e.getMessage(), e);
         }
+        List<String> missing = c.unmappedCore();
+        if (!missing.isEmpty() && warnings != null) {
+            synchronized (warnings) {
+                warnings.println("retarget: warning: " + mapFile + " maps no clip joint to the character's "
+                        + String.join(", ", missing) + ": they keep their rest pose relative to their parent");
+                warnings.flush();
+            }
+        }
+        return c;
     }
 
     static List<MorphologySpec> parseScales(List<String> texts) {

@@ -64,6 +64,11 @@ public final class AngleTransfer implements Retargeter {
         return PoseTransfer.of(morphology.correspondence(), crossRigRootTranslation, upAxis, targetUpAxis);
     }
 
+    /** The character's up axis onto another rig: 0, 1, 2 for x, y, z. */
+    public int targetUpAxis() {
+        return targetUpAxis;
+    }
+
     /** The up axis: 0, 1, 2 for x, y, z. */
     public int upAxis() {
         return upAxis;

@@ -61,6 +61,11 @@ public final class DeviationSmoothing {
      * many frames, changed in place (a long clip is not copied).
      */
     static void smoothInPlace(double[] solved, Motion transfer, double sigmaFrames) {
+        smoothInPlace(solved, transfer, sigmaFrames, false);
+    }
+
+    /** {@link #smoothInPlace(double[], Motion, double)}, not averaging across cuts when {@code cuts}. */
+    static void smoothInPlace(double[] solved, Motion transfer, double sigmaFrames, boolean cuts) {
         Skeleton skeleton = transfer.skeleton();
         int channels = skeleton.channelCount();
         int frames = transfer.frameCount();
@@ -71,7 +76,7 @@ public final class DeviationSmoothing {
             return;
         }
         double[] kernel = kernel(sigmaFrames, frames - 1);
-        int[] segment = segments(transfer);
+        int[] segment = cuts ? segments(transfer) : new int[frames];
         for (int v = 0; v < skeleton.vertexCount(); v++) {
             int[] columns = rotationColumns(skeleton, v);
             AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;

@@ -74,13 +74,15 @@ public final class DistanceRetargeting implements Retargeter {
     private final BiFunction<Motion, Correspondence, Motion> rigTransfer;
 
     private final int upAxis;
+    private final int targetUpAxis;
 
     private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer,
-            BiFunction<Motion, Correspondence, Motion> rigTransfer, int upAxis) {
+            BiFunction<Motion, Correspondence, Motion> rigTransfer, int upAxis, int targetUpAxis) {
         this.settings = settings;
         this.transfer = transfer;
         this.rigTransfer = rigTransfer;
         this.upAxis = upAxis;
+        this.targetUpAxis = targetUpAxis;
     }
 
     /**
@@ -91,7 +93,7 @@ public final class DistanceRetargeting implements Retargeter {
      *     the up axis (for {@link DgpSettings#footWeight()}) is y
      */
     public static DistanceRetargeting of(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
-        return new DistanceRetargeting(settings, transfer, null, 1);
+        return new DistanceRetargeting(settings, transfer, null, 1, 1);
     }
 
     /**
@@ -101,7 +103,8 @@ public final class DistanceRetargeting implements Retargeter {
     public static DistanceRetargeting of(DgpSettings settings, AngleTransfer transfer) {
         return new DistanceRetargeting(settings, (motion, skeleton) -> transfer.transfer(motion,
                 Morphology.identity(motion.skeleton()).withOffsetsOf(skeleton, "the target skeleton")),
-                (motion, map) -> transfer.poseTransfer(Morphology.onto(map)).transfer(motion), transfer.upAxis());
+                (motion, map) -> transfer.poseTransfer(Morphology.onto(map)).transfer(motion), transfer.upAxis(),
+                transfer.targetUpAxis());
     }
 
     /** {@link #retarget(Motion, Skeleton, IntConsumer)} as a {@link Retargeter}, with the residuals. */
@@ -207,12 +210,13 @@ public final class DistanceRetargeting implements Retargeter {
                 Correspondence stageMap = map.withTarget(stageTarget);
                 Motion base = k == 1 ? crossBase : rigTransfer.apply(stageInput, stageMap);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, base);
-                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, log, progress, 0, inLoop);
+                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, upAxis, log, progress, 0, inLoop);
             } else {
                 Correspondence stageMap = Correspondence.identity(stageInput.skeleton()).withTarget(stageTarget);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, null);
-                stage = solveStage(stageInput, stageTarget, dgp, transfer.apply(stageInput, stageTarget), stageMap, log,
-                        progress, (i - 1) * frames, inLoop);
+                // after a change of rig the stage input is in the character's world
+                stage = solveStage(stageInput, stageTarget, dgp, transfer.apply(stageInput, stageTarget), stageMap,
+                        acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, inLoop);
             }
             stageInput = stage.output();
             baseline = stage.transfer();
@@ -297,14 +301,19 @@ public final class DistanceRetargeting implements Retargeter {
 
     /**
      * Solves one stage: {@code dgp} is the instance from {@code source}'s skeleton to {@code target}
-     * along {@code map}, {@code base} the transfer it starts from.
+     * along {@code map}, {@code base} the transfer it starts from, {@code sourceUp} the source's up
+     * axis. Across rigs the source positions are turned into the character's world (the up axes'
+     * rotation U of {@link PoseTransfer}) before they make the instance: the inter-frame terms add
+     * source displacements to target positions.
      */
-    private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map, FrameLog log,
-            IntConsumer progress, int done, Measures measures) {
+    private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map,
+            int sourceUp, FrameLog log, IntConsumer progress, int done, Measures measures) {
         int frames = source.frameCount();
         int channels = target.channelCount();
         double footWeight = footWeight(dgp);
-        PlantedFeet feet = footWeight > 0 ? PlantedFeet.of(source, upAxis) : null;
+        boolean acrossRigs = !map.isIdentity();
+        double[] turn = acrossRigs && sourceUp != targetUpAxis ? PoseTransfer.upRotation(sourceUp, targetUpAxis) : null;
+        PlantedFeet feet = footWeight > 0 ? PlantedFeet.of(source, sourceUp) : null;
         int[] footTarget = feet == null ? new int[0] : new int[feet.count()];
         for (int i = 0; i < footTarget.length; i++) {
             footTarget[i] = map.targetOf(feet.vertex(i));
@@ -328,7 +337,6 @@ public final class DistanceRetargeting implements Retargeter {
             return f;
         };
         boolean[] pinned = pinnedVariables(target, columns, dgp.targetVertices());
-        boolean acrossRigs = !map.isIdentity();
         int[] segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics targetFk = new ForwardKinematics(target);
@@ -353,6 +361,7 @@ public final class DistanceRetargeting implements Retargeter {
             base.copyFrame(t, baseRow);
             System.arraycopy(baseRow, 0, transferRow, 0, channels);
             System.arraycopy(sourceFk.compute(sourceRow).positions(), 0, x, 0, x.length);
+            turn(turn, x);
             System.arraycopy(targetFk.compute(baseRow).positions(), 0, basePositions, 0, basePositions.length);
             FrameInstance terms;
             // across rigs a cut (the T-pose first frame of many CMU files, a jump between takes)
@@ -410,8 +419,10 @@ public final class DistanceRetargeting implements Retargeter {
                             < stress.valueAndGradient(theta0, scratchGradient)) {
                         System.arraycopy(transferTheta, 0, theta0, 0, n);
                         for (int j = 0; j < n; j++) {
-                            lower[j] = theta0[j] - Math.PI;
-                            upper[j] = theta0[j] + Math.PI;
+                            if (!pinned[j]) {
+                                lower[j] = theta0[j] - Math.PI;
+                                upper[j] = theta0[j] + Math.PI;
+                            }
                         }
                     }
                     extraEvaluations = 2;
@@ -448,7 +459,7 @@ public final class DistanceRetargeting implements Retargeter {
             transferRow = swapRow;
             progress.accept(done + t + 1);
         }
-        DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames());
+        DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames(), acrossRigs);
         return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
     }
 
@@ -545,6 +556,21 @@ public final class DistanceRetargeting implements Retargeter {
         return pinned;
     }
 
+    /** Positions {@code x} (three per vertex) turned in place by the row-major rotation {@code u}; none when null. */
+    static void turn(double[] u, double[] x) {
+        if (u == null) {
+            return;
+        }
+        for (int i = 0; i < x.length; i += 3) {
+            double a = x[i];
+            double b = x[i + 1];
+            double c = x[i + 2];
+            x[i] = u[0] * a + u[1] * b + u[2] * c;
+            x[i + 1] = u[3] * a + u[4] * b + u[5] * c;
+            x[i + 2] = u[6] * a + u[7] * b + u[8] * c;
+        }
+    }
+
     /** {@code a} moved by a multiple of 2π into (−π, π]. */
     static double wrap(double a) {
         if (a > -Math.PI && a <= Math.PI) {
@@ -561,6 +587,7 @@ public final class DistanceRetargeting implements Retargeter {
     private Measures measure(Motion source, Motion output, Motion baseline, DynDgp dgp, Correspondence map,
             FrameLog log) {
         Skeleton target = output.skeleton();
+        double[] turn = !map.isIdentity() && upAxis != targetUpAxis ? PoseTransfer.upRotation(upAxis, targetUpAxis) : null;
         Measures measures = new Measures(map, log);
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         ForwardKinematics outFk = new ForwardKinematics(target);
@@ -576,6 +603,7 @@ public final class DistanceRetargeting implements Retargeter {
         double[] row = new double[target.channelCount()];
         for (int t = 0; t < source.frameCount(); t++) {
             System.arraycopy(sourceFk.compute(source.copyFrame(t, sourceRow)).positions(), 0, s, 0, sourceSize);
+            turn(turn, s);
             System.arraycopy(outFk.compute(output.copyFrame(t, row)).positions(), 0, o, 0, size);
             System.arraycopy(baseFk.compute(baseline.copyFrame(t, row)).positions(), 0, b, 0, size);
             FrameInstance terms = t == 0 ? dgp.firstFrame(s) : dgp.nextFrame(previousS, s, previousO, o);

@@ -1,6 +1,7 @@
 package org.retarget.pipeline;
 
 import java.util.Arrays;
+import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -37,7 +38,44 @@ public final class PlantedFeet {
         this.frames = frames;
     }
 
-    /** The planted feet of {@code source} whose up axis is {@code up} (0, 1, 2 for x, y, z). */
+    /** The vertices of the subtrees of the feet {@link BodyMap} finds, ascending; empty without feet. */
+    static int[] footSubtrees(Skeleton s) {
+        boolean[] in = new boolean[s.vertexCount()];
+        for (BodyMap.Leg leg : BodyMap.of(s).legs()) {
+            if (leg.foot() >= 0) {
+                in[leg.foot()] = true;
+            }
+        }
+        for (int v = 0; v < s.vertexCount(); v++) {
+            if (s.parent(v) >= 0 && in[s.parent(v)]) {
+                in[v] = true;
+            }
+        }
+        int[] out = new int[s.vertexCount()];
+        int k = 0;
+        for (int v = 0; v < in.length; v++) {
+            if (in[v]) {
+                out[k++] = v;
+            }
+        }
+        return Arrays.copyOf(out, k);
+    }
+
+    private static boolean containsAll(int[] sorted, int[] values) {
+        for (int v : values) {
+            if (Arrays.binarySearch(sorted, v) < 0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * The planted feet of {@code source} whose up axis is {@code up} (0, 1, 2 for x, y, z): the
+     * vertices within {@value #FOOT_BAND} of the height above the lowest point of posture 0, or, where
+     * that band holds any vertex outside the feet {@link BodyMap} finds (a rest pose that lies down),
+     * those feet's subtrees.
+     */
     public static PlantedFeet of(Motion source, int up) {
         if (up < 0 || up > 2) {
             throw new IllegalArgumentException("up axis must be 0, 1 or 2, was " + up);
@@ -58,6 +96,13 @@ public final class PlantedFeet {
             }
         }
         feet = Arrays.copyOf(feet, k);
+        int[] anatomical = footSubtrees(s);
+        if (anatomical.length > 0 && !containsAll(anatomical, feet)) {
+            // a rest pose that does not stand (LaFAN1 and Rokoko rigs lie at posture 0): its lowest
+            // band holds hands and spine, not feet; the feet are the subtrees of the feet found by BodyMap
+            feet = anatomical;
+            k = feet.length;
+        }
         int frames = source.frameCount();
         // only the foot vertices' positions are kept: 3k numbers per frame, not 3n
         double[] x = new double[frames * 3 * k];

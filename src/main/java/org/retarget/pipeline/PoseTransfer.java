@@ -196,7 +196,15 @@ public final class PoseTransfer {
             } else {
                 System.arraycopy(world, 9 * v, local, 0, 9);
             }
-            writeRotation(v, local, out, row, previous, w.reference);
+            if (!writeRotation(v, local, out, row, previous, w.reference)) {
+                // a joint that cannot take the rotation (fewer than three distinct axes) keeps its rest
+                // pose relative to its parent: its children are placed against what is written
+                if (p >= 0) {
+                    System.arraycopy(world, 9 * p, world, 9 * v, 9);
+                } else {
+                    identity(world, 9 * v);
+                }
+            }
             int start = target.channelStart(v);
             for (int k = 0; k < target.channelCount(v); k++) {
                 Channel c = target.channel(v, k);
@@ -298,8 +306,11 @@ public final class PoseTransfer {
         }
     }
 
-    /** Writes the local rotation {@code m} (row-major) into the rotation channels of {@code v}. */
-    private void writeRotation(int v, double[] m, double[] out, int row, double[] previous, double[] reference) {
+    /**
+     * Writes the local rotation {@code m} (row-major) into the rotation channels of {@code v};
+     * false (nothing written) for a joint without three distinct rotation axes.
+     */
+    private boolean writeRotation(int v, double[] m, double[] out, int row, double[] previous, double[] reference) {
         List<Integer> columns = new ArrayList<>(3);
         StringBuilder order = new StringBuilder(3);
         int start = target.channelStart(v);
@@ -312,7 +323,7 @@ public final class PoseTransfer {
         }
         if (columns.size() != 3 || order.charAt(0) == order.charAt(1) || order.charAt(1) == order.charAt(2)
                 || order.charAt(0) == order.charAt(2)) {
-            return;
+            return false;
         }
         double[] q = quaternion(m);
         double[] angles = QuaternionRotation.of(q[0], q[1], q[2], q[3])
@@ -324,6 +335,7 @@ public final class PoseTransfer {
         for (int k = 0; k < 3; k++) {
             out[row + columns.get(k)] = nearest[k];
         }
+        return true;
     }
 
     /** The rest alignments A_j of every target joint (see the class comment). */

@@ -102,7 +102,8 @@ public final class Correspondence {
 
     /**
      * Reads a map file's text: lines {@code TARGET<TAB>SOURCE} ({@code -} for unmapped), {@code #}
-     * comments and blank lines ignored; target vertices not listed are unmapped. Fails with
+     * comment lines, text after a tab and {@code #}, trailing tabs, a byte order mark and blank
+     * lines ignored; target vertices not listed are unmapped. Fails with
      * {@code FILE:LINE: expected …} for a malformed line, an unknown joint, a duplicate or a pair
      * that breaks the tree order.
      */
@@ -113,14 +114,16 @@ public final class Correspondence {
         Arrays.fill(why, "not in " + fileName);
         int[] targetLine = new int[target.vertexCount()];
         Map<Integer, Integer> sourceLine = new HashMap<>();
-        String[] lines = text.split("\r?\n|\r", -1);
+        String[] lines = (text.startsWith("\uFEFF") ? text.substring(1) : text).split("\r?\n|\r", -1);
         for (int i = 0; i < lines.length; i++) {
             String line = lines[i];
             int number = i + 1;
             if (line.isBlank() || line.stripLeading().startsWith("#")) {
                 continue;
             }
-            String[] f = line.split("\t", -1);
+            int comment = line.indexOf("\t#");
+            String content = comment >= 0 ? line.substring(0, comment) : line;
+            String[] f = content.replaceAll("\t+\\s*$", "").split("\t", -1);
             if (f.length != 2 || f[0].isBlank() || f[1].isBlank()) {
                 throw new MapFormatException(fileName + ":" + number
                         + ": expected TARGET<TAB>SOURCE (a joint of the character, a tab, a joint of the clip or -), found \""
@@ -261,9 +264,12 @@ public final class Correspondence {
         return there > 0 ? here / there : 1.0;
     }
 
-    /** Whether source and target are the same tree with every vertex mapped to itself. */
+    /**
+     * Whether source and target are the same tree with the same channel layout and every vertex
+     * mapped to itself (a rig with the clip's names but other channel orders is another rig).
+     */
     public boolean isIdentity() {
-        if (!sameTree(source, target)) {
+        if (!source.sameTopology(target)) {
             return false;
         }
         for (int v = 0; v < sourceOf.length; v++) {

@@ -54,6 +54,11 @@ public final class Morphology {
      * the identity correspondence of one tree, the target's offsets on it ({@link #withOffsetsOf}).
      */
     public static Morphology onto(Correspondence map) {
+        if (map.mappedCount() < 2) {
+            throw new MorphologyException("only " + map.mappedCount() + " of the character's "
+                    + map.target().vertexCount() + " joints and End Sites correspond to the clip's: is it a humanoid"
+                    + " rig? write the correspondence with 'retarget map CLIP.bvh CHARACTER.bvh -o map.tsv' and pass --map");
+        }
         if (map.isIdentity()) {
             // the same tree: the target's offsets on the source tree
             return identity(map.source()).withOffsetsOf(map.target(), "the target skeleton");

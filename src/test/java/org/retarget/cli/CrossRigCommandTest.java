@@ -101,4 +101,56 @@ class CrossRigCommandTest {
         int forearm = rig.indexOf("l_low_arm");
         assertEquals(1.1 * rig.boneLength(forearm), written.boneLength(forearm), 1e-9);
     }
+
+    @Test
+    void aRigWithTheClipsNamesButOtherChannelOrdersKeepsItsChannels() throws IOException {
+        String demo = Files.readString(CLIP);
+        String reordered = demo.replace("Zrotation Yrotation Xrotation", "Xrotation Zrotation Yrotation");
+        Assumptions.assumeTrue(!reordered.equals(demo), "the demo clip has no ZYX joints");
+        Path rig = dir.resolve("reordered.bvh");
+        Files.writeString(rig, reordered.substring(0, reordered.indexOf("MOTION")));
+        Path out = dir.resolve("out.bvh");
+        CommandRun run = CommandRun.of(CLIP.toString(), "--target-skeleton", rig.toString(), "--method", "transfer",
+                "-q", "-o", out.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        Skeleton written = BvhReader.read(out).motion().skeleton();
+        Skeleton wanted = BvhReader.readSkeleton(rig);
+        for (int v = 0; v < wanted.vertexCount(); v++) {
+            assertEquals(wanted.channels(v), written.channels(v), wanted.name(v));
+        }
+        // and the pose is the clip's, within 1e-6 of the height
+        double[] a = org.retarget.skeleton.ForwardKinematics.positionsOfAllFrames(BvhReader.read(CLIP).motion());
+        double[] b = org.retarget.skeleton.ForwardKinematics.positionsOfAllFrames(BvhReader.read(out).motion());
+        double worst = 0;
+        for (int i = 0; i < a.length; i++) {
+            worst = Math.max(worst, Math.abs(a[i] - b[i]));
+        }
+        assertTrue(worst < 1e-6 * wanted.height(), "worst " + worst);
+    }
+
+    @Test
+    void aRigWithNothingHumanoidIsRefusedWithTheFix() throws IOException {
+        Path rig = dir.resolve("chain.bvh");
+        Files.writeString(rig, "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition"
+                + " Zrotation Xrotation Yrotation\n JOINT B\n {\n  OFFSET 0 1 0\n  CHANNELS 3 Zrotation Xrotation"
+                + " Yrotation\n  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\n");
+        CommandRun run = CommandRun.of(CLIP.toString(), "--target-skeleton", rig.toString(), "-o",
+                dir.resolve("out.bvh").toString());
+        assertEquals(2, run.exitCode(), run.err());
+        assertTrue(run.err().startsWith("retarget: --target-skeleton " + rig + ": only 0 of the character's 3 joints"
+                + " and End Sites correspond to the clip's: is it a humanoid rig?"), run.err());
+        assertEquals(1, run.err().lines().count());
+    }
+
+    @Test
+    void mapFilesMayHaveAByteOrderMarkTrailingTabsAndCommentsAfterATab() throws IOException {
+        Path character = rig("other/lafan1/bvhio_file1_lafan1.bvh");
+        Path file = dir.resolve("map.tsv");
+        assertEquals(0, CommandRun.of("map", CLIP.toString(), character.toString(), "-o", file.toString()).exitCode());
+        String text = Files.readString(file).replace("LeftHand\tLeftHand\n", "LeftHand\tLeftHand\t\t# wrist\n");
+        Files.writeString(file, "\uFEFF" + text);
+        CommandRun run = CommandRun.of("map", CLIP.toString(), character.toString(), "--map", file.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.out().contains("LeftHand\tLeftHand\n"), run.out());
+    }
 }

@@ -58,10 +58,43 @@ class CrossRigInvarianceTest {
         assertScaledCopy(clip, dgp, "dgp");
     }
 
+    /** The same onto the disguise turned z-up (y → z, z → −y), with the character's up axis z. */
+    @org.junit.jupiter.api.Test
+    void disguisedZUpRigWithTargetUpAxisZ() {
+        Path path = DATA.resolve("cmu/12_01.bvh");
+        Assumptions.assumeTrue(Files.isRegularFile(path), "skipped: shared test data absent (" + path + ")");
+        Motion clip = firstFrames(BvhReader.read(path).motion(), 120);
+        Skeleton zUp = zUp(disguise(clip.skeleton()));
+        Morphology onto = Morphology.onto(Correspondence.automatic(clip.skeleton(), zUp));
+        AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1).acrossRigs(RootTranslation.SCALE, 2);
+        double[] a = ForwardKinematics.positionsOfAllFrames(clip);
+        for (int i = 0; i < a.length; i += 3) {
+            double y = a[i + 1];
+            a[i + 1] = -a[i + 2];
+            a[i + 2] = y;
+        }
+        assertScaledCopy(a, transfer.transfer(clip, onto), "transfer z-up");
+        assertScaledCopy(a, DistanceRetargeting.of(DgpSettings.defaults(), transfer).run(clip, onto, done -> { })
+                .output(), "dgp z-up");
+    }
+
+    private static Skeleton zUp(Skeleton s) {
+        double[] o = s.offsets();
+        for (int i = 0; i < o.length; i += 3) {
+            double y = o[i + 1];
+            o[i + 1] = -o[i + 2];
+            o[i + 2] = y;
+        }
+        return s.withOffsets(o);
+    }
+
     private static void assertScaledCopy(Motion clip, Motion out, String method) {
         assertTrue(Correspondence.sameTree(disguise(clip.skeleton()), out.skeleton()));
         assertEquals(clip.frameCount(), out.frameCount());
-        double[] a = ForwardKinematics.positionsOfAllFrames(clip);
+        assertScaledCopy(ForwardKinematics.positionsOfAllFrames(clip), out, method);
+    }
+
+    private static void assertScaledCopy(double[] a, Motion out, String method) {
         double[] b = ForwardKinematics.positionsOfAllFrames(out);
         double height = out.skeleton().height();
         double worst = 0;

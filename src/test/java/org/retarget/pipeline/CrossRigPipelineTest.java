@@ -81,4 +81,64 @@ class CrossRigPipelineTest {
         assertEquals(clip.skeleton().pathLengthDown(clip.skeleton().indexOf("Hips"), clip.skeleton().indexOf("LeftFoot")),
                 proportioned.pathLengthDown(hips, foot), 1e-9 * clip.skeleton().height());
     }
+
+    @Test
+    void plantedFeetOfARigLyingAtPostureZeroAreItsFeet() {
+        Motion lafan = BvhReader.read(file("other/lafan1/bvhio_file1_lafan1.bvh")).motion().frames(0, 60);
+        Skeleton s = lafan.skeleton();
+        PlantedFeet feet = PlantedFeet.of(lafan, 1);
+        assertTrue(feet.count() > 0);
+        for (int i = 0; i < feet.count(); i++) {
+            String name = s.name(feet.vertex(i));
+            assertTrue(name.contains("Foot") || name.contains("Toe"), name);
+        }
+    }
+
+    @Test
+    void aJointThatCannotTakeItsRotationLeavesItsChildrenPlacedAgainstWhatIsWritten() {
+        Motion clip = BvhReader.read(file("cmu/12_01.bvh")).motion().frames(0, 30);
+        Skeleton disguised = CrossRigInvarianceTest.disguise(clip.skeleton());
+        // the disguised forearm keeps one rotation channel only
+        Skeleton.Builder b = Skeleton.builder();
+        for (int v = 0; v < disguised.vertexCount(); v++) {
+            if (disguised.isEndSite(v)) {
+                b.addEndSite(disguised.parent(v), disguised.offset(v, 0), disguised.offset(v, 1), disguised.offset(v, 2));
+            } else {
+                java.util.List<org.retarget.skeleton.Channel> ch = disguised.name(v).equals("DEF_ForeArm_l")
+                        ? java.util.List.of(org.retarget.skeleton.Channel.fromBvhName("Zrotation")) : disguised.channels(v);
+                b.addJoint(disguised.name(v), disguised.parent(v), disguised.offset(v, 0), disguised.offset(v, 1),
+                        disguised.offset(v, 2), ch);
+            }
+        }
+        Skeleton rig = b.build();
+        Motion out = AngleTransfer.of(RootTranslation.COPY, 1).transfer(clip,
+                Morphology.onto(Correspondence.automatic(clip.skeleton(), rig)));
+        // the hand's bones below the forearm point where the clip's do
+        int hand = clip.skeleton().indexOf("LeftHand");
+        int finger = -1;
+        for (int v = hand + 1; v < clip.skeleton().vertexCount(); v++) {
+            // the vertex below the hand farthest from it
+            boolean below = false;
+            for (int p = clip.skeleton().parent(v); p >= 0; p = clip.skeleton().parent(p)) {
+                below |= p == hand;
+            }
+            if (below && (finger < 0 || clip.skeleton().pathLengthDown(hand, v) > clip.skeleton().pathLengthDown(hand, finger))) {
+                finger = v;
+            }
+        }
+        double[] a = org.retarget.skeleton.ForwardKinematics.positionsOfAllFrames(clip);
+        double[] x = org.retarget.skeleton.ForwardKinematics.positionsOfAllFrames(out);
+        int n = clip.skeleton().vertexCount();
+        for (int t = 0; t < clip.frameCount(); t++) {
+            double[] u = new double[3];
+            double[] w = new double[3];
+            for (int k = 0; k < 3; k++) {
+                u[k] = a[3 * (t * n + finger) + k] - a[3 * (t * n + hand) + k];
+                w[k] = x[3 * (t * n + finger) + k] - x[3 * (t * n + hand) + k];
+            }
+            double cos = (u[0] * w[0] + u[1] * w[1] + u[2] * w[2])
+                    / Math.sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+            assertTrue(cos > 1 - 1e-9, "frame " + t + ": hand bone off by " + Math.toDegrees(Math.acos(Math.min(1, cos))) + "°");
+        }
+    }
 }

@@ -46,6 +46,8 @@ import org.retarget.skeleton.Skeleton;
 public final class CrossRigBenchmark {
     private static final Path DATA = Path.of("../shared/data/bvh");
     private static final double CLOSE = 0.10;
+    /** The dgp settings of the runs: the defaults, or with {@code --foot-weight W}, {@code --smooth S}. */
+    private static DgpSettings settings = DgpSettings.defaults();
 
     private CrossRigBenchmark() {
     }
@@ -56,6 +58,10 @@ public final class CrossRigBenchmark {
         for (int i = 0; i < args.length; i++) {
             if (args[i].equals("--frames")) {
                 frames = Integer.parseInt(args[++i]);
+            } else if (args[i].equals("--smooth")) {
+                settings = settings.withSmoothingFrames(Double.parseDouble(args[++i]));
+            } else if (args[i].equals("--foot-weight")) {
+                settings = settings.withFootWeight(Double.parseDouble(args[++i]));
             } else {
                 pairs.add(new String[] {args[i], args[++i]});
             }
@@ -102,7 +108,7 @@ public final class CrossRigBenchmark {
         }
         AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1);
         Morphology onto = Morphology.onto(map);
-        DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), transfer);
+        DistanceRetargeting dgp = DistanceRetargeting.of(settings, transfer);
         DgpRun run = dgp.run(clip, onto, done -> { });
         DgpRun sameRig = dgp.run(clip, Morphology.identity(clip.skeleton())
                 .scaled(List.of(MorphologySpec.parse("shoulders=0.7"))), done -> { });

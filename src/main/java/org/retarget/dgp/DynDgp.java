@@ -3,6 +3,7 @@ package org.retarget.dgp;
 import java.util.Arrays;
 import java.util.List;
 import org.retarget.skeleton.Correspondence;
+import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Skeleton;
 
 /**
@@ -205,8 +206,8 @@ public final class DynDgp {
         double[] ratios = new double[sampleSource.length];
         int k = 0;
         for (int i = 0; i < sampleSource.length; i++) {
-            double ds = distance(sampleSource[i], sa, sb);
-            double dt = distance(sampleTarget[i], ta, tb);
+            double ds = ForwardKinematics.distance(sampleSource[i], sa, sb);
+            double dt = ForwardKinematics.distance(sampleTarget[i], ta, tb);
             if (ds >= SAMPLE_RATIO_MIN * tau && dt >= SAMPLE_RATIO_MIN * tauTarget) {
                 ratios[k++] = dt / ds;
             }
@@ -218,12 +219,6 @@ public final class DynDgp {
         return k % 2 == 1 ? ratios[k / 2] : 0.5 * (ratios[k / 2 - 1] + ratios[k / 2]);
     }
 
-    private static double distance(double[] x, int a, int b) {
-        double dx = x[3 * a] - x[3 * b];
-        double dy = x[3 * a + 1] - x[3 * b + 1];
-        double dz = x[3 * a + 2] - x[3 * b + 2];
-        return Math.sqrt(dx * dx + dy * dy + dz * dz);
-    }
 
     /** The nearest proper ancestor of {@code v} that is in a pair, or −1. */
     private static int nearestMapped(Skeleton s, int v, int[] pairOf) {

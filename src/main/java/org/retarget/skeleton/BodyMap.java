@@ -486,10 +486,7 @@ public final class BodyMap {
     }
 
     private double restDistance(int a, int b) {
-        double dx = rest[3 * a] - rest[3 * b];
-        double dy = rest[3 * a + 1] - rest[3 * b + 1];
-        double dz = rest[3 * a + 2] - rest[3 * b + 2];
-        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+        return ForwardKinematics.distance(rest, a, b);
     }
 
     /**

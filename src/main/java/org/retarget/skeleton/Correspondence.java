@@ -494,8 +494,8 @@ public final class Correspondence {
 
         private static double reach(Skeleton sk, int limb, int base, int tip) {
             double[] x = sk.restPositions();
-            double segment = distance(x, limb, base);
-            return segment > 0 ? distance(x, base, tip) / segment : 0;
+            double segment = ForwardKinematics.distance(x, limb, base);
+            return segment > 0 ? ForwardKinematics.distance(x, base, tip) / segment : 0;
         }
 
         /** The vertex on the path base → tip (the tip included) whose reach is nearest {@code wanted}. */
@@ -512,12 +512,6 @@ public final class Correspondence {
             return best;
         }
 
-        private static double distance(double[] x, int a, int b) {
-            double dx = x[3 * a] - x[3 * b];
-            double dy = x[3 * a + 1] - x[3 * b + 1];
-            double dz = x[3 * a + 2] - x[3 * b + 2];
-            return Math.sqrt(dx * dx + dy * dy + dz * dz);
-        }
 
         private void pair(int tv, int sv, String reason) {
             if (map[tv] >= 0 || used[sv]) {

@@ -122,6 +122,14 @@ public final class ForwardKinematics {
         return rotations;
     }
 
+    /** The distance between vertices {@code a} and {@code b} of {@code positions} (three per vertex). */
+    public static double distance(double[] positions, int a, int b) {
+        double dx = positions[3 * a] - positions[3 * b];
+        double dy = positions[3 * a + 1] - positions[3 * b + 1];
+        double dz = positions[3 * a + 2] - positions[3 * b + 2];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
     /** All vertex positions of every frame, {@code frames × vertices × 3}, as a new array. */
     public static double[] positionsOfAllFrames(Motion motion) {
         Skeleton s = motion.skeleton();

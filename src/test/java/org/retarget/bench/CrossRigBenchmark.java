@@ -290,9 +290,9 @@ public final class CrossRigBenchmark {
 
         private static void closeness(double[] xs, double[] xo, int sa, int sb, int ta, int tb, double ratio,
                 double size, double[] acc, int slot) {
-            double ds = distance(xs, sa, sb);
+            double ds = ForwardKinematics.distance(xs, sa, sb);
             if (ds < CLOSE * size) {
-                acc[slot] += Math.abs(distance(xo, ta, tb) / ratio - ds);
+                acc[slot] += Math.abs(ForwardKinematics.distance(xo, ta, tb) / ratio - ds);
                 acc[slot + 1]++;
             }
         }
@@ -323,12 +323,6 @@ public final class CrossRigBenchmark {
             return bones;
         }
 
-        private static double distance(double[] x, int a, int b) {
-            double dx = x[3 * a] - x[3 * b];
-            double dy = x[3 * a + 1] - x[3 * b + 1];
-            double dz = x[3 * a + 2] - x[3 * b + 2];
-            return Math.sqrt(dx * dx + dy * dy + dz * dz);
-        }
 
         private static double cosine(double[] x, int a, int b, double[] y, int c, int d) {
             double ux = x[3 * b] - x[3 * a];

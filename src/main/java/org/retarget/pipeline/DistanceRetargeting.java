@@ -266,14 +266,8 @@ public final class DistanceRetargeting implements Retargeter {
             if (top < 0) {
                 continue;
             }
-            double here = 0;
-            for (int w = v; w != top; w = t.parent(w)) {
-                here += t.boneLength(w);
-            }
-            double there = 0;
-            for (int w = sourceOf[v]; w != sourceOf[top] && w >= 0; w = s.parent(w)) {
-                there += s.boneLength(w);
-            }
+            double here = t.pathLengthDown(top, v);
+            double there = s.pathLengthDown(sourceOf[top], sourceOf[v]);
             if (here > 0 && there > 0) {
                 for (int w = v; w != top; w = t.parent(w)) {
                     sum[w] += there / here;

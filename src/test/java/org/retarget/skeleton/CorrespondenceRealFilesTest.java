@@ -120,4 +120,35 @@ class CorrespondenceRealFilesTest {
                 .getMessage().startsWith("map.tsv:1: expected the tree's order, found Hips → LeftFoot, whose nearest mapped"
                         + " ancestor is none in the character but LeftUpLeg in the clip"));
     }
+
+    /** CMU's rig under Unreal mannequin and Mixamo names (the shared data has no such files). */
+    @Test
+    void unrealMannequinAndMixamoNamesFindTheirLandmarks() throws java.io.IOException {
+        Path p = DATA.resolve("cmu/05_20.bvh");
+        Assumptions.assumeTrue(Files.isRegularFile(p), "skipped: shared test data absent (" + p + ")");
+        String text = Files.readString(p);
+        String hierarchy = text.substring(0, text.indexOf("MOTION"));
+        String[][] unreal = {{"Hips", "pelvis"}, {"LeftUpLeg", "thigh_l"}, {"RightUpLeg", "thigh_r"}, {"LeftLeg", "calf_l"},
+            {"RightLeg", "calf_r"}, {"LeftFoot", "foot_l"}, {"RightFoot", "foot_r"}, {"LeftToeBase", "ball_l"},
+            {"RightToeBase", "ball_r"}, {"LowerBack", "spine_01"}, {"Spine1", "spine_03"}, {"Spine", "spine_02"},
+            {"Neck1", "neck_02"}, {"Neck", "neck_01"}, {"Head", "head"}, {"LeftShoulder", "clavicle_l"},
+            {"RightShoulder", "clavicle_r"}, {"LeftArm", "upperarm_l"}, {"RightArm", "upperarm_r"},
+            {"LeftForeArm", "lowerarm_l"}, {"RightForeArm", "lowerarm_r"}, {"LeftHand", "hand_l"},
+            {"RightHand", "hand_r"}};
+        String ue = hierarchy;
+        for (String[] r : unreal) {
+            ue = ue.replaceAll("(ROOT|JOINT) " + r[0] + "\\b", "$1 " + r[1]);
+        }
+        String mixamo = hierarchy.replaceAll("(ROOT|JOINT) (\\S+)", "$1 mixamorig1:$2");
+        Skeleton clip = BvhReader.readSkeleton(p);
+        for (String rig : new String[] {ue, mixamo}) {
+            Skeleton character = BvhReader.parseSkeleton("renamed.bvh", rig.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+            Correspondence c = Correspondence.automatic(clip, character);
+            assertEquals(java.util.List.of(), c.unmappedCore());
+            for (String[] r : unreal) {
+                String name = rig == ue ? r[1] : "mixamorig1:" + r[0];
+                assertEquals(r[0], clip.name(c.sourceOf(character.indexOf(name))), name + ": " + c.reason(character.indexOf(name)));
+            }
+        }
+    }
 }

@@ -16,10 +16,10 @@ import picocli.CommandLine.Parameters;
 /** {@code retarget map CLIP.bvh CHARACTER.bvh}: the joint correspondence a cross-rig retarget uses. */
 @Command(name = "map", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         usageHelpWidth = 100,
-        description = {"Prints which joint of the clip each joint and End Site of the character stands for:",
-            "one line CHARACTER_JOINT<TAB>CLIP_JOINT ('-' where unmapped), each after a '#' line saying how it was",
-            "decided (same tree, landmark found from names and tree, chain matched by arc length, finger, name).",
-            "Edit a copy and pass it to a retarget with --map FILE."},
+        description = "Prints which joint of the clip each joint and End Site of the character stands for: one line"
+            + " CHARACTER_JOINT<TAB>CLIP_JOINT ('-' where unmapped), each after a '#' line saying how it was decided"
+            + " (same tree, landmark found from names and tree, chain matched by arc length, finger, name). Edit a"
+            + " copy and pass it to a retarget with --map FILE.",
         footerHeading = "%nExamples:%n",
         footer = {"  retarget map walk.bvh my_character.bvh",
             "  retarget map walk.bvh my_character.bvh -o map.tsv   (edit map.tsv, then:)",

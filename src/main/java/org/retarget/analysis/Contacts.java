@@ -97,7 +97,7 @@ public final class Contacts {
      */
     static ContactPart[] partsByLandmarks(Skeleton s) {
         ContactPart[] parts = new ContactPart[s.vertexCount()];
-        java.util.Arrays.fill(parts, ContactPart.NONE);
+        Arrays.fill(parts, ContactPart.NONE);
         BodyMap map = BodyMap.of(s);
         for (BodyMap.Arm arm : map.arms()) {
             markSubtree(s, arm.hand(), ContactPart.HAND, parts);

@@ -55,7 +55,7 @@ public final class MapCommand implements Callable<Integer> {
         }
         Skeleton source = RetargetCommand.Inputs.readSkeleton(clip);
         Skeleton target = RetargetCommand.Inputs.readSkeleton(character);
-        Correspondence c = RetargetCommand.correspondence(source, target, map, "retarget map");
+        Correspondence c = RetargetCommand.correspondence(source, target, map, "retarget map", false, null);
         String text = c.format(clip.toString(), character.toString());
         if (output == null) {
             PrintWriter out = spec.commandLine().getOut();

@@ -3,6 +3,9 @@ package org.retarget.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.nio.ByteBuffer;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.DirectoryNotEmptyException;
 import java.nio.file.FileAlreadyExistsException;
@@ -263,7 +266,7 @@ public final class RetargetCommand implements Callable<Integer> {
                 }
             } else {
                 Correspondence map = correspondence(skeleton, other, mapFile, "--target-skeleton " + targetSkeleton,
-                        quietOption.quiet ? null : spec.commandLine().getErr());
+                        true, quietOption.quiet ? null : spec.commandLine().getErr());
                 try {
                     m = Morphology.onto(map);
                 } catch (MorphologyException e) {
@@ -291,20 +294,16 @@ public final class RetargetCommand implements Callable<Integer> {
 
     /**
      * The correspondence from {@code source} to {@code target}: automatic, or read from
-     * {@code mapFile} (errors as {@code FILE:LINE: expected …}, exit code 3). An automatic one that
-     * leaves a core joint of the target unmapped fails (exit code 2) naming the joints and the fix.
+     * {@code mapFile} (errors as {@code FILE:LINE: expected …}, exit code 3). With {@code requireCore}
+     * an automatic one that leaves a core joint of the target unmapped fails (exit code 2) naming the
+     * joints and the fix; a map file that does gets a warning on {@code warnings} (if not null).
      */
-    static Correspondence correspondence(Skeleton source, Skeleton target, Path mapFile, String context) {
-        return correspondence(source, target, mapFile, context, null);
-    }
-
-    /** {@link #correspondence(Skeleton, Skeleton, Path, String)}, warning on {@code warnings} (if not null). */
     static Correspondence correspondence(Skeleton source, Skeleton target, Path mapFile, String context,
-            PrintWriter warnings) {
+            boolean requireCore, PrintWriter warnings) {
         if (mapFile == null) {
             Correspondence c = Correspondence.automatic(source, target);
             List<String> missing = c.unmappedCore();
-            if (!missing.isEmpty() && !context.startsWith("retarget map")) {
+            if (!missing.isEmpty() && requireCore) {
                 throw new UserError(ExitCode.USAGE, context + ": no joint of the clip was found for the character's "
                         + String.join(", ", missing) + "; write the correspondence with 'retarget map CLIP.bvh"
                         + " CHARACTER.bvh -o map.tsv', fill in the clip joints, and pass --map map.tsv");
@@ -318,11 +317,11 @@ public final class RetargetCommand implements Callable<Integer> {
             }
             byte[] bytes = Files.readAllBytes(mapFile);
             try {
-                text = java.nio.charset.StandardCharsets.UTF_8.newDecoder()
-                        .decode(java.nio.ByteBuffer.wrap(bytes)).toString();
-            } catch (java.nio.charset.CharacterCodingException notUtf8) {
+                text = StandardCharsets.UTF_8.newDecoder()
+                        .decode(ByteBuffer.wrap(bytes)).toString();
+            } catch (CharacterCodingException notUtf8) {
                 // as the BVH reader does: names that are not UTF-8 are read as ISO-8859-1
-                text = new String(bytes, java.nio.charset.StandardCharsets.ISO_8859_1);
+                text = new String(bytes, StandardCharsets.ISO_8859_1);
             }
         } catch (IOException e) {
             throw new UserError(ExitCode.IO_ERROR, describe(e), e);

@@ -61,11 +61,14 @@ public final class DeviationSmoothing {
      * many frames, changed in place (a long clip is not copied).
      */
     static void smoothInPlace(double[] solved, Motion transfer, double sigmaFrames) {
-        smoothInPlace(solved, transfer, sigmaFrames, false);
+        smoothInPlace(solved, transfer, sigmaFrames, null);
     }
 
-    /** {@link #smoothInPlace(double[], Motion, double)}, not averaging across cuts when {@code cuts}. */
-    static void smoothInPlace(double[] solved, Motion transfer, double sigmaFrames, boolean cuts) {
+    /**
+     * {@link #smoothInPlace(double[], Motion, double)}, not averaging across the cuts of
+     * {@code segment} ({@link #segments}; null: none).
+     */
+    static void smoothInPlace(double[] solved, Motion transfer, double sigmaFrames, int[] segment) {
         Skeleton skeleton = transfer.skeleton();
         int channels = skeleton.channelCount();
         int frames = transfer.frameCount();
@@ -76,15 +79,15 @@ public final class DeviationSmoothing {
             return;
         }
         double[] kernel = kernel(sigmaFrames, frames - 1);
-        int[] segment = cuts ? segments(transfer) : new int[frames];
+        int[] segments = segment != null ? segment : new int[frames];
         for (int v = 0; v < skeleton.vertexCount(); v++) {
             int[] columns = rotationColumns(skeleton, v);
             AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
             if (order != null) {
-                smoothRotations(solved, transfer, channels, frames, columns, order, kernel, segment);
+                smoothRotations(solved, transfer, channels, frames, columns, order, kernel, segments);
             } else {
                 for (int c : columns) {
-                    smoothAngle(solved, transfer, channels, frames, c, kernel, segment);
+                    smoothAngle(solved, transfer, channels, frames, c, kernel, segments);
                 }
             }
         }
@@ -168,7 +171,8 @@ public final class DeviationSmoothing {
         return sum / weight;
     }
 
-    private static int[] rotationColumns(Skeleton skeleton, int v) {
+    /** The columns of the rotation channels of {@code v}, in channel order. */
+    static int[] rotationColumns(Skeleton skeleton, int v) {
         int count = 0;
         for (int k = 0; k < skeleton.channelCount(v); k++) {
             count += skeleton.channel(v, k).isRotation() ? 1 : 0;
@@ -184,7 +188,7 @@ public final class DeviationSmoothing {
     }
 
     /** The joint's three rotation axes as a Tait–Bryan sequence, or null when an axis repeats. */
-    private static AxisSequence order(Skeleton skeleton, int v) {
+    static AxisSequence order(Skeleton skeleton, int v) {
         StringBuilder name = new StringBuilder(3);
         for (int k = 0; k < skeleton.channelCount(v); k++) {
             Channel c = skeleton.channel(v, k);

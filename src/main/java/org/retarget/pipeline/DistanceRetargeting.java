@@ -453,7 +453,7 @@ public final class DistanceRetargeting implements Retargeter {
             transferRow = swapRow;
             progress.accept(done + t + 1);
         }
-        DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames(), acrossRigs);
+        DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames(), segment);
         return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
     }
 

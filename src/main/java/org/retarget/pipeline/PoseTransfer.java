@@ -7,6 +7,7 @@ import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
 import org.apache.commons.geometry.euclidean.threed.rotation.QuaternionRotation;
 import org.apache.commons.math3.linear.Array2DRowRealMatrix;
+import org.apache.commons.math3.linear.LUDecomposition;
 import org.apache.commons.math3.linear.RealMatrix;
 import org.apache.commons.math3.linear.SingularValueDecomposition;
 import org.retarget.skeleton.BodyMap;
@@ -58,6 +59,9 @@ public final class PoseTransfer {
     private final int sourcePelvis;
     private final int targetPelvis;
     private final int translationJoint;
+    /** Per target joint: its rotation channels' order (null without three distinct axes) and columns. */
+    private final AxisSequence[] rotationOrder;
+    private final int[][] rotationColumns;
     private final boolean scaleRoot;
     private final int sourceUpAxis;
     private final int targetUpAxis;
@@ -71,6 +75,12 @@ public final class PoseTransfer {
         this.targetPelvis = map.targetOf(sourcePelvis) >= 0 ? map.targetOf(sourcePelvis) : pelvisOrRoot(target);
         this.translationJoint = translationJoint(target, targetPelvis);
         this.alignment = restAlignment();
+        this.rotationOrder = new AxisSequence[target.vertexCount()];
+        this.rotationColumns = new int[target.vertexCount()][];
+        for (int v = 0; v < target.vertexCount(); v++) {
+            rotationColumns[v] = DeviationSmoothing.rotationColumns(target, v);
+            rotationOrder[v] = rotationColumns[v].length == 3 ? DeviationSmoothing.order(target, v) : null;
+        }
         this.scaleRoot = rootTranslation == RootTranslation.SCALE;
         this.sourceUpAxis = sourceUpAxis;
         this.targetUpAxis = targetUpAxis;
@@ -227,7 +237,8 @@ public final class PoseTransfer {
      */
     private double hipRatio(Motion motion, ForwardKinematics sourceFk, ForwardKinematics targetFk, Scratch scratch) {
         List<int[]> feet = new ArrayList<>();
-        for (BodyMap.Leg leg : BodyMap.of(source).legs()) {
+        List<BodyMap.Leg> sourceLegs = BodyMap.of(source).legs();
+        for (BodyMap.Leg leg : sourceLegs) {
             for (int v : new int[] {leg.foot(), leg.toe(), leg.toeTip()}) {
                 if (v >= 0 && map.targetOf(v) >= 0) {
                     feet.add(new int[] {v, map.targetOf(v)});
@@ -242,7 +253,7 @@ public final class PoseTransfer {
         double[] row = new double[target.channelCount()];
         double[] sourceRow = new double[source.channelCount()];
         double legLength = 0;
-        for (BodyMap.Leg leg : BodyMap.of(source).legs()) {
+        for (BodyMap.Leg leg : sourceLegs) {
             if (leg.foot() >= 0 && sourcePelvis >= 0) {
                 legLength = Math.max(legLength, source.pathLengthDown(sourcePelvis, leg.foot()));
             }
@@ -311,32 +322,26 @@ public final class PoseTransfer {
      * false (nothing written) for a joint without three distinct rotation axes.
      */
     private boolean writeRotation(int v, double[] m, double[] out, int row, double[] previous, double[] reference) {
-        List<Integer> columns = new ArrayList<>(3);
-        StringBuilder order = new StringBuilder(3);
-        int start = target.channelStart(v);
-        for (int k = 0; k < target.channelCount(v); k++) {
-            Channel c = target.channel(v, k);
-            if (c.isRotation()) {
-                columns.add(start + k);
-                order.append((char) ('X' + c.axis()));
-            }
-        }
-        if (columns.size() != 3 || order.charAt(0) == order.charAt(1) || order.charAt(1) == order.charAt(2)
-                || order.charAt(0) == order.charAt(2)) {
+        AxisSequence order = rotationOrder[v];
+        if (order == null) {
             return false;
         }
+        int[] columns = rotationColumns[v];
         double[] q = quaternion(m);
         double[] angles = QuaternionRotation.of(q[0], q[1], q[2], q[3])
-                .toAxisAngleSequence(AxisReferenceFrame.RELATIVE, AxisSequence.valueOf(order.toString())).getAngles();
+                .toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order).getAngles();
         for (int k = 0; k < 3; k++) {
-            reference[k] = previous == null ? 0 : previous[columns.get(k)];
+            reference[k] = previous == null ? 0 : previous[columns[k]];
         }
         double[] nearest = DeviationSmoothing.nearestTriple(angles, reference);
         for (int k = 0; k < 3; k++) {
-            out[row + columns.get(k)] = nearest[k];
+            out[row + columns[k]] = nearest[k];
         }
         return true;
     }
+
+
+
 
     /** The rest alignments A_j of every target joint (see the class comment). */
     private double[] restAlignment() {
@@ -433,7 +438,7 @@ public final class PoseTransfer {
         RealMatrix u = svd.getU();
         RealMatrix v = svd.getV();
         RealMatrix r = v.multiply(u.transpose());
-        double det = new org.apache.commons.math3.linear.LUDecomposition(r).getDeterminant();
+        double det = new LUDecomposition(r).getDeterminant();
         if (det < 0) {
             RealMatrix d = new Array2DRowRealMatrix(new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, -1}}, false);
             r = v.multiply(d).multiply(u.transpose());

@@ -54,12 +54,35 @@ public final class Correspondence {
     /** Per target vertex: its source vertex or −1. */
     private final int[] sourceOf;
     private final String[] reason;
+    /** Per source vertex: its target vertex or −1; the pairs in ascending source order. */
+    private final int[] targetOf;
+    private final int[] pairSources;
+    private final int[] pairTargets;
 
     private Correspondence(Skeleton source, Skeleton target, int[] sourceOf, String[] reason) {
         this.source = source;
         this.target = target;
         this.sourceOf = sourceOf;
         this.reason = reason;
+        this.targetOf = new int[source.vertexCount()];
+        Arrays.fill(targetOf, -1);
+        int m = 0;
+        for (int v = 0; v < sourceOf.length; v++) {
+            if (sourceOf[v] >= 0) {
+                targetOf[sourceOf[v]] = v;
+                m++;
+            }
+        }
+        this.pairSources = new int[m];
+        this.pairTargets = new int[m];
+        int k = 0;
+        for (int u = 0; u < targetOf.length; u++) {
+            if (targetOf[u] >= 0) {
+                pairSources[k] = u;
+                pairTargets[k] = targetOf[u];
+                k++;
+            }
+        }
     }
 
     /** Every vertex of {@code skeleton} to itself. */
@@ -219,20 +242,11 @@ public final class Correspondence {
 
     /** The target vertex of source vertex {@code u}, or −1. */
     public int targetOf(int u) {
-        for (int v = 0; v < sourceOf.length; v++) {
-            if (sourceOf[v] == u) {
-                return v;
-            }
-        }
-        return -1;
+        return targetOf[u];
     }
 
     public int mappedCount() {
-        int k = 0;
-        for (int s : sourceOf) {
-            k += s >= 0 ? 1 : 0;
-        }
-        return k;
+        return pairSources.length;
     }
 
     /**
@@ -282,34 +296,12 @@ public final class Correspondence {
 
     /** The mapped pairs' source vertices, in ascending source order; {@link #pairTargets()} matches it. */
     public int[] pairSources() {
-        return pairs()[0];
+        return pairSources.clone();
     }
 
     /** The mapped pairs' target vertices, in the order of {@link #pairSources()}. */
     public int[] pairTargets() {
-        return pairs()[1];
-    }
-
-    private int[][] pairs() {
-        int[] bySource = new int[source.vertexCount()];
-        Arrays.fill(bySource, -1);
-        for (int v = 0; v < sourceOf.length; v++) {
-            if (sourceOf[v] >= 0) {
-                bySource[sourceOf[v]] = v;
-            }
-        }
-        int m = mappedCount();
-        int[] s = new int[m];
-        int[] t = new int[m];
-        int k = 0;
-        for (int u = 0; u < bySource.length; u++) {
-            if (bySource[u] >= 0) {
-                s[k] = u;
-                t[k] = bySource[u];
-                k++;
-            }
-        }
-        return new int[][] {s, t};
+        return pairTargets.clone();
     }
 
     /**

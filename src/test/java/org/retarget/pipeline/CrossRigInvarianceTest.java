@@ -105,14 +105,7 @@ class CrossRigInvarianceTest {
     }
 
     static Motion firstFrames(Motion m, int frames) {
-        int n = Math.min(frames, m.frameCount());
-        int width = m.skeleton().channelCount();
-        double[] values = new double[n * width];
-        double[] row = new double[width];
-        for (int t = 0; t < n; t++) {
-            System.arraycopy(m.copyFrame(t, row), 0, values, t * width, width);
-        }
-        return Motion.ofOwned(m.skeleton(), m.frameTimeSeconds(), n, values);
+        return m.frames(0, Math.min(frames, m.frameCount()));
     }
 
     /** The skeleton as another rig would have it (see the class comment). */

@@ -24,6 +24,7 @@ import org.retarget.pipeline.Retargeted;
 import org.retarget.pipeline.Retargeter;
 import org.retarget.pipeline.RootTranslation;
 import org.retarget.pipeline.RunReport;
+import org.retarget.pipeline.StageChain;
 import org.retarget.pipeline.WarmStart;
 import org.retarget.solve.NonMonotoneRule;
 import org.retarget.solve.SpgOptions;
@@ -44,7 +45,7 @@ public final class DgpOptions {
     static final int PROGRESS_MIN_SOLVES = 2000;
 
     @Option(names = "--paper",
-            description = "dgp: the paper's literal method, to compare with: the unscaled inter-frame distance, plain warm start, SPG2's initial step on every frame, inter-frame weight 1, no planted feet, no smoothing, no transfer check. Overrides those options; --steps, --delta, the stop rule and the limits still apply. e.g. --paper")
+            description = "dgp: the paper's literal method, to compare with: the unscaled inter-frame distance, plain warm start, SPG2's initial step on every frame, inter-frame weight 1, no planted feet, no smoothing, no transfer check, no preconditioning, chained steps. Overrides those options; --steps, --delta, the stop rule and the limits still apply. e.g. --paper")
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
@@ -64,9 +65,9 @@ public final class DgpOptions {
             description = "dgp: inter-frame terms: position (distance 0 to the previous solved position moved by the scaled source displacement; default), distance (the paper's inter-frame distance, scaled to the target body), distance-unscaled (the paper's literal, unscaled reading). e.g. --inter-frame distance")
     InterFrame interFrame;
 
-    @Option(names = "--warm-start", paramLabel = "MODE", defaultValue = "predicted",
+    @Option(names = "--warm-start", paramLabel = "MODE", defaultValue = "extrapolated",
             converter = WarmStartConverter.class,
-            description = "dgp: start of frame t: predicted (previous solution plus the source's change of angles; default) or plain (the previous solution, as in the paper). e.g. --warm-start plain")
+            description = "dgp: start of frame t: extrapolated (previous solution plus the source's change of angles plus half the last change of dgp's correction; default), predicted (without that half) or plain (the previous solution, as in the paper). e.g. --warm-start plain")
     WarmStart warmStart;
 
     @Option(names = "--nonmonotone", paramLabel = "RULE", defaultValue = "gll",
@@ -75,11 +76,11 @@ public final class DgpOptions {
     NonMonotoneRule rule;
 
     @Option(names = "--memory", paramLabel = "M", defaultValue = "10",
-            description = "dgp: SPG memory M: the GLL window and the window of the relative stop. Default: ${DEFAULT-VALUE}. e.g. --memory 5")
+            description = "dgp: SPG memory M, the window of the GLL line search. Default: ${DEFAULT-VALUE}. e.g. --memory 5")
     int memory;
 
     @Option(names = "--tolerance", paramLabel = "REL",
-            description = "dgp: stop a frame when the best stress fell by less than this fraction over the last M iterations (0: off). Default: " + DgpSettings.DEFAULT_RELATIVE_TOLERANCE + ". e.g. --tolerance 1e-4")
+            description = "dgp: stop a frame when the next step would lower the stress by less than this fraction of it (first-order; 0: off). Default: " + DgpSettings.DEFAULT_STEP_TOLERANCE + ". e.g. --tolerance 1e-4")
     Double tolerance;
 
     @Option(names = "--gradient-tolerance", paramLabel = "EPS",
@@ -93,6 +94,10 @@ public final class DgpOptions {
     @Option(names = "--max-evaluations", paramLabel = "N",
             description = "dgp: stress evaluations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_EVALUATIONS + ". e.g. --max-evaluations 100")
     Integer maxEvaluations;
+
+    @Option(names = "--chained-steps",
+            description = "dgp: with --steps, build every stage from the previous stage's output and solve each to the full tolerance, as the paper (K times one stage's cost). Default: the last stage fits the source's distances, started from the path of the others.")
+    boolean chainedSteps;
 
     @Option(names = "--fresh-spectral-step",
             description = "dgp: restart SPG's spectral step on every frame instead of carrying it over from the previous frame.")
@@ -134,7 +139,7 @@ public final class DgpOptions {
         SpgOptions spg = d.spg().withRule(rule).withMemory(memory);
         if (tolerance != null) {
             nonNegative("--tolerance", tolerance);
-            spg = spg.withRelativeDecreaseTolerance(tolerance);
+            spg = spg.withStepDecreaseTolerance(tolerance);
         }
         if (gradientTolerance != null) {
             nonNegative("--gradient-tolerance", gradientTolerance);
@@ -147,7 +152,8 @@ public final class DgpOptions {
             spg = spg.withMaxEvaluations(Arguments.atLeast("--max-evaluations", maxEvaluations, 1));
         }
         DgpSettings s = d.withSpg(spg).withSteps(steps).withInterFrame(interFrame).withWarmStart(warmStart)
-                .withCarrySpectralStep(!freshSpectralStep).withTransferCheck(transferCheck);
+                .withCarrySpectralStep(!freshSpectralStep).withTransferCheck(transferCheck)
+                .withStageChain(chainedSteps ? StageChain.CHAINED : StageChain.GUIDED);
         if (delta != null) {
             nonNegative("--delta", delta);
             s = s.withDeltaUnits(delta);
@@ -264,7 +270,7 @@ public final class DgpOptions {
     static final class WarmStartConverter implements CommandLine.ITypeConverter<WarmStart> {
         @Override
         public WarmStart convert(String value) {
-            return parse(WarmStart.class, value, "predicted or plain");
+            return parse(WarmStart.class, value, "extrapolated, predicted or plain");
         }
     }
 

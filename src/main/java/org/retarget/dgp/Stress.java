@@ -526,6 +526,80 @@ public final class Stress {
         }
     }
 
+    /**
+     * The Gauss–Newton diagonal of σ_t at {@code theta}: for every variable θ_jk,
+     * <pre>  H_jk = Σ_terms 2π (∂d/∂θ_jk)²,  ∂d/∂θ_jk = u · (w_jk × (x_m − x_j))</pre>
+     * over the terms one of whose ends m lies below joint j with the other end outside j's subtree
+     * (u the unit direction of the term at m; an anchor with target 0 contributes 2w‖w_jk × (x_m − x_j)‖²).
+     * Written into {@code out}; updates {@link #positions()}.
+     */
+    public double[] gaussNewtonDiagonal(double[] theta, double[] out) {
+        forwardKinematics(theta);
+        java.util.Arrays.fill(out, 0);
+        final double[] x = positions;
+        for (int e = 0; e < pairA.length; e++) {
+            int a = pairA[e];
+            int b = pairB[e];
+            double rx = x[3 * a] - x[3 * b];
+            double ry = x[3 * a + 1] - x[3 * b + 1];
+            double rz = x[3 * a + 2] - x[3 * b + 2];
+            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            if (d == 0) {
+                continue;
+            }
+            int c = lowestCommonAncestor(a, b);
+            addLevers(a, c, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
+            addLevers(b, c, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
+        }
+        for (int k = 0; k < anchorVertex.length; k++) {
+            int m = anchorVertex[k];
+            double rx = x[3 * m] - anchorPosition[3 * k];
+            double ry = x[3 * m + 1] - anchorPosition[3 * k + 1];
+            double rz = x[3 * m + 2] - anchorPosition[3 * k + 2];
+            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            boolean isotropic = anchorTarget[k] == 0 || d == 0;
+            double inv = isotropic ? 0 : 1 / d;
+            addLevers(m, -1, rx * inv, ry * inv, rz * inv, isotropic, 2 * anchorPriority[k], out);
+        }
+        return out;
+    }
+
+    private void addLevers(int m, int stop, double ux, double uy, double uz, boolean isotropic, double weight,
+            double[] out) {
+        final double[] x = positions;
+        final double[] w = axes;
+        for (int j = parent[m]; j >= 0 && j != stop; j = parent[j]) {
+            double lx = x[3 * m] - x[3 * j];
+            double ly = x[3 * m + 1] - x[3 * j + 1];
+            double lz = x[3 * m + 2] - x[3 * j + 2];
+            for (int k = variableStart[j]; k < variableStart[j + 1]; k++) {
+                double ax = w[3 * k];
+                double ay = w[3 * k + 1];
+                double az = w[3 * k + 2];
+                double vx = ay * lz - az * ly;
+                double vy = az * lx - ax * lz;
+                double vz = ax * ly - ay * lx;
+                double g = isotropic ? vx * vx + vy * vy + vz * vz : square(ux * vx + uy * vy + uz * vz);
+                out[k] += weight * g;
+            }
+        }
+    }
+
+    private static double square(double v) {
+        return v * v;
+    }
+
+    private int lowestCommonAncestor(int a, int b) {
+        while (a != b) {
+            if (a > b) {
+                a = parent[a];
+            } else {
+                b = parent[b];
+            }
+        }
+        return a;
+    }
+
     /** Vertex positions of the last evaluation, three per vertex; owned by this object. */
     public double[] positions() {
         return positions;

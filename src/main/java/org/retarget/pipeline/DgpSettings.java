@@ -25,19 +25,33 @@ import org.retarget.solve.SpgOptions;
  *     terms' weight
  * @param smoothingFrames σ in frames of the smoothing of each stage's correction over the angle
  *     transfer ({@link DeviationSmoothing}; not in the paper); 0: off
+ * @param precondition whether SPG's spectral step is scaled per variable by the inverse of the
+ *     Gauss–Newton diagonal of the frame's stress at its start (preconditioned SPG; not in the paper;
+ *     {@link #PRECONDITIONER_FLOOR})
+ * @param stageChain how the stages of {@code steps > 1} feed one another
  */
 public record DgpSettings(double deltaHeightFraction, double deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
-        SpgOptions spg, AnchorWeight anchorWeight, double footWeight, double smoothingFrames) {
+        SpgOptions spg, AnchorWeight anchorWeight, double footWeight, double smoothingFrames, boolean precondition,
+        StageChain stageChain) {
 
     /**
-     * Default relative-decrease tolerance over the last M = 10 iterations, from the measured curve
-     * (ToleranceCurveBenchmark, clavicles × 0.7, the other defaults): on cmu/01_03, 05_20, 13_26 and
-     * the demo clip the residual is within 4–10 % of the 1e-4 figure and the acceleration ratio
-     * 0.98–1.00, at 18.6–25.4 evaluations per frame (3e-3: 22–39 evaluations, residual −1.3–3.4 %;
-     * 1e-3: 28–60; 1e-4: 78–162; 3e-2: 16–18, residual +0.7–3.7 %).
+     * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
+     * −⟨g, d⟩ is at most τ_s × its stress ({@link SpgOptions#stepDecreaseTolerance()}); measured curve
+     * and the spread over the shared files in docs/dgp.md ("Stop rule").
      */
-    public static final double DEFAULT_RELATIVE_TOLERANCE = 1e-2;
+    public static final double DEFAULT_STEP_TOLERANCE = 3e-4;
+    /**
+     * The absolute floor of the step-decrease test in the intermediate stages of
+     * {@link StageChain#GUIDED}, per unit of the frame's Σ π δ² (the stress is divided by it).
+     */
+    public static final double INTERMEDIATE_STAGE_FLOOR = 1e-6;
+    /**
+     * Diagonal entries of the Gauss–Newton curvature below this fraction of the frame's largest are
+     * raised to it before the preconditioner inverts them: the light joints (fingers, toes) keep the
+     * unscaled step, so directions the distances barely see do not move by noise times a large scale.
+     */
+    public static final double PRECONDITIONER_FLOOR = 0.1;
     /**
      * Default weight of the inter-frame terms: 3.5 × the balanced weight (41 on a CMU skeleton). At
      * the paper's 1 they are ~1e-3 of a frame's stress, below what the relative stop resolves, and the
@@ -82,29 +96,31 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
     }
 
     /**
-     * The defaults: Δ = 0.1 × height, target positions, predicted warm start, λ carried, no transfer
-     * check, one stage, relative stop 1e-2, inter-frame weight 3.5 × balanced, planted feet kept with
-     * the same weight, the correction smoothed over σ = 1 frame.
+     * The defaults: Δ = 0.1 × height, target positions, extrapolated warm start, λ carried, no
+     * transfer check, one stage (guided when more), step-decrease stop 3e-4, preconditioned,
+     * inter-frame weight 3.5 × balanced, planted feet kept with the same weight, the correction
+     * smoothed over σ = 1 frame.
      */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, Double.NaN, Double.POSITIVE_INFINITY, InterFrame.POSITION,
-                WarmStart.PREDICTED, true, false, 1,
-                SpgOptions.defaults().withRelativeDecreaseTolerance(DEFAULT_RELATIVE_TOLERANCE)
+                WarmStart.EXTRAPOLATED, true, false, 1,
+                SpgOptions.defaults().withStepDecreaseTolerance(DEFAULT_STEP_TOLERANCE)
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),
-                DEFAULT_ANCHOR_WEIGHT, DEFAULT_FOOT_WEIGHT, DEFAULT_SMOOTHING_FRAMES);
+                DEFAULT_ANCHOR_WEIGHT, DEFAULT_FOOT_WEIGHT, DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED);
     }
 
     /**
      * These settings with the paper's literal choices wherever the defaults depart from them: the
      * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
-     * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check. Δ, the stop
-     * rule, the limits and the stages are kept (the paper gives no stop rule; an absolute tolerance
+     * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check, no
+     * preconditioning, chained stages. Δ, the stop rule, the limits and the number of stages are kept (the paper gives no stop rule; an absolute tolerance
      * is never met on this stress, METHOD.md §3).
      */
     public DgpSettings paperLiteral() {
         return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
-                .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false);
+                .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false)
+                .withPrecondition(false).withStageChain(StageChain.CHAINED);
     }
 
     /** Δ in file units for a source skeleton of this height. */
@@ -114,47 +130,47 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, units, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
+                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, check, steps, spg, anchorWeight, footWeight, smoothingFrames);
+                carrySpectralStep, check, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight, smoothingFrames);
+                carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight, smoothingFrames);
+                carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, weight, footWeight, smoothingFrames);
+                carrySpectralStep, transferCheck, steps, spg, weight, footWeight, smoothingFrames, precondition, stageChain);
     }
 
     /** The inter-frame weight {@code weight} > 0, or NaN for 1 × the balanced weight. */
@@ -165,12 +181,23 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
     /** {@code weight} ≥ 0; 0 switches the planted-feet anchors off; NaN: the inter-frame weight. */
     public DgpSettings withFootWeight(double weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight, smoothingFrames);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight, smoothingFrames, precondition, stageChain);
     }
 
     /** σ ≥ 0 frames of the {@link DeviationSmoothing}; 0 switches it off. */
     public DgpSettings withSmoothingFrames(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, frames);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, frames, precondition, stageChain);
+    }
+
+    /** Whether the spectral step is scaled by the inverse Gauss–Newton diagonal (see {@link #precondition()}). */
+    public DgpSettings withPrecondition(boolean on) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, on, stageChain);
+    }
+
+    public DgpSettings withStageChain(StageChain chain) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, chain);
     }
 }

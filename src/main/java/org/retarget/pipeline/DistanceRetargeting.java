@@ -14,6 +14,7 @@ import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 import org.retarget.solve.BoxProjection;
 import org.retarget.solve.Objective;
+import org.retarget.solve.SpgOptions;
 import org.retarget.solve.SpgResult;
 import org.retarget.solve.SpgSolver;
 
@@ -206,17 +207,27 @@ public final class DistanceRetargeting implements Retargeter {
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(from, target, i, k);
             Stage stage;
-            if (i == 1 && acrossRigs) {
+            boolean guided = settings.stageChain() == StageChain.GUIDED && k > 1;
+            // guided: the intermediate stages are a path, solved to an absolute floor
+            SpgOptions spg = guided && i < k
+                    ? settings.spg().withStepDecreaseFloor(DgpSettings.INTERMEDIATE_STAGE_FLOOR) : settings.spg();
+            if (guided && i == k) {
+                Motion base = acrossRigs ? crossBase : transfer.apply(source, target);
+                stage = solveStage(source, target, oneStage, base, map, upAxis, log, progress, (i - 1) * frames, inLoop,
+                        spg, stageInput);
+            } else if (i == 1 && acrossRigs) {
                 Correspondence stageMap = map.withTarget(stageTarget);
                 Motion base = k == 1 ? crossBase : rigTransfer.apply(stageInput, stageMap);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, base);
-                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, upAxis, log, progress, 0, inLoop);
+                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, upAxis, log, progress, 0, inLoop, spg,
+                        base);
             } else {
                 Correspondence stageMap = Correspondence.identity(stageInput.skeleton()).withTarget(stageTarget);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, null);
                 // after a change of rig the stage input is in the character's world
-                stage = solveStage(stageInput, stageTarget, dgp, transfer.apply(stageInput, stageTarget), stageMap,
-                        acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, inLoop);
+                Motion base = transfer.apply(stageInput, stageTarget);
+                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap,
+                        acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, inLoop, spg, base);
             }
             stageInput = stage.output();
             baseline = stage.transfer();
@@ -301,7 +312,8 @@ public final class DistanceRetargeting implements Retargeter {
      * source displacements to target positions.
      */
     private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map,
-            int sourceUp, FrameLog log, IntConsumer progress, int done, Measures measures) {
+            int sourceUp, FrameLog log, IntConsumer progress, int done, Measures measures, SpgOptions spg,
+            Motion guide) {
         int frames = source.frameCount();
         int channels = target.channelCount();
         double footWeight = footWeight(dgp);
@@ -313,7 +325,7 @@ public final class DistanceRetargeting implements Retargeter {
             footTarget[i] = map.targetOf(feet.vertex(i));
         }
         Stress stress = new Stress(target);
-        SpgSolver solver = new SpgSolver(settings.spg());
+        SpgSolver solver = new SpgSolver(spg);
         int[] columns = stress.variableColumns();
         int n = columns.length;
         double[] theta0 = new double[n];
@@ -321,14 +333,22 @@ public final class DistanceRetargeting implements Retargeter {
         // across rigs: a proximal term μ‖θ − θ_transfer‖² (not in the paper) holds the directions no
         // distance sees (a twist about a bone with nothing off its axis) at the transfer's; on one tree none
         double mu = map.isIdentity() ? 0 : PROXIMAL * target.height() * target.height();
-        Objective objective = mu == 0 ? stress::valueAndGradient : (theta, gradient) -> {
+        // the stress divided by the frame's Σ π δ², so that stop floors are in units of the body's size
+        double[] frameScale = {1};
+        Objective objective = (theta, gradient) -> {
             double f = stress.valueAndGradient(theta, gradient);
-            for (int j = 0; j < theta.length; j++) {
-                double d = wrap(theta[j] - proximalCentre[j]);
-                f += mu * d * d;
-                gradient[j] += 2 * mu * d;
+            if (mu != 0) {
+                for (int j = 0; j < theta.length; j++) {
+                    double d = wrap(theta[j] - proximalCentre[j]);
+                    f += mu * d * d;
+                    gradient[j] += 2 * mu * d;
+                }
             }
-            return f;
+            double inv = 1 / frameScale[0];
+            for (int j = 0; j < theta.length; j++) {
+                gradient[j] *= inv;
+            }
+            return f * inv;
         };
         boolean[] pinned = pinnedVariables(target, columns, dgp.targetVertices());
         int[] segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
@@ -340,11 +360,18 @@ public final class DistanceRetargeting implements Retargeter {
         double[] baseRow = new double[channels];
         double[] transferRow = new double[channels];
         double[] previousTransferRow = new double[channels];
+        double[] guideRow = new double[channels];
+        double[] previousGuideRow = new double[channels];
         double[] x = new double[3 * source.skeleton().vertexCount()];
         double[] previousX = new double[x.length];
         double[] solvedPrevious = new double[3 * target.vertexCount()];
         double[] basePositions = new double[solvedPrevious.length];
         double[] previousTheta = new double[n];
+        double[] correction = new double[n];
+        double[] previousCorrection = new double[n];
+        int sinceRestart = 0;
+        double momentum = settings.warmStart().correctionMomentum();
+        double[] scale = settings.precondition() ? new double[n] : null;
         double[] lower = new double[n];
         double[] upper = new double[n];
         double[] transferTheta = new double[n];
@@ -354,6 +381,7 @@ public final class DistanceRetargeting implements Retargeter {
             source.copyFrame(t, sourceRow);
             base.copyFrame(t, baseRow);
             System.arraycopy(baseRow, 0, transferRow, 0, channels);
+            guide.copyFrame(t, guideRow);
             System.arraycopy(sourceFk.compute(sourceRow).positions(), 0, x, 0, x.length);
             turn(turn, x);
             System.arraycopy(targetFk.compute(baseRow).positions(), 0, basePositions, 0, basePositions.length);
@@ -364,16 +392,19 @@ public final class DistanceRetargeting implements Retargeter {
             boolean restart = t == 0 || (acrossRigs && segment[t] != segment[t - 1]);
             if (restart) {
                 for (int j = 0; j < n; j++) {
-                    theta0[j] = baseRow[columns[j]];
+                    theta0[j] = guideRow[columns[j]];
                 }
                 terms = dgp.firstFrame(x);
                 lambda = Double.NaN;
             } else {
                 for (int j = 0; j < n; j++) {
                     // the transfer's change of angle: on one tree the source's own
-                    double change = settings.warmStart() == WarmStart.PREDICTED
-                            ? wrap(transferRow[columns[j]] - previousTransferRow[columns[j]]) : 0;
+                    double change = settings.warmStart() != WarmStart.PLAIN
+                            ? wrap(guideRow[columns[j]] - previousGuideRow[columns[j]]) : 0;
                     theta0[j] = previousTheta[j] + change;
+                    if (sinceRestart >= 2) {
+                        theta0[j] += momentum * (correction[j] - previousCorrection[j]);
+                    }
                 }
                 terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
             }
@@ -402,6 +433,8 @@ public final class DistanceRetargeting implements Retargeter {
                 }
             } else {
                 stress.setFrame(terms, baseRow);
+                double den = DynDgp.weightedTargetSquares(terms);
+                frameScale[0] = den > 0 ? den : 1;
                 int extraEvaluations = 0;
                 if (t > 0 && settings.transferCheck()) {
                     // escape a basin that has become worse than the baseline: start from the transfer angles
@@ -421,8 +454,11 @@ public final class DistanceRetargeting implements Retargeter {
                     }
                     extraEvaluations = 2;
                 }
+                if (scale != null) {
+                    preconditioner(stress, theta0, 2 * mu, scale);
+                }
                 SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
-                        settings.carrySpectralStep() ? lambda : Double.NaN);
+                        settings.carrySpectralStep() ? lambda : Double.NaN, scale);
                 if (settings.carrySpectralStep()) {
                     lambda = r.lastSpectralStep();
                 }
@@ -433,7 +469,10 @@ public final class DistanceRetargeting implements Retargeter {
                     double source0 = transferRow[columns[j]];
                     previousTheta[j] = source0 + wrap(theta[j] - source0);
                     baseRow[columns[j]] = previousTheta[j];
+                    previousCorrection[j] = correction[j];
+                    correction[j] = previousTheta[j] - guideRow[columns[j]];
                 }
+                sinceRestart = restart ? 1 : sinceRestart + 1;
             }
             System.arraycopy(baseRow, 0, out, t * channels, channels);
             if (!repeated) {
@@ -451,10 +490,32 @@ public final class DistanceRetargeting implements Retargeter {
             swapRow = previousTransferRow;
             previousTransferRow = transferRow;
             transferRow = swapRow;
+            swapRow = previousGuideRow;
+            previousGuideRow = guideRow;
+            guideRow = swapRow;
             progress.accept(done + t + 1);
         }
         DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames(), segment);
         return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
+    }
+
+    /**
+     * The diagonal D of preconditioned SPG at the frame's start θ0: D_j = 1 / max(H_j, φ·max H),
+     * H the Gauss–Newton diagonal of the stress ({@link Stress#gaussNewtonDiagonal}) plus
+     * {@code extra} (the proximal term's curvature), φ = {@link DgpSettings#PRECONDITIONER_FLOOR}.
+     * Only the ratios matter: the spectral step sets the scale.
+     */
+    static void preconditioner(Stress stress, double[] theta0, double extra, double[] scale) {
+        stress.gaussNewtonDiagonal(theta0, scale);
+        double max = 0;
+        for (int j = 0; j < scale.length; j++) {
+            scale[j] += extra;
+            max = Math.max(max, scale[j]);
+        }
+        double floor = DgpSettings.PRECONDITIONER_FLOOR * max;
+        for (int j = 0; j < scale.length; j++) {
+            scale[j] = floor > 0 ? 1 / Math.max(scale[j], floor) : 1;
+        }
     }
 
     /**

@@ -5,9 +5,19 @@ public enum WarmStart {
     /** The paper's literal choice: the solution θ̂_{t−1} of the previous frame. */
     PLAIN,
     /**
-     * The default: θ̂_{t−1} + (θ_t − θ_{t−1}), the previous solution moved by the source's own change
-     * of angles (each difference wrapped into (−π, π]); cures most of the jitter of the plain start
-     * and halves the cost (METHOD.md §3, measured notes).
+     * θ̂_{t−1} + (θ_t − θ_{t−1}), the previous solution moved by the transfer's own change of angles
+     * (each difference wrapped into (−π, π]): the correction c = θ̂ − θ is held constant.
      */
-    PREDICTED
+    PREDICTED,
+    /**
+     * The default: {@link #PREDICTED} plus half the last change of the correction,
+     * θ̂_{t−1} + (θ_t − θ_{t−1}) + ½(c_{t−1} − c_{t−2}) — a damped second-order predictor (the full
+     * step, factor 1, is unstable: it amplifies the solver's frame-to-frame error).
+     */
+    EXTRAPOLATED;
+
+    /** The factor of the last change of the correction added to the prediction. */
+    double correctionMomentum() {
+        return this == EXTRAPOLATED ? 0.5 : 0;
+    }
 }

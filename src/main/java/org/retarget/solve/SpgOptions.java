@@ -20,10 +20,16 @@ package org.retarget.solve;
  * @param lambdaMin the smallest spectral step (> 0)
  * @param lambdaMax the largest spectral step (≥ lambdaMin), also used when ⟨s, y⟩ ≤ 0
  * @param zhangHagerEta η ∈ [0, 1] of the Zhang–Hager rule (0 = monotone, 1 = average of all values)
+ * @param stepDecreaseTolerance stop before the line search when the first-order decrease of the
+ *     next step, −⟨g_k, d_k⟩, is at most this fraction of |f_k| (tested from the first iteration
+ *     when a spectral step was carried in, else from the second); {@code 0} switches this test off
+ * @param stepDecreaseFloor the same test's absolute floor: it also stops when −⟨g_k, d_k⟩ ≤ this
+ *     (≥ 0; used only when {@code stepDecreaseTolerance} > 0)
  */
 public record SpgOptions(int maxIterations, int maxEvaluations, double projectedGradientTolerance,
         double relativeDecreaseTolerance, int memory, NonMonotoneRule rule, double gamma,
-        double sigma1, double sigma2, double lambdaMin, double lambdaMax, double zhangHagerEta) {
+        double sigma1, double sigma2, double lambdaMin, double lambdaMax, double zhangHagerEta,
+        double stepDecreaseTolerance, double stepDecreaseFloor) {
 
     /** Checks every setting; messages carry the offending value. */
     public SpgOptions {
@@ -61,6 +67,12 @@ public record SpgOptions(int maxIterations, int maxEvaluations, double projected
         if (!(zhangHagerEta >= 0 && zhangHagerEta <= 1)) {
             throw new IllegalArgumentException("zhangHagerEta must be in [0, 1], was " + zhangHagerEta);
         }
+        if (!(stepDecreaseTolerance >= 0)) {
+            throw new IllegalArgumentException("stepDecreaseTolerance must be >= 0, was " + stepDecreaseTolerance);
+        }
+        if (!(stepDecreaseFloor >= 0)) {
+            throw new IllegalArgumentException("stepDecreaseFloor must be >= 0, was " + stepDecreaseFloor);
+        }
     }
 
     /**
@@ -68,57 +80,69 @@ public record SpgOptions(int maxIterations, int maxEvaluations, double projected
      * ε = 1e-6, the relative-decrease test off, at most 1000 iterations and 5000 evaluations.
      */
     public static SpgOptions defaults() {
-        return new SpgOptions(1000, 5000, 1e-6, 0, 10, NonMonotoneRule.GLL, 1e-4, 0.1, 0.9, 1e-30, 1e30, 0.99);
+        return new SpgOptions(1000, 5000, 1e-6, 0, 10, NonMonotoneRule.GLL, 1e-4, 0.1, 0.9, 1e-30, 1e30, 0.99, 0, 0);
     }
 
     public SpgOptions withMaxIterations(int n) {
         return new SpgOptions(n, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
-                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta);
+                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withMaxEvaluations(int n) {
         return new SpgOptions(maxIterations, n, projectedGradientTolerance, relativeDecreaseTolerance,
-                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta);
+                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withProjectedGradientTolerance(double eps) {
         return new SpgOptions(maxIterations, maxEvaluations, eps, relativeDecreaseTolerance,
-                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta);
+                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     /** {@code 0} switches the relative-decrease test off. */
     public SpgOptions withRelativeDecreaseTolerance(double tolerance) {
         return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, tolerance,
-                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta);
+                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withMemory(int m) {
         return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
-                m, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta);
+                m, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withRule(NonMonotoneRule r) {
         return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
-                memory, r, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta);
+                memory, r, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withGamma(double g) {
         return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
-                memory, rule, g, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta);
+                memory, rule, g, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withSigmas(double s1, double s2) {
         return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
-                memory, rule, gamma, s1, s2, lambdaMin, lambdaMax, zhangHagerEta);
+                memory, rule, gamma, s1, s2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withLambdaRange(double min, double max) {
         return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
-                memory, rule, gamma, sigma1, sigma2, min, max, zhangHagerEta);
+                memory, rule, gamma, sigma1, sigma2, min, max, zhangHagerEta, stepDecreaseTolerance, stepDecreaseFloor);
     }
 
     public SpgOptions withZhangHagerEta(double eta) {
         return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
-                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, eta);
+                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, eta, stepDecreaseTolerance, stepDecreaseFloor);
+    }
+
+    /** {@code 0} switches the step-decrease test off. */
+    public SpgOptions withStepDecreaseTolerance(double tolerance) {
+        return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
+                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, tolerance, stepDecreaseFloor);
+    }
+
+    /** The absolute floor of the step-decrease test (≥ 0). */
+    public SpgOptions withStepDecreaseFloor(double floor) {
+        return new SpgOptions(maxIterations, maxEvaluations, projectedGradientTolerance, relativeDecreaseTolerance,
+                memory, rule, gamma, sigma1, sigma2, lambdaMin, lambdaMax, zhangHagerEta, stepDecreaseTolerance, floor);
     }
 }

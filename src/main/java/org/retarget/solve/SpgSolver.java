@@ -17,7 +17,9 @@ import java.util.Arrays;
  *   λ_0 = 1/‖P(x_0 − g_0) − x_0‖∞ (clamped), or a step carried over from a previous solve.
  * </pre>
  * Stops on {@code ‖P(x − g) − x‖∞ ≤ ε}, on a small relative decrease of the best value over the
- * last M iterations (if enabled), on the iteration limit or on the evaluation limit, whichever comes
+ * last M iterations (if enabled), on a small first-order decrease of the next step relative to the
+ * value, {@code −⟨g_k, d_k⟩ ≤ max(τ_s |f_k|, φ)} (if enabled; with the spectral step this is twice the
+ * decrease a quadratic model of curvature 1/λ_k predicts), on the iteration limit or on the evaluation limit, whichever comes
  * first, and returns the best point among all evaluated ones (a non-monotone method may end above
  * it). A trial point whose value is NaN or infinite is rejected by the line search.
  *
@@ -57,6 +59,21 @@ public final class SpgSolver {
      * @throws IllegalStateException if f(x0) is not finite
      */
     public SpgResult minimize(Objective f, Projection p, double[] x0, double initialSpectralStep) {
+        return minimize(f, p, x0, initialSpectralStep, null);
+    }
+
+    /**
+     * {@link #minimize(Objective, Projection, double[], double)} with a diagonal scaling of the
+     * spectral step (preconditioned SPG): d_k = P(x_k − λ_k D g_k) − x_k, λ_{k+1} = ⟨s, D⁻¹s⟩/⟨s, y⟩,
+     * λ_0 = 1/‖P(x_0 − D g_0) − x_0‖∞. For a box, P stays the componentwise clamp. The stop tests are
+     * those of the unscaled method.
+     *
+     * @param scale D, one positive number per variable (not changed), or null for D = I
+     */
+    public SpgResult minimize(Objective f, Projection p, double[] x0, double initialSpectralStep, double[] scale) {
+        if (scale != null && scale.length != x0.length) {
+            throw new IllegalArgumentException("scale has " + scale.length + " entries, x0 " + x0.length);
+        }
         if (!Double.isNaN(initialSpectralStep) && !(initialSpectralStep > 0)) {
             throw new IllegalArgumentException("initialSpectralStep must be NaN or > 0, was "
                     + initialSpectralStep);
@@ -66,6 +83,8 @@ public final class SpgSolver {
         final int memory = options.memory();
         final double eps = options.projectedGradientTolerance();
         final double relTol = options.relativeDecreaseTolerance();
+        final double stepTol = options.stepDecreaseTolerance();
+        final double stepFloor = options.stepDecreaseFloor();
         final int maxIterations = options.maxIterations();
         final int maxEvaluations = options.maxEvaluations();
         final double gamma = options.gamma();
@@ -93,10 +112,13 @@ public final class SpgSolver {
         double fBest = fk;
         System.arraycopy(xk, 0, xBest, 0, n);
         double pg = projectedGradientNorm(p, xk, gk, dk, n);
+        double pgScaled = scale == null ? pg : scaledProjectedGradientNorm(p, xk, gk, scale, dk, n);
 
         double lambda;
+        // the first iteration's step is a spectral one only when it was carried in
+        final int firstStepTest = Double.isNaN(initialSpectralStep) ? 1 : 0;
         if (Double.isNaN(initialSpectralStep)) {
-            lambda = pg > 0 ? clamp(1 / pg, lambdaMin, lambdaMax) : lambdaMax;
+            lambda = pgScaled > 0 ? clamp(1 / pgScaled, lambdaMin, lambdaMax) : lambdaMax;
         } else {
             lambda = clamp(initialSpectralStep, lambdaMin, lambdaMax);
         }
@@ -124,8 +146,14 @@ public final class SpgSolver {
                 break;
             }
             // d = P(x − λg) − x and ⟨g, d⟩
-            for (int i = 0; i < n; i++) {
-                dk[i] = xk[i] - lambda * gk[i];
+            if (scale == null) {
+                for (int i = 0; i < n; i++) {
+                    dk[i] = xk[i] - lambda * gk[i];
+                }
+            } else {
+                for (int i = 0; i < n; i++) {
+                    dk[i] = xk[i] - lambda * scale[i] * gk[i];
+                }
             }
             p.project(dk);
             double gtd = 0;
@@ -133,6 +161,10 @@ public final class SpgSolver {
                 double di = dk[i] - xk[i];
                 dk[i] = di;
                 gtd += gk[i] * di;
+            }
+            if (stepTol > 0 && iterations >= firstStepTest && -gtd <= Math.max(stepTol * Math.abs(fk), stepFloor)) {
+                reason = StopReason.STEP_DECREASE;
+                break;
             }
             double fRef;
             if (gll) {
@@ -177,7 +209,7 @@ public final class SpgSolver {
             for (int i = 0; i < n; i++) {
                 double s = xt[i] - xk[i];
                 double y = gt[i] - gk[i];
-                sts += s * s;
+                sts += scale == null ? s * s : s * s / scale[i];
                 sty += s * y;
             }
             double[] swap = xk;
@@ -212,6 +244,23 @@ public final class SpgSolver {
     private static double projectedGradientNorm(Projection p, double[] x, double[] g, double[] work, int n) {
         for (int i = 0; i < n; i++) {
             work[i] = x[i] - g[i];
+        }
+        p.project(work);
+        double norm = 0;
+        for (int i = 0; i < n; i++) {
+            double v = Math.abs(work[i] - x[i]);
+            if (!(v <= norm)) {
+                norm = v;
+            }
+        }
+        return norm;
+    }
+
+    /** ‖P(x − D g) − x‖∞, using {@code work} as scratch. */
+    private static double scaledProjectedGradientNorm(Projection p, double[] x, double[] g, double[] scale,
+            double[] work, int n) {
+        for (int i = 0; i < n; i++) {
+            work[i] = x[i] - scale[i] * g[i];
         }
         p.project(work);
         double norm = 0;

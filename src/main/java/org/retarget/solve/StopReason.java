@@ -9,6 +9,10 @@ public enum StopReason {
      * the last M iterations.
      */
     RELATIVE_DECREASE,
+    /**
+     * The next step's first-order decrease −⟨g_k, d_k⟩ was at most {@code stepDecreaseTolerance · |f_k|}.
+     */
+    STEP_DECREASE,
     /** {@code maxIterations} iterations were done. */
     MAX_ITERATIONS,
     /** {@code maxEvaluations} evaluations of the objective were spent. */

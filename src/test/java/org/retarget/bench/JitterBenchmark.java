@@ -13,6 +13,8 @@ import org.retarget.pipeline.DgpSettings;
 import org.retarget.pipeline.DistanceRetargeting;
 import org.retarget.pipeline.RootTranslation;
 import org.retarget.pipeline.RunReport;
+import org.retarget.pipeline.StageChain;
+import org.retarget.pipeline.WarmStart;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.Motion;
@@ -42,7 +44,7 @@ public final class JitterBenchmark {
      * The settings a variant name stands for: {@code default}, or the defaults changed by
      * {@code -}-separated tokens, applied in order: {@code awW} (inter-frame weight W), {@code awNx}
      * (N × the balanced weight), {@code aw-balanced}, {@code feetW} (planted-feet weight W),
-     * {@code feet} (the inter-frame weight), {@code no-feet}, {@code tX} (relative stop X),
+     * {@code feet} (the inter-frame weight), {@code no-feet}, {@code tX} (relative stop X; {@code t0}: off), {@code sdX} (step-decrease stop X),
      * {@code smS} (smoothing σ = S frames), {@code check} / {@code nocheck} (transfer check),
      * {@code paper} (weight 1, no feet, no smoothing). Example: {@code aw80-t0.01-feet-sm2}; the old
      * defaults: {@code aw1-feet1-t0.003-check-sm0}.
@@ -72,6 +74,14 @@ public final class JitterBenchmark {
                 s = s.withTransferCheck(token.equals("check"));
             } else if (token.startsWith("t")) {
                 s = s.withSpg(s.spg().withRelativeDecreaseTolerance(Double.parseDouble(token.substring(1))));
+            } else if (token.equals("pc") || token.equals("nopc")) {
+                s = s.withPrecondition(token.equals("pc"));
+            } else if (token.equals("chained") || token.equals("guided")) {
+                s = s.withStageChain(token.equals("chained") ? StageChain.CHAINED : StageChain.GUIDED);
+            } else if (token.equals("predicted") || token.equals("extrapolated")) {
+                s = s.withWarmStart(token.equals("predicted") ? WarmStart.PREDICTED : WarmStart.EXTRAPOLATED);
+            } else if (token.startsWith("sd")) {
+                s = s.withSpg(s.spg().withStepDecreaseTolerance(Double.parseDouble(token.substring(2))));
             } else if (token.startsWith("sm")) {
                 s = s.withSmoothingFrames(Double.parseDouble(token.substring(2)));
             } else {

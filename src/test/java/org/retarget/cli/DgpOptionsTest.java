@@ -15,6 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.retarget.dgp.InterFrame;
 import org.retarget.pipeline.AnchorWeight;
 import org.retarget.pipeline.DgpSettings;
+import org.retarget.pipeline.StageChain;
 import org.retarget.pipeline.WarmStart;
 import org.retarget.solve.NonMonotoneRule;
 import picocli.CommandLine;
@@ -89,7 +90,7 @@ class DgpOptionsTest {
         assertEquals(InterFrame.DISTANCE_UNSCALED, s.interFrame());
         assertEquals(WarmStart.PLAIN, s.warmStart());
         assertEquals(NonMonotoneRule.ZHANG_HAGER, s.spg().rule());
-        assertEquals(1e-4, s.spg().relativeDecreaseTolerance());
+        assertEquals(1e-4, s.spg().stepDecreaseTolerance());
         assertEquals(50, s.spg().maxIterations());
         assertEquals(70, s.spg().maxEvaluations());
         assertEquals(5, s.spg().memory());
@@ -101,6 +102,12 @@ class DgpOptionsTest {
         RetargetCommand defaults = new RetargetCommand();
         new CommandLine(defaults).parseArgs("in.bvh", "-o", "x.bvh");
         assertFalse(defaults.dgpOptions.settings().transferCheck());
+        assertEquals(WarmStart.EXTRAPOLATED, defaults.dgpOptions.settings().warmStart());
+        assertEquals(StageChain.GUIDED, defaults.dgpOptions.settings().stageChain());
+        assertTrue(defaults.dgpOptions.settings().precondition());
+        RetargetCommand chained = new RetargetCommand();
+        new CommandLine(chained).parseArgs("in.bvh", "-o", "x.bvh", "--chained-steps");
+        assertEquals(StageChain.CHAINED, chained.dgpOptions.settings().stageChain());
     }
 
     @Test
@@ -116,7 +123,9 @@ class DgpOptionsTest {
         assertEquals(0.0, s.smoothingFrames());
         assertFalse(s.transferCheck());
         assertEquals(5, s.steps());
-        assertEquals(1e-3, s.spg().relativeDecreaseTolerance());
+        assertEquals(1e-3, s.spg().stepDecreaseTolerance());
+        assertFalse(s.precondition());
+        assertEquals(StageChain.CHAINED, s.stageChain());
     }
 
     @Test

@@ -82,8 +82,10 @@ class PlantedFeetTest {
             transferResidual[k] = run.summary().transferResidual();
         }
         double height = m.skeleton().height();
-        // measured: 5.7 % of height without the foot terms, 0.43 % with them (whole clip)
-        assertTrue(drift[0] > 0.02 * height, "without: " + drift[0]);
+        // measured on these 320 frames: 1.8 % of height without the foot terms, 0.07 % with them
+        // (the solver stopped by the step-decrease rule; 5.7 % and 0.43 % over the whole clip with
+        // the former relative stop)
+        assertTrue(drift[0] > 0.01 * height, "without: " + drift[0]);
         assertTrue(drift[1] < 0.2 * drift[0], "with: " + drift[1] + ", without: " + drift[0]);
         assertTrue(residual[1] < 0.5 * transferResidual[1], residual[1] + " vs " + transferResidual[1]);
         assertTrue(residual[1] < 1.05 * residual[0], residual[1] + " vs " + residual[0]);

@@ -66,6 +66,12 @@ public final class DistanceRetargeting implements Retargeter {
     /** The proximal weight across rigs, per squared target height (see solveStage). */
     static final double PROXIMAL = 3e-2;
 
+    /**
+     * The preconditioner is recomputed at restarts and every this many frames (the Gauss–Newton
+     * diagonal costs ~12 evaluations; the levers change slowly with the pose).
+     */
+    static final int PRECONDITIONER_PERIOD = 32;
+
     /** Frames of the clip whose poses give the pair ratios across rigs. */
     static final int RATIO_SAMPLES = 64;
 
@@ -454,7 +460,7 @@ public final class DistanceRetargeting implements Retargeter {
                     }
                     extraEvaluations = 2;
                 }
-                if (scale != null) {
+                if (scale != null && (restart || t % PRECONDITIONER_PERIOD == 0)) {
                     preconditioner(stress, theta0, 2 * mu, scale);
                 }
                 SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,

@@ -12,10 +12,7 @@ import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
-import org.retarget.solve.BoxProjection;
-import org.retarget.solve.Objective;
 import org.retarget.solve.SpgOptions;
-import org.retarget.solve.SpgResult;
 import org.retarget.solve.SpgSolver;
 
 /**
@@ -311,198 +308,20 @@ public final class DistanceRetargeting implements Retargeter {
     }
 
     /**
-     * Solves one stage: {@code dgp} is the instance from {@code source}'s skeleton to {@code target}
-     * along {@code map}, {@code base} the transfer it starts from, {@code sourceUp} the source's up
-     * axis. Across rigs the source positions are turned into the character's world (the up axes'
-     * rotation U of {@link PoseTransfer}) before they make the instance: the inter-frame terms add
-     * source displacements to target positions.
+     * Solves one stage frame by frame ({@link StageLoop}): {@code dgp} is the instance from
+     * {@code source}'s skeleton to {@code target} along {@code map}, {@code base} the transfer,
+     * {@code guide} what restarts start from and the warm start follows.
      */
     private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map,
             int sourceUp, FrameLog log, IntConsumer progress, int done, Measures measures, SpgOptions spg,
             Motion guide) {
-        int frames = source.frameCount();
-        int channels = target.channelCount();
-        double footWeight = footWeight(dgp);
-        boolean acrossRigs = !map.isIdentity();
-        double[] turn = acrossRigs && sourceUp != targetUpAxis ? PoseTransfer.upRotation(sourceUp, targetUpAxis) : null;
-        PlantedFeet feet = footWeight > 0 ? PlantedFeet.of(source, sourceUp) : null;
-        int[] footTarget = feet == null ? new int[0] : new int[feet.count()];
-        for (int i = 0; i < footTarget.length; i++) {
-            footTarget[i] = map.targetOf(feet.vertex(i));
-        }
-        Stress stress = new Stress(target);
-        SpgSolver solver = new SpgSolver(spg);
-        int[] columns = stress.variableColumns();
-        int n = columns.length;
-        double[] theta0 = new double[n];
-        double[] proximalCentre = new double[n];
-        // across rigs: a proximal term μ‖θ − θ_transfer‖² (not in the paper) holds the directions no
-        // distance sees (a twist about a bone with nothing off its axis) at the transfer's; on one tree none
-        double mu = map.isIdentity() ? 0 : PROXIMAL * target.height() * target.height();
-        // the stress divided by the frame's Σ π δ², so that stop floors are in units of the body's size
-        double[] frameScale = {1};
-        Objective objective = (theta, gradient) -> {
-            double f = stress.valueAndGradient(theta, gradient);
-            if (mu != 0) {
-                for (int j = 0; j < theta.length; j++) {
-                    double d = wrap(theta[j] - proximalCentre[j]);
-                    f += mu * d * d;
-                    gradient[j] += 2 * mu * d;
-                }
-            }
-            double inv = 1 / frameScale[0];
-            for (int j = 0; j < theta.length; j++) {
-                gradient[j] *= inv;
-            }
-            return f * inv;
-        };
-        boolean[] pinned = pinnedVariables(target, columns, dgp.targetVertices());
-        int[] segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
-        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
-        ForwardKinematics targetFk = new ForwardKinematics(target);
-        double[] out = new double[frames * channels];
-        double[] sourceRow = new double[source.skeleton().channelCount()];
-        double[] previousSourceRow = new double[sourceRow.length];
-        double[] baseRow = new double[channels];
-        double[] transferRow = new double[channels];
-        double[] previousTransferRow = new double[channels];
-        double[] guideRow = new double[channels];
-        double[] previousGuideRow = new double[channels];
-        double[] x = new double[3 * source.skeleton().vertexCount()];
-        double[] previousX = new double[x.length];
-        double[] solvedPrevious = new double[3 * target.vertexCount()];
-        double[] basePositions = new double[solvedPrevious.length];
-        double[] previousTheta = new double[n];
-        double[] correction = new double[n];
-        double[] previousCorrection = new double[n];
-        int sinceRestart = 0;
-        double momentum = settings.warmStart().correctionMomentum();
-        double[] scale = settings.precondition() ? new double[n] : null;
-        double[] lower = new double[n];
-        double[] upper = new double[n];
-        double[] transferTheta = new double[n];
-        double[] scratchGradient = new double[n];
-        double lambda = Double.NaN;
-        for (int t = 0; t < frames; t++) {
-            source.copyFrame(t, sourceRow);
-            base.copyFrame(t, baseRow);
-            System.arraycopy(baseRow, 0, transferRow, 0, channels);
-            guide.copyFrame(t, guideRow);
-            System.arraycopy(sourceFk.compute(sourceRow).positions(), 0, x, 0, x.length);
-            turn(turn, x);
-            System.arraycopy(targetFk.compute(baseRow).positions(), 0, basePositions, 0, basePositions.length);
-            FrameInstance terms;
-            // across rigs a cut (the T-pose first frame of many CMU files, a jump between takes)
-            // starts over like frame 0: tied to the frame before it, the solution would carry that
-            // pose's deviation from the transfer for dozens of frames
-            boolean restart = t == 0 || (acrossRigs && segment[t] != segment[t - 1]);
-            if (restart) {
-                for (int j = 0; j < n; j++) {
-                    theta0[j] = guideRow[columns[j]];
-                }
-                terms = dgp.firstFrame(x);
-                lambda = Double.NaN;
-            } else {
-                for (int j = 0; j < n; j++) {
-                    // the transfer's change of angle: on one tree the source's own
-                    double change = settings.warmStart() != WarmStart.PLAIN
-                            ? wrap(guideRow[columns[j]] - previousGuideRow[columns[j]]) : 0;
-                    theta0[j] = previousTheta[j] + change;
-                    if (sinceRestart >= 2) {
-                        theta0[j] += momentum * (correction[j] - previousCorrection[j]);
-                    }
-                }
-                terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
-            }
-            if (feet != null) {
-                terms = withPlantedFeet(terms, feet, footTarget, t, basePositions, footWeight);
-            }
-            for (int j = 0; j < n; j++) {
-                proximalCentre[j] = transferRow[columns[j]];
-                if (pinned[j]) {
-                    // nothing below this joint is in the instance: it stays where the transfer puts it
-                    theta0[j] = transferRow[columns[j]];
-                    lower[j] = theta0[j];
-                    upper[j] = theta0[j];
-                } else {
-                    lower[j] = theta0[j] - Math.PI;
-                    upper[j] = theta0[j] + Math.PI;
-                }
-            }
-            boolean repeated = t > 0 && Arrays.equals(sourceRow, previousSourceRow);
-            if (repeated) {
-                // the same input frame: the same output frame (a fresh solve would only carry on
-                // descending from where the last one stopped, and a held pose would creep)
-                log.record(t, log.stress(t - 1), 0, 0, null);
-                for (int j = 0; j < n; j++) {
-                    baseRow[columns[j]] = previousTheta[j];
-                }
-            } else {
-                stress.setFrame(terms, baseRow);
-                double den = DynDgp.weightedTargetSquares(terms);
-                frameScale[0] = den > 0 ? den : 1;
-                int extraEvaluations = 0;
-                if (t > 0 && settings.transferCheck()) {
-                    // escape a basin that has become worse than the baseline: start from the transfer angles
-                    // when they have the lower stress (two evaluations, counted)
-                    for (int j = 0; j < n; j++) {
-                        transferTheta[j] = baseRow[columns[j]];
-                    }
-                    if (stress.valueAndGradient(transferTheta, scratchGradient)
-                            < stress.valueAndGradient(theta0, scratchGradient)) {
-                        System.arraycopy(transferTheta, 0, theta0, 0, n);
-                        for (int j = 0; j < n; j++) {
-                            if (!pinned[j]) {
-                                lower[j] = theta0[j] - Math.PI;
-                                upper[j] = theta0[j] + Math.PI;
-                            }
-                        }
-                    }
-                    extraEvaluations = 2;
-                }
-                if (scale != null && (restart || t % PRECONDITIONER_PERIOD == 0)) {
-                    preconditioner(stress, theta0, 2 * mu, scale);
-                }
-                SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
-                        settings.carrySpectralStep() ? lambda : Double.NaN, scale);
-                if (settings.carrySpectralStep()) {
-                    lambda = r.lastSpectralStep();
-                }
-                log.record(t, r.value(), r.iterations(), r.evaluations() + extraEvaluations, r.stopReason());
-                double[] theta = r.x();
-                for (int j = 0; j < n; j++) {
-                    // the same rotation, written next to the transfer's angle (no drift by 2π)
-                    double source0 = transferRow[columns[j]];
-                    previousTheta[j] = source0 + wrap(theta[j] - source0);
-                    baseRow[columns[j]] = previousTheta[j];
-                    previousCorrection[j] = correction[j];
-                    correction[j] = previousTheta[j] - guideRow[columns[j]];
-                }
-                sinceRestart = restart ? 1 : sinceRestart + 1;
-            }
-            System.arraycopy(baseRow, 0, out, t * channels, channels);
-            if (!repeated) {
-                System.arraycopy(targetFk.compute(baseRow).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
-            }
-            if (measures != null) {
-                measures.frame(t, terms, x, solvedPrevious, basePositions);
-            }
-            double[] swapX = previousX;
-            previousX = x;
-            x = swapX;
-            double[] swapRow = previousSourceRow;
-            previousSourceRow = sourceRow;
-            sourceRow = swapRow;
-            swapRow = previousTransferRow;
-            previousTransferRow = transferRow;
-            transferRow = swapRow;
-            swapRow = previousGuideRow;
-            previousGuideRow = guideRow;
-            guideRow = swapRow;
+        StageLoop loop = new StageLoop(settings, spg, source, target, dgp, base, guide, map, sourceUp, targetUpAxis,
+                log, measures == null ? null : measures::frame);
+        for (int t = 0; t < source.frameCount(); t++) {
+            loop.frame(t);
             progress.accept(done + t + 1);
         }
-        DeviationSmoothing.smoothInPlace(out, base, settings.smoothingFrames(), segment);
-        return new Stage(Motion.ofOwned(target, source.frameTimeSeconds(), frames, out), base);
+        return new Stage(loop.output(), base);
     }
 
     /**
@@ -550,11 +369,6 @@ public final class DistanceRetargeting implements Retargeter {
                     settings.interactionHorizonFrames());
         }
         return dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
-    }
-
-    /** The planted-feet weight on {@code dgp}: {@link DgpSettings#footWeight()}, NaN meaning dgp's anchor weight. */
-    private double footWeight(DynDgp dgp) {
-        return Double.isNaN(settings.footWeight()) ? dgp.anchorWeight() : settings.footWeight();
     }
 
     /**

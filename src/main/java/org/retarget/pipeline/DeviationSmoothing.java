@@ -261,28 +261,36 @@ public final class DeviationSmoothing {
             double cx = rx - deviation[0][t];
             double cy = ry - deviation[1][t];
             double cz = rz - deviation[2][t];
-            if (cx * cx + cy * cy + cz * cz <= UNCHANGED * UNCHANGED) {
-                // nothing to smooth here (e.g. no correction at all): the solved angles, bit for bit
-                continue;
+            if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
+                // (else nothing to smooth here, e.g. no correction at all: the solved angles, bit for bit)
+                applyCorrection(out, t * channels, columns, order, transfer, 4 * t, rx, ry, rz, reference, step, result);
             }
-            double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            double half = angle / 2;
-            double s = angle < 1e-12 ? 0.5 : Math.sin(half) / angle;
-            step[0] = Math.cos(half);
-            step[1] = s * rx;
-            step[2] = s * ry;
-            step[3] = s * rz;
-            multiply(transfer, 4 * t, step, result);
-            double[] angles = QuaternionRotation.of(result[0], result[1], result[2], result[3])
-                    .toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order).getAngles();
-            int row = t * channels;
-            for (int k = 0; k < 3; k++) {
-                reference[k] = out[row + columns[k]];
-            }
-            double[] nearest = nearestTriple(angles, reference);
-            for (int k = 0; k < 3; k++) {
-                out[row + columns[k]] = nearest[k];
-            }
+        }
+    }
+
+    /**
+     * Writes into the row at {@code row} the Euler triple (in {@code order}, nearest the row's own)
+     * of the transfer's quaternion at {@code transfer[at…]} times exp of the rotation vector r.
+     * A method of its own per frame, so the JIT compiles it once rather than inside the frame loop.
+     */
+    private static void applyCorrection(double[] out, int row, int[] columns, AxisSequence order, double[] transfer,
+            int at, double rx, double ry, double rz, double[] reference, double[] step, double[] result) {
+        double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
+        double half = angle / 2;
+        double s = angle < 1e-12 ? 0.5 : Math.sin(half) / angle;
+        step[0] = Math.cos(half);
+        step[1] = s * rx;
+        step[2] = s * ry;
+        step[3] = s * rz;
+        multiply(transfer, at, step, result);
+        double[] angles = QuaternionRotation.of(result[0], result[1], result[2], result[3])
+                .toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order).getAngles();
+        for (int k = 0; k < 3; k++) {
+            reference[k] = out[row + columns[k]];
+        }
+        double[] nearest = nearestTriple(angles, reference);
+        for (int k = 0; k < 3; k++) {
+            out[row + columns[k]] = nearest[k];
         }
     }
 

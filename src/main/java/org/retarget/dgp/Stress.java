@@ -527,13 +527,16 @@ public final class Stress {
     }
 
     /**
-     * The Gauss–Newton diagonal of σ_t at {@code theta}: for every variable θ_jk,
-     * <pre>  H_jk = Σ_terms 2π (∂d/∂θ_jk)²,  ∂d/∂θ_jk = u · (w_jk × (x_m − x_j))</pre>
-     * over the terms one of whose ends m lies below joint j with the other end outside j's subtree
-     * (u the unit direction of the term at m; an anchor with target 0 contributes 2w‖w_jk × (x_m − x_j)‖²).
-     * Written into {@code out}; updates {@link #positions()}.
+     * The diagonal of the preconditioner of dgp's solver at {@code theta}: for every variable θ_jk,
+     * <pre>  H_jk = Σ_terms Σ_ends m strictly below j  2π (u · (w_jk × (x_m − x_j)))²</pre>
+     * — the Gauss–Newton diagonal of the terms as if each end moved alone, its partner held in
+     * space (the squared columns of the ends' Jacobian, weighted): u the term's unit direction at m; an
+     * anchor with target 0 contributes 2w‖w_jk × (x_m − x_j)‖². Unlike the exact Gauss–Newton
+     * diagonal it counts the ends whose partner moves with them, so a joint weighs all it carries
+     * (the exact one preconditioned worse: docs/dgp.md, "Preconditioning"). Written into
+     * {@code out}; updates {@link #positions()}.
      */
-    public double[] gaussNewtonDiagonal(double[] theta, double[] out) {
+    public double[] kinematicDiagonal(double[] theta, double[] out) {
         forwardKinematics(theta);
         java.util.Arrays.fill(out, 0);
         final double[] x = positions;
@@ -547,9 +550,8 @@ public final class Stress {
             if (d == 0) {
                 continue;
             }
-            int c = lowestCommonAncestor(a, b);
-            addLevers(a, c, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
-            addLevers(b, c, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
+            addLevers(a, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
+            addLevers(b, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
         }
         for (int k = 0; k < anchorVertex.length; k++) {
             int m = anchorVertex[k];
@@ -559,16 +561,16 @@ public final class Stress {
             double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
             boolean isotropic = anchorTarget[k] == 0 || d == 0;
             double inv = isotropic ? 0 : 1 / d;
-            addLevers(m, -1, rx * inv, ry * inv, rz * inv, isotropic, 2 * anchorPriority[k], out);
+            addLevers(m, rx * inv, ry * inv, rz * inv, isotropic, 2 * anchorPriority[k], out);
         }
         return out;
     }
 
-    private void addLevers(int m, int stop, double ux, double uy, double uz, boolean isotropic, double weight,
-            double[] out) {
+    /** Adds the term end m's weighted squared lever terms to every variable of m's proper ancestors. */
+    private void addLevers(int m, double ux, double uy, double uz, boolean isotropic, double weight, double[] out) {
         final double[] x = positions;
         final double[] w = axes;
-        for (int j = parent[m]; j >= 0 && j != stop; j = parent[j]) {
+        for (int j = parent[m]; j >= 0; j = parent[j]) {
             double lx = x[3 * m] - x[3 * j];
             double ly = x[3 * m + 1] - x[3 * j + 1];
             double lz = x[3 * m + 2] - x[3 * j + 2];
@@ -587,17 +589,6 @@ public final class Stress {
 
     private static double square(double v) {
         return v * v;
-    }
-
-    private int lowestCommonAncestor(int a, int b) {
-        while (a != b) {
-            if (a > b) {
-                a = parent[a];
-            } else {
-                b = parent[b];
-            }
-        }
-        return a;
     }
 
     /** Vertex positions of the last evaluation, three per vertex; owned by this object. */

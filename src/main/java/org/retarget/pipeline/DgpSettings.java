@@ -47,7 +47,7 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
      */
     public static final double INTERMEDIATE_STAGE_FLOOR = 1e-6;
     /**
-     * Diagonal entries of the Gauss–Newton curvature below this fraction of the frame's largest are
+     * Diagonal entries of the kinematic curvature below this fraction of the frame's largest are
      * raised to it before the preconditioner inverts them: the light joints (fingers, toes) keep the
      * unscaled step, so directions the distances barely see do not move by noise times a large scale.
      */
@@ -190,7 +190,7 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, frames, precondition, stageChain);
     }
 
-    /** Whether the spectral step is scaled by the inverse Gauss–Newton diagonal (see {@link #precondition()}). */
+    /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, on, stageChain);

@@ -64,7 +64,7 @@ public final class DistanceRetargeting implements Retargeter {
     static final double PROXIMAL = 3e-2;
 
     /**
-     * The preconditioner is recomputed at restarts and every this many frames (the Gauss–Newton
+     * The preconditioner is recomputed at restarts and every this many frames (the kinematic
      * diagonal costs ~12 evaluations; the levers change slowly with the pose).
      */
     static final int PRECONDITIONER_PERIOD = 32;
@@ -326,12 +326,12 @@ public final class DistanceRetargeting implements Retargeter {
 
     /**
      * The diagonal D of preconditioned SPG at the frame's start θ0: D_j = 1 / max(H_j, φ·max H),
-     * H the Gauss–Newton diagonal of the stress ({@link Stress#gaussNewtonDiagonal}) plus
+     * H the stress's kinematic diagonal ({@link Stress#kinematicDiagonal}) plus
      * {@code extra} (the proximal term's curvature), φ = {@link DgpSettings#PRECONDITIONER_FLOOR}.
      * Only the ratios matter: the spectral step sets the scale.
      */
     static void preconditioner(Stress stress, double[] theta0, double extra, double[] scale) {
-        stress.gaussNewtonDiagonal(theta0, scale);
+        stress.kinematicDiagonal(theta0, scale);
         double max = 0;
         for (int j = 0; j < scale.length; j++) {
             scale[j] += extra;

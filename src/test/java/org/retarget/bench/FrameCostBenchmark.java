@@ -20,7 +20,7 @@ import org.retarget.skeleton.Skeleton;
  * Where a frame's time goes outside the stress: {@code scripts/bench FrameCost [--warmup N] [--rounds N]
  * [FILE.bvh]} (default cmu/01_03, clavicles × 0.7). Each task runs one component of dgp's frame loop
  * over every frame of the clip, side by side: forward kinematics of one pose, the frame's instance
- * ({@link DynDgp#nextFrame}), one stress+gradient evaluation, the Gauss–Newton diagonal of the
+ * ({@link DynDgp#nextFrame}), one stress+gradient evaluation, the kinematic diagonal of the
  * preconditioner, the planted-feet detection and the smoothing of a whole clip, and the whole run at
  * one evaluation per frame (which also holds the measuring pass and the bookkeeping). Printed in µs
  * per frame, and as evaluations' worth.
@@ -85,11 +85,11 @@ public final class FrameCostBenchmark {
                     }
                     return (long) s;
                 }),
-                Bench.task("gauss-newton diagonal", 0, () -> {
+                Bench.task("kinematic diagonal", 0, () -> {
                     double s = 0;
                     for (int t = 0; t < frames; t++) {
                         stress.setFrame(instances[t], source.frame(t));
-                        s += stress.gaussNewtonDiagonal(theta[t], diagonal)[0];
+                        s += stress.kinematicDiagonal(theta[t], diagonal)[0];
                     }
                     return (long) s;
                 }),

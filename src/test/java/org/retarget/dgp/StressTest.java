@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Arrays;
 import java.util.Random;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Assumptions;
@@ -156,6 +157,80 @@ class StressTest {
         for (int frame : new int[] {0, motion.frameCount() / 2, motion.frameCount() - 1}) {
             checkGradient(target, motion.frame(frame), 11 + frame);
         }
+    }
+
+    /**
+     * The kinematic diagonal against its definition: Σ 2π (∂d/∂θ_k)² over every term end, each
+     * derivative from central differences of the term's distance with that end moved and its
+     * partner held where it was (an anchor with target 0: 2w ‖∂x_u/∂θ_k‖²), on a real skeleton
+     * with random terms, both ends anywhere in the tree.
+     */
+    @ParameterizedTest
+    @MethodSource("realFiles")
+    void kinematicDiagonalMatchesCentralDifferencesOfEachEndAlone(String file) {
+        Motion motion = read(file);
+        Skeleton target = motion.skeleton();
+        double[] row = motion.frame(motion.frameCount() / 2);
+        Random random = new Random(5);
+        ForwardKinematics fk = new ForwardKinematics(target).compute(row);
+        FrameInstance terms = randomTerms(target.vertexCount(), fk.positions().clone(), 150, 12,
+                Math.max(target.height(), 1e-3), random);
+        Stress stress = new Stress(target);
+        stress.setFrame(terms, row);
+        double[] theta = stress.variablesOf(row, new double[stress.variableCount()]);
+        double[] diagonal = stress.kinematicDiagonal(theta, new double[theta.length]);
+        double[] at = positionsAt(stress, theta);
+        double h = 1e-6;
+        double worst = 0;
+        double largest = 0;
+        for (int k = 0; k < theta.length; k++) {
+            double[] t = theta.clone();
+            t[k] = theta[k] + h;
+            double[] plus = positionsAt(stress, t);
+            t[k] = theta[k] - h;
+            double[] minus = positionsAt(stress, t);
+            double expected = 0;
+            for (int e = 0; e < terms.pairCount(); e++) {
+                int a = terms.pairA()[e];
+                int b = terms.pairB()[e];
+                double byA = (distance(plus, a, at, b) - distance(minus, a, at, b)) / (2 * h);
+                double byB = (distance(at, a, plus, b) - distance(at, a, minus, b)) / (2 * h);
+                expected += 2 * terms.pairPriority()[e] * (byA * byA + byB * byB);
+            }
+            for (int q = 0; q < terms.anchorCount(); q++) {
+                int u = terms.anchorVertex()[q];
+                double w = 2 * terms.anchorPriority()[q];
+                double[] y = Arrays.copyOfRange(terms.anchorPosition(), 3 * q, 3 * q + 3);
+                if (terms.anchorTarget()[q] == 0) {
+                    for (int c = 0; c < 3; c++) {
+                        double derivative = (plus[3 * u + c] - minus[3 * u + c]) / (2 * h);
+                        expected += w * derivative * derivative;
+                    }
+                } else {
+                    double derivative = (distance(plus, u, y, 0) - distance(minus, u, y, 0)) / (2 * h);
+                    expected += w * derivative * derivative;
+                }
+            }
+            worst = Math.max(worst, Math.abs(expected - diagonal[k]));
+            largest = Math.max(largest, expected);
+        }
+        assertTrue(largest > 0, "a zero diagonal shows nothing");
+        assertTrue(worst < 1e-5 * largest, "largest error " + worst + " of " + largest);
+    }
+
+    private static double[] positionsAt(Stress stress, double[] theta) {
+        stress.valueAndGradient(theta, new double[theta.length]);
+        return stress.positions().clone();
+    }
+
+    /** ‖x_a − y_b‖ of vertex a in {@code x} and vertex b in {@code y}. */
+    private static double distance(double[] x, int a, double[] y, int b) {
+        double s = 0;
+        for (int c = 0; c < 3; c++) {
+            double r = x[3 * a + c] - y[3 * b + c];
+            s += r * r;
+        }
+        return Math.sqrt(s);
     }
 
     @ParameterizedTest

@@ -304,6 +304,101 @@ class SpgSolverTest {
         assertTrue(sawNonMonotoneEnd, "no run ended above its best point; the test shows nothing");
     }
 
+    /** f = c + Σ w_i (x_i − 1)², w over four decades, unconstrained; with its gradient. */
+    private static Objective illConditioned(int n, double c) {
+        return (x, g) -> {
+            double v = c;
+            for (int i = 0; i < n; i++) {
+                double w = Math.pow(10, 4.0 * i / (n - 1));
+                double r = x[i] - 1;
+                v += w * r * r;
+                g[i] = 2 * w * r;
+            }
+            return v;
+        };
+    }
+
+    /**
+     * The step-decrease test stops when −⟨g, d⟩ ≤ τ|f|: at the stop the first-order decrease of the
+     * next step is that small, and one iteration earlier it was not (so the stop came no later
+     * than the test allowed); a smaller τ takes more evaluations and ends lower.
+     */
+    @Test
+    void stepDecreaseStopsOnceTheNextStepGainsLittle() {
+        int n = 12;
+        double[] start = new double[n];
+        SpgOptions loose = SpgOptions.defaults().withStepDecreaseTolerance(1e-3);
+        Recording rec = new Recording(illConditioned(n, 1));
+        SpgResult r = new SpgSolver(loose).minimize(rec, BoxProjection.unbounded(n), start, Double.NaN);
+        assertEquals(StopReason.STEP_DECREASE, r.stopReason());
+        assertTrue(r.iterations() >= 1, "without a carried step the test waits one iteration");
+        SpgResult one = new SpgSolver(loose.withMaxIterations(r.iterations() - 1))
+                .minimize(illConditioned(n, 1), BoxProjection.unbounded(n), start, Double.NaN);
+        assertEquals(StopReason.MAX_ITERATIONS, one.stopReason(), "the test did not pass one iteration earlier");
+        SpgResult tight = new SpgSolver(loose.withStepDecreaseTolerance(1e-9))
+                .minimize(illConditioned(n, 1), BoxProjection.unbounded(n), start, Double.NaN);
+        assertTrue(tight.evaluations() > r.evaluations(), tight.evaluations() + " vs " + r.evaluations());
+        assertTrue(tight.value() < r.value());
+        assertTrue(r.value() - 1 < 1e-2 * 10000, "far from the start's value: " + r.value());
+    }
+
+    /**
+     * With a carried spectral step the test is made before the first step: a start at the
+     * minimiser's neighbourhood costs one evaluation; the floor stops where the relative test
+     * alone would not (a value of 0 at the minimiser).
+     */
+    @Test
+    void carriedStepAndFloorStopAtTheFirstEvaluation() {
+        int n = 6;
+        double[] near = new double[n];
+        java.util.Arrays.fill(near, 1 + 1e-6);
+        SpgOptions o = SpgOptions.defaults().withStepDecreaseTolerance(1e-3).withStepDecreaseFloor(1e-6);
+        SpgResult carried = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.unbounded(n), near, 1e-4);
+        assertEquals(StopReason.STEP_DECREASE, carried.stopReason());
+        assertEquals(1, carried.evaluations());
+        assertEquals(0, carried.iterations());
+        SpgResult noFloor = new SpgSolver(o.withStepDecreaseFloor(0))
+                .minimize(illConditioned(n, 0), BoxProjection.unbounded(n), near, 1e-4);
+        assertTrue(noFloor.evaluations() > 1, "f → 0: the relative test alone goes on");
+    }
+
+    /**
+     * Preconditioned SPG with D = the inverse Hessian diagonal solves a diagonal quadratic over four
+     * decades in a couple of iterations; the unscaled method needs many more; on a box the scaled
+     * direction is clamped like the unscaled one.
+     */
+    @Test
+    void diagonalScalingSolvesAnIllConditionedQuadraticAtOnce() {
+        int n = 12;
+        double[] scale = new double[n];
+        for (int i = 0; i < n; i++) {
+            scale[i] = 1 / (2 * Math.pow(10, 4.0 * i / (n - 1)));
+        }
+        SpgOptions o = SpgOptions.defaults().withProjectedGradientTolerance(1e-10);
+        double[] start = new double[n];
+        SpgResult scaled = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.unbounded(n), start,
+                Double.NaN, scale);
+        SpgResult plain = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.unbounded(n), start,
+                Double.NaN, null);
+        assertEquals(StopReason.PROJECTED_GRADIENT, scaled.stopReason());
+        assertTrue(scaled.iterations() <= 3, "scaled: " + scaled.iterations());
+        assertTrue(plain.iterations() > 5 * scaled.iterations(), "plain: " + plain.iterations());
+        for (int i = 0; i < n; i++) {
+            assertEquals(1, scaled.x()[i], 1e-9);
+        }
+        double[] lo = new double[n];
+        double[] hi = new double[n];
+        java.util.Arrays.fill(lo, -1);
+        java.util.Arrays.fill(hi, 0.5);
+        SpgResult boxed = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.of(lo, hi), start,
+                Double.NaN, scale);
+        for (int i = 0; i < n; i++) {
+            assertEquals(0.5, boxed.x()[i], 1e-12, "component " + i);
+        }
+        assertThrows(IllegalArgumentException.class, () -> new SpgSolver(o).minimize(illConditioned(n, 0),
+                BoxProjection.unbounded(n), start, Double.NaN, new double[n - 1]));
+    }
+
     @Test
     void startIsProjectedAndNotChanged() {
         double[] x0 = {5, -5};

@@ -237,6 +237,28 @@ class DistanceRetargetingTest {
     }
 
     /**
+     * --steps 5, guided (the default) against the paper's chain on 05_20 at clavicles × 0.5: at most
+     * 2.5× the evaluations of one stage where the chain costs about 5×, and a residual within 5 % of
+     * the chain's (measured: 15.5 and 48.3 evaluations per frame against 9.5 for one stage, residual
+     * 0.02859 against 0.02757; docs/dgp.md, "Stages").
+     */
+    @Test
+    void guidedStepsCostLittleMoreThanOneStageAndKeepTheChainsResidual() {
+        Motion m = motion("cmu/05_20.bvh");
+        Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.5));
+        DgpSettings d = DgpSettings.defaults();
+        RunSummary one = DistanceRetargeting.of(d, COPY).retarget(m, target, i -> { }).summary();
+        RunSummary guided = DistanceRetargeting.of(d.withSteps(5), COPY).retarget(m, target, i -> { }).summary();
+        RunSummary chained = DistanceRetargeting.of(d.withSteps(5).withStageChain(StageChain.CHAINED), COPY)
+                .retarget(m, target, i -> { }).summary();
+        String label = "one " + one + "\nguided " + guided + "\nchained " + chained;
+        assertTrue(guided.evaluations() <= 2.5 * one.evaluations(), label);
+        assertTrue(chained.evaluations() >= 4 * one.evaluations(), label);
+        assertTrue(guided.residual() <= 1.05 * chained.residual(), label);
+        assertTrue(guided.accelerationRatio() <= 1.25, label);
+    }
+
+    /**
      * The paper's experiments on the shared CMU clips 13_26 and 05_20, default settings: clavicles
      * 0.7, 1.3, and 0.5 in 5 steps keep the residual below angle transfer's and the mean acceleration
      * within 1.25× the source's (issue 3's bound).

@@ -65,6 +65,9 @@ public final class Stress {
     private final double[] forceZ;
     private final double[] subtreeForce;
     private final double[] subtreeMoment;
+    /** Per vertex, the 6 × 6 line moments of {@link #kinematicDiagonal} (21 entries): own ends, and all below. */
+    private final double[] lineMoments;
+    private final double[] subtreeLineMoments;
 
     private int[] pairA = new int[0];
     private int[] pairB = new int[0];
@@ -142,6 +145,8 @@ public final class Stress {
         this.forceZ = new double[vertexCount];
         this.subtreeForce = new double[3 * vertexCount];
         this.subtreeMoment = new double[3 * vertexCount];
+        this.lineMoments = new double[21 * vertexCount];
+        this.subtreeLineMoments = new double[21 * vertexCount];
     }
 
     /** Number of variables (rotation channels). */
@@ -538,57 +543,112 @@ public final class Stress {
      */
     public double[] kinematicDiagonal(double[] theta, double[] out) {
         forwardKinematics(theta);
-        java.util.Arrays.fill(out, 0);
+        // With z_jk = [w; x_j × w] (the Plücker coordinates of the axis line) and v = [x_m × u; u]
+        // (those of the term's line), u · (w × (x_m − x_j)) = z · v, so H_jk = z_jk' M_j z_jk with
+        // M_j = Σ 2π v v' over the ends strictly below j: one 6 × 6 outer product per term, summed
+        // up the tree in one post-order pass. Both ends of a pair lie on its line: one v for both.
+        // Coordinates are taken relative to the first root, where the products are of the body's size.
         final double[] x = positions;
+        final double[] own = lineMoments;
+        final double[] below = subtreeLineMoments;
+        java.util.Arrays.fill(own, 0);
+        java.util.Arrays.fill(below, 0);
+        final double ox = x[0];
+        final double oy = x[1];
+        final double oz = x[2];
         for (int e = 0; e < pairA.length; e++) {
             int a = pairA[e];
             int b = pairB[e];
-            double rx = x[3 * a] - x[3 * b];
-            double ry = x[3 * a + 1] - x[3 * b + 1];
-            double rz = x[3 * a + 2] - x[3 * b + 2];
+            double ax = x[3 * a] - ox;
+            double ay = x[3 * a + 1] - oy;
+            double az = x[3 * a + 2] - oz;
+            double rx = ax - (x[3 * b] - ox);
+            double ry = ay - (x[3 * b + 1] - oy);
+            double rz = az - (x[3 * b + 2] - oz);
             double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            if (d == 0) {
-                continue;
+            if (d > 0) {
+                double inv = 1 / d;
+                addLine(own, a, b, ax, ay, az, rx * inv, ry * inv, rz * inv, 2 * pairPriority[e]);
             }
-            addLevers(a, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
-            addLevers(b, rx / d, ry / d, rz / d, false, 2 * pairPriority[e], out);
         }
         for (int k = 0; k < anchorVertex.length; k++) {
             int m = anchorVertex[k];
+            double mx = x[3 * m] - ox;
+            double my = x[3 * m + 1] - oy;
+            double mz = x[3 * m + 2] - oz;
             double rx = x[3 * m] - anchorPosition[3 * k];
             double ry = x[3 * m + 1] - anchorPosition[3 * k + 1];
             double rz = x[3 * m + 2] - anchorPosition[3 * k + 2];
             double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            boolean isotropic = anchorTarget[k] == 0 || d == 0;
-            double inv = isotropic ? 0 : 1 / d;
-            addLevers(m, rx * inv, ry * inv, rz * inv, isotropic, 2 * anchorPriority[k], out);
+            double weight = 2 * anchorPriority[k];
+            if (anchorTarget[k] == 0 || d == 0) {
+                // ‖w × r‖² = Σ_c (e_c · (w × r))²: three lines through the end, along the axes
+                addLine(own, m, -1, mx, my, mz, 1, 0, 0, weight);
+                addLine(own, m, -1, mx, my, mz, 0, 1, 0, weight);
+                addLine(own, m, -1, mx, my, mz, 0, 0, 1, weight);
+            } else {
+                addLine(own, m, -1, mx, my, mz, rx / d, ry / d, rz / d, weight);
+            }
+        }
+        final double[] w = axes;
+        for (int v = vertexCount - 1; v >= 0; v--) {
+            int p = parent[v];
+            if (p >= 0) {
+                for (int q = 0; q < 21; q++) {
+                    below[21 * p + q] += own[21 * v + q] + below[21 * v + q];
+                }
+            }
+            double jx = x[3 * v] - ox;
+            double jy = x[3 * v + 1] - oy;
+            double jz = x[3 * v + 2] - oz;
+            for (int k = variableStart[v]; k < variableStart[v + 1]; k++) {
+                double wx = w[3 * k];
+                double wy = w[3 * k + 1];
+                double wz = w[3 * k + 2];
+                out[k] = quadraticForm(below, 21 * v, wx, wy, wz, jy * wz - jz * wy, jz * wx - jx * wz,
+                        jx * wy - jy * wx);
+            }
         }
         return out;
     }
 
-    /** Adds the term end m's weighted squared lever terms to every variable of m's proper ancestors. */
-    private void addLevers(int m, double ux, double uy, double uz, boolean isotropic, double weight, double[] out) {
-        final double[] x = positions;
-        final double[] w = axes;
-        for (int j = parent[m]; j >= 0; j = parent[j]) {
-            double lx = x[3 * m] - x[3 * j];
-            double ly = x[3 * m + 1] - x[3 * j + 1];
-            double lz = x[3 * m + 2] - x[3 * j + 2];
-            for (int k = variableStart[j]; k < variableStart[j + 1]; k++) {
-                double ax = w[3 * k];
-                double ay = w[3 * k + 1];
-                double az = w[3 * k + 2];
-                double vx = ay * lz - az * ly;
-                double vy = az * lx - ax * lz;
-                double vz = ax * ly - ay * lx;
-                double g = isotropic ? vx * vx + vy * vy + vz * vz : square(ux * vx + uy * vy + uz * vz);
-                out[k] += weight * g;
+    /**
+     * Adds {@code weight · v v'}, v = [m × u; u] (upper triangle, row by row), at vertex a and at
+     * vertex b (none when b < 0).
+     */
+    private static void addLine(double[] moments, int a, int b, double mx, double my, double mz, double ux, double uy,
+            double uz, double weight) {
+        double v0 = my * uz - mz * uy;
+        double v1 = mz * ux - mx * uz;
+        double v2 = mx * uy - my * ux;
+        double[] v = {v0, v1, v2, ux, uy, uz};
+        int q = 0;
+        for (int i = 0; i < 6; i++) {
+            double wi = weight * v[i];
+            for (int j = i; j < 6; j++) {
+                double product = wi * v[j];
+                moments[21 * a + q] += product;
+                if (b >= 0) {
+                    moments[21 * b + q] += product;
+                }
+                q++;
             }
         }
     }
 
-    private static double square(double v) {
-        return v * v;
+    /** z' M z for the symmetric 6 × 6 M stored as its upper triangle at {@code moments[at…]}. */
+    private static double quadraticForm(double[] moments, int at, double z0, double z1, double z2, double z3,
+            double z4, double z5) {
+        double[] z = {z0, z1, z2, z3, z4, z5};
+        double sum = 0;
+        int q = at;
+        for (int i = 0; i < 6; i++) {
+            sum += moments[q++] * z[i] * z[i];
+            for (int j = i + 1; j < 6; j++) {
+                sum += 2 * moments[q++] * z[i] * z[j];
+            }
+        }
+        return sum;
     }
 
     /** Vertex positions of the last evaluation, three per vertex; owned by this object. */

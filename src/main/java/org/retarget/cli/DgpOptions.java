@@ -95,6 +95,10 @@ public final class DgpOptions {
             description = "dgp: stress evaluations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_EVALUATIONS + ". e.g. --max-evaluations 100")
     Integer maxEvaluations;
 
+    @Option(names = "--precondition", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "dgp: scale the solver's step per angle by the joint's kinematic weight (not in the paper). On by default; with --tolerance below 1e-4 use --no-precondition (it lets the arms wander along flat valleys: 1.5x the source's acceleration on cmu/13_26 at 3e-5).")
+    boolean precondition;
+
     @Option(names = "--chained-steps",
             description = "dgp: with --steps, build every stage from the previous stage's output and solve each to the full tolerance, as the paper (K times one stage's cost). Default: the last stage fits the source's distances, started from the path of the others.")
     boolean chainedSteps;
@@ -153,7 +157,7 @@ public final class DgpOptions {
         }
         DgpSettings s = d.withSpg(spg).withSteps(steps).withInterFrame(interFrame).withWarmStart(warmStart)
                 .withCarrySpectralStep(!freshSpectralStep).withTransferCheck(transferCheck)
-                .withStageChain(chainedSteps ? StageChain.CHAINED : StageChain.GUIDED);
+                .withStageChain(chainedSteps ? StageChain.CHAINED : StageChain.GUIDED).withPrecondition(precondition);
         if (delta != null) {
             nonNegative("--delta", delta);
             s = s.withDeltaUnits(delta);

@@ -248,7 +248,8 @@ final class StageLoop {
             double change = follow ? DistanceRetargeting.wrap(guideRow[columns[j]] - previousGuideRow[columns[j]]) : 0;
             theta0[j] = previousTheta[j] + change;
             if (sinceRestart >= 2) {
-                theta0[j] += momentum * (correction[j] - previousCorrection[j]);
+                double trend = momentum * (correction[j] - previousCorrection[j]);
+                theta0[j] += Math.max(-WarmStart.MAX_TREND, Math.min(WarmStart.MAX_TREND, trend));
             }
         }
         return dgp.nextFrame(previousX, x, solvedPrevious, basePositions);

@@ -12,9 +12,17 @@ public enum WarmStart {
     /**
      * The default: {@link #PREDICTED} plus half the last change of the correction,
      * θ̂_{t−1} + (θ_t − θ_{t−1}) + ½(c_{t−1} − c_{t−2}) — a damped second-order predictor (the full
-     * step, factor 1, is unstable: it amplifies the solver's frame-to-frame error).
+     * step, factor 1, is unstable: it amplifies the solver's frame-to-frame error). The added term
+     * is at most {@link #MAX_TREND} per angle.
      */
     EXTRAPOLATED;
+
+    /**
+     * The largest extrapolated share per angle, in radians (0.6°): the extrapolation follows the slow
+     * drift of the correction; a bigger change is a jump, not a trend (unbounded, a --tolerance 3e-5
+     * run of cmu/13_26 fed its own jumps forward and ended at 258× the source's acceleration).
+     */
+    static final double MAX_TREND = 0.01;
 
     /** The factor of the last change of the correction added to the prediction. */
     double correctionMomentum() {

@@ -106,7 +106,8 @@ class DgpOptionsTest {
         assertEquals(StageChain.GUIDED, defaults.dgpOptions.settings().stageChain());
         assertTrue(defaults.dgpOptions.settings().precondition());
         RetargetCommand chained = new RetargetCommand();
-        new CommandLine(chained).parseArgs("in.bvh", "-o", "x.bvh", "--chained-steps");
+        new CommandLine(chained).parseArgs("in.bvh", "-o", "x.bvh", "--chained-steps", "--no-precondition");
+        assertFalse(chained.dgpOptions.settings().precondition());
         assertEquals(StageChain.CHAINED, chained.dgpOptions.settings().stageChain());
     }
 

@@ -21,11 +21,14 @@ import org.retarget.solve.SpgSolver;
  * non-monotone SPG ({@link SpgSolver}), in the box [θ0 − π, θ0 + π] around the start θ0, where
  * <ul>
  * <li>frame 1 starts from the original angles (Section IV: "the very first frame");</li>
- * <li>frame t starts from θ̂_{t−1} + (θ_t − θ_{t−1}) by default ({@link WarmStart#PREDICTED}), or from
- *     θ̂_{t−1} as the paper says ({@link WarmStart#PLAIN});</li>
- * <li>the spectral step λ of frame t − 1 starts frame t (unless switched off), and the relative
- *     stop of {@link org.retarget.solve.SpgOptions} ends a frame once the stress stops falling —
- *     an absolute tolerance is never met on this flat stress (METHOD.md §3);</li>
+ * <li>frame t starts from θ̂_{t−1} + (θ_t − θ_{t−1}) plus half the last change of the correction
+ *     θ̂ − θ by default ({@link WarmStart#EXTRAPOLATED}), or from θ̂_{t−1} as the paper says
+ *     ({@link WarmStart#PLAIN});</li>
+ * <li>the objective is σ_t / Σ π δ² (so that stop floors are in units of the body's size); the
+ *     spectral step λ of frame t − 1 starts frame t (unless switched off), scaled per angle by the
+ *     inverse kinematic diagonal ({@link #preconditioner}, unless switched off), and the
+ *     step-decrease stop of {@link org.retarget.solve.SpgOptions} ends a frame once the next step
+ *     would gain little — an absolute tolerance is never met on this flat stress (METHOD.md §3);</li>
  * <li>with {@link DgpSettings#transferCheck()} (off by default), frame t starts from the transfer
  *     angles θ_t instead when σ_t is lower there than at the warm start: the warm start follows one
  *     basin of the stress, and with the paper's inter-frame weight 1 that basin can become worse
@@ -39,7 +42,7 @@ import org.retarget.solve.SpgSolver;
  *     height);</li>
  * <li>the inter-frame terms are weighted {@link DgpSettings#anchorWeight()} (default 3.5 × the
  *     balanced weight, 41 on CMU; the paper: 1): at 1 they are ~1e-3 of the stress, below the
- *     relative stop's resolution, and the output jitters (README, "Jitter");</li>
+ *     stop's resolution, and the output jitters (docs/dgp.md, "Jitter");</li>
  * <li>a frame whose source channel values equal the previous frame's, bit for bit, repeats the
  *     previous output frame without a solve (0 evaluations; a held pose stays held instead of
  *     creeping as each solve carries on from where the last stopped: ≤ 0.18 % of height over a
@@ -54,10 +57,13 @@ import org.retarget.solve.SpgSolver;
  *
  * <p>With {@code steps = K > 1} the bone lengths go from the source's to the target's in K stages,
  * L_i = L + (i/K)(L̂ − L) ({@link #intermediate}); stage i retargets stage i − 1's output, so δ, π and
- * I are rebuilt from it.
+ * I are rebuilt from it. {@link StageChain#GUIDED} (the default) solves stages 1…K − 1 only to an
+ * absolute floor and makes stage K the one-stage instance, started from stage K − 1's path;
+ * {@link StageChain#CHAINED} is the paper's.
  *
  * <p>Memory: the instance is built one frame at a time; beyond the motions themselves the run keeps
- * a few numbers per frame ({@link FrameLog}). This is the one stateful place of the method.
+ * a few numbers per frame ({@link FrameLog}). The frame loop ({@link StageLoop}) is the one
+ * stateful place of the method.
  */
 public final class DistanceRetargeting implements Retargeter {
     /** The proximal weight across rigs, per squared target height (see solveStage). */

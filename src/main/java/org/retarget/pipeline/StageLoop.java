@@ -72,8 +72,8 @@ final class StageLoop {
     private final double[] basePositions;
     private double[] sourceRow;
     private double[] previousSourceRow;
-    private double[] transferRow;
-    private double[] previousTransferRow;
+    /** The transfer's row of the frame (baseRow before the solution is written into it). */
+    private final double[] transferRow;
     private double[] guideRow;
     private double[] previousGuideRow;
     private double[] x;
@@ -135,7 +135,6 @@ final class StageLoop {
         this.previousSourceRow = new double[sourceRow.length];
         this.baseRow = new double[channels];
         this.transferRow = new double[channels];
-        this.previousTransferRow = new double[channels];
         this.guideRow = new double[channels];
         this.previousGuideRow = new double[channels];
         this.x = new double[3 * source.skeleton().vertexCount()];
@@ -223,9 +222,6 @@ final class StageLoop {
         swap = previousSourceRow;
         previousSourceRow = sourceRow;
         sourceRow = swap;
-        swap = previousTransferRow;
-        previousTransferRow = transferRow;
-        transferRow = swap;
         swap = previousGuideRow;
         previousGuideRow = guideRow;
         guideRow = swap;

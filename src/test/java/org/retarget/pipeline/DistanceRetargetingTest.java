@@ -239,8 +239,8 @@ class DistanceRetargetingTest {
     /**
      * --steps 5, guided (the default) against the paper's chain on 05_20 at clavicles × 0.5: at most
      * 2.5× the evaluations of one stage where the chain costs about 5×, and a residual within 5 % of
-     * the chain's (measured: 15.5 and 48.3 evaluations per frame against 9.5 for one stage, residual
-     * 0.02859 against 0.02757; docs/dgp.md, "Stages").
+     * the chain's (measured: 15.5 and 48.3 evaluations per frame against 9.4 for one stage, residual
+     * 0.02850 against 0.02755; docs/dgp.md, "Solver cost").
      */
     @Test
     void guidedStepsCostLittleMoreThanOneStageAndKeepTheChainsResidual() {

@@ -65,8 +65,9 @@ public final class Stress {
     private final double[] forceZ;
     private final double[] subtreeForce;
     private final double[] subtreeMoment;
-    /** Per vertex, the 6 × 6 line moments of {@link #kinematicDiagonal} (21 entries): own ends, and all below. */
+    /** Per vertex, the 6 × 6 line moments (21 entries) of {@link #kinematicDiagonal} of its own term ends. */
     private final double[] lineMoments;
+    /** Per vertex, the same of all the term ends strictly below it. */
     private final double[] subtreeLineMoments;
 
     private int[] pairA = new int[0];
@@ -538,7 +539,7 @@ public final class Stress {
      * space (the squared columns of the ends' Jacobian, weighted): u the term's unit direction at m; an
      * anchor with target 0 contributes 2w‖w_jk × (x_m − x_j)‖². Unlike the exact Gauss–Newton
      * diagonal it counts the ends whose partner moves with them, so a joint weighs all it carries
-     * (the exact one preconditioned worse: docs/dgp.md, "Preconditioning"). Written into
+     * (the exact one preconditioned worse: docs/dgp.md, "Solver cost"). Written into
      * {@code out}; updates {@link #positions()}.
      */
     public double[] kinematicDiagonal(double[] theta, double[] out) {

@@ -26,8 +26,8 @@ import org.retarget.solve.SpgOptions;
  * @param smoothingFrames σ in frames of the smoothing of each stage's correction over the angle
  *     transfer ({@link DeviationSmoothing}; not in the paper); 0: off
  * @param precondition whether SPG's spectral step is scaled per variable by the inverse of the
- *     Gauss–Newton diagonal of the frame's stress at its start (preconditioned SPG; not in the paper;
- *     {@link #PRECONDITIONER_FLOOR})
+ *     kinematic diagonal of the frame's stress at its start ({@link org.retarget.dgp.Stress#kinematicDiagonal};
+ *     preconditioned SPG; not in the paper; {@link #PRECONDITIONER_FLOOR})
  * @param stageChain how the stages of {@code steps > 1} feed one another
  */
 public record DgpSettings(double deltaHeightFraction, double deltaUnits, double interactionHorizonFrames,
@@ -38,7 +38,7 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
     /**
      * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
      * −⟨g, d⟩ is at most τ_s × its stress ({@link SpgOptions#stepDecreaseTolerance()}); measured curve
-     * and the spread over the shared files in docs/dgp.md ("Stop rule").
+     * and the spread over the shared files in docs/dgp.md ("Solver cost").
      */
     public static final double DEFAULT_STEP_TOLERANCE = 3e-4;
     /**
@@ -114,7 +114,8 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
      * These settings with the paper's literal choices wherever the defaults depart from them: the
      * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
      * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check, no
-     * preconditioning, chained stages. Δ, the stop rule, the limits and the number of stages are kept (the paper gives no stop rule; an absolute tolerance
+     * preconditioning, chained stages. Δ, the stop rule, the limits and the number of stages are
+     * kept (the paper gives no stop rule; an absolute tolerance
      * is never met on this stress, METHOD.md §3).
      */
     public DgpSettings paperLiteral() {
@@ -130,17 +131,20 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, units, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
@@ -150,27 +154,32 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, check, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, check, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, weight, footWeight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, weight, footWeight,
+                smoothingFrames, precondition, stageChain);
     }
 
     /** The inter-frame weight {@code weight} > 0, or NaN for 1 × the balanced weight. */
@@ -181,23 +190,27 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
     /** {@code weight} ≥ 0; 0 switches the planted-feet anchors off; NaN: the inter-frame weight. */
     public DgpSettings withFootWeight(double weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight, smoothingFrames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
+                smoothingFrames, precondition, stageChain);
     }
 
     /** σ ≥ 0 frames of the {@link DeviationSmoothing}; 0 switches it off. */
     public DgpSettings withSmoothingFrames(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, frames, precondition, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                frames, precondition, stageChain);
     }
 
     /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, on, stageChain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, on, stageChain);
     }
 
     public DgpSettings withStageChain(StageChain chain) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, chain);
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, chain);
     }
 }

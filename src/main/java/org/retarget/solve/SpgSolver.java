@@ -18,10 +18,10 @@ import java.util.Arrays;
  * </pre>
  * Stops on {@code ‖P(x − g) − x‖∞ ≤ ε}, on a small relative decrease of the best value over the
  * last M iterations (if enabled), on a small first-order decrease of the next step relative to the
- * value, {@code −⟨g_k, d_k⟩ ≤ max(τ_s |f_k|, φ)} (if enabled; with the spectral step this is twice the
- * decrease a quadratic model of curvature 1/λ_k predicts), on the iteration limit or on the evaluation limit, whichever comes
- * first, and returns the best point among all evaluated ones (a non-monotone method may end above
- * it). A trial point whose value is NaN or infinite is rejected by the line search.
+ * value, {@code −⟨g_k, d_k⟩ ≤ max(τ_s |f_k|, φ)} (if enabled; with the spectral step this is twice
+ * the decrease a quadratic model of curvature 1/λ_k predicts), on the iteration limit or on the
+ * evaluation limit, whichever comes first, and returns the best point among all evaluated ones (a
+ * non-monotone method may end above it). A trial point whose value is NaN or infinite is rejected by the line search.
  *
  * <p>The objective is evaluated with its gradient at every trial point ({@link Objective} has one
  * method); every call counts as one evaluation. The solver keeps its work arrays between calls (no
@@ -149,7 +149,8 @@ public final class SpgSolver {
             gradientStep(xk, gk, lambda, scale, dk, n);
             p.project(dk);
             double gtd = differenceAndSlope(dk, xk, gk, n);
-            if (stepTol > 0 && iterations >= firstStepTest && -gtd <= Math.max(stepTol * Math.abs(fk), stepFloor)) {
+            if (stepTol > 0 && iterations >= firstStepTest
+                    && -gtd <= Math.max(stepTol * Math.abs(fk), stepFloor)) {
                 reason = StopReason.STEP_DECREASE;
                 break;
             }

@@ -485,38 +485,88 @@ public final class DynDgp {
         int m = pairA.length;
         double[] targets = new double[m];
         double[] priorities = new double[m];
-        double deltaSquared = delta * delta;
         for (int e = 0; e < m; e++) {
-            int u = 3 * sourceA[e];
-            int v = 3 * sourceB[e];
-            double rx = x[u] - x[v];
-            double ry = x[u + 1] - x[v + 1];
-            double rz = x[u + 2] - x[v + 2];
-            double rr = rx * rx + ry * ry + rz * rz;
-            double d = Math.sqrt(rr);
+            double d = sourceDistance(e, x);
             targets[e] = ratio[e] * d;
-            if (bone[e] || d < delta) {
-                // bones; and I ≤ d < Δ
-                priorities[e] = 1.0;
-                continue;
-            }
-            double wx = rx - (xPrevious[u] - xPrevious[v]);
-            double wy = ry - (xPrevious[u + 1] - xPrevious[v + 1]);
-            double wz = rz - (xPrevious[u + 2] - xPrevious[v + 2]);
-            double rw = rx * wx + ry * wy + rz * wz;
-            if (rw >= 0) {
-                // not approaching: s* = 0, I = d ≥ Δ
-                priorities[e] = basePriority[e];
-                continue;
-            }
-            // I² = ‖r + s*·w‖² = ‖r‖² + 2 s* ⟨r, w⟩ + s*² ‖w‖², compared with Δ² (same test as
-            // interactionDistance(...) < Δ, without the square roots)
-            double ww = wx * wx + wy * wy + wz * wz;
-            double sStar = Math.min(horizonFrames, -rw / ww);
-            double interactionSquared = rr + sStar * (2 * rw + sStar * ww);
-            priorities[e] = interactionSquared < deltaSquared ? 1.0 : basePriority[e];
+            priorities[e] = priority(e, d, xPrevious, x);
         }
         return new FrameInstance(pairA, pairB, targets, priorities, av, ap, ad, aw);
+    }
+
+    /** ‖x_a − x_b‖ of pair e's source vertices. */
+    private double sourceDistance(int e, double[] x) {
+        int u = 3 * sourceA[e];
+        int v = 3 * sourceB[e];
+        double rx = x[u] - x[v];
+        double ry = x[u + 1] - x[v + 1];
+        double rz = x[u + 2] - x[v + 2];
+        return Math.sqrt(rx * rx + ry * ry + rz * rz);
+    }
+
+    /**
+     * π of pair e at source distance d: 1 for bones and for pairs whose interaction distance
+     * I = min over s ∈ [0, horizon] of ‖r + s·w‖ (r = x_a − x_b, w its change since the previous
+     * frame) is below Δ, else the path priority.
+     */
+    private double priority(int e, double d, double[] xPrevious, double[] x) {
+        if (bone[e] || d < delta) {
+            // bones; and I ≤ d < Δ
+            return 1.0;
+        }
+        int u = 3 * sourceA[e];
+        int v = 3 * sourceB[e];
+        double rx = x[u] - x[v];
+        double ry = x[u + 1] - x[v + 1];
+        double rz = x[u + 2] - x[v + 2];
+        double wx = rx - (xPrevious[u] - xPrevious[v]);
+        double wy = ry - (xPrevious[u + 1] - xPrevious[v + 1]);
+        double wz = rz - (xPrevious[u + 2] - xPrevious[v + 2]);
+        double rw = rx * wx + ry * wy + rz * wz;
+        if (rw >= 0) {
+            // not approaching: s* = 0, I = d ≥ Δ
+            return basePriority[e];
+        }
+        // I² = ‖r + s*·w‖² = ‖r‖² + 2 s* ⟨r, w⟩ + s*² ‖w‖², compared with Δ² (same test as
+        // interactionDistance(...) < Δ, without the square roots)
+        double ww = wx * wx + wy * wy + wz * wz;
+        double sStar = Math.min(horizonFrames, -rw / ww);
+        double deltaSquared = delta * delta;
+        double interactionSquared = (rx * rx + ry * ry + rz * rz) + sStar * (2 * rw + sStar * ww);
+        return interactionSquared < deltaSquared ? 1.0 : basePriority[e];
+    }
+
+    /**
+     * The sums of the intra-frame terms of frame t (source positions {@code x}, {@code xPrevious} at
+     * t − 1) without building them: {@code out[0]} = Σ π δ², {@code out[1]} = Σ π (‖y_a − y_b‖ − δ)²,
+     * {@code out[2]} = the same at {@code z} — what {@link #weightedTargetSquares} and
+     * {@link #weightedSquaredErrors} give on {@link #nextFrame}'s terms, in the same order of summation.
+     */
+    public void pairSums(double[] xPrevious, double[] x, double[] y, double[] z, double[] out) {
+        double den = 0;
+        double numY = 0;
+        double numZ = 0;
+        for (int e = 0; e < pairA.length; e++) {
+            double d = sourceDistance(e, x);
+            double target = ratio[e] * d;
+            double pi = priority(e, d, xPrevious, x);
+            den += pi * target * target;
+            double ry = distance(y, pairA[e], pairB[e]) - target;
+            numY += pi * ry * ry;
+            double rz = distance(z, pairA[e], pairB[e]) - target;
+            numZ += pi * rz * rz;
+        }
+        out[0] = den;
+        out[1] = numY;
+        out[2] = numZ;
+    }
+
+    private static double distance(double[] y, int a, int b) {
+        int u = 3 * a;
+        int v = 3 * b;
+        double dx = y[u] - y[v];
+        double dy = y[u + 1] - y[v + 1];
+        double dz = y[u + 2] - y[v + 2];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
     /**

@@ -483,13 +483,15 @@ public final class DistanceRetargeting implements Retargeter {
         double[] b = new double[size];
         double[] sourceRow = new double[source.skeleton().channelCount()];
         double[] row = new double[target.channelCount()];
+        double[] sums = new double[3];
         for (int t = 0; t < source.frameCount(); t++) {
             System.arraycopy(sourceFk.compute(source.copyFrame(t, sourceRow)).positions(), 0, s, 0, sourceSize);
             turn(turn, s);
             System.arraycopy(outFk.compute(output.copyFrame(t, row)).positions(), 0, o, 0, size);
             System.arraycopy(baseFk.compute(baseline.copyFrame(t, row)).positions(), 0, b, 0, size);
-            FrameInstance terms = t == 0 ? dgp.firstFrame(s) : dgp.nextFrame(previousS, s, previousO, o);
-            measures.frame(t, terms, s, o, b);
+            // the terms' sums without the terms (the figures need no inter-frame terms)
+            dgp.pairSums(t == 0 ? s : previousS, s, o, b, sums);
+            measures.add(t, sums[0], sums[1], sums[2], s, o, b);
             double[] swap = previousS;
             previousS = s;
             s = swap;
@@ -554,9 +556,12 @@ public final class DistanceRetargeting implements Retargeter {
         }
 
         void frame(int t, FrameInstance terms, double[] s, double[] o, double[] b) {
-            double den = DynDgp.weightedTargetSquares(terms);
-            double num = DynDgp.weightedSquaredErrors(terms, o);
-            double tnum = DynDgp.weightedSquaredErrors(terms, b);
+            add(t, DynDgp.weightedTargetSquares(terms), DynDgp.weightedSquaredErrors(terms, o),
+                    DynDgp.weightedSquaredErrors(terms, b), s, o, b);
+        }
+
+        /** Frame t with its terms' Σ π δ² ({@code den}) and Σ π (d − δ)² at the output and the transfer. */
+        void add(int t, double den, double num, double tnum, double[] s, double[] o, double[] b) {
             log.residuals(t, den > 0 ? Math.sqrt(num / den) : 0, den > 0 ? Math.sqrt(tnum / den) : 0);
             numerator += num;
             transferNumerator += tnum;

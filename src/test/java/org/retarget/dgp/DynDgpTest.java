@@ -130,6 +130,37 @@ class DynDgpTest {
         }
     }
 
+    /**
+     * pairSums gives, bit for bit, the sums of nextFrame's terms (Σπδ² and Σπ(d − δ)² at two
+     * position sets) on a real clip and a shortened target, across rigs' ratios included.
+     */
+    @Test
+    void pairSumsEqualTheSumsOfTheTerms() {
+        Motion m = SmallSkeletons.real("cmu/05_20.bvh").frames(0, 60);
+        Skeleton s = m.skeleton();
+        double[] offsets = s.offsets();
+        for (int i = 0; i < offsets.length; i++) {
+            offsets[i] *= 0.8 + 0.01 * (i % 7);
+        }
+        Skeleton target = s.withOffsets(offsets);
+        ForwardKinematics fk = new ForwardKinematics(s);
+        ForwardKinematics tk = new ForwardKinematics(target);
+        DynDgp dgp = DynDgp.of(s, target, 2.5, InterFrame.POSITION, 3);
+        double[] sums = new double[3];
+        for (int t = 1; t < 60; t += 5) {
+            double[] before = fk.compute(m.frame(t - 1)).positions().clone();
+            double[] now = fk.compute(m.frame(t)).positions().clone();
+            double[] y = tk.compute(m.frame(t)).positions().clone();
+            double[] z = tk.compute(m.frame(t - 1)).positions().clone();
+            FrameInstance f = dgp.nextFrame(before, now, z, y);
+            dgp.pairSums(before, now, y, z, sums);
+            assertEquals(DynDgp.weightedTargetSquares(f), sums[0], 0.0, "frame " + t);
+            assertEquals(DynDgp.weightedSquaredErrors(f, y), sums[1], 0.0, "frame " + t);
+            assertEquals(DynDgp.weightedSquaredErrors(f, z), sums[2], 0.0, "frame " + t);
+            assertTrue(sums[1] > 0 && sums[2] > sums[1], "the test needs errors: " + sums[1] + ", " + sums[2]);
+        }
+    }
+
     @Test
     void approachingPairsGetPriorityOne() {
         DynDgp dgp = DynDgp.of(BODY, BODY, 0.1, InterFrame.POSITION);

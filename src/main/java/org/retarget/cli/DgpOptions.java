@@ -49,7 +49,7 @@ public final class DgpOptions {
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
-            description = "dgp: reach the target in K stages of linearly interpolated bone lengths, each retargeting the previous stage's output (the paper: 5 steps for -50%%). Default: ${DEFAULT-VALUE}. e.g. --steps 5")
+            description = "dgp: reach the target in K stages of linearly interpolated bone lengths (the paper: 5 steps for -50%%); the first K-1 retarget each other's output as a path, the last fits the source's own distances from it (--chained-steps: the paper's chain). Default: ${DEFAULT-VALUE}. e.g. --steps 5")
     int steps;
 
     @Option(names = "--delta", paramLabel = "UNITS",

@@ -283,7 +283,8 @@ final class StageLoop {
         if (settings.carrySpectralStep()) {
             lambda = r.lastSpectralStep();
         }
-        log.record(t, r.value(), r.iterations(), r.evaluations() + extraEvaluations, r.stopReason());
+        // the report's stress is the frame's own, not divided by Σπδ²
+        log.record(t, r.value() * frameScale, r.iterations(), r.evaluations() + extraEvaluations, r.stopReason());
         double[] theta = r.x();
         for (int j = 0; j < n; j++) {
             // the same rotation, written next to the transfer's angle (no drift by 2π)

@@ -486,21 +486,11 @@ public final class DynDgp {
         double[] targets = new double[m];
         double[] priorities = new double[m];
         for (int e = 0; e < m; e++) {
-            double d = sourceDistance(e, x);
+            double d = ForwardKinematics.distance(x, sourceA[e], sourceB[e]);
             targets[e] = ratio[e] * d;
             priorities[e] = priority(e, d, xPrevious, x);
         }
         return new FrameInstance(pairA, pairB, targets, priorities, av, ap, ad, aw);
-    }
-
-    /** ‖x_a − x_b‖ of pair e's source vertices. */
-    private double sourceDistance(int e, double[] x) {
-        int u = 3 * sourceA[e];
-        int v = 3 * sourceB[e];
-        double rx = x[u] - x[v];
-        double ry = x[u + 1] - x[v + 1];
-        double rz = x[u + 2] - x[v + 2];
-        return Math.sqrt(rx * rx + ry * ry + rz * rz);
     }
 
     /**
@@ -546,27 +536,18 @@ public final class DynDgp {
         double numY = 0;
         double numZ = 0;
         for (int e = 0; e < pairA.length; e++) {
-            double d = sourceDistance(e, x);
+            double d = ForwardKinematics.distance(x, sourceA[e], sourceB[e]);
             double target = ratio[e] * d;
             double pi = priority(e, d, xPrevious, x);
             den += pi * target * target;
-            double ry = distance(y, pairA[e], pairB[e]) - target;
+            double ry = ForwardKinematics.distance(y, pairA[e], pairB[e]) - target;
             numY += pi * ry * ry;
-            double rz = distance(z, pairA[e], pairB[e]) - target;
+            double rz = ForwardKinematics.distance(z, pairA[e], pairB[e]) - target;
             numZ += pi * rz * rz;
         }
         out[0] = den;
         out[1] = numY;
         out[2] = numZ;
-    }
-
-    private static double distance(double[] y, int a, int b) {
-        int u = 3 * a;
-        int v = 3 * b;
-        double dx = y[u] - y[v];
-        double dy = y[u + 1] - y[v + 1];
-        double dz = y[u + 2] - y[v + 2];
-        return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
     /**

@@ -214,10 +214,10 @@ public final class DistanceRetargeting implements Retargeter {
         Motion crossBase = acrossRigs ? rigTransfer.apply(source, map) : null;
         DynDgp oneStage = instance(map, delta, source, crossBase);
         Skeleton from = acrossRigs ? proportioned(map) : source.skeleton();
+        boolean guided = settings.stageChain() == StageChain.GUIDED && k > 1;
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(from, target, i, k);
             Stage stage;
-            boolean guided = settings.stageChain() == StageChain.GUIDED && k > 1;
             // guided: the intermediate stages are a path, solved to an absolute floor
             SpgOptions spg = guided && i < k
                     ? settings.spg().withStepDecreaseFloor(DgpSettings.INTERMEDIATE_STAGE_FLOOR) : settings.spg();
@@ -245,8 +245,9 @@ public final class DistanceRetargeting implements Retargeter {
         double seconds = (System.nanoTime() - start) / 1e9;
         Measures measures = inLoop;
         if (measures == null) {
-            if (k > 1) {
-                // the last stage's baseline is the transfer of stage K − 1's output: measure against the source's
+            if (k > 1 && !guided) {
+                // the chain's last baseline is the transfer of stage K − 1's output: measure against
+                // the source's (a guided last stage already has it)
                 baseline = acrossRigs ? crossBase : transfer.apply(source, target);
             }
             measures = measure(source, stageInput, baseline, oneStage, map, log);

@@ -551,12 +551,12 @@ public final class DynDgp {
     }
 
     /**
-     * The scale-free residual of the intra-frame terms of {@code terms} at positions {@code y}:
-     * sqrt(Σ π (d − δ)² / Σ π δ²) with d = ‖y_a − y_b‖ (METHOD.md §3); 0 when there are no targets.
+     * The scale-free residual sqrt(Σ π (d − δ)² / Σ π δ²) of intra-frame terms (METHOD.md §3), from
+     * their {@link #weightedSquaredErrors} and {@link #weightedTargetSquares} (or sums of them over
+     * frames); 0 when there are no targets.
      */
-    public static double relativeResidual(FrameInstance terms, double[] y) {
-        double den = weightedTargetSquares(terms);
-        return den > 0 ? Math.sqrt(weightedSquaredErrors(terms, y) / den) : 0;
+    public static double relativeResidual(double weightedSquaredErrors, double weightedTargetSquares) {
+        return weightedTargetSquares > 0 ? Math.sqrt(weightedSquaredErrors / weightedTargetSquares) : 0;
     }
 
     /** Σ π (d − δ)² over the intra-frame pairs of {@code terms} at positions {@code y}. */

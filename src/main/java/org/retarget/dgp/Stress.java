@@ -656,43 +656,4 @@ public final class Stress {
     public double[] positions() {
         return positions;
     }
-
-    /**
-     * The scale-free residual sqrt(Σ π (d − δ)² / Σ π δ²) of the frame at {@code theta}, over all
-     * terms: intra-frame pairs with their priorities and anchors with their weights. An anchor
-     * with target 0 (a target position) adds w·d² to the numerator and nothing to the denominator,
-     * so its error is measured against the frame's distance scale Σ π δ². Returns 0 when the
-     * numerator is 0 and +∞ when only the denominator is. Updates {@link #positions()}.
-     */
-    public double relativeResidual(double[] theta) {
-        forwardKinematics(theta);
-        final double[] x = positions;
-        double numerator = 0;
-        double denominator = 0;
-        for (int e = 0; e < pairA.length; e++) {
-            int ia = 3 * pairA[e];
-            int ib = 3 * pairB[e];
-            double rx = x[ia] - x[ib];
-            double ry = x[ia + 1] - x[ib + 1];
-            double rz = x[ia + 2] - x[ib + 2];
-            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            double residual = d - pairTarget[e];
-            numerator += pairPriority[e] * residual * residual;
-            denominator += pairPriority[e] * pairTarget[e] * pairTarget[e];
-        }
-        for (int k = 0; k < anchorVertex.length; k++) {
-            int iu = 3 * anchorVertex[k];
-            double rx = x[iu] - anchorPosition[3 * k];
-            double ry = x[iu + 1] - anchorPosition[3 * k + 1];
-            double rz = x[iu + 2] - anchorPosition[3 * k + 2];
-            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            double residual = d - anchorTarget[k];
-            numerator += anchorPriority[k] * residual * residual;
-            denominator += anchorPriority[k] * anchorTarget[k] * anchorTarget[k];
-        }
-        if (numerator == 0) {
-            return 0;
-        }
-        return denominator > 0 ? Math.sqrt(numerator / denominator) : Double.POSITIVE_INFINITY;
-    }
 }

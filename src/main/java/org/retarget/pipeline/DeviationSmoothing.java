@@ -123,7 +123,7 @@ public final class DeviationSmoothing {
             double sum = 0;
             for (int c = 0; c < channels; c++) {
                 if (rotation[c]) {
-                    sum += Math.abs(DistanceRetargeting.wrap(values[t * channels + c] - values[(t - 1) * channels + c]));
+                    sum += Math.abs(Angles.wrap(values[t * channels + c] - values[(t - 1) * channels + c]));
                 }
             }
             change[t] = sum;
@@ -206,7 +206,7 @@ public final class DeviationSmoothing {
         double[] deviation = new double[frames];
         for (int t = 0; t < frames; t++) {
             int i = t * channels + c;
-            deviation[t] = DistanceRetargeting.wrap(out[i] - base.value(t, c));
+            deviation[t] = Angles.wrap(out[i] - base.value(t, c));
         }
         for (int t = 0; t < frames; t++) {
             // next to the solved value: no 2π jump from it
@@ -341,8 +341,8 @@ public final class DeviationSmoothing {
         double secondCost = 0;
         double[] other = {angles[0] + Math.PI, Math.PI - angles[1], angles[2] + Math.PI};
         for (int k = 0; k < 3; k++) {
-            first[k] = reference[k] + DistanceRetargeting.wrap(angles[k] - reference[k]);
-            second[k] = reference[k] + DistanceRetargeting.wrap(other[k] - reference[k]);
+            first[k] = reference[k] + Angles.wrap(angles[k] - reference[k]);
+            second[k] = reference[k] + Angles.wrap(other[k] - reference[k]);
             firstCost += Math.abs(first[k] - reference[k]);
             secondCost += Math.abs(second[k] - reference[k]);
         }

@@ -488,6 +488,21 @@ public final class PoseTransfer {
             k[2] * k[0] * t - k[1] * sin, k[2] * k[1] * t + k[0] * sin, cos + k[2] * k[2] * t};
     }
 
+    /** Positions {@code x} (three per vertex) turned in place by the row-major rotation {@code u}; none when null. */
+    static void turn(double[] u, double[] x) {
+        if (u == null) {
+            return;
+        }
+        for (int i = 0; i < x.length; i += 3) {
+            double a = x[i];
+            double b = x[i + 1];
+            double c = x[i + 2];
+            x[i] = u[0] * a + u[1] * b + u[2] * c;
+            x[i + 1] = u[3] * a + u[4] * b + u[5] * c;
+            x[i + 2] = u[6] * a + u[7] * b + u[8] * c;
+        }
+    }
+
     /** The rotation taking axis {@code from} to axis {@code to} (a quarter turn, or the identity). */
     static double[] upRotation(int from, int to) {
         double[] a = new double[3];

@@ -11,6 +11,9 @@ import org.retarget.dgp.Stress;
 import org.retarget.pipeline.DeviationSmoothing;
 import org.retarget.pipeline.DgpSettings;
 import org.retarget.pipeline.DistanceRetargeting;
+import org.retarget.skeleton.Morphology;
+import org.retarget.pipeline.RootTranslation;
+import org.retarget.pipeline.AngleTransfer;
 import org.retarget.pipeline.PlantedFeet;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
@@ -61,7 +64,7 @@ public final class FrameCostBenchmark {
         double[] diagonal = new double[columns.length];
         double[] row = new double[source.skeleton().channelCount()];
         DistanceRetargeting floor = DistanceRetargeting.of(settings.withSpg(settings.spg().withMaxEvaluations(1)),
-                Motion::onSkeleton);
+                AngleTransfer.of(RootTranslation.COPY, 1));
         List<Bench.Result> results = bench.run(List.of(
                 Bench.task("forward kinematics", 0, () -> {
                     double s = 0;
@@ -97,7 +100,7 @@ public final class FrameCostBenchmark {
                 Bench.task("smoothing (clip)", 0,
                         () -> DeviationSmoothing.smooth(onTarget, onTarget, 1).frameCount()),
                 Bench.task("run, 1 evaluation", 0,
-                        () -> floor.retarget(source, target, i -> { }).summary().evaluations())));
+                        () -> floor.run(source, Morphology.identity(source.skeleton()).withOffsetsOf(target, "the target"), i -> { }).summary().evaluations())));
         System.out.printf(Locale.ROOT, "%s: %d frames, %d vertices, %d pairs, %d variables%n", file, frames,
                 source.skeleton().vertexCount(), instances[1].pairCount(), columns.length);
         double evaluation = results.get(2).medianNanos() / frames;

@@ -13,6 +13,9 @@ import org.retarget.dgp.Stress;
 import org.retarget.pipeline.DgpRun;
 import org.retarget.pipeline.DgpSettings;
 import org.retarget.pipeline.DistanceRetargeting;
+import org.retarget.skeleton.Morphology;
+import org.retarget.pipeline.RootTranslation;
+import org.retarget.pipeline.AngleTransfer;
 import org.retarget.pipeline.RunSummary;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
@@ -57,9 +60,9 @@ public final class RetargetBenchmark {
         Motion source = BvhReader.read(file).motion();
         Skeleton target = shoulders(source.skeleton(), factor);
         DgpSettings settings = DgpSettings.defaults();
-        DistanceRetargeting dgp = DistanceRetargeting.of(settings, Motion::onSkeleton);
+        DistanceRetargeting dgp = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1));
         DistanceRetargeting floor = DistanceRetargeting.of(
-                settings.withSpg(settings.spg().withMaxEvaluations(1)), Motion::onSkeleton);
+                settings.withSpg(settings.spg().withMaxEvaluations(1)), AngleTransfer.of(RootTranslation.COPY, 1));
         int frames = source.frameCount();
 
         // one fixed frame (the middle one, after its predecessor) for the evaluation-only task
@@ -85,14 +88,14 @@ public final class RetargetBenchmark {
         List<Bench.Result> results = bench.run(List.of(
                 Bench.task("retarget", 0, () -> {
                     long c = threads.getCurrentThreadCpuTime();
-                    DgpRun r = dgp.retarget(source, target, i -> { });
+                    DgpRun r = dgp.run(source, Morphology.identity(source.skeleton()).withOffsetsOf(target, "the target"), i -> { });
                     cpu[0] += threads.getCurrentThreadCpuTime() - c;
                     last[0] = r.summary();
                     return r.summary().evaluations();
                 }),
                 Bench.task("one-evaluation", 0, () -> {
                     long c = threads.getCurrentThreadCpuTime();
-                    DgpRun r = floor.retarget(source, target, i -> { });
+                    DgpRun r = floor.run(source, Morphology.identity(source.skeleton()).withOffsetsOf(target, "the target"), i -> { });
                     cpu[1] += threads.getCurrentThreadCpuTime() - c;
                     last[1] = r.summary();
                     return r.summary().evaluations();

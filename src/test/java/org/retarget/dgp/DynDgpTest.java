@@ -244,12 +244,12 @@ class DynDgpTest {
         DynDgp dgp = DynDgp.of(BODY, BODY, 0.1, InterFrame.POSITION);
         double[] x = rest(BODY);
         FrameInstance f = dgp.firstFrame(x);
-        assertEquals(0, DynDgp.relativeResidual(f, x), 1e-15);
+        assertEquals(0, DynDgp.relativeResidual(DynDgp.weightedSquaredErrors(f, x), DynDgp.weightedTargetSquares(f)), 1e-15);
         double[] y = x.clone();
         for (int i = 0; i < y.length; i++) {
             y[i] *= 1.1;
         }
-        assertEquals(0.1, DynDgp.relativeResidual(f, y), 1e-12);
+        assertEquals(0.1, DynDgp.relativeResidual(DynDgp.weightedSquaredErrors(f, y), DynDgp.weightedTargetSquares(f)), 1e-12);
     }
 
     @Test

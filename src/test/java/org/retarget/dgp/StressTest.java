@@ -401,11 +401,9 @@ class StressTest {
         for (double gk : g) {
             assertEquals(0, gk, 1e-9 * h * h);
         }
-        assertEquals(0, stress.relativeResidual(theta), 1e-9);
-        // and a perturbed posture has a positive stress and residual
+        // and a perturbed posture has a positive stress
         theta[theta.length - 1] += 0.5;
         assertTrue(stress.valueAndGradient(theta, g) > 0);
-        assertTrue(stress.relativeResidual(theta) > 0);
     }
 
     @Test
@@ -421,7 +419,8 @@ class StressTest {
         stress.setFrame(terms, new double[] {0});
         double[] g = new double[1];
         assertEquals(0.5 * 1 + 2 * 9, stress.valueAndGradient(new double[] {0}, g), 1e-12);
-        // numerator 0.5·1 + 2·9, denominator 0.5·4
-        assertEquals(Math.sqrt(18.5 / 2), stress.relativeResidual(new double[] {0}), 1e-12);
+        // the reported residual is over the pairs only: numerator 0.5·1, denominator 0.5·4
+        assertEquals(0.5, DynDgp.relativeResidual(DynDgp.weightedSquaredErrors(terms, stress.positions()),
+                DynDgp.weightedTargetSquares(terms)), 1e-12);
     }
 }

@@ -26,6 +26,21 @@ import org.retarget.skeleton.Skeleton;
 class DistanceRetargetingTest {
     private static final Path DATA = Path.of("../shared/data/bvh");
 
+    /** The retargeter of {@code settings} on one tree with {@code transfer} as its baseline, y up. */
+    static DistanceRetargeting dgp(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
+        return DistanceRetargeting.of(settings, transfer, 1);
+    }
+
+    /** The retargeter of {@code settings} with {@link AngleTransfer}'s baseline. */
+    static DistanceRetargeting dgp(DgpSettings settings, AngleTransfer transfer) {
+        return DistanceRetargeting.of(settings, transfer);
+    }
+
+    /** {@code m}'s skeleton with the offsets of {@code target} (the same tree). */
+    static Morphology onto(Motion m, Skeleton target) {
+        return Morphology.identity(m.skeleton()).withOffsetsOf(target, "the target skeleton");
+    }
+
     /** Angle transfer with the root translation copied. */
     static final BiFunction<Motion, Skeleton, Motion> COPY = Motion::onSkeleton;
 
@@ -90,11 +105,11 @@ class DistanceRetargetingTest {
 
     @Test
     void identityReproducesEveryCmuFile() throws IOException {
-        DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), COPY);
+        DistanceRetargeting dgp = dgp(DgpSettings.defaults(), COPY);
         int files = 0;
         for (Path p : cmuFiles()) {
             Motion m = BvhReader.read(p).motion();
-            DgpRun run = dgp.retarget(m, m.skeleton(), i -> { });
+            DgpRun run = dgp.run(m, onto(m, m.skeleton()), i -> { });
             double height = m.skeleton().height();
             double worst = largestDeviation(m, run.output(), 1, false);
             assertTrue(worst <= 1e-4 * height, p + ": deviates by " + worst + " (height " + height + ")");
@@ -109,8 +124,7 @@ class DistanceRetargetingTest {
         Motion m = motion("cmu/05_20.bvh").frames(0, 400);
         Skeleton target = scaled(m.skeleton(), 1.25);
         for (InterFrame mode : List.of(InterFrame.POSITION, InterFrame.DISTANCE)) {
-            DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withInterFrame(mode), scaledRoot(1.25))
-                    .retarget(m, target, i -> { });
+            DgpRun run = dgp(DgpSettings.defaults().withInterFrame(mode), scaledRoot(1.25)).run(m, onto(m, target), i -> { });
             double height = m.skeleton().height();
             assertTrue(largestDeviation(m, run.output(), 1.25, true) <= 1e-9 * height, mode.toString());
             assertTrue(largestDeviation(m, run.output(), 1.25, false) <= 1e-9 * height, mode.toString());
@@ -122,7 +136,7 @@ class DistanceRetargetingTest {
         // what `retarget IN --scale all=1.25 --root-translation scale` runs
         Motion m = motion("cmu/13_26_gzcommon.bvh").frames(0, 400);
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("all=1.25")));
-        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.SCALE, 1))
+        DgpRun run = dgp(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.SCALE, 1))
                 .run(m, morphology, i -> { });
         double height = m.skeleton().height();
         assertTrue(largestDeviation(m, run.output(), 1.25, true) <= 1e-9 * height);
@@ -134,8 +148,8 @@ class DistanceRetargetingTest {
     void theLiteralUnscaledInterFrameDistanceBendsAUniformlyScaledMotion() {
         Motion m = motion("cmu/05_20.bvh").frames(0, 200);
         Skeleton target = scaled(m.skeleton(), 1.25);
-        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withInterFrame(InterFrame.DISTANCE_UNSCALED),
-                scaledRoot(1.25)).retarget(m, target, i -> { });
+        DgpRun run = dgp(DgpSettings.defaults().withInterFrame(InterFrame.DISTANCE_UNSCALED),
+                scaledRoot(1.25)).run(m, onto(m, target), i -> { });
         assertTrue(largestDeviation(m, run.output(), 1.25, true) > 1e-3 * m.skeleton().height());
     }
 
@@ -153,7 +167,7 @@ class DistanceRetargetingTest {
         Skeleton target = s.withOffsets(o);
         for (DgpSettings settings : List.of(DgpSettings.defaults(), DgpSettings.defaults().withSteps(3),
                 DgpSettings.defaults().withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false))) {
-            DgpRun run = DistanceRetargeting.of(settings, COPY).retarget(m, target, i -> { });
+            DgpRun run = dgp(settings, COPY).run(m, onto(m, target), i -> { });
             RunSummary r = run.summary();
             assertTrue(r.residual() < 0.75 * r.transferResidual(), r.toString());
             assertTrue(r.maxBoneLengthError() < 1e-9 * s.height(), r.toString());
@@ -179,10 +193,10 @@ class DistanceRetargetingTest {
 
     @Test
     void wrapMovesAnglesIntoOneTurn() {
-        assertEquals(0.5, DistanceRetargeting.wrap(0.5));
-        assertEquals(-Math.PI + 0.25, DistanceRetargeting.wrap(Math.PI + 0.25), 1e-15);
-        assertEquals(Math.PI, DistanceRetargeting.wrap(-Math.PI), 1e-15);
-        assertEquals(0.1, DistanceRetargeting.wrap(0.1 + 6 * Math.PI), 1e-12);
+        assertEquals(0.5, Angles.wrap(0.5));
+        assertEquals(-Math.PI + 0.25, Angles.wrap(Math.PI + 0.25), 1e-15);
+        assertEquals(Math.PI, Angles.wrap(-Math.PI), 1e-15);
+        assertEquals(0.1, Angles.wrap(0.1 + 6 * Math.PI), 1e-12);
     }
 
     @Test
@@ -199,7 +213,7 @@ class DistanceRetargetingTest {
             values[3 * t + 2] = Math.sin(t);
         }
         Motion m = Motion.ofOwned(s, 0.1, 10, values);
-        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), COPY).retarget(m, scaled(s, 2), i -> { });
+        DgpRun run = dgp(DgpSettings.defaults(), COPY).run(m, onto(m, scaled(s, 2)), i -> { });
         assertTrue(largestDeviation(m, run.output(), 2, false) < 1e-9);
     }
 
@@ -214,8 +228,7 @@ class DistanceRetargetingTest {
         Motion m = BvhReader.read(Path.of("testdata/demo_contact.bvh")).motion();
         for (double[] c : new double[][] {{0.7, 1}, {1.3, 1}, {0.5, 5}}) {
             Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), c[0]));
-            DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withSteps((int) c[1]), COPY)
-                    .retarget(m, target, i -> { });
+            DgpRun run = dgp(DgpSettings.defaults().withSteps((int) c[1]), COPY).run(m, onto(m, target), i -> { });
             RunSummary s = run.summary();
             String label = "clavicles " + c[0] + " in " + (int) c[1] + " steps: " + s;
             assertTrue(s.accelerationRatio() <= 1.25, label);
@@ -226,11 +239,11 @@ class DistanceRetargetingTest {
                     label);
         }
         Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.7));
-        RunSummary paper = DistanceRetargeting.of(DgpSettings.defaults().withAnchorWeight(1).withSmoothingFrames(0)
-                .withFootWeight(1), COPY).retarget(m, target, i -> { }).summary();
+        RunSummary paper = dgp(DgpSettings.defaults().withAnchorWeight(1).withSmoothingFrames(0)
+                .withFootWeight(1), COPY).run(m, onto(m, target), i -> { }).summary();
         assertTrue(paper.accelerationRatio() > 2, paper.toString());
-        RunSummary balanced = DistanceRetargeting.of(DgpSettings.defaults().withAnchorWeight(Double.NaN), COPY)
-                .retarget(m.frames(0, 50), target, i -> { }).summary();
+        RunSummary balanced = dgp(DgpSettings.defaults().withAnchorWeight(Double.NaN), COPY)
+                .run(m.frames(0, 50), onto(m, target), i -> { }).summary();
         assertEquals(50, balanced.frames());
         assertEquals(DynDgp.of(m.skeleton(), target, 1, InterFrame.POSITION).balancedAnchorWeight(),
                 balanced.anchorWeight(), 1e-12);
@@ -247,10 +260,9 @@ class DistanceRetargetingTest {
         Motion m = motion("cmu/05_20.bvh");
         Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.5));
         DgpSettings d = DgpSettings.defaults();
-        RunSummary one = DistanceRetargeting.of(d, COPY).retarget(m, target, i -> { }).summary();
-        RunSummary guided = DistanceRetargeting.of(d.withSteps(5), COPY).retarget(m, target, i -> { }).summary();
-        RunSummary chained = DistanceRetargeting.of(d.withSteps(5).withStageChain(StageChain.CHAINED), COPY)
-                .retarget(m, target, i -> { }).summary();
+        RunSummary one = dgp(d, COPY).run(m, onto(m, target), i -> { }).summary();
+        RunSummary guided = dgp(d.withSteps(5), COPY).run(m, onto(m, target), i -> { }).summary();
+        RunSummary chained = dgp(d.withSteps(5).withStageChain(StageChain.CHAINED), COPY).run(m, onto(m, target), i -> { }).summary();
         String label = "one " + one + "\nguided " + guided + "\nchained " + chained;
         assertTrue(guided.evaluations() <= 2.5 * one.evaluations(), label);
         assertTrue(chained.evaluations() >= 4 * one.evaluations(), label);
@@ -269,8 +281,7 @@ class DistanceRetargetingTest {
             Motion m = motion(clip);
             for (double[] c : new double[][] {{0.7, 1}, {1.3, 1}, {0.5, 5}}) {
                 Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), c[0]));
-                RunSummary s = DistanceRetargeting.of(DgpSettings.defaults().withSteps((int) c[1]), COPY)
-                        .retarget(m, target, i -> { }).summary();
+                RunSummary s = dgp(DgpSettings.defaults().withSteps((int) c[1]), COPY).run(m, onto(m, target), i -> { }).summary();
                 String label = clip + ", clavicles " + c[0] + " in " + (int) c[1] + " steps: " + s;
                 assertTrue(s.accelerationRatio() <= 1.25, label);
                 assertTrue(s.residual() < 0.75 * s.transferResidual(), label);
@@ -290,7 +301,7 @@ class DistanceRetargetingTest {
         Motion held = Motion.ofOwned(m.skeleton(), m.frameTimeSeconds(), 120, v);
         Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.7));
         for (DgpSettings settings : List.of(DgpSettings.defaults().withSmoothingFrames(0), DgpSettings.defaults())) {
-            DgpRun run = DistanceRetargeting.of(settings, COPY).retarget(held, target, i -> { });
+            DgpRun run = dgp(settings, COPY).run(held, onto(held, target), i -> { });
             for (int t = 41; t < 80; t++) {
                 assertEquals(0, run.frames().evaluations(t), "frame " + t);
                 assertEquals(null, run.frames().stopReason(t));
@@ -308,7 +319,7 @@ class DistanceRetargetingTest {
             System.arraycopy(v, 0, still, t * c, c);
         }
         Motion statue = Motion.ofOwned(m.skeleton(), m.frameTimeSeconds(), 50, still);
-        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), COPY).retarget(statue, target, i -> { });
+        DgpRun run = dgp(DgpSettings.defaults(), COPY).run(statue, onto(statue, target), i -> { });
         for (int t = 1; t < 50; t++) {
             assertArrayEquals(run.output().frame(0), run.output().frame(t), "frame " + t);
         }

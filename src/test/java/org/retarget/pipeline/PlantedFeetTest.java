@@ -75,8 +75,8 @@ class PlantedFeetTest {
         double[] transferResidual = new double[2];
         double[] weights = {0, DgpSettings.DEFAULT_FOOT_WEIGHT};
         for (int k = 0; k < 2; k++) {
-            DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().withFootWeight(weights[k]),
-                    DistanceRetargetingTest.COPY).retarget(m, target, i -> { });
+            DgpRun run = DistanceRetargetingTest.dgp(DgpSettings.defaults().withFootWeight(weights[k]),
+                    DistanceRetargetingTest.COPY).run(m, DistanceRetargetingTest.onto(m, target), i -> { });
             drift[k] = footDrift(run);
             residual[k] = run.summary().residual();
             transferResidual[k] = run.summary().transferResidual();
@@ -98,7 +98,7 @@ class PlantedFeetTest {
         double[] x = new ForwardKinematics(m.skeleton()).compute(m.frame(1)).positions().clone();
         FrameInstance none = new FrameInstance(new int[0], new int[0], new double[0], new double[0], new int[] {1},
                 new double[] {1, 2, 3}, new double[] {0.5}, new double[] {1});
-        FrameInstance with = DistanceRetargeting.withPlantedFeet(none, feet, identityFeet(feet), 1, x, 3.0);
+        FrameInstance with = new FootTerms(feet, identityFeet(feet), 3.0).addTo(none, 1, x);
         assertEquals(1 + feet.count(), with.anchorCount());
         assertEquals(1, with.anchorVertex()[0]);
         assertEquals(0.5, with.anchorTarget()[0]);

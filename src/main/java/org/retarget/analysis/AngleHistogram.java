@@ -34,7 +34,7 @@ public final class AngleHistogram {
         double r = 180 / binDegrees;
         long rounded = Math.round(r);
         if (!(binDegrees > 0) || Math.abs(r - rounded) > 1e-9 || rounded < 1 || rounded > 18_000) {
-            throw new IllegalArgumentException("--bin must divide 180 degrees (e.g. 1, 2, 5, 10), was " + binDegrees);
+            throw new IllegalArgumentException("the bin size must divide 180 degrees (e.g. 1, 2, 5, 10), was " + binDegrees);
         }
         return (int) rounded;
     }

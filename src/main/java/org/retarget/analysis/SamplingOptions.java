@@ -24,10 +24,10 @@ public record SamplingOptions(double fraction, int repeats, long seed, double bi
     /** Checks the ranges. */
     public SamplingOptions {
         if (!(fraction > 0 && fraction <= 1)) {
-            throw new IllegalArgumentException("--sample must be in (0, 1], was " + fraction);
+            throw new IllegalArgumentException("the sampling probability must be in (0, 1], was " + fraction);
         }
         if (repeats < 1) {
-            throw new IllegalArgumentException("--repeat must be >= 1, was " + repeats);
+            throw new IllegalArgumentException("the number of samples must be >= 1, was " + repeats);
         }
         AngleHistogram.rowsFor(binDegrees);
     }

@@ -6,17 +6,15 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import me.tongfei.progressbar.ConsoleProgressBarConsumer;
-import me.tongfei.progressbar.ProgressBar;
-import me.tongfei.progressbar.ProgressBarBuilder;
-import me.tongfei.progressbar.ProgressBarStyle;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhReader;
 import org.retarget.bvh.BvhWriter;
 import org.retarget.pipeline.BatchRunner;
+import org.retarget.pipeline.Progress;
 import org.retarget.pipeline.Retargeted;
 import org.retarget.pipeline.Retargeter;
 import org.retarget.skeleton.MorphologySpec;
@@ -37,7 +35,7 @@ final class BatchRun {
             throw new UserError(ExitCode.USAGE, "--report is for one file; a batch writes its summary to "
                     + c.outputDir.resolve("summary.json"));
         }
-        RetargetCommand.Outputs.refuseDash("-d", c.outputDir);
+        Outputs.refuseDash("-d", c.outputDir);
         if (Files.exists(c.outputDir) && !Files.isDirectory(c.outputDir)) {
             throw new UserError(ExitCode.USAGE, "-d " + c.outputDir + " is a file; expected a folder");
         }
@@ -55,7 +53,7 @@ final class BatchRun {
         }
         if (c.targetSkeleton != null) {
             for (BatchRunner.Job job : jobs) {
-                RetargetCommand.Outputs.checkOutput("-d", job.output(), List.of(c.targetSkeleton));
+                Outputs.checkOutput("-d", job.output(), List.of(c.targetSkeleton));
             }
         }
         if (jobs.isEmpty()) {
@@ -69,11 +67,11 @@ final class BatchRun {
 
         BatchRunner.FileJob work = (in, outPath) -> {
             BvhFile file = BvhReader.read(in);
-            RetargetCommand.Inputs.printWarnings(file, err);
+            Inputs.printWarnings(file, err);
             c.warnIfUpAxisDoubtful(in, file.motion().skeleton(), err);
             Retargeted r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
             int places = c.decimals != null ? c.decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
-            RetargetCommand.Outputs.writeBvh(outPath, r.motion(), places);
+            Outputs.writeBvh(outPath, r.motion(), places);
             return new BatchRunner.Outcome(r.motion().frameCount(), r.residual(), r.transferResidual());
         };
         Consumer<BatchRunner.FileResult> report = r -> {
@@ -86,17 +84,12 @@ final class BatchRun {
             }
         };
         BatchRunner.Summary summary;
-        if (c.terminal && !c.quietOption.quiet) {
-            try (ProgressBar bar = new ProgressBarBuilder().setTaskName("files").setInitialMax(jobs.size())
-                    .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(500)
-                    .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()) {
-                summary = BatchRunner.run(jobs, threads, c.skipExisting, work, r -> {
-                    report.accept(r);
-                    bar.step();
-                });
-            }
-        } else {
-            summary = BatchRunner.run(jobs, threads, c.skipExisting, work, report);
+        AtomicLong done = new AtomicLong();
+        try (Progress.Tracker bar = ConsoleProgress.of(c.spec, c.quietOption.quiet).start("files", jobs.size())) {
+            summary = BatchRunner.run(jobs, threads, c.skipExisting, work, r -> {
+                report.accept(r);
+                bar.stepTo(done.incrementAndGet());
+            });
         }
         String base = shard == null ? "summary" : "summary-shard-" + shard[0] + "-of-" + shard[1];
         BatchRunner.writeSummary(summary, c.outputDir, base);

@@ -72,9 +72,9 @@ public final class CheckCommand implements Callable<Integer> {
                     + number(db.options().binDegrees()) + "° bins), was " + coarsen);
         }
         if (csv != null) {
-            RetargetCommand.Outputs.checkOutput("--csv", csv, List.of(input, against.resolve("database.json")));
+            Outputs.checkOutput("--csv", csv, List.of(input, against.resolve("database.json")));
         }
-        BvhFile file = RetargetCommand.Inputs.read(input, spec.commandLine().getErr());
+        BvhFile file = Inputs.read(input, spec.commandLine().getErr());
         Naturalness.Report report = Naturalness.check(file.motion(), db, rareMass, coarsen);
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "%s against %s (%s, bins of %s°, %,d sampled frames from %d file%s; rare: lowest %s of the mass)%n",

@@ -53,7 +53,7 @@ public final class ContactsCommand implements Callable<Integer> {
         Arguments.positive("--threshold", threshold);
         List<Motion> motions = new ArrayList<>();
         for (Path p : inputs) {
-            BvhFile file = RetargetCommand.Inputs.read(p, spec.commandLine().getErr());
+            BvhFile file = Inputs.read(p, spec.commandLine().getErr());
             motions.add(file.motion());
         }
         Motion source = motions.get(0);

@@ -1,29 +1,18 @@
 package org.retarget.cli;
 
-import java.io.IOException;
 import java.io.PrintWriter;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.Locale;
-import java.util.OptionalDouble;
-import java.util.function.IntConsumer;
-import me.tongfei.progressbar.ConsoleProgressBarConsumer;
-import me.tongfei.progressbar.ProgressBar;
-import me.tongfei.progressbar.ProgressBarBuilder;
-import me.tongfei.progressbar.ProgressBarStyle;
 import org.retarget.analysis.ContactOptions;
 import org.retarget.dgp.InterFrame;
 import org.retarget.pipeline.AnchorWeight;
 import org.retarget.pipeline.AngleTransfer;
-import org.retarget.pipeline.ContactKept;
-import org.retarget.pipeline.DgpRun;
+import org.retarget.pipeline.DgpRetargeter;
 import org.retarget.pipeline.DgpSettings;
 import org.retarget.pipeline.DistanceRetargeting;
-import org.retarget.pipeline.Retargeted;
+import org.retarget.pipeline.Progress;
 import org.retarget.pipeline.Retargeter;
 import org.retarget.pipeline.RootTranslation;
-import org.retarget.pipeline.RunReport;
 import org.retarget.pipeline.StageChain;
 import org.retarget.pipeline.WarmStart;
 import org.retarget.solve.NonMonotoneRule;
@@ -41,9 +30,6 @@ import picocli.CommandLine.Option;
  */
 @Command
 public final class DgpOptions {
-    /** Runs with at least this many frame solves show a progress bar (on a terminal). */
-    static final int PROGRESS_MIN_SOLVES = 2000;
-
     @Option(names = "--paper",
             description = "dgp: the paper's literal method, to compare with: the unscaled inter-frame distance, plain warm start, SPG2's initial step on every frame, inter-frame weight 1, no planted feet, no smoothing, no transfer check, no preconditioning, chained steps. Overrides those options; --steps, --delta, the stop rule and the limits still apply. e.g. --paper")
     boolean paper;
@@ -207,45 +193,14 @@ public final class DgpOptions {
     }
 
     /**
-     * The distance-based retargeter of {@code --method dgp}: runs, prints the summary and the
-     * contacts table on {@code err} unless {@code quiet}, writes {@code --report}.
+     * The distance-based retargeter of {@code --method dgp} with these settings, showing
+     * {@code progress}, printing its summary on {@code summary} (null: quiet) and writing
+     * {@code --report}.
      */
-    Retargeter retargeter(AngleTransfer transfer, PrintWriter err, boolean quiet) {
-        DistanceRetargeting dgp = DistanceRetargeting.of(settings(), transfer);
-        ContactOptions contactOptions = ContactOptions.defaults().withThresholdFraction(contactThreshold);
-        return (source, morphology) -> {
-            DgpRun run;
-            int solves = source.frameCount() * steps;
-            if (!quiet && RetargetCommand.stderrIsTerminal() && solves >= PROGRESS_MIN_SOLVES) {
-                try (ProgressBar bar = new ProgressBarBuilder().setTaskName("dgp").setInitialMax(solves)
-                        .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
-                        .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()) {
-                    IntConsumer progress = done -> {
-                        if ((done & 63) == 0 || done == solves) {
-                            bar.stepTo(done);
-                        }
-                    };
-                    run = dgp.run(source, morphology, progress);
-                }
-            } else {
-                run = dgp.run(source, morphology, done -> { });
-            }
-            double height = source.skeleton().height();
-            List<ContactKept> contacts = !quiet || report != null
-                    ? RunReport.contacts(source, run, contactOptions) : List.of();
-            if (!quiet) {
-                RunReport.printSummary(err, run, contacts, RunReport.episodes(source, run, contactOptions), height, 8);
-            }
-            if (report != null) {
-                try {
-                    RunReport.writeJson(report, run, contacts, height);
-                } catch (IOException e) {
-                    throw new UncheckedIOException(report + ": " + e.getMessage(), e);
-                }
-            }
-            return new Retargeted(run.output(), OptionalDouble.of(run.summary().residual()),
-                    OptionalDouble.of(run.summary().transferResidual()));
-        };
+    Retargeter retargeter(AngleTransfer transfer, Progress progress, PrintWriter summary) {
+        DgpSettings settings = settings();
+        return new DgpRetargeter(DistanceRetargeting.of(settings, transfer),
+                ContactOptions.defaults().withThresholdFraction(contactThreshold), progress, summary, report);
     }
 
     /** Lower-case, hyphenated enum names. */

@@ -42,7 +42,7 @@ public final class InspectCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        BvhFile file = RetargetCommand.Inputs.read(input, spec.commandLine().getErr());
+        BvhFile file = Inputs.read(input, spec.commandLine().getErr());
         PrintWriter out = spec.commandLine().getOut();
         Motion motion = file.motion();
         Skeleton s = motion.skeleton();

@@ -50,11 +50,11 @@ public final class MapCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         if (output != null) {
-            RetargetCommand.Outputs.checkOutput("--output", output, map == null ? List.of(clip, character)
+            Outputs.checkOutput("--output", output, map == null ? List.of(clip, character)
                     : List.of(clip, character, map));
         }
-        Skeleton source = RetargetCommand.Inputs.readSkeleton(clip);
-        Skeleton target = RetargetCommand.Inputs.readSkeleton(character);
+        Skeleton source = Inputs.readSkeleton(clip);
+        Skeleton target = Inputs.readSkeleton(character);
         Correspondence c = RetargetCommand.correspondence(source, target, map, "retarget map", false, null);
         String text = c.format(clip.toString(), character.toString());
         if (output == null) {

@@ -143,10 +143,10 @@ public final class RenderCommand implements Callable<Integer> {
                     + " --frame N");
         }
         if (output != null) {
-            RetargetCommand.Outputs.checkOutput("-o", output, inputs);
+            Outputs.checkOutput("-o", output, inputs);
         }
         if (gif != null) {
-            RetargetCommand.Outputs.checkOutput("--gif", gif, inputs);
+            Outputs.checkOutput("--gif", gif, inputs);
         }
         int[] panelSize = parseSize(size);
         List<StickFigureRenderer.Panel> panels = new ArrayList<>();
@@ -157,7 +157,7 @@ public final class RenderCommand implements Callable<Integer> {
         int lastCommon = Integer.MAX_VALUE;
         for (int i = 0; i < inputs.size(); i++) {
             Path p = inputs.get(i);
-            BvhFile file = RetargetCommand.Inputs.read(p, spec.commandLine().getErr());
+            BvhFile file = Inputs.read(p, spec.commandLine().getErr());
             Motion m = file.motion();
             if (m.frameCount() == 0) {
                 throw new UserError(ExitCode.BAD_INPUT, p + ": has no frames to draw");
@@ -208,7 +208,7 @@ public final class RenderCommand implements Callable<Integer> {
                 StickFigureRenderer renderer = StickFigureRenderer.of(panels, camera, panelSize[0], panelSize[1], contacts,
                         options, t, t);
                 Path out = keyFramePath(output, t);
-                RetargetCommand.Outputs.checkOutput("--key-frames", out, inputs);
+                Outputs.checkOutput("--key-frames", out, inputs);
                 renderer.writePng(t, out);
                 report(err, "wrote %s (key frame %d, %.3f s)", out, t, t * frameTime);
             }

@@ -68,9 +68,9 @@ public final class RepresentCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         AncestorRule rule = parseRule(ancestors);
         Arguments.between("--decimals", decimals, 0, 17);
-        RetargetCommand.Outputs.checkOutput("--output", output, List.of(input));
+        Outputs.checkOutput("--output", output, List.of(input));
         PrintWriter err = spec.commandLine().getErr();
-        BvhFile file = RetargetCommand.Inputs.read(input, err);
+        BvhFile file = Inputs.read(input, err);
         Motion motion = file.motion();
         MixedRepresentation rep = MixedRepresentation.of(motion, rule);
         java.util.Optional<String> problem = BoneLengths.of(motion).problemOutside(rep.chains());

@@ -22,10 +22,9 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhFormatException;
-import org.retarget.bvh.BvhReader;
 import org.retarget.bvh.BvhWriter;
-import org.retarget.files.AtomicFile;
 import org.retarget.pipeline.AngleTransfer;
+import org.retarget.pipeline.Progress;
 import org.retarget.pipeline.Retargeted;
 import org.retarget.pipeline.Retargeter;
 import org.retarget.pipeline.RootTranslation;
@@ -144,7 +143,10 @@ public final class RetargetCommand implements Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
-    /** Whether stderr is a terminal ({@link #stderrIsTerminal}): set by {@link #main} only, so tests never see progress bars. */
+    /**
+     * Whether stderr is a terminal ({@link #stderrIsTerminal}): set by {@link #main} only, so tests never see
+     * progress bars; read by {@link ConsoleProgress}, the one place that decides.
+     */
     boolean terminal;
 
     private Skeleton otherSkeleton;
@@ -245,7 +247,8 @@ public final class RetargetCommand implements Callable<Integer> {
                 .acrossRigs(rootTranslation == null ? RootTranslation.SCALE : rootTranslation, targetUpAxis);
         return switch (method) {
             case TRANSFER -> transfer;
-            case DGP -> dgpOptions.retargeter(transfer, spec.commandLine().getErr(), quietRun);
+            case DGP -> dgpOptions.retargeter(transfer, quietRun ? Progress.NONE : ConsoleProgress.of(spec, false),
+                    quietRun ? null : spec.commandLine().getErr());
         };
     }
 
@@ -519,83 +522,6 @@ public final class RetargetCommand implements Callable<Integer> {
                 throw new CommandLine.TypeConversionException("expected x, y or z, was '" + value + "'");
             }
             return axis;
-        }
-    }
-
-    /** Reading inputs with user-facing errors. */
-    static final class Inputs {
-        private Inputs() {
-        }
-
-        static BvhFile read(Path path) {
-            requireFile(path);
-            return BvhReader.read(path);
-        }
-
-        /** The skeleton of a file that may have no MOTION section (a rig shipped without motion). */
-        static Skeleton readSkeleton(Path path) {
-            requireFile(path);
-            return BvhReader.readSkeleton(path);
-        }
-
-        private static void requireFile(Path path) {
-            if (!Files.exists(path)) {
-                throw new UserError(ExitCode.IO_ERROR, path + ": no such file");
-            }
-            if (Files.isDirectory(path)) {
-                throw new UserError(ExitCode.USAGE, path + ": is a folder, expected a .bvh file");
-            }
-        }
-
-        /** {@link #read(Path)}, printing the file's repair warnings to {@code err}. */
-        static BvhFile read(Path path, PrintWriter err) {
-            BvhFile file = read(path);
-            printWarnings(file, err);
-            return file;
-        }
-
-        /** Prints each warning as one line {@code retarget: warning: ...} (whole lines under parallel runs). */
-        static void printWarnings(BvhFile file, PrintWriter err) {
-            synchronized (err) {
-                for (String w : file.warnings()) {
-                    err.println("retarget: warning: " + w);
-                }
-                err.flush();
-            }
-        }
-    }
-
-    /** Writing outputs atomically. */
-    static final class Outputs {
-        private Outputs() {
-        }
-
-        /**
-         * Refuses (exit code 2) an output of {@code option} that names one of the existing
-         * {@code inputs}, so no command ever replaces what it reads, and {@code -} (standard output
-         * is not written to: a file named "-" would be a surprise).
-         */
-        static void checkOutput(String option, Path output, List<Path> inputs) throws IOException {
-            refuseDash(option, output);
-            for (Path in : inputs) {
-                if (Files.exists(in) && AtomicFile.sameFile(in, output)) {
-                    throw new UserError(ExitCode.USAGE, option + " " + output + " is the input file"
-                            + (in.equals(output) ? "" : " " + in) + "; choose another name");
-                }
-            }
-        }
-
-        /** {@code -} is no output name: standard output is not written to, and a file "-" would surprise. */
-        static void refuseDash(String option, Path output) {
-            if (output.toString().equals("-")) {
-                throw new UserError(ExitCode.USAGE, option + " -: writing to standard output is not supported;"
-                        + " give a file name");
-            }
-        }
-
-        static void writeBvh(Path target, Motion motion, int decimals) throws IOException {
-            BvhWriter writer = BvhWriter.withDecimals(Math.min(decimals, BvhWriter.MAX_DECIMALS));
-            AtomicFile.writeText(target, out -> writer.write(motion, out));
         }
     }
 }

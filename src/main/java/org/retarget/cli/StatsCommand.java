@@ -14,11 +14,8 @@ import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
-import me.tongfei.progressbar.ConsoleProgressBarConsumer;
-import me.tongfei.progressbar.ProgressBar;
-import me.tongfei.progressbar.ProgressBarBuilder;
-import me.tongfei.progressbar.ProgressBarStyle;
 import org.retarget.analysis.AngleDatabase;
+import org.retarget.analysis.AngleHistogram;
 import org.retarget.analysis.DatabaseSampler;
 import org.retarget.analysis.JointStatistics;
 import org.retarget.analysis.PaperFigures;
@@ -27,6 +24,7 @@ import org.retarget.analysis.plot.HeatMapPlotter;
 import org.retarget.bvh.BvhFormatException;
 import org.retarget.bvh.BvhReader;
 import org.retarget.pipeline.BvhLibrary;
+import org.retarget.pipeline.Progress;
 import org.retarget.skeleton.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -112,13 +110,22 @@ public final class StatsCommand implements Callable<Integer> {
         if (minSamples < 0) {
             throw new UserError(ExitCode.USAGE, "--min-samples must be >= 0, was " + minSamples);
         }
+        if (!(sample > 0 && sample <= 1)) {
+            throw new UserError(ExitCode.USAGE, "--sample must be in (0, 1], was " + sample);
+        }
+        Arguments.atLeast("--repeat", repeat, 1);
+        try {
+            AngleHistogram.rowsFor(bin);
+        } catch (IllegalArgumentException e) {
+            throw new UserError(ExitCode.USAGE, "--bin: " + e.getMessage());
+        }
         SamplingOptions options;
         try {
             options = new SamplingOptions(sample, repeat, seed, bin, RepresentCommand.parseRule(ancestors), grouping);
         } catch (IllegalArgumentException e) {
             throw new UserError(ExitCode.USAGE, e.getMessage());
         }
-        RetargetCommand.Outputs.refuseDash("--output", output);
+        Outputs.refuseDash("--output", output);
         if (Files.exists(output) && !Files.isDirectory(output)) {
             throw new UserError(ExitCode.USAGE, "--output " + output + " is a file; expected a folder");
         }
@@ -141,12 +148,9 @@ public final class StatsCommand implements Callable<Integer> {
         }
         DatabaseSampler sampler = DatabaseSampler.with(options);
         int skipped = 0;
-        ProgressBar bar = !quietOption.quiet && RetargetCommand.stderrIsTerminal()
-                ? new ProgressBarBuilder().setTaskName("stats").setInitialMax(totalBytes).setUnit(" MB", 1_000_000)
-                        .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200)
-                        .setConsumer(new ConsoleProgressBarConsumer(System.err)).build()
-                : null;
-        try {
+        long done = 0;
+        try (Progress.Tracker bar = ConsoleProgress.of(spec, quietOption.quiet, " MB", 1_000_000).start("stats",
+                totalBytes)) {
             for (BvhLibrary.Entry f : files) {
                 Optional<String> failure = sampleOne(sampler, f);
                 if (failure.isPresent()) {
@@ -154,13 +158,8 @@ public final class StatsCommand implements Callable<Integer> {
                     err.println("retarget: warning: " + failure.get() + "; skipped");
                     err.flush();
                 }
-                if (bar != null) {
-                    bar.stepBy(Files.size(f.file()));
-                }
-            }
-        } finally {
-            if (bar != null) {
-                bar.close();
+                done += Files.size(f.file());
+                bar.stepTo(done);
             }
         }
         AngleDatabase db = sampler.database();

@@ -72,13 +72,13 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     public DgpSettings {
         if (steps < 1) {
-            throw new IllegalArgumentException("--steps must be >= 1, was " + steps);
+            throw new IllegalArgumentException("steps must be >= 1, was " + steps);
         }
         if (Double.isNaN(deltaUnits) && !(deltaHeightFraction >= 0)) {
             throw new IllegalArgumentException("delta fraction must be >= 0, was " + deltaHeightFraction);
         }
         if (!Double.isNaN(deltaUnits) && !(deltaUnits >= 0)) {
-            throw new IllegalArgumentException("--delta must be >= 0, was " + deltaUnits);
+            throw new IllegalArgumentException("delta must be >= 0, was " + deltaUnits);
         }
         if (anchorWeight == null) {
             throw new IllegalArgumentException("anchor weight missing");

@@ -140,7 +140,7 @@ public final class RunReport {
                             c.sourceDistance(), c.transferDistance(), c.dgpDistance());
                 }
                 if (shown < tableRows.size()) {
-                    err.printf(Locale.ROOT, "  ... %d more (see --report)%n", tableRows.size() - shown);
+                    err.printf(Locale.ROOT, "  ... %d more (all in the run report)%n", tableRows.size() - shown);
                 }
             }
         } else {

@@ -38,7 +38,7 @@ public final class RepresentationCsv {
 
     private RepresentationCsv(int decimals) {
         if (decimals < 0 || decimals > 17) {
-            throw new IllegalArgumentException("--decimals must be in 0..17, was " + decimals);
+            throw new IllegalArgumentException("decimals must be in 0..17, was " + decimals);
         }
         this.decimals = decimals;
     }
@@ -182,7 +182,7 @@ public final class RepresentationCsv {
                     }
                 } else {
                     throw new IOException(where + skeleton.name(v) + " is " + (expectEuler ? "in R" : "not in R")
-                            + " under --ancestors " + rule + ", so its rows are "
+                            + " under the ancestor rule " + rule + ", so its rows are "
                             + (expectEuler ? "euler" : "vector-torsion") + ", found " + kind);
                 }
             } catch (NumberFormatException e) {

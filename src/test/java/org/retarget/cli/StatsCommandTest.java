@@ -107,7 +107,7 @@ class StatsCommandTest {
         StringWriter err = new StringWriter();
         assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", CMU.toString(), "-o",
                 dir.resolve("x").toString(), "--bin", "7"));
-        assertTrue(err.toString().contains("--bin must divide 180"), err.toString());
+        assertTrue(err.toString().contains("--bin: the bin size must divide 180"), err.toString());
         err = new StringWriter();
         assertEquals(ExitCode.USAGE.code(), run(new StringWriter(), err, "stats", CMU.toString(), "-o",
                 dir.resolve("x").toString(), "--sample", "0"));

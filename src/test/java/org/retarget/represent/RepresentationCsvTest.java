@@ -43,7 +43,7 @@ class RepresentationCsvTest {
         String csv = RepresentationCsv.HEADER + "\n0,Hips,vector-torsion,1,2,\n";
         IOException e = assertThrows(IOException.class, () -> RepresentationCsv.read(m.skeleton(),
                 AncestorRule.SKIP_ZERO_LENGTH, new StringReader(csv), "x.csv"));
-        assertEquals("x.csv:2: Hips is in R under --ancestors skip-zero-length, so its rows are euler, found"
+        assertEquals("x.csv:2: Hips is in R under the ancestor rule skip-zero-length, so its rows are euler, found"
                 + " vector-torsion", e.getMessage());
         IOException missing = assertThrows(IOException.class, () -> RepresentationCsv.read(m.skeleton(),
                 AncestorRule.SKIP_ZERO_LENGTH, new StringReader(RepresentationCsv.HEADER + "\n0,Hips,euler,1,2,3\n"),

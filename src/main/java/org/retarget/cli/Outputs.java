@@ -1,0 +1,43 @@
+package org.retarget.cli;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.retarget.bvh.BvhWriter;
+import org.retarget.files.AtomicFile;
+import org.retarget.skeleton.Motion;
+
+/** Writing outputs atomically. */
+final class Outputs {
+    private Outputs() {
+    }
+
+    /**
+     * Refuses (exit code 2) an output of {@code option} that names one of the existing
+     * {@code inputs}, so no command ever replaces what it reads, and {@code -} (standard output
+     * is not written to: a file named "-" would be a surprise).
+     */
+    static void checkOutput(String option, Path output, List<Path> inputs) throws IOException {
+        refuseDash(option, output);
+        for (Path in : inputs) {
+            if (Files.exists(in) && AtomicFile.sameFile(in, output)) {
+                throw new UserError(ExitCode.USAGE, option + " " + output + " is the input file"
+                        + (in.equals(output) ? "" : " " + in) + "; choose another name");
+            }
+        }
+    }
+
+    /** {@code -} is no output name: standard output is not written to, and a file "-" would surprise. */
+    static void refuseDash(String option, Path output) {
+        if (output.toString().equals("-")) {
+            throw new UserError(ExitCode.USAGE, option + " -: writing to standard output is not supported;"
+                    + " give a file name");
+        }
+    }
+
+    static void writeBvh(Path target, Motion motion, int decimals) throws IOException {
+        BvhWriter writer = BvhWriter.withDecimals(Math.min(decimals, BvhWriter.MAX_DECIMALS));
+        AtomicFile.writeText(target, out -> writer.write(motion, out));
+    }
+}

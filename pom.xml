@@ -24,7 +24,6 @@
     <!-- parallel work trees may build into their own folder: mvn -DbuildDir=target-x -->
     <buildDir>target</buildDir>
     <junit.version>5.14.5</junit.version>
-    <jmh.version>1.37</jmh.version>
   </properties>
 
   <dependencyManagement>

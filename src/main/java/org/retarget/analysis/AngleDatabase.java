@@ -24,6 +24,7 @@ import java.util.Optional;
 import java.util.Set;
 import org.retarget.files.AtomicFile;
 import org.retarget.files.CsvFields;
+import org.retarget.files.Json;
 import org.retarget.represent.AncestorRule;
 
 /**
@@ -137,7 +138,7 @@ public final class AngleDatabase {
                         CsvFields.quote("histograms/" + stems.get(j.name()) + ".csv")));
             }
         });
-        ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+        ObjectMapper mapper = Json.mapper().enable(SerializationFeature.INDENT_OUTPUT);
         ObjectNode root = mapper.createObjectNode();
         root.put("format", "retarget-angle-database-1");
         root.put("binDegrees", options.binDegrees());

@@ -23,6 +23,7 @@ import java.util.concurrent.Future;
 import java.util.function.Consumer;
 import org.retarget.files.AtomicFile;
 import org.retarget.files.CsvFields;
+import org.retarget.files.Json;
 
 /**
  * Retargets a library of files: plans the jobs (inputs searched recursively, outputs mirroring them
@@ -231,7 +232,7 @@ public final class BatchRunner {
     /** Writes {@code <base>.csv} and {@code <base>.json} into {@code folder}, atomically. */
     public static void writeSummary(Summary s, Path folder, String base) throws IOException {
         AtomicFile.writeText(folder.resolve(base + ".csv"), out -> writeCsv(s, out));
-        ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+        ObjectMapper json = Json.mapper().enable(SerializationFeature.INDENT_OUTPUT);
         Map<String, Object> root = new LinkedHashMap<>();
         root.put("files", s.files().size());
         root.put("written", s.count(Status.OK));
@@ -253,7 +254,7 @@ public final class BatchRunner {
             rows.add(row);
         }
         root.put("results", rows);
-        AtomicFile.writeText(folder.resolve(base + ".json"), out -> json.writeValue(new NonClosing(out), root));
+        AtomicFile.writeText(folder.resolve(base + ".json"), out -> json.writeValue(out, root));
     }
 
     private static void writeCsv(Summary s, Writer out) throws IOException {
@@ -265,18 +266,6 @@ public final class BatchRunner {
                     r.transferResidual().isPresent() ? Double.toString(r.transferResidual().getAsDouble()) : "",
                     CsvFields.quote(r.message())));
             out.write('\n');
-        }
-    }
-
-    /** Jackson closes the writer it is given; {@link AtomicFile} must close it itself. */
-    private static final class NonClosing extends java.io.FilterWriter {
-        NonClosing(Writer out) {
-            super(out);
-        }
-
-        @Override
-        public void close() throws IOException {
-            flush();
         }
     }
 }

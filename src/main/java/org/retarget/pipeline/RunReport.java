@@ -3,7 +3,6 @@ package org.retarget.pipeline;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -16,6 +15,7 @@ import org.retarget.analysis.ContactSpan;
 import org.retarget.analysis.Contacts;
 import org.retarget.analysis.PairDistance;
 import org.retarget.files.AtomicFile;
+import org.retarget.files.Json;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -155,8 +155,7 @@ public final class RunReport {
 
     /** Writes the JSON report atomically. */
     public static void writeJson(Path file, DgpRun run, List<ContactKept> contacts, double height) throws IOException {
-        ObjectMapper mapper = new ObjectMapper().disable(SerializationFeature.FLUSH_AFTER_WRITE_VALUE);
-        mapper.getFactory().disable(JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+        ObjectMapper mapper = Json.mapper();
         AtomicFile.writeBytes(file, out -> {
             try (JsonGenerator g = mapper.getFactory().createGenerator(out, JsonEncoding.UTF8)) {
                 g.useDefaultPrettyPrinter();

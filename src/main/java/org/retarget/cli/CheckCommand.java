@@ -19,7 +19,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget check OUT.bvh --against OUTDIR}: how natural a motion's postures are by a database's standards. */
-@Command(name = "check", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "check", header = "Scores a motion's naturalness against a database from 'retarget stats'.", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         description = {"Per joint, the share of the motion's frames whose (zeta, omega) fall in bins that a "
             + "database made by 'retarget stats' never visits (never) or visits rarely (rare): a naturalness "

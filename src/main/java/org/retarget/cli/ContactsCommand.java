@@ -19,7 +19,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget contacts SOURCE.bvh [OTHER.bvh ...]}: the source's contacts and their distances elsewhere. */
-@Command(name = "contacts", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "contacts", header = "Lists the contacts of a motion and how well other versions of it keep them.", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         description = {"Lists the contacts of the first motion — pairs of hand, head, knee and foot vertices at least"
             + " 4 bones apart that come closer than the threshold, as spans of frames (gaps of up to 4 frames"

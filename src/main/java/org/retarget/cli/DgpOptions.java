@@ -2,7 +2,10 @@ package org.retarget.cli;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import org.retarget.analysis.ContactOptions;
 import org.retarget.dgp.InterFrame;
 import org.retarget.pipeline.AnchorWeight;
@@ -24,101 +27,116 @@ import picocli.CommandLine.Option;
 /**
  * The options that only {@code --method dgp} uses (the distance-based method: solver, stop rule,
  * warm start, intermediate skeletons, run report), mixed into {@link RetargetCommand} with
- * {@code @Mixin}. Defaults are the measured best (see the README and issue 3's closing note); the
- * paper's literal choices stay available ({@code --inter-frame distance-unscaled},
- * {@code --warm-start plain}, {@code --nonmonotone zh}, {@code --fresh-spectral-step}).
+ * {@code @Mixin}. The main help shows {@code --steps} and {@code --report}; the others are the
+ * solver and research knobs of {@code retarget help dgp}, grouped by {@link #HELP_GROUPS}. Defaults
+ * are the measured best (docs/dgp.md); {@code --paper} gives the paper's literal choices.
  */
 @Command
 public final class DgpOptions {
-    @Option(names = "--paper",
-            description = "dgp: the paper's literal method, to compare with: the unscaled inter-frame distance, plain warm start, SPG2's initial step on every frame, inter-frame weight 1, no planted feet, no smoothing, no transfer check, no preconditioning, chained steps. Overrides those options; --steps, --delta, the stop rule and the limits still apply. e.g. --paper")
+    /** The headings of {@code retarget help dgp} and the options under each, in order. */
+    static final Map<String, List<String>> HELP_GROUPS = helpGroups();
+
+    private static Map<String, List<String>> helpGroups() {
+        Map<String, List<String>> g = new LinkedHashMap<>();
+        g.put("The paper's method", List.of("--paper", "--chained-steps"));
+        g.put("Terms of the instance", List.of("--delta", "--interaction-horizon", "--inter-frame", "--anchor-weight",
+                "--keep-feet", "--foot-weight"));
+        g.put("Start of each frame", List.of("--warm-start", "--transfer-check"));
+        g.put("Solver and stop rule", List.of("--tolerance", "--gradient-tolerance", "--max-iterations",
+                "--max-evaluations", "--nonmonotone", "--memory", "--precondition", "--fresh-spectral-step"));
+        g.put("Output and report", List.of("--smooth", "--contact-threshold"));
+        return g;
+    }
+
+    @Option(hidden = true, names = "--paper",
+            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps.")
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
-            description = "dgp: reach the target in K stages of linearly interpolated bone lengths (the paper: 5 steps for -50%%); the first K-1 retarget each other's output as a path, the last fits the source's own distances from it (--chained-steps: the paper's chain). Default: ${DEFAULT-VALUE}. e.g. --steps 5")
+            description = "dgp: K stages of bone lengths (the paper: 5). e.g. --steps 5")
     int steps;
 
-    @Option(names = "--delta", paramLabel = "UNITS",
-            description = "dgp: interaction threshold: pairs whose interaction distance (closest approach if the motion continues) is below it get priority 1. Default: 0.1 x the skeleton height, in file units. e.g. --delta 2.5")
+    @Option(hidden = true, names = "--delta", paramLabel = "UNITS",
+            description = "Pairs whose interaction distance is below it get priority 1. Default: 0.1 x height. e.g. --delta 2.5")
     Double delta;
 
-    @Option(names = "--interaction-horizon", paramLabel = "FRAMES",
-            description = "dgp: the interaction distance looks at most FRAMES ahead (default: unbounded, the closest approach however far ahead). e.g. --interaction-horizon 30")
+    @Option(hidden = true, names = "--interaction-horizon", paramLabel = "FRAMES",
+            description = "The interaction distance looks at most FRAMES ahead (default: unbounded). e.g. --interaction-horizon 30")
     Double interactionHorizon;
 
-    @Option(names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",
+    @Option(hidden = true, names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",
             converter = InterFrameConverter.class,
-            description = "dgp: inter-frame terms: position (distance 0 to the previous solved position moved by the scaled source displacement; default), distance (the paper's inter-frame distance, scaled to the target body), distance-unscaled (the paper's literal, unscaled reading). e.g. --inter-frame distance")
+            description = "position (default: 0 to the moved previous position), distance (the paper's, scaled) or distance-unscaled. e.g. --inter-frame distance")
     InterFrame interFrame;
 
-    @Option(names = "--warm-start", paramLabel = "MODE", defaultValue = "extrapolated",
+    @Option(hidden = true, names = "--warm-start", paramLabel = "MODE", defaultValue = "extrapolated",
             converter = WarmStartConverter.class,
-            description = "dgp: start of frame t: extrapolated (previous solution plus the source's change of angles plus half the last change of dgp's correction; default), predicted (without that half) or plain (the previous solution, as in the paper). e.g. --warm-start plain")
+            description = "Start of frame t: extrapolated (default), predicted or plain (the previous solution, the paper). e.g. --warm-start plain")
     WarmStart warmStart;
 
-    @Option(names = "--nonmonotone", paramLabel = "RULE", defaultValue = "gll",
+    @Option(hidden = true, names = "--nonmonotone", paramLabel = "RULE", defaultValue = "gll",
             converter = RuleConverter.class,
-            description = "dgp: non-monotone line search of SPG: gll (Grippo-Lampariello-Lucidi, M = --memory; default) or zh (Zhang-Hager, eta 0.99, as in MDjeep). e.g. --nonmonotone zh")
+            description = "Line search: gll (default; window --memory) or zh (Zhang-Hager, eta 0.99, as in MDjeep). e.g. --nonmonotone zh")
     NonMonotoneRule rule;
 
-    @Option(names = "--memory", paramLabel = "M", defaultValue = "10",
-            description = "dgp: SPG memory M, the window of the GLL line search. Default: ${DEFAULT-VALUE}. e.g. --memory 5")
+    @Option(hidden = true, names = "--memory", paramLabel = "M", defaultValue = "10",
+            description = "SPG memory M, the window of the gll line search. Default: ${DEFAULT-VALUE}. e.g. --memory 5")
     int memory;
 
-    @Option(names = "--tolerance", paramLabel = "REL",
-            description = "dgp: stop a frame when the next step would lower the stress by less than this fraction of it (first-order; 0: off). Default: " + DgpSettings.DEFAULT_STEP_TOLERANCE + ". e.g. --tolerance 1e-4")
+    @Option(hidden = true, names = "--tolerance", paramLabel = "REL",
+            description = "Stop a frame when the next step would gain less than this fraction of the stress (0: off). Default: " + DgpSettings.DEFAULT_STEP_TOLERANCE + ". e.g. --tolerance 1e-4")
     Double tolerance;
 
-    @Option(names = "--gradient-tolerance", paramLabel = "EPS",
-            description = "dgp: also stop when the projected gradient's largest component is <= EPS. Default: " + DgpSettings.DEFAULT_GRADIENT_TOLERANCE + ". e.g. --gradient-tolerance 1e-8")
+    @Option(hidden = true, names = "--gradient-tolerance", paramLabel = "EPS",
+            description = "Also stop when the projected gradient's largest component is <= EPS. Default: " + DgpSettings.DEFAULT_GRADIENT_TOLERANCE + ". e.g. --gradient-tolerance 1e-8")
     Double gradientTolerance;
 
-    @Option(names = "--max-iterations", paramLabel = "N",
-            description = "dgp: SPG iterations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_ITERATIONS + ". e.g. --max-iterations 50")
+    @Option(hidden = true, names = "--max-iterations", paramLabel = "N",
+            description = "SPG iterations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_ITERATIONS + ". e.g. --max-iterations 50")
     Integer maxIterations;
 
-    @Option(names = "--max-evaluations", paramLabel = "N",
-            description = "dgp: stress evaluations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_EVALUATIONS + ". e.g. --max-evaluations 100")
+    @Option(hidden = true, names = "--max-evaluations", paramLabel = "N",
+            description = "Stress evaluations per frame and stage at most. Default: " + DgpSettings.DEFAULT_MAX_EVALUATIONS + ". e.g. --max-evaluations 100")
     Integer maxEvaluations;
 
-    @Option(names = "--precondition", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "dgp: scale the solver's step per angle by the joint's kinematic weight (not in the paper). On by default; with --tolerance below 1e-4 use --no-precondition (it lets the arms wander along flat valleys: 1.5x the source's acceleration on cmu/13_26 at 3e-5).")
+    @Option(hidden = true, names = "--precondition", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "Scale each angle's step by its kinematic weight (default; not in the paper). Off below --tolerance 1e-4.")
     boolean precondition;
 
-    @Option(names = "--chained-steps",
-            description = "dgp: with --steps, build every stage from the previous stage's output and solve each to the full tolerance, as the paper (K times one stage's cost). Default: the last stage fits the source's distances, started from the path of the others.")
+    @Option(hidden = true, names = "--chained-steps",
+            description = "With --steps: build each stage from the previous one's output and solve it fully, as the paper (K times one stage's cost).")
     boolean chainedSteps;
 
-    @Option(names = "--fresh-spectral-step",
-            description = "dgp: restart SPG's spectral step on every frame instead of carrying it over from the previous frame.")
+    @Option(hidden = true, names = "--fresh-spectral-step",
+            description = "Restart SPG's spectral step on every frame instead of carrying it over from the previous frame.")
     boolean freshSpectralStep;
 
-    @Option(names = "--transfer-check", negatable = true, defaultValue = "false", fallbackValue = "true",
-            description = "dgp: start a frame from the transfer angles when their stress is lower than the warm start's (escapes a basin that became worse than the baseline; 2 evaluations per frame; useful with --anchor-weight 1). Off by default, the paper's plain loop. e.g. --transfer-check")
+    @Option(hidden = true, names = "--transfer-check", negatable = true, defaultValue = "false", fallbackValue = "true",
+            description = "Start a frame from the transfer angles when their stress is lower (2 evaluations; helps with --anchor-weight 1).")
     boolean transferCheck;
 
-    @Option(names = "--anchor-weight", paramLabel = "W", defaultValue = "3.5x",
-            description = "dgp: weight of the inter-frame terms that tie each frame to the previous one: a number > 0 (the paper: 1), or Nx for N times the balanced weight (the intra-frame pairs' total path priority over the number of inter-frame terms, 11.8 on CMU); 'balanced' is 1x. Larger: smoother output, higher residual; at 1 the output jitters (use --smooth 0 with it: smoothing light terms blends basins). Default: ${DEFAULT-VALUE} (41 on CMU). e.g. --anchor-weight 1 --smooth 0")
+    @Option(hidden = true, names = "--anchor-weight", paramLabel = "W", defaultValue = "3.5x",
+            description = "Weight of the inter-frame terms: a number (the paper: 1), Nx (N x balanced) or balanced. Default: ${DEFAULT-VALUE}. e.g. --anchor-weight 1")
     String anchorWeight;
 
-    @Option(names = "--smooth", paramLabel = "FRAMES",
-            description = "dgp: sigma, in frames, of a Gaussian smoothing of what dgp changed relative to the angle transfer (joint rotations, per joint); the source's own motion is not smoothed; 0: off, the paper's output. Default: " + DgpSettings.DEFAULT_SMOOTHING_FRAMES + ". e.g. --smooth 0")
+    @Option(hidden = true, names = "--smooth", paramLabel = "FRAMES",
+            description = "Sigma in frames of a Gaussian smoothing of what dgp changed over the transfer (0: off, the paper). Default: " + DgpSettings.DEFAULT_SMOOTHING_FRAMES + ". e.g. --smooth 0")
     Double smooth;
 
-    @Option(names = "--keep-feet", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "dgp: hold feet that are planted in the source (ankle and toe vertices that barely move near their lowest height) where the angle transfer puts them; not in the paper. On by default; --no-keep-feet is the paper's instance.")
+    @Option(hidden = true, names = "--keep-feet", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "Hold feet planted in the source where the transfer puts them (not in the paper; on by default).")
     boolean keepFeet;
 
-    @Option(names = "--foot-weight", paramLabel = "W",
-            description = "dgp: weight of the planted-feet terms of --keep-feet. Default: the weight of the inter-frame terms (--anchor-weight). e.g. --foot-weight 3")
+    @Option(hidden = true, names = "--foot-weight", paramLabel = "W",
+            description = "Weight of the planted-feet terms (default: the inter-frame terms' weight). e.g. --foot-weight 3")
     Double footWeight;
 
-    @Option(names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
-            description = "dgp report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
+    @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
+            description = "Report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
     double contactThreshold;
 
     @Option(names = "--report", paramLabel = "FILE.json",
-            description = "dgp: write a JSON run report: summary, contacts (source, transfer and dgp distances), and per frame stress, residual, iterations, evaluations, stop reason. e.g. --report run.json")
+            description = "dgp: write a JSON run report. e.g. --report run.json")
     Path report;
 
     /** The settings these options describe. */

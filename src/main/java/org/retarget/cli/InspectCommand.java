@@ -18,7 +18,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget inspect IN.bvh}: what a file holds, and what the morphology edits resolve to. */
-@Command(name = "inspect", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "inspect", header = "Prints a file's joint tree, frames, height and what each bone group resolves to.", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         usageHelpWidth = 100,
         description = "Prints the joint tree (offsets, bone lengths, channel orders), frames, frame time, fps,"
             + " height, and the bones each named bone group resolves to on this skeleton.",

@@ -14,7 +14,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget map CLIP.bvh CHARACTER.bvh}: the joint correspondence a cross-rig retarget uses. */
-@Command(name = "map", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "map", header = "Prints the joint correspondence from a clip to another character, to edit.", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         usageHelpWidth = 100,
         description = "Prints which joint of the clip each joint and End Site of the character stands for: one line"
             + " CHARACTER_JOINT<TAB>CLIP_JOINT ('-' where unmapped), each after a '#' line saying how it was decided"

@@ -22,7 +22,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget render A.bvh [B.bvh ...]}: stick-figure pictures and animated previews. */
-@Command(name = "render", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "render", header = "Draws motions of one clip side by side as stick figures, contacts in red (PNG, GIF).", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         description = {"Draws motions of the same clip side by side as stick figures: bones as lines, joints as"
             + " dots, End Sites as open circles, one panel per file with its label, one shared scale and a ground"

@@ -23,7 +23,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget represent IN.bvh -o OUT.csv}: writes the mixed Euler / vector–torsion representation ρ′. */
-@Command(name = "represent", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "represent", header = "Writes the mixed representation rho' of a motion (Section III of the paper) as CSV.", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         description = {"Writes the mixed representation rho' of a motion (Section III of the paper) as CSV "
             + "frame,joint,representation,v1,v2,v3: a row per frame (from 0) and vertex (joints and End Sites).",

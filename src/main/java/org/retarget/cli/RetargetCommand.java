@@ -45,23 +45,23 @@ import picocli.CommandLine.Parameters;
 @Command(name = "retarget", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         subcommands = {MapCommand.class, InspectCommand.class, RepresentCommand.class, RenderCommand.class, ContactsCommand.class, StatsCommand.class,
-            CheckCommand.class},
+            CheckCommand.class, HelpCommand.class},
         synopsisSubcommandLabel = "[COMMAND]",
-        customSynopsis = {"retarget IN.bvh -o OUT.bvh [--method transfer|dgp] [--scale NAME=FACTOR]... [options]",
+        customSynopsis = {"retarget IN.bvh -o OUT.bvh [--scale NAME=FACTOR]... [--method dgp|transfer] [options]",
             "       retarget IN.bvh --target-skeleton CHARACTER.bvh [--map MAP.tsv] -o OUT.bvh [options]",
             "       retarget IN... -d OUTDIR [--jobs N] [--skip-existing] [--shard I/N] [options]",
-            "       retarget COMMAND [options]   (see Commands below; retarget COMMAND --help)"},
-        description = {"Adapts a BVH motion to a character of another morphology, keeping contacts.",
-            "Distance-based retargeting after Hengeveld & Mucherino (WCO 2021).", ""},
+            "       retarget COMMAND [options]   (see Commands below; retarget help COMMAND)"},
+        description = {"Adapts a BVH motion to a character of another morphology, keeping contacts (Hengeveld &",
+            "Mucherino, WCO 2021). dgp's solver options: retarget help dgp; all options: docs/usage.md.", ""},
         footerHeading = "%nExamples:%n",
         footer = {"  retarget walk.bvh --scale shoulders=0.7 -o walk_short_clavicles.bvh",
-            "  retarget walk.bvh --scale Left*=1.1 --scale forearms=0.9 -o walk_edit.bvh",
             "  retarget walk.bvh --target-skeleton my_character.bvh -o walk_on_character.bvh",
-            "  retarget walk.bvh --scale shoulders=0.7 --steps 5 -o walk_short_clavicles_5_steps.bvh",
-            "  retarget ../mocap/cmu -d out/cmu_short --scale shoulders=0.7 --jobs 2 --skip-existing",
-            "  retarget inspect walk.bvh"},
+            "  retarget ../mocap/cmu -d out/cmu_short --scale shoulders=0.7 --jobs 2 --skip-existing"},
         exitCodeListHeading = "%nExit codes:%n")
 public final class RetargetCommand implements Callable<Integer> {
+
+    /** Width of the option-name column of the main help. */
+    static final int LONG_OPTIONS_WIDTH = 26;
 
     /** The retargeting methods of {@code --method}. */
     enum Method {
@@ -74,61 +74,61 @@ public final class RetargetCommand implements Callable<Integer> {
     }
 
     @Parameters(paramLabel = "IN.bvh", arity = "0..*",
-            description = "The motion to retarget, e.g. walk.bvh.")
+            description = "The motion (with -d: files and folders), e.g. walk.bvh.")
     List<Path> inputs = new ArrayList<>();
 
     @Option(names = {"-o", "--output"}, paramLabel = "OUT.bvh",
-            description = "Where to write the result, e.g. -o out/walk_retargeted.bvh. Never the input; written to a temporary file, then moved into place (parent folders are created; an existing OUT.bvh is replaced, keeping its permissions).")
+            description = "The output file, written atomically. e.g. -o out/walk.bvh")
     Path output;
 
     @Option(names = {"-d", "--output-dir"}, paramLabel = "OUTDIR",
-            description = "Batch: retarget every IN (files, and folders searched recursively for *.bvh) into OUTDIR, mirroring the paths below each input folder; one failing file does not stop the others (exit code 5); a summary table is printed and written to OUTDIR/summary.csv and .json. Exclusive with -o. e.g. -d out/cmu_short ../mocap/cmu")
+            description = "Batch: every IN into OUTDIR, plus summary.csv/.json. e.g. -d out")
     Path outputDir;
 
     @Option(names = "--jobs", paramLabel = "N",
-            description = "Batch: files retargeted in parallel (default: the number of cores). e.g. --jobs 2")
+            description = "Batch: files in parallel (default: the cores). e.g. --jobs 2")
     Integer jobs;
 
     @Option(names = "--skip-existing",
-            description = "Batch: skip files whose output exists (outputs are written atomically, so an existing one is complete): resumes an interrupted run. e.g. --skip-existing")
+            description = "Batch: skip files whose output exists (resumes a run).")
     boolean skipExisting;
 
     @Option(names = "--shard", paramLabel = "I/N",
-            description = "Batch: do only shard I of N (1-based; files I, I+N, I+2N, ... of the sorted list), to split a library over machines; the summary is then OUTDIR/summary-shard-I-of-N.*. e.g. --shard 2/8")
+            description = "Batch: only shard I of N of the sorted files. e.g. --shard 2/8")
     String shard;
 
     @Option(names = "--method", paramLabel = "METHOD", defaultValue = "dgp",
             converter = MethodConverter.class,
-            description = "transfer: the original Euler angles on the new skeleton (the paper's baseline); dgp: distance-based retargeting that keeps contacts. Default: ${DEFAULT-VALUE}. e.g. --method transfer")
+            description = "dgp (default) or transfer (the angles as they are). e.g. --method transfer")
     Method method;
 
     @Option(names = "--scale", paramLabel = "SPEC",
-            description = "A morphology edit NAME=FACTOR, repeatable, applied in order; each multiplies the current bone lengths. NAME is a joint (the bones starting at it, i.e. the offsets of its children), a glob over joint names (* ? [..]), or a bone group: shoulders upper-arms forearms hands arms thighs shins feet legs spine neck head all ('retarget inspect' shows what each resolves to); joint:NAME / group:NAME force a reading. e.g. --scale shoulders=0.7 --scale LeftForeArm=1.2 --scale 'Left*=1.1'")
+            description = "Edit NAME=FACTOR, repeatable; NAME: a joint, a glob or a group (retarget inspect lists them). e.g. --scale shoulders=0.7")
     List<String> scales = new ArrayList<>();
 
-    @Option(names = "--target-skeleton", paramLabel = "CHARACTER.bvh",
-            description = "Retarget onto another character's rig (its hierarchy is read; MOTION optional): other joint names, joint counts, rest pose (T/A), channel orders and units are fine; OUT gets CHARACTER's hierarchy exactly. Joints are matched automatically ('retarget map' shows how); --scale edits apply to the character after it. e.g. --target-skeleton my_character.bvh")
+    @Option(names = "--target-skeleton", paramLabel = "CHAR.bvh",
+            description = "Onto another character's rig. e.g. --target-skeleton hero.bvh")
     Path targetSkeleton;
 
     @Option(names = "--map", paramLabel = "MAP.tsv",
-            description = "With --target-skeleton: the joint correspondence from a file (CHARACTER_JOINT<TAB>CLIP_JOINT per line, '-' unmapped; write one with 'retarget map CLIP CHARACTER -o MAP.tsv' and edit it). e.g. --map map.tsv")
+            description = "The joint matching (see retarget map). e.g. --map map.tsv")
     Path mapFile;
 
     @Option(names = "--root-translation", paramLabel = "MODE",
             converter = RootTranslationConverter.class,
-            description = "copy: the root's position channels unchanged (default on one rig); scale: multiplied by the ratio of target to source hip height (the pelvis above the lowest point of the rest pose along the up axis), vertical about 0, horizontal about frame 0 (default onto another rig: units usually differ). e.g. --root-translation scale")
+            description = "copy (one rig) or scale by the hip heights (across rigs). e.g. --root-translation scale")
     RootTranslation rootTranslation;
 
     @Option(names = "--up-axis", paramLabel = "AXIS", defaultValue = "y", converter = AxisConverter.class,
-            description = "The clip's vertical axis: x, y or z (default: y, as in CMU files). e.g. --up-axis z")
+            description = "The clip's up axis: x, y or z (default: y). e.g. --up-axis z")
     int upAxis;
 
     @Option(names = "--target-up-axis", paramLabel = "AXIS", defaultValue = "y", converter = AxisConverter.class,
-            description = "With --target-skeleton: the character's vertical axis (default: y). e.g. --target-up-axis z")
+            description = "The character's up axis (default: y). e.g. --target-up-axis z")
     int targetUpAxis;
 
     @Option(names = "--decimals", paramLabel = "N",
-            description = "Decimal places of written motion values, 0 to " + BvhWriter.MAX_DECIMALS + " (default: as many as the input used, at least 6, so unchanged values survive). e.g. --decimals 4")
+            description = "Decimals written, 0-" + BvhWriter.MAX_DECIMALS + " (default: as read). e.g. --decimals 4")
     Integer decimals;
 
     @Mixin
@@ -365,7 +365,8 @@ public final class RetargetCommand implements Callable<Integer> {
         for (ExitCode c : ExitCode.values()) {
             codes.put(Integer.toString(c.code()), c.meaning());
         }
-        cl.getCommandSpec().usageMessage().exitCodeList(codes);
+        // long option names and their labels in one column (--target-skeleton=CHARACTER.bvh wraps)
+        cl.getCommandSpec().usageMessage().exitCodeList(codes).longOptionsMaxWidth(LONG_OPTIONS_WIDTH);
         for (CommandLine sub : cl.getSubcommands().values()) {
             sub.getCommandSpec().usageMessage().exitCodeListHeading("%nExit codes:%n").exitCodeList(codes);
         }

@@ -33,7 +33,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget stats IN... -o OUTDIR}: (ζ, ω) heat maps of a motion database (Section V). */
-@Command(name = "stats", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "stats", header = "Builds a database of joint-angle histograms from a library of BVH files.", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         description = {"Draws a random sample of the frames of every BVH file under the inputs (folders searched "
             + "recursively; skeletons may differ, joints pool by name) and writes, per joint with vector-torsion "

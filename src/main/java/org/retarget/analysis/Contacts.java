@@ -191,38 +191,12 @@ public final class Contacts {
             }
             for (int b = a + 1; b < n; b++) {
                 if (parts[b] != ContactPart.NONE && component[a] != component[b]
-                        && treeDistance(s, a, b) >= minBonesApart) {
+                        && s.tree().edges(a, b) >= minBonesApart) {
                     pairs.add(new int[] {a, b});
                 }
             }
         }
         return pairs;
-    }
-
-    /** Number of tree edges between {@code a} and {@code b}; {@link Integer#MAX_VALUE} in different trees. */
-    public static int treeDistance(Skeleton s, int a, int b) {
-        int da = depth(s, a);
-        int db = depth(s, b);
-        int edges = 0;
-        while (da > db) {
-            a = s.parent(a);
-            da--;
-            edges++;
-        }
-        while (db > da) {
-            b = s.parent(b);
-            db--;
-            edges++;
-        }
-        while (a != b) {
-            a = s.parent(a);
-            b = s.parent(b);
-            edges += 2;
-            if (a < 0 || b < 0) {
-                return Integer.MAX_VALUE;
-            }
-        }
-        return edges;
     }
 
     /** The absolute contact threshold: {@code options.thresholdFraction() × s.height()}. */
@@ -371,14 +345,6 @@ public final class Contacts {
         double dy = x[offset + 3 * a + 1] - x[offset + 3 * b + 1];
         double dz = x[offset + 3 * a + 2] - x[offset + 3 * b + 2];
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
-    }
-
-    private static int depth(Skeleton s, int v) {
-        int d = 0;
-        for (int p = s.parent(v); p >= 0; p = s.parent(p)) {
-            d++;
-        }
-        return d;
     }
 
     /** Lower-case words of a name: namespace dropped, split at separators, case changes and digits. */

@@ -114,7 +114,7 @@ public final class InspectCommand implements Callable<Integer> {
 
     static String treeLine(Skeleton s, int v) {
         StringBuilder line = new StringBuilder();
-        line.append("  ".repeat(depth(s, v) + 1)).append(s.isEndSite(v) ? "End Site " : "").append(s.name(v));
+        line.append("  ".repeat(s.tree().depth(v) + 1)).append(s.isEndSite(v) ? "End Site " : "").append(s.name(v));
         line.append("  ").append(number(s.offset(v, 0))).append(' ').append(number(s.offset(v, 1))).append(' ')
                 .append(number(s.offset(v, 2)));
         line.append("  |").append(number(s.boneLength(v))).append('|');
@@ -133,14 +133,6 @@ public final class InspectCommand implements Callable<Integer> {
             }
         }
         return line.toString();
-    }
-
-    private static int depth(Skeleton s, int v) {
-        int d = 0;
-        for (int p = s.parent(v); p >= 0; p = s.parent(p)) {
-            d++;
-        }
-        return d;
     }
 
     /** A number with at most 4 decimals, trailing zeros dropped, {@code Locale.ROOT}. */

@@ -1,10 +1,10 @@
 package org.retarget.dgp;
 
 import java.util.Arrays;
-import java.util.List;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Skeleton;
+import org.retarget.skeleton.TreeDistances;
 
 /**
  * The dynDGP instance of Section IV between a source morphology χ and a target χ̂, handed out one
@@ -43,7 +43,6 @@ public final class DynDgp {
     /** Sample poses of the source and the same poses on the target, for the pair ratios (null: τ̂/τ). */
     private final double[][] sampleSource;
     private final double[][] sampleTarget;
-    private final TreePaths paths;
     private final double delta;
     private final InterFrame interFrame;
     private final double horizonFrames;
@@ -102,7 +101,6 @@ public final class DynDgp {
         int[] reducedParent = new int[count];
         double[] edgeSource = new double[count];
         double[] edgeTarget = new double[count];
-        Skeleton.Builder reduced = org.retarget.skeleton.Skeleton.builder();
         for (int i = 0; i < count; i++) {
             int ps = nearestMapped(source, pairSource[i], pairOfSource);
             int pt = nearestMapped(target, pairTarget[i], pairOfTarget);
@@ -114,11 +112,11 @@ public final class DynDgp {
             reducedParent[i] = parentPair;
             edgeSource[i] = parentPair < 0 ? 0 : source.pathLengthDown(ps, pairSource[i]);
             edgeTarget[i] = parentPair < 0 ? 0 : target.pathLengthDown(pt, pairTarget[i]);
-            reduced.addJoint(source.name(pairSource[i]), parentPair, 0, 0, 0, List.of());
         }
-        this.paths = TreePaths.of(reduced.build());
-        this.diameterEdges = paths.diameterEdges();
-        int m = paths.pairCount();
+        TreeDistances reducedSource = TreeDistances.of(reducedParent, edgeSource);
+        TreeDistances reducedTarget = reducedSource.withLengths(edgeTarget);
+        this.diameterEdges = reducedSource.diameterEdges();
+        int m = pairsWithin(count);
         int[] sa = new int[m];
         int[] sb = new int[m];
         int[] a = new int[m];
@@ -126,30 +124,31 @@ public final class DynDgp {
         double[] r = new double[m];
         double[] prio = new double[m];
         boolean[] isBone = new boolean[m];
-        double[] rootSource = rootDistances(reducedParent, edgeSource);
-        double[] rootTarget = rootDistances(reducedParent, edgeTarget);
-        int[] depth = new int[count];
-        for (int i = 0; i < count; i++) {
-            depth[i] = reducedParent[i] < 0 ? 0 : depth[reducedParent[i]] + 1;
-        }
         int kept = 0;
-        for (int e = 0; e < m; e++) {
-            double tau = paths.weight(e, edgeSource) - branchCorrection(e, source, pairSource, depth);
-            if (!(tau > 0)) {
-                continue;
+        for (int u = 0; u < count; u++) {
+            for (int v = u + 1; v < count; v++) {
+                int lca = reducedSource.lowestCommonAncestor(u, v);
+                if (lca < 0) {
+                    continue; // another tree of the forest
+                }
+                double tau = reducedSource.pathLength(u, v) - branchCorrection(u, v, lca, source, pairSource);
+                if (!(tau > 0)) {
+                    continue;
+                }
+                double tauTarget = reducedTarget.pathLength(u, v) - branchCorrection(u, v, lca, target, pairTarget);
+                sa[kept] = pairSource[u];
+                sb[kept] = pairSource[v];
+                a[kept] = pairTarget[u];
+                b[kept] = pairTarget[v];
+                r[kept] = tauTarget / tau;
+                if (sampleSource != null) {
+                    r[kept] = sampledRatio(sa[kept], sb[kept], a[kept], b[kept], tau, tauTarget, r[kept]);
+                }
+                int edges = reducedSource.edges(u, v);
+                isBone[kept] = edges == 1;
+                prio[kept] = isBone[kept] ? 1.0 : pathPriority(edges + 1, diameterEdges);
+                kept++;
             }
-            double tauTarget = paths.weight(e, edgeTarget) - branchCorrection(e, target, pairTarget, depth);
-            sa[kept] = pairSource[paths.a(e)];
-            sb[kept] = pairSource[paths.b(e)];
-            a[kept] = pairTarget[paths.a(e)];
-            b[kept] = pairTarget[paths.b(e)];
-            r[kept] = tauTarget / tau;
-            if (sampleSource != null) {
-                r[kept] = sampledRatio(sa[kept], sb[kept], a[kept], b[kept], tau, tauTarget, r[kept]);
-            }
-            isBone[kept] = paths.isBone(e);
-            prio[kept] = isBone[kept] ? 1.0 : pathPriority(paths.pathVertexCount(e), diameterEdges);
-            kept++;
         }
         this.sourceA = Arrays.copyOf(sa, kept);
         this.sourceB = Arrays.copyOf(sb, kept);
@@ -159,10 +158,6 @@ public final class DynDgp {
         this.basePriority = Arrays.copyOf(prio, kept);
         this.bone = Arrays.copyOf(isBone, kept);
 
-        int[] root = new int[count];
-        for (int i = 0; i < count; i++) {
-            root[i] = reducedParent[i] < 0 ? i : root[reducedParent[i]];
-        }
         int[] as = new int[count];
         int[] ars = new int[count];
         int[] av = new int[count];
@@ -170,16 +165,19 @@ public final class DynDgp {
         double[] lever = new double[count];
         int anchors = 0;
         for (int i = 0; i < count; i++) {
-            if (rootSource[i] > 0) {
+            double rootSource = reducedSource.rootDistance(i);
+            double rootTarget = reducedTarget.rootDistance(i);
+            if (rootSource > 0) {
+                int root = reducedSource.root(i);
                 as[anchors] = pairSource[i];
-                ars[anchors] = pairSource[root[i]];
+                ars[anchors] = pairSource[root];
                 av[anchors] = pairTarget[i];
-                ar[anchors] = pairTarget[root[i]];
-                lever[anchors] = rootTarget[i] / rootSource[i];
+                ar[anchors] = pairTarget[root];
+                lever[anchors] = rootTarget / rootSource;
                 if (sampleSource != null) {
                     // the same ratio as the pair (root, u): intra and inter-frame terms ask one size
-                    lever[anchors] = sampledRatio(ars[anchors], as[anchors], ar[anchors], av[anchors], rootSource[i],
-                            rootTarget[i], lever[anchors]);
+                    lever[anchors] = sampledRatio(ars[anchors], as[anchors], ar[anchors], av[anchors], rootSource,
+                            rootTarget, lever[anchors]);
                 }
                 anchors++;
             }
@@ -220,6 +218,23 @@ public final class DynDgp {
     }
 
 
+    /**
+     * The most vertex pairs an instance holds: {@value} (the pairs of 3,162 vertices). Each kept pair
+     * costs its four vertex indices, ratio, priority and flag here and a few doubles in every frame's
+     * instance and in the solver.
+     */
+    public static final long MAX_PAIRS = 5_000_000;
+
+    /** n(n−1)/2, the pairs of {@code vertices} vertices, if at most {@link #MAX_PAIRS}. */
+    private static int pairsWithin(int vertices) {
+        long pairs = (long) vertices * (vertices - 1) / 2;
+        if (pairs > MAX_PAIRS) {
+            throw new IllegalArgumentException("the skeleton has " + vertices + " vertices (joints and End Sites), "
+                    + pairs + " pairs; the distance-based method holds at most " + MAX_PAIRS + " pairs (3,162 vertices)");
+        }
+        return (int) pairs;
+    }
+
     /** The nearest proper ancestor of {@code v} that is in a pair, or −1. */
     private static int nearestMapped(Skeleton s, int v, int[] pairOf) {
         for (int p = s.parent(v); p >= 0; p = s.parent(p)) {
@@ -230,29 +245,14 @@ public final class DynDgp {
         return -1;
     }
 
-    private static double[] rootDistances(int[] parent, double[] edge) {
-        double[] d = new double[parent.length];
-        for (int i = 0; i < parent.length; i++) {
-            d[i] = parent[i] < 0 ? 0 : d[parent[i]] + edge[i];
-        }
-        return d;
-    }
-
     /**
-     * What the reduced path of pair {@code e} counts twice: where the true lowest common ancestor of
+     * What the reduced path between pairs u and v counts twice: where the true lowest common ancestor of
      * its two vertices is not itself mapped, the stretch from it up to the reduced one, on each side
      * (0 on one tree and whenever the branch point is mapped).
      */
-    private double branchCorrection(int e, Skeleton s, int[] vertexOfPair, int[] reducedDepth) {
-        int top = paths.a(e);
-        for (int i = 1; i < paths.pathVertexCount(e); i++) {
-            int w = paths.pathVertex(e, i);
-            if (reducedDepth[w] < reducedDepth[top]) {
-                top = w;
-            }
-        }
-        int lca = s.lowestCommonAncestor(vertexOfPair[paths.a(e)], vertexOfPair[paths.b(e)]);
-        int reducedLca = vertexOfPair[top];
+    private static double branchCorrection(int u, int v, int reducedLcaPair, Skeleton s, int[] vertexOfPair) {
+        int lca = s.lowestCommonAncestor(vertexOfPair[u], vertexOfPair[v]);
+        int reducedLca = vertexOfPair[reducedLcaPair];
         if (lca < 0 || lca == reducedLca) {
             return 0;
         }
@@ -386,10 +386,6 @@ public final class DynDgp {
 
     public Skeleton target() {
         return target;
-    }
-
-    public TreePaths paths() {
-        return paths;
     }
 
     /** Δ in file units. */

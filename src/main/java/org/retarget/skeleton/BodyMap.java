@@ -256,12 +256,7 @@ public final class BodyMap {
 
     /** Whether {@code a} is a proper ancestor of {@code v}. */
     public boolean isAncestor(int a, int v) {
-        for (int p = s.parent(v); p >= 0; p = s.parent(p)) {
-            if (p == a) {
-                return true;
-            }
-        }
-        return false;
+        return s.tree().isAncestor(a, v);
     }
 
     /** Whether {@code v} is a twist, roll or other helper joint by name. */

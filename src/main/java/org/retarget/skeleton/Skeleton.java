@@ -25,6 +25,7 @@ public final class Skeleton {
     private final int[] channelStart;
     private final int channelCount;
     private final int[][] children;
+    private final TreeDistances tree;
 
     private Skeleton(String[] names, int[] parents, double[] offsets, boolean[] endSite,
             Channel[][] channels) {
@@ -58,6 +59,7 @@ public final class Skeleton {
                 children[p][childCounts[p]++] = v;
             }
         }
+        this.tree = TreeDistances.of(this);
     }
 
     /** Starts a skeleton; vertices must be added parents first. */
@@ -163,16 +165,14 @@ public final class Skeleton {
         return result;
     }
 
+    /** Depths, root distances and lowest common ancestors of this tree, weighted by the bone lengths. */
+    public TreeDistances tree() {
+        return tree;
+    }
+
     /** The lowest common ancestor of {@code a} and {@code b} (either may be it), or −1 in different trees. */
     public int lowestCommonAncestor(int a, int b) {
-        for (int p = a; p >= 0; p = parents[p]) {
-            for (int q = b; q >= 0; q = parents[q]) {
-                if (p == q) {
-                    return p;
-                }
-            }
-        }
-        return -1;
+        return tree.lowestCommonAncestor(a, b);
     }
 
     /**

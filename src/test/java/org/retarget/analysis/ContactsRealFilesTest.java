@@ -115,7 +115,7 @@ class ContactsRealFilesTest {
         for (ContactSpan c : spans) {
             assertTrue(c.minDistance() < threshold, c.toString());
             assertTrue(c.firstFrame() <= c.minFrame() && c.minFrame() <= c.lastFrame(), c.toString());
-            assertTrue(Contacts.treeDistance(m.skeleton(), c.vertexA(), c.vertexB()) >= 4, c.toString());
+            assertTrue(m.skeleton().tree().edges(c.vertexA(), c.vertexB()) >= 4, c.toString());
             PairDistance again = Contacts.measure(c, m);
             assertEquals(c.minDistance(), again.min(), 1e-9 * threshold);
         }

@@ -45,10 +45,10 @@ class ContactsTest {
     @Test
     void treeDistanceCountsEdges() {
         Skeleton s = SyntheticSkeletons.humanoid(1);
-        assertEquals(4, Contacts.treeDistance(s, s.indexOf("LeftHand"), s.indexOf("RightHand")));
-        assertEquals(6, Contacts.treeDistance(s, s.indexOf("LeftHand_End"), s.indexOf("RightHand_End")));
-        assertEquals(0, Contacts.treeDistance(s, 3, 3));
-        assertEquals(1, Contacts.treeDistance(s, s.indexOf("Head"), s.indexOf("Head_End")));
+        assertEquals(4, s.tree().edges(s.indexOf("LeftHand"), s.indexOf("RightHand")));
+        assertEquals(6, s.tree().edges(s.indexOf("LeftHand_End"), s.indexOf("RightHand_End")));
+        assertEquals(0, s.tree().edges(3, 3));
+        assertEquals(1, s.tree().edges(s.indexOf("Head"), s.indexOf("Head_End")));
     }
 
     @Test

@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import org.junit.jupiter.api.Test;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.LargeRigs;
 import org.retarget.skeleton.Skeleton;
 
 class DynDgpTest {
@@ -30,6 +31,28 @@ class DynDgpTest {
         double[] o = BODY.offsets();
         o[3 * 5] = 2.0; // left hand end (1,0,0) -> (2,0,0)
         return BODY.withOffsets(o);
+    }
+
+    @Test
+    void aLongChainKeepsEveryPairWithItsPathLengthAndPriority() {
+        // 2,001 joints + End Site: the former per-pair vertex lists needed ~4 GB here
+        Skeleton chain = LargeRigs.chain(2001);
+        int n = chain.vertexCount();
+        DynDgp dgp = DynDgp.of(chain, SmallSkeletons.scaled(chain, 2), 0.1, InterFrame.POSITION);
+        assertEquals((long) n * (n - 1) / 2, dgp.pairCount());
+        FrameInstance f = dgp.firstFrame(rest(chain));
+        int far = pair(f, 1, n - 1);
+        // a straight chain: δ = 2 × the rest distance; P_max = n − 1 edges, |P| = n − 1 vertices
+        assertEquals(2 * ForwardKinematics.distance(rest(chain), 1, n - 1), f.pairTarget()[far], 1e-9);
+        assertEquals(2.0 / (n - 1), f.pairPriority()[far], 1e-12);
+    }
+
+    @Test
+    void tooManyPairsAreRefusedWithTheLimit() {
+        Skeleton chain = LargeRigs.chain(3200);
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> DynDgp.of(chain, chain, 0.1, InterFrame.POSITION));
+        assertTrue(e.getMessage().contains("3201 vertices"), e.getMessage());
     }
 
     @Test

@@ -113,7 +113,7 @@ public final class BatchRunner {
             for (BvhLibrary.Entry e : BvhLibrary.under(List.of(in))) {
                 Path file = e.file().toAbsolutePath().normalize();
                 if (!(outputsInside && file.startsWith(outAbs)) && seen.add(file)) {
-                    jobs.add(new Job(e.file(), outputDir.resolve(e.key())));
+                    jobs.add(new Job(e.file(), outputDir.resolve(e.relative())));
                 }
             }
         }

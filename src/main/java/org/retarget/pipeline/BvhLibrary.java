@@ -1,17 +1,20 @@
 package org.retarget.pipeline;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
+import java.nio.file.FileSystemLoopException;
+import java.nio.file.FileVisitOption;
+import java.nio.file.FileVisitResult;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.nio.file.SimpleFileVisitor;
+import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
+import java.util.EnumSet;
 import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import java.util.Locale;
-import java.util.stream.Collectors;
-import java.util.stream.Stream;
+import java.util.Set;
 
 /**
  * The BVH files of a library given as files and folders: what {@code retarget stats} samples and
@@ -20,10 +23,15 @@ import java.util.stream.Stream;
 public final class BvhLibrary {
 
     /**
-     * A file and its key: its path relative to the folder it was found under ('/' separated), or its
-     * name for a file given directly.
+     * A file and its path relative to the folder it was found under, or its name for a file given
+     * directly. The relative path is a {@link Path} made from the listing, so its bytes are the file
+     * system's even where they are not text in the locale's encoding (a 0xFF byte under UTF-8).
      */
-    public record Entry(Path file, String key) {
+    public record Entry(Path file, Path relative) {
+        /** The relative path as '/'-separated text (for display and keys; lossy for non-text names). */
+        public String key() {
+            return relative.toString().replace('\\', '/');
+        }
     }
 
     private BvhLibrary() {
@@ -31,7 +39,7 @@ public final class BvhLibrary {
 
     /**
      * Every {@code .bvh} file (any case) under the given files and folders, folders searched
-     * recursively, each folder's files sorted by path; a file given directly is taken whatever its
+     * recursively (through symbolic links), each folder's files sorted by path; a file given directly is taken whatever its
      * extension, keyed by its name. A file reached twice (overlapping inputs such as {@code lib} and
      * {@code lib/sub}, or one named twice) is listed once, as first reached, so that nothing is
      * counted or retargeted twice. A missing input is a {@link NoSuchFileException}
@@ -42,26 +50,48 @@ public final class BvhLibrary {
         Set<Path> seen = new HashSet<>();
         for (Path in : inputs) {
             if (Files.isDirectory(in)) {
-                try (Stream<Path> s = Files.walk(in)) {
-                    List<Path> found = s.filter(p -> Files.isRegularFile(p)
-                            && p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".bvh"))
-                            .sorted().collect(Collectors.toList());
-                    for (Path p : found) {
-                        if (seen.add(p.toAbsolutePath().normalize())) {
-                            out.add(new Entry(p, in.relativize(p).toString().replace('\\', '/')));
-                        }
+                for (Path p : filesUnder(in)) {
+                    if (seen.add(p.toRealPath())) {
+                        out.add(new Entry(p, in.relativize(p)));
                     }
-                } catch (UncheckedIOException e) {
-                    throw e.getCause();
                 }
             } else if (Files.isRegularFile(in)) {
-                if (seen.add(in.toAbsolutePath().normalize())) {
-                    out.add(new Entry(in, in.getFileName().toString()));
+                if (seen.add(in.toRealPath())) {
+                    out.add(new Entry(in, in.getFileName()));
                 }
             } else {
                 throw new NoSuchFileException(in.toString(), null, "no such file or folder");
             }
         }
         return out;
+    }
+
+    /**
+     * The {@code .bvh} files below {@code folder}, sorted, following symbolic links to folders and
+     * files (a link that leads back into a folder being walked is not followed again).
+     */
+    private static List<Path> filesUnder(Path folder) throws IOException {
+        List<Path> found = new ArrayList<>();
+        Files.walkFileTree(folder, EnumSet.of(FileVisitOption.FOLLOW_LINKS), Integer.MAX_VALUE,
+                new SimpleFileVisitor<>() {
+                    @Override
+                    public FileVisitResult visitFile(Path file, BasicFileAttributes attributes) {
+                        if (attributes.isRegularFile()
+                                && file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".bvh")) {
+                            found.add(file);
+                        }
+                        return FileVisitResult.CONTINUE;
+                    }
+
+                    @Override
+                    public FileVisitResult visitFileFailed(Path file, IOException e) throws IOException {
+                        if (e instanceof FileSystemLoopException || Files.isSymbolicLink(file)) {
+                            return FileVisitResult.CONTINUE; // a loop, or a dangling link: nothing to read
+                        }
+                        throw e;
+                    }
+                });
+        found.sort(null);
+        return found;
     }
 }

@@ -281,4 +281,19 @@ class CommandSafetyTest {
                 RetargetCommand.describe(new java.nio.file.FileSystemException("/a", "/b", "Is a directory")));
         assertEquals("disk full", RetargetCommand.describe(new IOException("disk full")));
     }
+
+    @Test
+    void outputsAndReportsOntoSymbolicLinksAreWrittenThroughAndTheLinksStay() throws IOException {
+        Path in = small();
+        Path realOut = dir.resolve("real.bvh");
+        Path realReport = dir.resolve("real.json");
+        Path out = Files.createSymbolicLink(dir.resolve("out.bvh"), realOut.getFileName());
+        Path report = Files.createSymbolicLink(dir.resolve("report.json"), realReport.getFileName());
+        CommandRun run = CommandRun.of(in.toString(), "-o", out.toString(), "--scale", "all=1.2", "--report",
+                report.toString());
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(Files.isSymbolicLink(out) && Files.isSymbolicLink(report));
+        assertTrue(Files.readString(realOut).startsWith("HIERARCHY"));
+        assertTrue(Files.readString(realReport).startsWith("{"));
+    }
 }

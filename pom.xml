@@ -76,6 +76,12 @@
     </dependency>
 
     <dependency>
+      <!-- three.js, inlined into the pages of 'retarget view' (MIT) -->
+      <groupId>org.webjars</groupId>
+      <artifactId>three.js</artifactId>
+      <version>r130</version>
+    </dependency>
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>

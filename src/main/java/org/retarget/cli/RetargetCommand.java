@@ -45,7 +45,7 @@ import picocli.CommandLine.Parameters;
 @Command(name = "retarget", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         subcommands = {MapCommand.class, InspectCommand.class, RepresentCommand.class, RenderCommand.class, ContactsCommand.class, StatsCommand.class,
-            CheckCommand.class, HelpCommand.class},
+            CheckCommand.class, ViewCommand.class, HelpCommand.class},
         synopsisSubcommandLabel = "[COMMAND]",
         customSynopsis = {"retarget IN.bvh -o OUT.bvh [--scale NAME=FACTOR]... [--method dgp|transfer] [options]",
             "       retarget IN.bvh --target-skeleton CHARACTER.bvh [--map MAP.tsv] -o OUT.bvh [options]",

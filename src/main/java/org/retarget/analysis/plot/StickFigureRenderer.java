@@ -21,7 +21,6 @@ import org.retarget.analysis.ContactPart;
 import org.retarget.analysis.ContactSpan;
 import org.retarget.analysis.Contacts;
 import org.retarget.files.AtomicFile;
-import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -70,13 +69,9 @@ public final class StickFigureRenderer {
     private final double ground;
     private final double scale;
     private final int[] headEnd;
-    /**
-     * Per panel: its size relative to the first (1 on the first motion's tree; another rig's panel
-     * is drawn at the first's size, whatever its units), and which of its vertices stands for each
-     * vertex of the first motion (for the contact lines; the identity on the same tree).
-     */
+    /** Per panel: its size relative to the first and its stand-ins for the first's vertices. */
     private final double[] unit;
-    private final int[][] standIn;
+    private final PanelMapping[] mapping;
 
     private StickFigureRenderer(List<Panel> panels, Camera camera, int panelWidth, int panelHeight,
             List<ContactSpan> contacts, ContactOptions options, int fromFrame, int toFrame) {
@@ -92,29 +87,14 @@ public final class StickFigureRenderer {
         this.fks = new ForwardKinematics[n];
         this.headEnd = new int[n];
         this.unit = new double[n];
-        this.standIn = new int[n][];
+        this.mapping = new PanelMapping[n];
         for (int i = 0; i < n; i++) {
             Skeleton s = panels.get(i).motion().skeleton();
             thresholds[i] = Contacts.threshold(s, options);
             fks[i] = new ForwardKinematics(s);
             headEnd[i] = headEndSite(s);
-            standIn[i] = new int[first.vertexCount()];
-            if (Correspondence.sameTree(first, s)) {
-                unit[i] = 1;
-                for (int v = 0; v < first.vertexCount(); v++) {
-                    standIn[i][v] = v;
-                }
-            } else {
-                Correspondence map = Correspondence.automatic(first, s);
-                unit[i] = 1 / map.sizeRatio();
-                for (int v = 0; v < first.vertexCount(); v++) {
-                    int w = -1;
-                    for (int u = v; u >= 0 && w < 0; u = first.parent(u)) {
-                        w = map.targetOf(u);
-                    }
-                    standIn[i][v] = Math.max(w, 0);
-                }
-            }
+            mapping[i] = PanelMapping.of(first, s);
+            unit[i] = mapping[i].unit();
         }
         // each panel is centred on its root's mean picture-x over the range; the scale is shared
         double[] p = new double[3];
@@ -209,6 +189,16 @@ public final class StickFigureRenderer {
                 fromFrame, toFrame);
     }
 
+    /** The colour of panel {@code i} (0xRRGGBB), the same in every picture and in the viewer page. */
+    public static int panelRgb(int i) {
+        return COLOURS[i % COLOURS.length].getRGB() & 0xFFFFFF;
+    }
+
+    /** The colour of contact lines (0xRRGGBB). */
+    public static int contactRgb() {
+        return CONTACT.getRGB() & 0xFFFFFF;
+    }
+
     /** Contact spans detected in the first motion. */
     public List<ContactSpan> contacts() {
         return contacts;
@@ -300,7 +290,16 @@ public final class StickFigureRenderer {
         if (frame >= first.frameCount()) {
             return List.of();
         }
-        double[] x = new ForwardKinematics(first.skeleton()).compute(first.frame(frame)).positions().clone();
+        double[] x = new ForwardKinematics(first.skeleton()).compute(first.frame(frame)).positions();
+        return activePairs(contacts, instance, x, frame);
+    }
+
+    /**
+     * The contact pairs drawn at {@code frame}: of the spans active there, one pair per pair of part
+     * instances (one contact episode, {@link Contacts#partInstances}), the closest in {@code x}, the
+     * first motion's positions at that frame; in the order the episodes first appear in {@code contacts}.
+     */
+    static List<int[]> activePairs(List<ContactSpan> contacts, int[] instance, double[] x, int frame) {
         List<int[]> best = new ArrayList<>();
         List<Double> bestDistance = new ArrayList<>();
         for (ContactSpan c : contacts) {
@@ -413,7 +412,7 @@ public final class StickFigureRenderer {
 
         List<String> notes = new ArrayList<>();
         for (int[] firstPair : active) {
-            int[] pair = {standIn[i][firstPair[0]], standIn[i][firstPair[1]]};
+            int[] pair = {mapping[i].standIn(firstPair[0]), mapping[i].standIn(firstPair[1])};
             int a = pair[0];
             int b = pair[1];
             if (a >= n || b >= n || a == b) {

@@ -13,9 +13,9 @@ import org.retarget.skeleton.Skeleton;
  * {@code k_t = value_t · 10^d}, second differences {@code k_t − 2k_{t−1} + k_{t−2}} (with
  * {@code k_{−1} = k_{−2} = 0}) as zig-zag LEB128 varints: a smooth channel takes one or two bytes a
  * frame. It decodes as {@code k / 10^d} (times {@code π/180} for a rotation), which IEEE arithmetic
- * rounds to exactly the double the reader parsed; every channel is checked to decode to its value
- * bit for bit, and one that does not (a computed value with 17 digits) is stored as raw little-endian
- * float64 instead, {@code d = −1}. So the page computes its positions from the very numbers the
+ * rounds to exactly the double the reader parsed; every channel is checked to decode to its values
+ * exactly (bit for bit, except that a −0 comes back as 0), and one that does not (computed values of
+ * 17 digits) is stored as raw little-endian float64 instead, {@code d = −1}. So the page computes its positions from the very numbers the
  * project's forward kinematics uses.
  */
 public final class PackedChannels {
@@ -146,12 +146,12 @@ public final class PackedChannels {
         double scale = POWERS_OF_TEN[d];
         for (int t = 0; t < motion.frameCount(); t++) {
             double v = motion.value(t, c);
-            double k = Math.rint(sourceNumber(v, rotation) * scale);
-            if (!(Math.abs(k) < MAX_INTEGER)) {
+            double rounded = Math.rint(sourceNumber(v, rotation) * scale);
+            if (!(Math.abs(rounded) < MAX_INTEGER)) {
                 return false;
             }
-            double back = rotation ? (k / scale) * DEGREE : k / scale;
-            if (Double.doubleToLongBits(back) != Double.doubleToLongBits(v)) {
+            double k = (long) rounded;
+            if ((rotation ? (k / scale) * DEGREE : k / scale) != v) {
                 return false;
             }
         }

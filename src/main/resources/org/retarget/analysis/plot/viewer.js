@@ -203,7 +203,7 @@
   var stage = document.getElementById('stage');
   var renderer = null;
   try {
-    renderer = new THREE.WebGLRenderer({ canvas: canvas, antialias: true, preserveDrawingBuffer: true });
+    renderer = new THREE.WebGLRenderer({ canvas: canvas, antialias: true });
   } catch (e) {
     document.getElementById('message').textContent = 'This browser cannot draw with WebGL: ' + e.message;
     console.error('WebGL is not available: ' + e.message);
@@ -260,8 +260,8 @@
         dashSize: 0.02 * size, gapSize: 0.016 * size }));
       var rings = [0, 1].map(function () {
         var ring = new THREE.Mesh(sphere, new THREE.MeshBasicMaterial({ color: contactColour, wireframe: true,
-          transparent: true, opacity: 0.55 }));
-        ring.scale.setScalar(jointRadius * 2.4);
+          transparent: true, opacity: 0.4 }));
+        ring.scale.setScalar(jointRadius * 1.9);
         return ring;
       });
       solid.visible = dashed.visible = rings[0].visible = rings[1].visible = false;
@@ -592,6 +592,27 @@
   window.viewer = { clips: clips, positionsAt: positionsAt, clipFrame: clipFrame, timelineFrames: timelineFrames,
     goTo: goTo };
   var timing = { decodeMs: decodeMs, readyMs: performance.now() };
+  if (check !== null && params.get('bench') !== null && renderer) {
+    // the cost of one frame: positions and meshes of every panel, then with drawing (software GL here)
+    var steps = Math.min(300, timelineFrames), from = frame, t = performance.now();
+    for (var s = 0; s < steps; s++) {
+      var active = activeContacts((from + s) % timelineFrames);
+      panels.forEach(function (panel) {
+        panel.figures.forEach(function (figure) { drawFigure(figure, (from + s) % timelineFrames, active); });
+      });
+    }
+    timing.updateMsPerFrame = (performance.now() - t) / steps;
+    var draws = Math.min(30, timelineFrames);
+    t = performance.now();
+    for (var s = 0; s < draws; s++) {
+      frame = (from + s) % timelineFrames;
+      draw();
+      renderer.getContext().finish();
+    }
+    timing.drawMsPerFrame = (performance.now() - t) / draws;
+    goTo(from);
+    draw();
+  }
   document.getElementById('timing').textContent = JSON.stringify(timing);
   if (window.viewerErrors.length > 0) {
     document.getElementById('errors').textContent = window.viewerErrors.join('\n');

@@ -1,0 +1,242 @@
+package org.retarget.cli;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.concurrent.TimeUnit;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * Opens a page of {@code retarget view} in headless Chromium with {@code ?check=N} and compares the
+ * joint positions it writes into {@code <pre id="positions">} with the project's forward kinematics;
+ * fails on any console message or uncaught error (except Chromium's software-GL performance notices).
+ * Used by {@code ViewerBrowserTest} and, through {@link #main}, by {@code scripts/check-viewer}.
+ */
+public final class ViewerCheck {
+    /** Page and FK positions may differ by this much (file units): sin/cos may differ in the last bit. */
+    public static final double TOLERANCE = 1e-9;
+    private static final Pattern PRE = Pattern.compile("<pre id=\"(positions|errors|timing)\"[^>]*>(.*?)</pre>",
+            Pattern.DOTALL);
+    private static final Pattern CONSOLE = Pattern.compile(":CONSOLE[:(]\\d*\\)?\\]? \"(.*)\", source: (.*)$");
+    /** SwiftShader's notice that compositing reads the canvas back: no error of the page. */
+    private static final String GL_PERFORMANCE_NOTICE = "GL Driver Message (OpenGL, Performance";
+
+    private ViewerCheck() {
+    }
+
+    /** What the page wrote in check mode and what the browser logged. */
+    public record Dump(String positions, List<String> errors, String timing, double wallMillis) {
+    }
+
+    /** The comparison of one frame: the largest position difference and every problem found. */
+    public record Result(int frame, double maxDifference, int joints, List<String> problems, Dump dump) {
+        public boolean ok() {
+            return problems.isEmpty() && maxDifference <= TOLERANCE;
+        }
+    }
+
+    /** Chromium: {@code $CHROMIUM}, else {@code chromium} or {@code chromium-browser} on the PATH. */
+    public static Optional<Path> findChromium() {
+        String env = System.getenv("CHROMIUM");
+        if (env != null && !env.isBlank()) {
+            Path p = Path.of(env);
+            return Files.isExecutable(p) ? Optional.of(p) : Optional.empty();
+        }
+        String path = System.getenv().getOrDefault("PATH", "");
+        for (String dir : path.split(java.io.File.pathSeparator)) {
+            for (String name : List.of("chromium", "chromium-browser")) {
+                Path p = Path.of(dir.isEmpty() ? "." : dir, name);
+                if (Files.isExecutable(p)) {
+                    return Optional.of(p);
+                }
+            }
+        }
+        return Optional.empty();
+    }
+
+    /** The headless Chromium command for {@code url}, with a throwaway profile. */
+    static List<String> command(Path chromium, Path profile, String url, String... extra) {
+        List<String> cmd = new ArrayList<>(List.of(chromium.toString(), "--headless", "--no-sandbox",
+                "--user-data-dir=" + profile, "--enable-unsafe-swiftshader", "--enable-logging=stderr", "--v=0",
+                "--hide-scrollbars", "--no-first-run"));
+        cmd.addAll(List.of(extra));
+        cmd.add(url);
+        return cmd;
+    }
+
+    /** Opens {@code page?query} in headless Chromium and reads what the page wrote. */
+    public static Dump open(Path chromium, Path page, String query) throws IOException, InterruptedException {
+        Path profile = Files.createTempDirectory("retarget-chromium");
+        Path out = profile.resolve("dom.html");
+        Path err = profile.resolve("stderr.txt");
+        try {
+            String url = page.toAbsolutePath().toUri() + "?" + query;
+            long start = System.nanoTime();
+            Process p = new ProcessBuilder(command(chromium, profile.resolve("profile"), url, "--dump-dom"))
+                    .redirectOutput(out.toFile()).redirectError(err.toFile()).start();
+            if (!p.waitFor(120, TimeUnit.SECONDS)) {
+                p.destroyForcibly();
+                throw new IOException("chromium did not finish within 120 s on " + url);
+            }
+            double wall = (System.nanoTime() - start) / 1e6;
+            String dom = Files.readString(out, StandardCharsets.UTF_8);
+            String positions = "";
+            String timing = "";
+            List<String> errors = new ArrayList<>();
+            Matcher m = PRE.matcher(dom);
+            while (m.find()) {
+                String text = unescape(m.group(2)).strip();
+                switch (m.group(1)) {
+                    case "positions" -> positions = text;
+                    case "timing" -> timing = text;
+                    default -> {
+                        if (!text.isEmpty()) {
+                            errors.addAll(text.lines().toList());
+                        }
+                    }
+                }
+            }
+            for (String line : Files.readAllLines(err, StandardCharsets.UTF_8)) {
+                Matcher c = CONSOLE.matcher(line);
+                if (c.find() && !c.group(1).contains(GL_PERFORMANCE_NOTICE)) {
+                    errors.add("console: " + c.group(1));
+                }
+            }
+            if (p.exitValue() != 0) {
+                errors.add("chromium exited with " + p.exitValue());
+            }
+            return new Dump(positions, errors, timing, wall);
+        } finally {
+            deleteTree(profile);
+        }
+    }
+
+    /** Checks frame {@code frame} of {@code page}, a view of {@code files} (in order). */
+    public static Result check(Path chromium, Path page, List<Path> files, int frame)
+            throws IOException, InterruptedException {
+        Dump dump = open(chromium, page, "check=" + frame);
+        List<String> problems = new ArrayList<>(dump.errors());
+        double max = 0;
+        int joints = 0;
+        if (dump.positions().isEmpty()) {
+            problems.add("no positions written");
+            return new Result(frame, Double.NaN, 0, problems, dump);
+        }
+        JsonNode clips = new ObjectMapper().readTree(dump.positions()).get("clips");
+        if (clips == null || clips.size() != files.size()) {
+            problems.add("expected " + files.size() + " clips, the page wrote " + (clips == null ? 0 : clips.size()));
+            return new Result(frame, Double.NaN, 0, problems, dump);
+        }
+        List<Motion> motions = new ArrayList<>();
+        for (Path f : files) {
+            motions.add(BvhReader.read(f).motion());
+        }
+        for (int i = 0; i < files.size(); i++) {
+            JsonNode clip = clips.get(i);
+            Motion m = motions.get(i);
+            Skeleton s = m.skeleton();
+            int expectedFrame = clipFrame(motions, i, frame);
+            String name = files.get(i).getFileName().toString();
+            if (!clip.path("file").asText().equals(name)) {
+                problems.add("clip " + i + " is " + clip.path("file").asText() + ", expected " + name);
+            }
+            if (clip.path("frame").asInt(-1) != expectedFrame) {
+                problems.add(name + ": the page shows frame " + clip.path("frame").asInt(-1) + ", expected " + expectedFrame);
+                continue;
+            }
+            double[] x = new ForwardKinematics(s).compute(m.frame(expectedFrame)).positions();
+            JsonNode positions = clip.path("joints");
+            if (positions.size() != s.vertexCount()) {
+                problems.add(name + ": " + positions.size() + " joints in the page, " + s.vertexCount() + " in the file");
+            }
+            for (int v = 0; v < s.vertexCount(); v++) {
+                JsonNode p = positions.get(s.name(v));
+                if (p == null || p.size() != 3) {
+                    problems.add(name + ": no position for " + s.name(v));
+                    continue;
+                }
+                for (int a = 0; a < 3; a++) {
+                    max = Math.max(max, Math.abs(p.get(a).asDouble() - x[3 * v + a]));
+                }
+                joints++;
+            }
+        }
+        if (max > TOLERANCE) {
+            problems.add(String.format(Locale.ROOT, "positions differ from FK by up to %.3g (tolerance %.1g)", max,
+                    TOLERANCE));
+        }
+        return new Result(frame, max, joints, problems, dump);
+    }
+
+    /** The frame clip {@code i} shows at the first clip's frame {@code n} (the page's rule, docs/viewer.md). */
+    static int clipFrame(List<Motion> motions, int i, int n) {
+        double first = motions.get(0).frameTimeSeconds();
+        Motion m = motions.get(i);
+        long f = m.frameTimeSeconds() == first || !(m.frameTimeSeconds() > 0) ? n
+                : Math.round(n * first / m.frameTimeSeconds());
+        return (int) Math.min(f, m.frameCount() - 1);
+    }
+
+    private static String unescape(String html) {
+        return html.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&#39;", "'")
+                .replace("&nbsp;", "\u00a0").replace("&amp;", "&");
+    }
+
+    private static void deleteTree(Path dir) {
+        try (var walk = Files.walk(dir)) {
+            walk.sorted(java.util.Comparator.reverseOrder()).forEach(p -> {
+                try {
+                    Files.deleteIfExists(p);
+                } catch (IOException e) {
+                    // a leftover temporary file is no failure of the check
+                }
+            });
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /**
+     * {@code ViewerCheck PAGE.html FRAMES IN.bvh...}: checks the page at each frame of the
+     * comma-separated FRAMES; prints one line per frame; exits 1 on any difference or console
+     * message, 2 without Chromium.
+     */
+    public static void main(String[] args) throws Exception {
+        if (args.length < 3) {
+            System.err.println("usage: ViewerCheck PAGE.html FRAME[,FRAME...] IN.bvh...");
+            System.exit(2);
+        }
+        Optional<Path> chromium = findChromium();
+        if (chromium.isEmpty()) {
+            System.err.println("check-viewer: no chromium on the PATH (apt-get install chromium) nor in $CHROMIUM");
+            System.exit(2);
+        }
+        Path page = Path.of(args[0]);
+        List<Path> files = new ArrayList<>();
+        for (int i = 2; i < args.length; i++) {
+            files.add(Path.of(args[i]));
+        }
+        boolean ok = true;
+        for (String f : args[1].split(",")) {
+            Result r = check(chromium.get(), page, files, Integer.parseInt(f.trim()));
+            System.out.printf(Locale.ROOT, "%s frame %d: %d joint positions, max |page - FK| = %.3g, %s%s%n",
+                    page.getFileName(), r.frame(), r.joints(), r.maxDifference(), r.dump().timing(),
+                    r.ok() ? "" : "  FAILED: " + String.join("; ", r.problems()));
+            ok &= r.ok();
+        }
+        System.exit(ok ? 0 : 1);
+    }
+}

@@ -31,8 +31,8 @@ import picocli.CommandLine.Parameters;
             "Open it with ?frame=N to start at frame N; ?check=N writes every clip's joint positions at frame N"
                 + " as JSON into <pre id=\"positions\"> (docs/viewer.md).", ""},
         footerHeading = "%nExamples:%n",
-        footer = {"  retarget view walk.bvh walk_transfer.bvh walk_dgp.bvh --labels original,transfer,retargeted"
-            + " -o walk.html",
+        footer = {"  retarget view walk.bvh walk_transfer.bvh walk_dgp.bvh -o walk.html \\",
+            "      --labels original,transfer,retargeted",
             "  retarget view walk.bvh walk_on_character.bvh --overlay -o compare.html"})
 public final class ViewCommand implements Callable<Integer> {
 

@@ -210,19 +210,73 @@ public final class ViewerCheck {
     }
 
     /**
-     * {@code ViewerCheck PAGE.html FRAMES IN.bvh...}: checks the page at each frame of the
-     * comma-separated FRAMES; prints one line per frame; exits 1 on any difference or console
-     * message, 2 without Chromium.
+     * Load time of pages: {@code rounds} rounds, each opening every page once in turn (alternated, so
+     * the machine's load falls on all alike) at {@code ?check=0&bench=1}; one line per page with its
+     * size and the medians of the page's own figures (navigation start to ready, decoding, the cost
+     * of one frame) and of Chromium's wall time (with its start-up).
+     */
+    static List<String> time(Path chromium, List<Path> pages, int rounds) throws IOException, InterruptedException {
+        List<List<JsonNode>> timings = new ArrayList<>();
+        List<List<Double>> walls = new ArrayList<>();
+        for (int i = 0; i < pages.size(); i++) {
+            timings.add(new ArrayList<>());
+            walls.add(new ArrayList<>());
+        }
+        ObjectMapper json = new ObjectMapper();
+        for (int r = 0; r < rounds; r++) {
+            for (int i = 0; i < pages.size(); i++) {
+                Dump d = open(chromium, pages.get(i), "check=0&bench=1");
+                if (!d.errors().isEmpty() || d.timing().isEmpty()) {
+                    throw new IOException(pages.get(i) + ": " + d.errors() + " " + d.timing());
+                }
+                timings.get(i).add(json.readTree(d.timing()));
+                walls.get(i).add(d.wallMillis());
+            }
+        }
+        List<String> lines = new ArrayList<>();
+        for (int i = 0; i < pages.size(); i++) {
+            List<JsonNode> t = timings.get(i);
+            lines.add(String.format(Locale.ROOT, "%s: %.2f MB; medians of %d: ready %.0f ms (decoding %.0f ms),"
+                    + " one frame %.3f ms of JavaScript, %.1f ms with drawing; chromium %.0f ms", pages.get(i).getFileName(),
+                    Files.size(pages.get(i)) / 1e6, rounds, median(t, "readyMs"), median(t, "decodeMs"),
+                    median(t, "updateMsPerFrame"), median(t, "drawMsPerFrame"),
+                    median(walls.get(i).stream().mapToDouble(Double::doubleValue).toArray())));
+        }
+        return lines;
+    }
+
+    private static double median(List<JsonNode> timings, String field) {
+        return median(timings.stream().mapToDouble(t -> t.path(field).asDouble(Double.NaN)).toArray());
+    }
+
+    private static double median(double[] values) {
+        double[] v = values.clone();
+        java.util.Arrays.sort(v);
+        return v.length % 2 == 1 ? v[v.length / 2] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
+    }
+
+    /**
+     * {@code ViewerCheck PAGE.html FRAME[,FRAME...] IN.bvh...}: checks the page at each frame; one
+     * line per frame; exits 1 on any difference or console message, 2 without Chromium.
+     * {@code ViewerCheck --time ROUNDS PAGE.html...}: {@link #time}.
      */
     public static void main(String[] args) throws Exception {
         if (args.length < 3) {
-            System.err.println("usage: ViewerCheck PAGE.html FRAME[,FRAME...] IN.bvh...");
+            System.err.println("usage: ViewerCheck PAGE.html FRAME[,FRAME...] IN.bvh...  |  ViewerCheck --time ROUNDS PAGE.html...");
             System.exit(2);
         }
         Optional<Path> chromium = findChromium();
         if (chromium.isEmpty()) {
             System.err.println("check-viewer: no chromium on the PATH (apt-get install chromium) nor in $CHROMIUM");
             System.exit(2);
+        }
+        if (args[0].equals("--time")) {
+            List<Path> pages = new ArrayList<>();
+            for (int i = 2; i < args.length; i++) {
+                pages.add(Path.of(args[i]));
+            }
+            time(chromium.get(), pages, Integer.parseInt(args[1])).forEach(System.out::println);
+            return;
         }
         Path page = Path.of(args[0]);
         List<Path> files = new ArrayList<>();
@@ -232,8 +286,8 @@ public final class ViewerCheck {
         boolean ok = true;
         for (String f : args[1].split(",")) {
             Result r = check(chromium.get(), page, files, Integer.parseInt(f.trim()));
-            System.out.printf(Locale.ROOT, "%s frame %d: %d joint positions, max |page - FK| = %.3g, %s%s%n",
-                    page.getFileName(), r.frame(), r.joints(), r.maxDifference(), r.dump().timing(),
+            System.out.printf(Locale.ROOT, "%s frame %d: %d joint positions, max |page - FK| = %s%s%n",
+                    page.getFileName(), r.frame(), r.joints(), r.maxDifference(),
                     r.ok() ? "" : "  FAILED: " + String.join("; ", r.problems()));
             ok &= r.ok();
         }

@@ -81,12 +81,12 @@ public final class ViewCommand implements Callable<Integer> {
             throw new UserError(ExitCode.USAGE, "--labels has " + labels.size() + " names for " + inputs.size()
                     + " input files");
         }
-        RetargetCommand.Outputs.checkOutput("-o", output, inputs);
+        Outputs.checkOutput("-o", output, inputs);
         PrintWriter err = spec.commandLine().getErr();
         List<ViewerPage.Clip> clips = new ArrayList<>();
         for (int i = 0; i < inputs.size(); i++) {
             Path p = inputs.get(i);
-            Motion m = RetargetCommand.Inputs.read(p, err).motion();
+            Motion m = Inputs.read(p, err).motion();
             if (m.frameCount() == 0) {
                 throw new UserError(ExitCode.BAD_INPUT, p + ": has no frames to show");
             }

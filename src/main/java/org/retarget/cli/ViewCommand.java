@@ -19,7 +19,8 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code retarget view A.bvh [B.bvh ...] -o view.html}: an interactive viewer in one HTML file. */
-@Command(name = "view", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = "view", header = "Writes one HTML page that plays motions side by side in 3D, contacts in red (offline).",
+        mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false, usageHelpWidth = 100,
         description = {"Writes one self-contained HTML page (three.js and the clips inside; it opens from disk in"
             + " any current browser, no server, no network) that plays the motions side by side, or overlaid,"

@@ -174,12 +174,13 @@ public final class DgpOptions {
             nonNegative("--smooth", smooth);
             s = s.withSmoothingFrames(smooth);
         }
-        double feet = DgpSettings.DEFAULT_FOOT_WEIGHT;
         if (footWeight != null) {
             nonNegative("--foot-weight", footWeight);
-            feet = footWeight;
+            s = s.withFootWeight(footWeight);
         }
-        s = s.withFootWeight(keepFeet ? feet : 0);
+        if (!keepFeet) {
+            s = s.withFootWeight(0);
+        }
         Arguments.positive("--contact-threshold", contactThreshold);
         return paper ? s.paperLiteral() : s;
     }

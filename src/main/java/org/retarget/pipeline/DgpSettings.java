@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import java.util.OptionalDouble;
 import org.retarget.dgp.InterFrame;
 import org.retarget.solve.SpgOptions;
 
@@ -7,8 +8,8 @@ import org.retarget.solve.SpgOptions;
  * Settings of {@link DistanceRetargeting}.
  *
  * @param deltaHeightFraction the interaction threshold Δ as a fraction of the source skeleton's
- *     height (used when {@code deltaUnits} is NaN)
- * @param deltaUnits Δ in file units, or NaN for {@code deltaHeightFraction × height}
+ *     height (used when {@code deltaUnits} is empty)
+ * @param deltaUnits Δ in file units; empty: {@code deltaHeightFraction × height}
  * @param interactionHorizonFrames how far ahead the interaction distance looks, in frames
  *     ({@code Double.POSITIVE_INFINITY}: unbounded)
  * @param interFrame the form of the inter-frame terms
@@ -21,8 +22,8 @@ import org.retarget.solve.SpgOptions;
  * @param spg the solver settings (tolerances, limits, non-monotone rule)
  * @param anchorWeight the weight of every inter-frame term (the paper: 1)
  * @param footWeight weight of the anchors that hold planted feet where the angle transfer puts
- *     them ({@link PlantedFeet}; not in the paper); 0: off, the paper's instance; NaN: the inter-frame
- *     terms' weight
+ *     them ({@link PlantedFeet}; not in the paper); 0: off, the paper's instance; empty: the
+ *     inter-frame terms' weight
  * @param smoothingFrames σ in frames of the smoothing of each stage's correction over the angle
  *     transfer ({@link DeviationSmoothing}; not in the paper); 0: off
  * @param precondition whether SPG's spectral step is scaled per variable by the inverse of the
@@ -30,9 +31,9 @@ import org.retarget.solve.SpgOptions;
  *     preconditioned SPG; not in the paper; {@link #PRECONDITIONER_FLOOR})
  * @param stageChain how the stages of {@code steps > 1} feed one another
  */
-public record DgpSettings(double deltaHeightFraction, double deltaUnits, double interactionHorizonFrames,
+public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
-        SpgOptions spg, AnchorWeight anchorWeight, double footWeight, double smoothingFrames, boolean precondition,
+        SpgOptions spg, AnchorWeight anchorWeight, OptionalDouble footWeight, double smoothingFrames, boolean precondition,
         StageChain stageChain) {
 
     /**
@@ -59,8 +60,6 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
      * ("Jitter").
      */
     public static final AnchorWeight DEFAULT_ANCHOR_WEIGHT = AnchorWeight.balanced(3.5);
-    /** Default weight of the planted-feet anchors: NaN, the inter-frame terms' weight (0 would be off). */
-    public static final double DEFAULT_FOOT_WEIGHT = Double.NaN;
     /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */
     public static final double DEFAULT_SMOOTHING_FRAMES = 1;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
@@ -74,17 +73,17 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
         if (steps < 1) {
             throw new IllegalArgumentException("steps must be >= 1, was " + steps);
         }
-        if (Double.isNaN(deltaUnits) && !(deltaHeightFraction >= 0)) {
+        if (deltaUnits.isEmpty() && !(deltaHeightFraction >= 0)) {
             throw new IllegalArgumentException("delta fraction must be >= 0, was " + deltaHeightFraction);
         }
-        if (!Double.isNaN(deltaUnits) && !(deltaUnits >= 0)) {
-            throw new IllegalArgumentException("delta must be >= 0, was " + deltaUnits);
+        if (deltaUnits.isPresent() && !(deltaUnits.getAsDouble() >= 0)) {
+            throw new IllegalArgumentException("delta must be >= 0, was " + deltaUnits.getAsDouble());
         }
         if (anchorWeight == null) {
             throw new IllegalArgumentException("anchor weight missing");
         }
-        if (!Double.isNaN(footWeight) && (!(footWeight >= 0) || Double.isInfinite(footWeight))) {
-            throw new IllegalArgumentException("foot weight must be >= 0, was " + footWeight);
+        if (footWeight.isPresent() && !(footWeight.getAsDouble() >= 0 && footWeight.getAsDouble() < Double.POSITIVE_INFINITY)) {
+            throw new IllegalArgumentException("foot weight must be >= 0, was " + footWeight.getAsDouble());
         }
         if (!(smoothingFrames >= 0) || Double.isInfinite(smoothingFrames)) {
             throw new IllegalArgumentException("smoothing must be >= 0 frames, was " + smoothingFrames);
@@ -102,12 +101,12 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
      * smoothed over σ = 1 frame.
      */
     public static DgpSettings defaults() {
-        return new DgpSettings(0.1, Double.NaN, Double.POSITIVE_INFINITY, InterFrame.POSITION,
+        return new DgpSettings(0.1, OptionalDouble.empty(), Double.POSITIVE_INFINITY, InterFrame.POSITION,
                 WarmStart.EXTRAPOLATED, true, false, 1,
                 SpgOptions.defaults().withStepDecreaseTolerance(DEFAULT_STEP_TOLERANCE)
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),
-                DEFAULT_ANCHOR_WEIGHT, DEFAULT_FOOT_WEIGHT, DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED);
+                DEFAULT_ANCHOR_WEIGHT, OptionalDouble.empty(), DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED);
     }
 
     /**
@@ -126,11 +125,11 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
 
     /** Δ in file units for a source skeleton of this height. */
     public double delta(double height) {
-        return Double.isNaN(deltaUnits) ? deltaHeightFraction * height : deltaUnits;
+        return deltaUnits.orElse(deltaHeightFraction * height);
     }
 
     public DgpSettings withDeltaUnits(double units) {
-        return new DgpSettings(deltaHeightFraction, units, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain);
     }
@@ -182,16 +181,30 @@ public record DgpSettings(double deltaHeightFraction, double deltaUnits, double 
                 smoothingFrames, precondition, stageChain);
     }
 
-    /** The inter-frame weight {@code weight} > 0, or NaN for 1 × the balanced weight. */
+    /** The inter-frame weight {@code weight} > 0. */
     public DgpSettings withAnchorWeight(double weight) {
-        return withAnchorWeight(Double.isNaN(weight) ? AnchorWeight.balanced(1) : AnchorWeight.of(weight));
+        return withAnchorWeight(AnchorWeight.of(weight));
     }
 
-    /** {@code weight} ≥ 0; 0 switches the planted-feet anchors off; NaN: the inter-frame weight. */
+    /** The planted-feet anchors' weight {@code weight} ≥ 0; 0 switches them off. */
     public DgpSettings withFootWeight(double weight) {
+        return withFootWeight(OptionalDouble.of(weight));
+    }
+
+    /** The planted-feet anchors weighted as the inter-frame terms (the default). */
+    public DgpSettings withFootWeightOfTheInterFrameTerms() {
+        return withFootWeight(OptionalDouble.empty());
+    }
+
+    private DgpSettings withFootWeight(OptionalDouble weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
                 smoothingFrames, precondition, stageChain);
+    }
+
+    /** The planted-feet anchors' weight where the inter-frame terms weigh {@code anchorWeight}. */
+    public double footWeight(double anchorWeight) {
+        return footWeight.orElse(anchorWeight);
     }
 
     /** σ ≥ 0 frames of the {@link DeviationSmoothing}; 0 switches it off. */

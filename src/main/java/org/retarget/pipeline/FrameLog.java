@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import java.util.Optional;
 import org.retarget.solve.StopReason;
 
 /**
@@ -56,18 +57,32 @@ public final class FrameLog {
     }
 
     /**
-     * Why the last stage's solve of frame t stopped; null when that frame's source repeated the
-     * previous frame's channel values and the previous output was repeated without a solve.
+     * Why the last stage's solve of frame t stopped; empty when the frame was {@link #repeated}.
      */
-    public StopReason stopReason(int t) {
-        return stopReason[t];
+    public Optional<StopReason> stopReason(int t) {
+        return Optional.ofNullable(stopReason[t]);
     }
 
-    void record(int t, double value, int iter, int eval, StopReason reason) {
+    /**
+     * Whether the last stage repeated the previous output frame without a solve (frame t's source
+     * repeated the previous frame's channel values).
+     */
+    public boolean repeated(int t) {
+        return stopReason[t] == null;
+    }
+
+    /** Frame t was solved: σ_t at the solution, the solver's work and why it stopped. */
+    void solved(int t, double value, int iter, int eval, StopReason reason) {
         stress[t] = value;
         iterations[t] += iter;
         evaluations[t] += eval;
         stopReason[t] = reason;
+    }
+
+    /** Frame t repeated frame t − 1's output: its stress, no work. */
+    void repeated(int t, double value) {
+        stress[t] = value;
+        stopReason[t] = null;
     }
 
     void residuals(int t, double dgp, double transfer) {

@@ -1,5 +1,7 @@
 package org.retarget.pipeline;
 
+import java.util.OptionalDouble;
+
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.dgp.Stress;
@@ -59,7 +61,8 @@ final class FrameSolver {
     private final double[] scratchGradient;
     /** The frame's Σ π δ². */
     private double frameScale = 1;
-    private double lambda = Double.NaN;
+    /** The spectral step carried to the next solve; empty: SPG2's own initial step. */
+    private OptionalDouble lambda = OptionalDouble.empty();
 
     /**
      * @param instanceVertices the target vertices of the instance ({@link DynDgp#targetVertices()})
@@ -89,7 +92,7 @@ final class FrameSolver {
 
     /** The next solve starts from SPG2's own initial step (a restart). */
     void resetSpectralStep() {
-        lambda = Double.NaN;
+        lambda = OptionalDouble.empty();
     }
 
     /**
@@ -142,9 +145,9 @@ final class FrameSolver {
             preconditioner(stress, theta0, 2 * mu, scale);
         }
         SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
-                carrySpectralStep ? lambda : Double.NaN, scale);
+                carrySpectralStep ? lambda : OptionalDouble.empty(), scale);
         if (carrySpectralStep) {
-            lambda = r.lastSpectralStep();
+            lambda = OptionalDouble.of(r.lastSpectralStep());
         }
         // the reported stress is the frame's own, not divided by Σπδ²
         return new Solution(r.x(), r.value() * frameScale, r.iterations(), r.evaluations() + extraEvaluations,

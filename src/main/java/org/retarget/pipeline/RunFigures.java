@@ -140,11 +140,12 @@ final class RunFigures {
             maxIterations = Math.max(maxIterations, log.iterations(t));
             maxEvaluations = Math.max(maxEvaluations, log.evaluations(t));
         }
-        double perFrame = Math.max(1, frames);
-        return new RunSummary(frames, stages, dgp.pairCount(), dgp.anchorCount(), dgp.anchorWeight(), delta,
-                iterations, evaluations, iterations / perFrame, maxIterations, evaluations / perFrame, maxEvaluations,
-                residual(), transferResidual(), maxBoneLengthError(), sourceAcceleration(), accelerationRatio(),
-                transferAccelerationRatio(), seconds, frames / Math.max(seconds, 1e-12));
+        return new RunSummary(frames, stages,
+                new RunSummary.Instance(dgp.pairCount(), dgp.anchorCount(), dgp.anchorWeight(), delta),
+                new RunSummary.Work(iterations, evaluations, maxIterations, maxEvaluations),
+                new RunSummary.Figures(residual(), transferResidual(), maxBoneLengthError(), sourceAcceleration(),
+                        accelerationRatio(), transferAccelerationRatio()),
+                seconds);
     }
 
     /**

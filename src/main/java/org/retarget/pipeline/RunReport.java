@@ -180,8 +180,7 @@ public final class RunReport {
                     g.writeNumberField("transferResidual", log.transferResidual(t));
                     g.writeNumberField("iterations", log.iterations(t));
                     g.writeNumberField("evaluations", log.evaluations(t));
-                    StopReason reason = log.stopReason(t);
-                    g.writeStringField("stopReason", reason == null ? "REPEATED_FRAME" : reason.name());
+                    g.writeStringField("stopReason", log.stopReason(t).map(StopReason::name).orElse("REPEATED_FRAME"));
                     g.writeEndObject();
                 }
                 g.writeEndArray();

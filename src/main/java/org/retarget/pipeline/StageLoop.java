@@ -79,7 +79,7 @@ final class StageLoop {
         this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs);
         this.columns = solver.columns();
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
-        double footWeight = Double.isNaN(settings.footWeight()) ? dgp.anchorWeight() : settings.footWeight();
+        double footWeight = settings.footWeight(dgp.anchorWeight());
         this.feet = footWeight > 0 ? FootTerms.along(PlantedFeet.of(source, sourceUp), map, footWeight) : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
         this.segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
@@ -125,11 +125,11 @@ final class StageLoop {
         solver.prepare(transferRow, theta0);
         boolean repeated = t > 0 && Arrays.equals(sourceRow, previousSourceRow);
         if (repeated) {
-            log.record(t, log.stress(t - 1), 0, 0, null);
+            log.repeated(t, log.stress(t - 1));
             write(start.previous());
         } else {
             FrameSolver.Solution s = solver.solve(t, terms, transferRow, theta0, restart);
-            log.record(t, s.stress(), s.iterations(), s.evaluations(), s.stopReason());
+            log.solved(t, s.stress(), s.iterations(), s.evaluations(), s.stopReason());
             double[] theta = s.theta();
             for (int j = 0; j < columns.length; j++) {
                 // the same rotation, written next to the transfer's angle (no drift by 2π)

@@ -1,5 +1,7 @@
 package org.retarget.solve;
 
+import java.util.OptionalDouble;
+
 import java.util.Arrays;
 
 /**
@@ -53,30 +55,31 @@ public final class SpgSolver {
      * Minimises {@code f} over the set of {@code p}, starting from the projection of {@code x0}
      * (which is not changed).
      *
-     * @param initialSpectralStep NaN for the paper's start λ0 = 1/‖P(x0 − g0) − x0‖∞ (TOMS 813), or a
-     *     positive number (e.g. {@link SpgResult#lastSpectralStep()} of the previous frame) to carry
+     * @param initialSpectralStep empty for the paper's start λ0 = 1/‖P(x0 − g0) − x0‖∞ (TOMS 813), or
+     *     a positive number (e.g. {@link SpgResult#lastSpectralStep()} of the previous frame) to carry
      *     λ over; clamped to [λmin, λmax]
      * @throws IllegalStateException if f(x0) is not finite
      */
-    public SpgResult minimize(Objective f, Projection p, double[] x0, double initialSpectralStep) {
+    public SpgResult minimize(Objective f, Projection p, double[] x0, OptionalDouble initialSpectralStep) {
         return minimize(f, p, x0, initialSpectralStep, null);
     }
 
     /**
-     * {@link #minimize(Objective, Projection, double[], double)} with a diagonal scaling of the
+     * {@link #minimize(Objective, Projection, double[], OptionalDouble)} with a diagonal scaling of the
      * spectral step (preconditioned SPG): d_k = P(x_k − λ_k D g_k) − x_k, λ_{k+1} = ⟨s, D⁻¹s⟩/⟨s, y⟩,
      * λ_0 = 1/‖P(x_0 − D g_0) − x_0‖∞. For a box, P stays the componentwise clamp. The stop tests are
      * those of the unscaled method.
      *
      * @param scale D, one positive number per variable (not changed), or null for D = I
      */
-    public SpgResult minimize(Objective f, Projection p, double[] x0, double initialSpectralStep, double[] scale) {
+    public SpgResult minimize(Objective f, Projection p, double[] x0, OptionalDouble initialSpectralStep,
+            double[] scale) {
         if (scale != null && scale.length != x0.length) {
             throw new IllegalArgumentException("scale has " + scale.length + " entries, x0 " + x0.length);
         }
-        if (!Double.isNaN(initialSpectralStep) && !(initialSpectralStep > 0)) {
-            throw new IllegalArgumentException("initialSpectralStep must be NaN or > 0, was "
-                    + initialSpectralStep);
+        if (initialSpectralStep.isPresent() && !(initialSpectralStep.getAsDouble() > 0)) {
+            throw new IllegalArgumentException("initialSpectralStep must be > 0, was "
+                    + initialSpectralStep.getAsDouble());
         }
         allocate(x0.length);
         final int n = x0.length;
@@ -116,11 +119,11 @@ public final class SpgSolver {
 
         double lambda;
         // the first iteration's step is a spectral one only when it was carried in
-        final int firstStepTest = Double.isNaN(initialSpectralStep) ? 1 : 0;
-        if (Double.isNaN(initialSpectralStep)) {
+        final int firstStepTest = initialSpectralStep.isEmpty() ? 1 : 0;
+        if (initialSpectralStep.isEmpty()) {
             lambda = pgScaled > 0 ? clamp(1 / pgScaled, lambdaMin, lambdaMax) : lambdaMax;
         } else {
-            lambda = clamp(initialSpectralStep, lambdaMin, lambdaMax);
+            lambda = clamp(initialSpectralStep.getAsDouble(), lambdaMin, lambdaMax);
         }
 
         Arrays.fill(lastValues, Double.NEGATIVE_INFINITY);

@@ -83,7 +83,7 @@ public final class FingerprintBenchmark {
             logHash = 31 * logHash + Double.hashCode(run.frames().transferResidual(t));
             logHash = 31 * logHash + run.frames().iterations(t);
             logHash = 31 * logHash + run.frames().evaluations(t);
-            logHash = 31 * logHash + String.valueOf(run.frames().stopReason(t)).hashCode();
+            logHash = 31 * logHash + run.frames().stopReason(t).map(Enum::name).orElse("null").hashCode();
         }
         System.out.printf(Locale.ROOT, "%s %s frames %d stages %d pairs %d anchors %d aw %.17g delta %.17g it %d ev %d"
                         + " maxIt %d maxEv %d res %.17g tr %.17g bone %.17g srcAcc %.17g acc %.17g tacc %.17g out %08x log %08x%n",

@@ -65,7 +65,7 @@ public final class JitterBenchmark {
             } else if (token.startsWith("aw")) {
                 s = s.withAnchorWeight(Double.parseDouble(token.substring(2)));
             } else if (token.equals("feet")) {
-                s = s.withFootWeight(Double.NaN);
+                s = s.withFootWeightOfTheInterFrameTerms();
             } else if (token.equals("nofeet")) {
                 s = s.withFootWeight(0);
             } else if (token.startsWith("feet")) {

@@ -3,6 +3,7 @@ package org.retarget.bench;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import java.util.OptionalDouble;
 import org.retarget.bvh.BvhReader;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
@@ -177,7 +178,7 @@ public final class StressBenchmark {
                     // change of angles, its inter-frame targets come from t−1's solved positions
                     double sum = 0;
                     long count = 0;
-                    double lambda = Double.NaN;
+                    OptionalDouble lambda = OptionalDouble.empty();
                     double[] theta0 = new double[variables];
                     double[] solvedRow = rows[0].clone();
                     double[] solvedPrevious = null;
@@ -199,7 +200,7 @@ public final class StressBenchmark {
                         stress.setFrame(instance, rows[t]);
                         SpgResult r = solver.minimize(stress::valueAndGradient,
                                 BoxProjection.around(theta0, Math.PI), theta0, lambda);
-                        lambda = r.lastSpectralStep();
+                        lambda = OptionalDouble.of(r.lastSpectralStep());
                         sum += r.value();
                         count += r.evaluations();
                         iterationCount += r.iterations();

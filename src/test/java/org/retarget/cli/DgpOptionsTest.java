@@ -10,6 +10,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.OptionalDouble;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.dgp.InterFrame;
@@ -120,7 +121,7 @@ class DgpOptionsTest {
         assertEquals(WarmStart.PLAIN, s.warmStart());
         assertFalse(s.carrySpectralStep());
         assertEquals(AnchorWeight.of(1), s.anchorWeight());
-        assertEquals(0.0, s.footWeight());
+        assertEquals(OptionalDouble.of(0), s.footWeight());
         assertEquals(0.0, s.smoothingFrames());
         assertFalse(s.transferCheck());
         assertEquals(5, s.steps());
@@ -136,17 +137,18 @@ class DgpOptionsTest {
         // the option's default text and the settings' default are the same weight
         assertEquals(DgpSettings.DEFAULT_ANCHOR_WEIGHT, o.settings().anchorWeight());
         assertEquals(AnchorWeight.balanced(3.5), o.settings().anchorWeight());
-        assertTrue(Double.isNaN(o.settings().footWeight()), "feet follow the inter-frame weight");
+        assertEquals(OptionalDouble.empty(), o.settings().footWeight(), "feet follow the inter-frame weight");
+        assertEquals(41.0, o.settings().footWeight(41.0));
         assertEquals(DgpSettings.DEFAULT_SMOOTHING_FRAMES, o.settings().smoothingFrames());
         o = new DgpOptions();
         new CommandLine(o).parseArgs("--anchor-weight", "balanced", "--foot-weight", "3", "--smooth", "0");
         assertEquals(AnchorWeight.balanced(1), o.settings().anchorWeight());
-        assertEquals(3.0, o.settings().footWeight());
+        assertEquals(OptionalDouble.of(3), o.settings().footWeight());
         assertEquals(0.0, o.settings().smoothingFrames());
         o = new DgpOptions();
         new CommandLine(o).parseArgs("--anchor-weight", "40", "--no-keep-feet", "--foot-weight", "3");
         assertEquals(AnchorWeight.of(40), o.settings().anchorWeight());
-        assertEquals(0.0, o.settings().footWeight());
+        assertEquals(OptionalDouble.of(0), o.settings().footWeight());
         o = new DgpOptions();
         new CommandLine(o).parseArgs("--anchor-weight", "2.5X");
         assertEquals(AnchorWeight.balanced(2.5), o.settings().anchorWeight());

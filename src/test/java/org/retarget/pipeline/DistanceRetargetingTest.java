@@ -242,7 +242,7 @@ class DistanceRetargetingTest {
         RunSummary paper = dgp(DgpSettings.defaults().withAnchorWeight(1).withSmoothingFrames(0)
                 .withFootWeight(1), COPY).run(m, onto(m, target), i -> { }).summary();
         assertTrue(paper.accelerationRatio() > 2, paper.toString());
-        RunSummary balanced = dgp(DgpSettings.defaults().withAnchorWeight(Double.NaN), COPY)
+        RunSummary balanced = dgp(DgpSettings.defaults().withAnchorWeight(AnchorWeight.balanced(1)), COPY)
                 .run(m.frames(0, 50), onto(m, target), i -> { }).summary();
         assertEquals(50, balanced.frames());
         assertEquals(DynDgp.of(m.skeleton(), target, 1, InterFrame.POSITION).balancedAnchorWeight(),
@@ -304,7 +304,7 @@ class DistanceRetargetingTest {
             DgpRun run = dgp(settings, COPY).run(held, onto(held, target), i -> { });
             for (int t = 41; t < 80; t++) {
                 assertEquals(0, run.frames().evaluations(t), "frame " + t);
-                assertEquals(null, run.frames().stopReason(t));
+                assertTrue(run.frames().repeated(t) && run.frames().stopReason(t).isEmpty());
             }
             assertTrue(run.frames().evaluations(40) > 0 && run.frames().evaluations(80) > 0);
             // unsmoothed: the output repeats exactly; smoothed: away from the held span's ends too

@@ -73,9 +73,9 @@ class PlantedFeetTest {
         double[] drift = new double[2];
         double[] residual = new double[2];
         double[] transferResidual = new double[2];
-        double[] weights = {0, DgpSettings.DEFAULT_FOOT_WEIGHT};
+        List<DgpSettings> settings = List.of(DgpSettings.defaults().withFootWeight(0), DgpSettings.defaults());
         for (int k = 0; k < 2; k++) {
-            DgpRun run = DistanceRetargetingTest.dgp(DgpSettings.defaults().withFootWeight(weights[k]),
+            DgpRun run = DistanceRetargetingTest.dgp(settings.get(k),
                     DistanceRetargetingTest.COPY).run(m, DistanceRetargetingTest.onto(m, target), i -> { });
             drift[k] = footDrift(run);
             residual[k] = run.summary().residual();

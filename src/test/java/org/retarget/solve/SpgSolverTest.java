@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.OptionalDouble;
 import java.util.Random;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
@@ -62,7 +63,7 @@ class SpgSolverTest {
         };
         Recording rec = new Recording(f);
         SpgResult result = new SpgSolver(options(rule).withProjectedGradientTolerance(1e-10))
-                .minimize(rec, BoxProjection.of(lo, hi), new double[n], Double.NaN);
+                .minimize(rec, BoxProjection.of(lo, hi), new double[n], OptionalDouble.empty());
         assertEquals(StopReason.PROJECTED_GRADIENT, result.stopReason());
         int active = 0;
         // The result is the best point by value; f ≈ 10 here, so its rounding (~1e-15) cannot tell
@@ -110,7 +111,7 @@ class SpgSolverTest {
         java.util.Arrays.fill(lo, -0.5);
         java.util.Arrays.fill(hi, 0.5);
         SpgResult r = new SpgSolver(options(rule).withProjectedGradientTolerance(1e-9))
-                .minimize(f, BoxProjection.of(lo, hi), new double[n], Double.NaN);
+                .minimize(f, BoxProjection.of(lo, hi), new double[n], OptionalDouble.empty());
         assertEquals(StopReason.PROJECTED_GRADIENT, r.stopReason());
         // the best point by value: within rounding of f of the point that passed the 1e-9 test
         double[] g = new double[n];
@@ -150,7 +151,7 @@ class SpgSolverTest {
         double[] x0 = {-1.2, 1, -1.2, 1, -1.2, 1};
         Recording rec = new Recording(SpgSolverTest::rosenbrock);
         SpgResult r = new SpgSolver(options(rule).withProjectedGradientTolerance(1e-8))
-                .minimize(rec, BoxProjection.unbounded(x0.length), x0, Double.NaN);
+                .minimize(rec, BoxProjection.unbounded(x0.length), x0, OptionalDouble.empty());
         assertEquals(StopReason.PROJECTED_GRADIENT, r.stopReason());
         for (double xi : r.x()) {
             assertEquals(1, xi, 1e-6);
@@ -164,7 +165,7 @@ class SpgSolverTest {
     void rosenbrockWithActiveBound() {
         SpgResult r = new SpgSolver(options(NonMonotoneRule.GLL).withProjectedGradientTolerance(1e-10))
                 .minimize(SpgSolverTest::rosenbrock, BoxProjection.of(new double[] {-5, -5}, new double[] {0.5, 5}),
-                        new double[] {-1.2, 1}, Double.NaN);
+                        new double[] {-1.2, 1}, OptionalDouble.empty());
         assertEquals(0.5, r.x()[0], 1e-12);
         assertEquals(0.25, r.x()[1], 1e-8);
     }
@@ -217,7 +218,7 @@ class SpgSolverTest {
             x0[i] += 0.3 * (random.nextDouble() - 0.5);
         }
         SpgResult r = new SpgSolver(options(rule).withProjectedGradientTolerance(1e-10))
-                .minimize(stress, BoxProjection.of(lo, hi), x0, Double.NaN);
+                .minimize(stress, BoxProjection.of(lo, hi), x0, OptionalDouble.empty());
         assertTrue(r.value() < 1e-16, "stress " + r.value());
         assertArrayEquals(truth, r.x(), 1e-7);
     }
@@ -230,13 +231,13 @@ class SpgSolverTest {
             return 0.5 * x[0] * x[0];
         };
         SpgSolver solver = new SpgSolver(SpgOptions.defaults().withProjectedGradientTolerance(0));
-        SpgResult fresh = solver.minimize(half, BoxProjection.unbounded(1), new double[] {2}, Double.NaN);
+        SpgResult fresh = solver.minimize(half, BoxProjection.unbounded(1), new double[] {2}, OptionalDouble.empty());
         assertEquals(StopReason.PROJECTED_GRADIENT, fresh.stopReason());
         assertEquals(2, fresh.iterations());
         assertEquals(3, fresh.evaluations());
         assertEquals(0, fresh.x()[0]);
         assertEquals(1, fresh.lastSpectralStep());
-        SpgResult carried = solver.minimize(half, BoxProjection.unbounded(1), new double[] {2}, 1.0);
+        SpgResult carried = solver.minimize(half, BoxProjection.unbounded(1), new double[] {2}, OptionalDouble.of(1.0));
         assertEquals(1, carried.iterations());
         assertEquals(2, carried.evaluations());
         assertEquals(0, carried.x()[0]);
@@ -246,7 +247,7 @@ class SpgSolverTest {
     void maxIterationsStopsAfterExactlyThatMany() {
         Recording rec = new Recording(SpgSolverTest::rosenbrock);
         SpgResult r = new SpgSolver(SpgOptions.defaults().withMaxIterations(3))
-                .minimize(rec, BoxProjection.unbounded(2), new double[] {-1.2, 1}, Double.NaN);
+                .minimize(rec, BoxProjection.unbounded(2), new double[] {-1.2, 1}, OptionalDouble.empty());
         assertEquals(StopReason.MAX_ITERATIONS, r.stopReason());
         assertEquals(3, r.iterations());
         assertEquals(rec.values.size(), r.evaluations());
@@ -258,7 +259,7 @@ class SpgSolverTest {
         for (int limit = 1; limit <= 12; limit++) {
             Recording rec = new Recording(SpgSolverTest::rosenbrock);
             SpgResult r = new SpgSolver(SpgOptions.defaults().withRule(rule).withMaxEvaluations(limit))
-                    .minimize(rec, BoxProjection.unbounded(2), new double[] {-1.2, 1}, Double.NaN);
+                    .minimize(rec, BoxProjection.unbounded(2), new double[] {-1.2, 1}, OptionalDouble.empty());
             assertEquals(StopReason.MAX_EVALUATIONS, r.stopReason(), "limit " + limit);
             assertEquals(limit, r.evaluations());
             assertEquals(limit, rec.values.size());
@@ -274,11 +275,11 @@ class SpgSolverTest {
         };
         SpgResult r = new SpgSolver(SpgOptions.defaults().withProjectedGradientTolerance(0)
                 .withRelativeDecreaseTolerance(1e-3).withMemory(7))
-                .minimize(flat, BoxProjection.of(new double[] {-100}, new double[] {100}), new double[] {50}, 1e3);
+                .minimize(flat, BoxProjection.of(new double[] {-100}, new double[] {100}), new double[] {50}, OptionalDouble.of(1e3));
         assertEquals(StopReason.RELATIVE_DECREASE, r.stopReason());
         assertEquals(7, r.iterations());
         SpgResult off = new SpgSolver(SpgOptions.defaults().withProjectedGradientTolerance(0).withMaxIterations(40))
-                .minimize(flat, BoxProjection.of(new double[] {-100}, new double[] {100}), new double[] {50}, 1e3);
+                .minimize(flat, BoxProjection.of(new double[] {-100}, new double[] {100}), new double[] {50}, OptionalDouble.of(1e3));
         assertTrue(off.stopReason() != StopReason.RELATIVE_DECREASE);
     }
 
@@ -293,7 +294,7 @@ class SpgSolverTest {
         for (int iterations = 5; iterations <= 40; iterations++) {
             Recording rec = new Recording(SpgSolverTest::rosenbrock);
             SpgResult r = new SpgSolver(SpgOptions.defaults().withRule(rule).withMaxIterations(iterations))
-                    .minimize(rec, BoxProjection.unbounded(2), new double[] {-1.2, 1}, Double.NaN);
+                    .minimize(rec, BoxProjection.unbounded(2), new double[] {-1.2, 1}, OptionalDouble.empty());
             double min = rec.values.stream().mapToDouble(Double::doubleValue).min().orElseThrow();
             assertEquals(min, r.value(), 0.0);
             assertEquals(min, rosenbrock(r.x(), new double[2]), 0.0);
@@ -329,14 +330,14 @@ class SpgSolverTest {
         double[] start = new double[n];
         SpgOptions loose = SpgOptions.defaults().withStepDecreaseTolerance(1e-3);
         Recording rec = new Recording(illConditioned(n, 1));
-        SpgResult r = new SpgSolver(loose).minimize(rec, BoxProjection.unbounded(n), start, Double.NaN);
+        SpgResult r = new SpgSolver(loose).minimize(rec, BoxProjection.unbounded(n), start, OptionalDouble.empty());
         assertEquals(StopReason.STEP_DECREASE, r.stopReason());
         assertTrue(r.iterations() >= 1, "without a carried step the test waits one iteration");
         SpgResult one = new SpgSolver(loose.withMaxIterations(r.iterations() - 1))
-                .minimize(illConditioned(n, 1), BoxProjection.unbounded(n), start, Double.NaN);
+                .minimize(illConditioned(n, 1), BoxProjection.unbounded(n), start, OptionalDouble.empty());
         assertEquals(StopReason.MAX_ITERATIONS, one.stopReason(), "the test did not pass one iteration earlier");
         SpgResult tight = new SpgSolver(loose.withStepDecreaseTolerance(1e-9))
-                .minimize(illConditioned(n, 1), BoxProjection.unbounded(n), start, Double.NaN);
+                .minimize(illConditioned(n, 1), BoxProjection.unbounded(n), start, OptionalDouble.empty());
         assertTrue(tight.evaluations() > r.evaluations(), tight.evaluations() + " vs " + r.evaluations());
         assertTrue(tight.value() < r.value());
         assertTrue(r.value() - 1 < 1e-2 * 10000, "far from the start's value: " + r.value());
@@ -353,12 +354,12 @@ class SpgSolverTest {
         double[] near = new double[n];
         java.util.Arrays.fill(near, 1 + 1e-6);
         SpgOptions o = SpgOptions.defaults().withStepDecreaseTolerance(1e-3).withStepDecreaseFloor(1e-6);
-        SpgResult carried = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.unbounded(n), near, 1e-4);
+        SpgResult carried = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.unbounded(n), near, OptionalDouble.of(1e-4));
         assertEquals(StopReason.STEP_DECREASE, carried.stopReason());
         assertEquals(1, carried.evaluations());
         assertEquals(0, carried.iterations());
         SpgResult noFloor = new SpgSolver(o.withStepDecreaseFloor(0))
-                .minimize(illConditioned(n, 0), BoxProjection.unbounded(n), near, 1e-4);
+                .minimize(illConditioned(n, 0), BoxProjection.unbounded(n), near, OptionalDouble.of(1e-4));
         assertTrue(noFloor.evaluations() > 1, "f → 0: the relative test alone goes on");
     }
 
@@ -377,9 +378,9 @@ class SpgSolverTest {
         SpgOptions o = SpgOptions.defaults().withProjectedGradientTolerance(1e-10);
         double[] start = new double[n];
         SpgResult scaled = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.unbounded(n), start,
-                Double.NaN, scale);
+                OptionalDouble.empty(), scale);
         SpgResult plain = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.unbounded(n), start,
-                Double.NaN, null);
+                OptionalDouble.empty(), null);
         assertEquals(StopReason.PROJECTED_GRADIENT, scaled.stopReason());
         assertTrue(scaled.iterations() <= 3, "scaled: " + scaled.iterations());
         assertTrue(plain.iterations() > 5 * scaled.iterations(), "plain: " + plain.iterations());
@@ -391,12 +392,12 @@ class SpgSolverTest {
         java.util.Arrays.fill(lo, -1);
         java.util.Arrays.fill(hi, 0.5);
         SpgResult boxed = new SpgSolver(o).minimize(illConditioned(n, 0), BoxProjection.of(lo, hi), start,
-                Double.NaN, scale);
+                OptionalDouble.empty(), scale);
         for (int i = 0; i < n; i++) {
             assertEquals(0.5, boxed.x()[i], 1e-12, "component " + i);
         }
         assertThrows(IllegalArgumentException.class, () -> new SpgSolver(o).minimize(illConditioned(n, 0),
-                BoxProjection.unbounded(n), start, Double.NaN, new double[n - 1]));
+                BoxProjection.unbounded(n), start, OptionalDouble.empty(), new double[n - 1]));
     }
 
     @Test
@@ -404,7 +405,7 @@ class SpgSolverTest {
         double[] x0 = {5, -5};
         SpgResult r = new SpgSolver(SpgOptions.defaults().withMaxIterations(0))
                 .minimize(SpgSolverTest::rosenbrock, BoxProjection.of(new double[] {-1, -1}, new double[] {1, 1}),
-                        x0, Double.NaN);
+                        x0, OptionalDouble.empty());
         assertArrayEquals(new double[] {1, -1}, r.x());
         assertArrayEquals(new double[] {5, -5}, x0);
         assertEquals(1, r.evaluations());
@@ -425,7 +426,7 @@ class SpgSolverTest {
             return (x[0] - 0.9) * (x[0] - 0.9);
         };
         SpgResult r = new SpgSolver(SpgOptions.defaults().withRule(rule).withProjectedGradientTolerance(1e-12))
-                .minimize(f, BoxProjection.of(new double[] {-10}, new double[] {10}), new double[] {-5}, 100.0);
+                .minimize(f, BoxProjection.of(new double[] {-10}, new double[] {10}), new double[] {-5}, OptionalDouble.of(100.0));
         assertEquals(StopReason.PROJECTED_GRADIENT, r.stopReason());
         assertEquals(0.9, r.x()[0], 1e-9);
     }
@@ -434,7 +435,7 @@ class SpgSolverTest {
     void nonFiniteStartIsAnError() {
         Objective f = (x, g) -> Double.POSITIVE_INFINITY;
         IllegalStateException e = assertThrows(IllegalStateException.class, () -> new SpgSolver(SpgOptions.defaults())
-                .minimize(f, BoxProjection.unbounded(1), new double[] {0}, Double.NaN));
+                .minimize(f, BoxProjection.unbounded(1), new double[] {0}, OptionalDouble.empty()));
         assertEquals("the objective is not finite at the start point: Infinity", e.getMessage());
     }
 

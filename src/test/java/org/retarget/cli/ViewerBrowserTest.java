@@ -5,9 +5,14 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
-import java.io.IOException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.bvh.BvhReader;
@@ -15,7 +20,8 @@ import org.retarget.bvh.SharedBvhData;
 
 /**
  * The viewer page in a real browser (headless Chromium): its check-mode positions are the project's
- * forward kinematics on real files, and it logs no console message. Skipped, saying why, where no
+ * forward kinematics on real files, it logs no console message, and its controls (keys, slider, speed,
+ * play/pause) move the frame as they should. Skipped, saying why, where no
  * Chromium is installed; {@code scripts/check-viewer} runs the same check on more frames and files.
  */
 class ViewerBrowserTest {
@@ -86,5 +92,38 @@ class ViewerBrowserTest {
         assertEquals("", bad.positions());
         assertTrue(bad.errors().stream().anyMatch(e -> e.contains("check=36: expected a frame number from 0 to 35")),
                 bad.errors().toString());
+    }
+
+    @Test
+    void theControlsStepPlayAndPauseAsAUserDrivesThem() throws Exception {
+        Path browser = chromium();
+        Path page = view("demo.html", Path.of(RenderCommandTest.DEMO));
+        Path harness = dir.resolve("harness.html");
+        String html = new String(ViewerBrowserTest.class.getResourceAsStream("viewer-ui-harness.html").readAllBytes(),
+                StandardCharsets.UTF_8);
+        Files.writeString(harness, html.replace("PAGE?", page.getFileName() + "?"));
+        ViewerCheck.Dump dump = ViewerCheck.open(browser, harness.toUri().toString(),
+                "--allow-file-access-from-files", "--virtual-time-budget=5000");
+        assertEquals(List.of(), dump.errors());
+        JsonNode ui = new ObjectMapper().readTree(dump.ui());
+        assertEquals(0, ui.get("errors").size(), ui.toString());
+        Map<String, JsonNode> steps = new LinkedHashMap<>();
+        ui.get("steps").forEach(s -> steps.put(s.get("step").asText(), s));
+        assertEquals(10, steps.get("opened").get("frame").asInt(), "?frame=10");
+        assertEquals("frame 10 / 600 \u00b7 0.083 s", steps.get("opened").get("clock").asText());
+        assertEquals(12, steps.get("right right").get("frame").asInt());
+        assertEquals(2, steps.get("shift left").get("frame").asInt(), "shift steps ten frames");
+        assertEquals(300, steps.get("slider 300").get("frame").asInt());
+        assertTrue(steps.get("slider 300").get("footer").asText().startsWith("frame 300 \u00b7 2.500 s"),
+                steps.get("slider 300").toString());
+        // 120 frames/s at 2x for 1 s: 240 frames on
+        int played = steps.get("play 1 s at 2x").get("frame").asInt();
+        assertTrue(played >= 538 && played <= 542, "played to " + played);
+        assertEquals("pause", steps.get("play 1 s at 2x").get("button").asText());
+        assertEquals(played, steps.get("space, 2 s later").get("frame").asInt(), "space pauses");
+        assertEquals("play", steps.get("space, 2 s later").get("button").asText());
+        assertEquals(600, steps.get("end").get("frame").asInt());
+        assertEquals(600, steps.get("right at the end").get("frame").asInt());
+        assertEquals(0, steps.get("home").get("frame").asInt());
     }
 }

@@ -28,7 +28,7 @@ import org.retarget.skeleton.Skeleton;
 public final class ViewerCheck {
     /** Page and FK positions may differ by this much (file units): sin/cos may differ in the last bit. */
     public static final double TOLERANCE = 1e-9;
-    private static final Pattern PRE = Pattern.compile("<pre id=\"(positions|errors|timing)\"[^>]*>(.*?)</pre>",
+    private static final Pattern PRE = Pattern.compile("<pre id=\"(positions|errors|timing|ui)\"[^>]*>(.*?)</pre>",
             Pattern.DOTALL);
     private static final Pattern CONSOLE = Pattern.compile(":CONSOLE[:(]\\d*\\)?\\]? \"(.*)\", source: (.*)$");
     /** SwiftShader's notice that compositing reads the canvas back: no error of the page. */
@@ -38,7 +38,7 @@ public final class ViewerCheck {
     }
 
     /** What the page wrote in check mode and what the browser logged. */
-    public record Dump(String positions, List<String> errors, String timing, double wallMillis) {
+    public record Dump(String positions, List<String> errors, String timing, String ui, double wallMillis) {
     }
 
     /** The comparison of one frame: the largest position difference and every problem found. */
@@ -79,13 +79,19 @@ public final class ViewerCheck {
 
     /** Opens {@code page?query} in headless Chromium and reads what the page wrote. */
     public static Dump open(Path chromium, Path page, String query) throws IOException, InterruptedException {
+        return open(chromium, page.toAbsolutePath().toUri() + "?" + query);
+    }
+
+    /** Opens {@code url} in headless Chromium with {@code flags} besides ours and reads what the page wrote. */
+    public static Dump open(Path chromium, String url, String... flags) throws IOException, InterruptedException {
         Path profile = Files.createTempDirectory("retarget-chromium");
         Path out = profile.resolve("dom.html");
         Path err = profile.resolve("stderr.txt");
         try {
-            String url = page.toAbsolutePath().toUri() + "?" + query;
+            List<String> extra = new ArrayList<>(List.of(flags));
+            extra.add("--dump-dom");
             long start = System.nanoTime();
-            Process p = new ProcessBuilder(command(chromium, profile.resolve("profile"), url, "--dump-dom"))
+            Process p = new ProcessBuilder(command(chromium, profile.resolve("profile"), url, extra.toArray(String[]::new)))
                     .redirectOutput(out.toFile()).redirectError(err.toFile()).start();
             if (!p.waitFor(120, TimeUnit.SECONDS)) {
                 p.destroyForcibly();
@@ -95,6 +101,7 @@ public final class ViewerCheck {
             String dom = Files.readString(out, StandardCharsets.UTF_8);
             String positions = "";
             String timing = "";
+            String ui = "";
             List<String> errors = new ArrayList<>();
             Matcher m = PRE.matcher(dom);
             while (m.find()) {
@@ -102,6 +109,7 @@ public final class ViewerCheck {
                 switch (m.group(1)) {
                     case "positions" -> positions = text;
                     case "timing" -> timing = text;
+                    case "ui" -> ui = text;
                     default -> {
                         if (!text.isEmpty()) {
                             errors.addAll(text.lines().toList());
@@ -118,7 +126,7 @@ public final class ViewerCheck {
             if (p.exitValue() != 0) {
                 errors.add("chromium exited with " + p.exitValue());
             }
-            return new Dump(positions, errors, timing, wall);
+            return new Dump(positions, errors, timing, ui, wall);
         } finally {
             deleteTree(profile);
         }

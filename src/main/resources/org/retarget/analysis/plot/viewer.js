@@ -535,7 +535,7 @@
   }
   function goTo(n) {
     frame = Math.max(0, Math.min(timelineFrames - 1, n));
-    dirty = true;
+    draw();
   }
   playButton.addEventListener('click', function () { setPlaying(!playing); });
   speed.addEventListener('change', function () { setPlaying(playing); });
@@ -546,8 +546,8 @@
     }
   });
   window.addEventListener('keydown', function (e) {
-    if (e.target && e.target.tagName === 'SELECT') {
-      return;
+    if (e.target && (e.target.tagName === 'SELECT' || (e.key === ' ' && e.target.tagName === 'BUTTON'))) {
+      return; // the select's own keys; space on the play button clicks it
     }
     var step = e.shiftKey ? 10 : 1;
     if (e.key === 'ArrowRight' || e.key === 'ArrowLeft') {
@@ -564,7 +564,8 @@
   });
   window.addEventListener('resize', layout);
 
-  function tick(now) {
+  /** One step of playback at time now (ms): the frame of the time played so far, drawn if it changed. */
+  function advance(now) {
     if (playing) {
       playClock += (now - lastTick) / 1000 * Number(speed.value);
       var n = playFrom + Math.floor(playClock / (frameTime > 0 ? frameTime : 1 / 30));
@@ -582,6 +583,10 @@
     if (dirty) {
       draw();
     }
+  }
+
+  function tick(now) {
+    advance(now);
     window.requestAnimationFrame(tick);
   }
 
@@ -590,7 +595,7 @@
   draw();
   window.requestAnimationFrame(tick);
   window.viewer = { clips: clips, positionsAt: positionsAt, clipFrame: clipFrame, timelineFrames: timelineFrames,
-    goTo: goTo };
+    goTo: goTo, advance: advance, frame: function () { return frame; } };
   var timing = { decodeMs: decodeMs, readyMs: performance.now() };
   if (check !== null && params.get('bench') !== null && renderer) {
     // the cost of one frame: positions and meshes of every panel, then with drawing (software GL here)
@@ -611,7 +616,6 @@
     }
     timing.drawMsPerFrame = (performance.now() - t) / draws;
     goTo(from);
-    draw();
   }
   document.getElementById('timing').textContent = JSON.stringify(timing);
   if (window.viewerErrors.length > 0) {

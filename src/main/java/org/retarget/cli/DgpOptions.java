@@ -40,7 +40,7 @@ public final class DgpOptions {
         Map<String, List<String>> g = new LinkedHashMap<>();
         g.put("The paper's method", List.of("--paper", "--chained-steps"));
         g.put("Terms of the instance", List.of("--delta", "--interaction-horizon", "--inter-frame", "--anchor-weight",
-                "--keep-feet", "--foot-weight"));
+                "--keep-feet", "--foot-weight", "--posture-weight"));
         g.put("Start of each frame", List.of("--warm-start", "--transfer-check"));
         g.put("Solver and stop rule", List.of("--tolerance", "--gradient-tolerance", "--max-iterations",
                 "--max-evaluations", "--nonmonotone", "--memory", "--precondition", "--fresh-spectral-step"));
@@ -49,7 +49,7 @@ public final class DgpOptions {
     }
 
     @Option(hidden = true, names = "--paper",
-            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps.")
+            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps, no posture terms.")
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
@@ -124,12 +124,16 @@ public final class DgpOptions {
     Double smooth;
 
     @Option(hidden = true, names = "--keep-feet", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "Hold feet planted in the source where the transfer puts them (not in the paper; on by default).")
+            description = "Hold planted feet where the transfer puts them (on by default).")
     boolean keepFeet;
 
     @Option(hidden = true, names = "--foot-weight", paramLabel = "W",
             description = "Weight of the planted-feet terms (default: the inter-frame terms' weight). e.g. --foot-weight 3")
     Double footWeight;
+
+    @Option(hidden = true, names = "--posture-weight", paramLabel = "N",
+            description = "Hold the transfer's posture: N x balanced (not in the paper; 0: off). Default: " + DgpSettings.DEFAULT_POSTURE_WEIGHT + ". e.g. --posture-weight 0")
+    Double postureWeight;
 
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
             description = "Report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
@@ -180,6 +184,10 @@ public final class DgpOptions {
         }
         if (!keepFeet) {
             s = s.withFootWeight(0);
+        }
+        if (postureWeight != null) {
+            nonNegative("--posture-weight", postureWeight);
+            s = s.withPostureWeight(postureWeight);
         }
         Arguments.positive("--contact-threshold", contactThreshold);
         return paper ? s.paperLiteral() : s;

@@ -1,5 +1,7 @@
 package org.retarget.dgp;
 
+import java.util.Arrays;
+
 /**
  * The distance terms of one frame t of the dynDGP (Section IV), in parallel primitive arrays:
  * <pre>
@@ -24,5 +26,27 @@ public record FrameInstance(
 
     public int anchorCount() {
         return anchorVertex.length;
+    }
+
+    /**
+     * These terms plus {@code count} anchors at distance 0: anchor i pulls vertex {@code vertex[i]}
+     * toward its own position in {@code positions} (three per vertex) with weight {@code weight[i]};
+     * these terms themselves when {@code count} is 0.
+     */
+    public FrameInstance withAnchorsAt(int count, int[] vertex, double[] weight, double[] positions) {
+        if (count == 0) {
+            return this;
+        }
+        int k = anchorVertex.length;
+        int[] v = Arrays.copyOf(anchorVertex, k + count);
+        double[] position = Arrays.copyOf(anchorPosition, 3 * (k + count));
+        double[] distance = Arrays.copyOf(anchorTarget, k + count);
+        double[] w = Arrays.copyOf(anchorPriority, k + count);
+        for (int i = 0; i < count; i++) {
+            v[k + i] = vertex[i];
+            System.arraycopy(positions, 3 * vertex[i], position, 3 * (k + i), 3);
+            w[k + i] = weight[i];
+        }
+        return new FrameInstance(pairA, pairB, pairTarget, pairPriority, v, position, distance, w);
     }
 }

@@ -30,11 +30,15 @@ import org.retarget.solve.SpgOptions;
  *     kinematic diagonal of the frame's stress at its start ({@link org.retarget.dgp.Stress#kinematicDiagonal};
  *     preconditioned SPG; not in the paper; {@link #PRECONDITIONER_FLOOR})
  * @param stageChain how the stages of {@code steps > 1} feed one another
+ * @param postureWeight the weight of the {@link PostureTerms} that hold every vertex near where the
+ *     angle transfer puts it, as a multiple of the balanced weight ({@link AnchorWeight}); 0: off, the
+ *     paper's instance; on one tree only (across rigs the proximal term of {@link FrameSolver} holds
+ *     the transfer's angles)
  */
 public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
         SpgOptions spg, AnchorWeight anchorWeight, OptionalDouble footWeight, double smoothingFrames, boolean precondition,
-        StageChain stageChain) {
+        StageChain stageChain, double postureWeight) {
 
     /**
      * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
@@ -60,6 +64,14 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * ("Jitter").
      */
     public static final AnchorWeight DEFAULT_ANCHOR_WEIGHT = AnchorWeight.balanced(3.5);
+    /**
+     * Default weight of the posture terms: 0.1 × the balanced weight (1.2 on a CMU skeleton, against
+     * 41 for each inter-frame term). Over the shared files and the edits of docs/quality.md it keeps
+     * the pelvis → neck direction within ~0.6° of the source's (median; without: 2.4–3.6°, up to 38°)
+     * and the residual below the transfer's on all but 3 of 680 file-edits (without: 18); heavier (0.2)
+     * loses more of the hands' contacts.
+     */
+    public static final double DEFAULT_POSTURE_WEIGHT = 0.1;
     /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */
     public static final double DEFAULT_SMOOTHING_FRAMES = 1;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
@@ -88,6 +100,9 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
         if (!(smoothingFrames >= 0) || Double.isInfinite(smoothingFrames)) {
             throw new IllegalArgumentException("smoothing must be >= 0 frames, was " + smoothingFrames);
         }
+        if (!(postureWeight >= 0) || Double.isInfinite(postureWeight)) {
+            throw new IllegalArgumentException("posture weight must be >= 0, was " + postureWeight);
+        }
         if (!(interactionHorizonFrames > 0)) {
             throw new IllegalArgumentException("interaction horizon must be > 0 frames, was "
                     + interactionHorizonFrames);
@@ -98,7 +113,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * The defaults: Δ = 0.1 × height, target positions, extrapolated warm start, λ carried, no
      * transfer check, one stage (guided when more), step-decrease stop 3e-4, preconditioned,
      * inter-frame weight 3.5 × balanced, planted feet kept with the same weight, the correction
-     * smoothed over σ = 1 frame.
+     * smoothed over σ = 1 frame, posture terms of 0.1 × balanced on one tree.
      */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, OptionalDouble.empty(), Double.POSITIVE_INFINITY, InterFrame.POSITION,
@@ -106,21 +121,22 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
                 SpgOptions.defaults().withStepDecreaseTolerance(DEFAULT_STEP_TOLERANCE)
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),
-                DEFAULT_ANCHOR_WEIGHT, OptionalDouble.empty(), DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED);
+                DEFAULT_ANCHOR_WEIGHT, OptionalDouble.empty(), DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED,
+                DEFAULT_POSTURE_WEIGHT);
     }
 
     /**
      * These settings with the paper's literal choices wherever the defaults depart from them: the
      * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
      * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check, no
-     * preconditioning, chained stages. Δ, the stop rule, the limits and the number of stages are
+     * preconditioning, chained stages, no posture terms. Δ, the stop rule, the limits and the number of stages are
      * kept (the paper gives no stop rule; an absolute tolerance
      * is never met on this stress, METHOD.md §3).
      */
     public DgpSettings paperLiteral() {
         return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
                 .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false)
-                .withPrecondition(false).withStageChain(StageChain.CHAINED);
+                .withPrecondition(false).withStageChain(StageChain.CHAINED).withPostureWeight(0);
     }
 
     /** Δ in file units for a source skeleton of this height. */
@@ -131,54 +147,54 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain);
+                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, check, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, weight, footWeight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     /** The inter-frame weight {@code weight} > 0. */
@@ -199,7 +215,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     private DgpSettings withFootWeight(OptionalDouble weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
-                smoothingFrames, precondition, stageChain);
+                smoothingFrames, precondition, stageChain, postureWeight);
     }
 
     /** The planted-feet anchors' weight where the inter-frame terms weigh {@code anchorWeight}. */
@@ -211,19 +227,26 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withSmoothingFrames(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                frames, precondition, stageChain);
+                frames, precondition, stageChain, postureWeight);
     }
 
     /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, on, stageChain);
+                smoothingFrames, on, stageChain, postureWeight);
     }
 
     public DgpSettings withStageChain(StageChain chain) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, chain);
+                smoothingFrames, precondition, chain, postureWeight);
+    }
+
+    /** {@code multiple} ≥ 0 of the balanced weight for the {@link PostureTerms}; 0 switches them off. */
+    public DgpSettings withPostureWeight(double multiple) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain, multiple);
     }
 }

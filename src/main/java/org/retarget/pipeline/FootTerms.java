@@ -1,6 +1,5 @@
 package org.retarget.pipeline;
 
-import java.util.Arrays;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.Correspondence;
 
@@ -14,6 +13,9 @@ final class FootTerms {
     private final PlantedFeet feet;
     private final int[] footTarget;
     private final double weight;
+    /** The frame's planted vertices and their weights (reused; the instance copies them). */
+    private final int[] vertices;
+    private final double[] weights;
 
     /** @param footTarget the target vertex of each of {@code feet}'s vertices, or −1 */
     FootTerms(PlantedFeet feet, int[] footTarget, double weight) {
@@ -23,6 +25,8 @@ final class FootTerms {
         this.feet = feet;
         this.footTarget = footTarget;
         this.weight = weight;
+        this.vertices = new int[feet.count()];
+        this.weights = new double[feet.count()];
     }
 
     /** The feet of {@code feet} along {@code map}. */
@@ -40,31 +44,15 @@ final class FootTerms {
      * {@code terms} itself when no foot is planted.
      */
     FrameInstance addTo(FrameInstance terms, int t, double[] transferPositions) {
-        int extra = 0;
-        for (int i = 0; i < feet.count(); i++) {
-            extra += feet.weight(t, i) > 0 && footTarget[i] >= 0 ? 1 : 0;
-        }
-        if (extra == 0) {
-            return terms;
-        }
-        int k = terms.anchorCount();
-        int[] v = Arrays.copyOf(terms.anchorVertex(), k + extra);
-        double[] position = Arrays.copyOf(terms.anchorPosition(), 3 * (k + extra));
-        double[] distance = Arrays.copyOf(terms.anchorTarget(), k + extra);
-        double[] w = Arrays.copyOf(terms.anchorPriority(), k + extra);
-        int j = k;
+        int count = 0;
         for (int i = 0; i < feet.count(); i++) {
             double planted = feet.weight(t, i);
             if (planted > 0 && footTarget[i] >= 0) {
-                int u = footTarget[i];
-                v[j] = u;
-                System.arraycopy(transferPositions, 3 * u, position, 3 * j, 3);
-                distance[j] = 0;
-                w[j] = weight * planted;
-                j++;
+                vertices[count] = footTarget[i];
+                weights[count] = weight * planted;
+                count++;
             }
         }
-        return new FrameInstance(terms.pairA(), terms.pairB(), terms.pairTarget(), terms.pairPriority(), v, position,
-                distance, w);
+        return terms.withAnchorsAt(count, vertices, weights, transferPositions);
     }
 }

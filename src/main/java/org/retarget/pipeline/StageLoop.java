@@ -17,7 +17,8 @@ import org.retarget.solve.SpgOptions;
  * {@link FrameSolver}: the spectral step).
  *
  * <p>Frame t: the instance from the source's positions ({@link DynDgp#firstFrame} at a restart, else
- * {@link DynDgp#nextFrame} tied to the solved frame t − 1) plus the planted feet ({@link FootTerms});
+ * {@link DynDgp#nextFrame} tied to the solved frame t − 1) plus the planted feet ({@link FootTerms}) and,
+ * on one tree, the posture terms ({@link PostureTerms});
  * the start θ0 from the guide's angles at a restart, else the {@link WarmStartPredictor}'s; then
  * {@link FrameSolver}. A restart is frame 0 and, across rigs, the first frame after a cut
  * ({@link DeviationSmoothing#segments}: the T-pose first frame of many CMU files, a jump between
@@ -38,6 +39,7 @@ final class StageLoop {
     private final FrameSolver solver;
     private final WarmStartPredictor start;
     private final FootTerms feet;
+    private final PostureTerms posture;
     private final int[] columns;
     private final int[] segment;
     private final double[] turn;
@@ -81,6 +83,9 @@ final class StageLoop {
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
         double footWeight = settings.footWeight(dgp.anchorWeight());
         this.feet = footWeight > 0 ? FootTerms.along(PlantedFeet.of(source, sourceUp), map, footWeight) : null;
+        // on one tree only: across rigs the transfer is a pose transfer, and the proximal term holds its angles
+        double postureWeight = acrossRigs ? 0 : settings.postureWeight() * dgp.balancedAnchorWeight();
+        this.posture = postureWeight > 0 ? PostureTerms.of(target, dgp.targetVertices(), postureWeight) : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
         this.segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
         this.sourceFk = new ForwardKinematics(source.skeleton());
@@ -121,6 +126,9 @@ final class StageLoop {
         }
         if (feet != null) {
             terms = feet.addTo(terms, t, basePositions);
+        }
+        if (posture != null) {
+            terms = posture.addTo(terms, basePositions);
         }
         solver.prepare(transferRow, theta0);
         boolean repeated = t > 0 && Arrays.equals(sourceRow, previousSourceRow);

@@ -128,6 +128,20 @@ class DgpOptionsTest {
         assertEquals(1e-3, s.spg().stepDecreaseTolerance());
         assertFalse(s.precondition());
         assertEquals(StageChain.CHAINED, s.stageChain());
+        assertEquals(0.0, s.postureWeight(), "the paper's instance has no posture terms");
+    }
+
+    @Test
+    void postureWeightOption() {
+        DgpOptions o = new DgpOptions();
+        new CommandLine(o).parseArgs();
+        assertEquals(DgpSettings.DEFAULT_POSTURE_WEIGHT, o.settings().postureWeight());
+        DgpOptions off = new DgpOptions();
+        new CommandLine(off).parseArgs("--posture-weight", "0");
+        assertEquals(0.0, off.settings().postureWeight());
+        DgpOptions negative = new DgpOptions();
+        new CommandLine(negative).parseArgs("--posture-weight", "-1");
+        assertThrows(RuntimeException.class, negative::settings);
     }
 
     @Test

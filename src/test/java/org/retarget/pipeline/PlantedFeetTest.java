@@ -73,7 +73,9 @@ class PlantedFeetTest {
         double[] drift = new double[2];
         double[] residual = new double[2];
         double[] transferResidual = new double[2];
-        List<DgpSettings> settings = List.of(DgpSettings.defaults().withFootWeight(0), DgpSettings.defaults());
+        // the foot terms alone: the posture terms hold the feet near the transfer too
+        DgpSettings noPosture = DgpSettings.defaults().withPostureWeight(0);
+        List<DgpSettings> settings = List.of(noPosture.withFootWeight(0), noPosture);
         for (int k = 0; k < 2; k++) {
             DgpRun run = DistanceRetargetingTest.dgp(settings.get(k),
                     DistanceRetargetingTest.COPY).run(m, DistanceRetargetingTest.onto(m, target), i -> { });
@@ -89,6 +91,9 @@ class PlantedFeetTest {
         assertTrue(drift[1] < 0.2 * drift[0], "with: " + drift[1] + ", without: " + drift[0]);
         assertTrue(residual[1] < 0.5 * transferResidual[1], residual[1] + " vs " + transferResidual[1]);
         assertTrue(residual[1] < 1.05 * residual[0], residual[1] + " vs " + residual[0]);
+        DgpRun defaults = DistanceRetargetingTest.dgp(DgpSettings.defaults(), DistanceRetargetingTest.COPY)
+                .run(m, DistanceRetargetingTest.onto(m, target), i -> { });
+        assertTrue(footDrift(defaults) < 0.2 * drift[0], "defaults: " + footDrift(defaults));
     }
 
     @Test

@@ -14,7 +14,7 @@ import org.retarget.skeleton.Skeleton;
 /**
  * Contacts in a motion: pairs of vertices (joints and End Sites) of contact-prone body parts that
  * come within a threshold distance of each other, reported as spans of frames. This is what
- * distance-based retargeting should keep and angle transfer loses (METHOD.md, issue 3 item 7).
+ * distance-based retargeting should keep and angle transfer loses (METHOD.md).
  *
  * <h2>Which vertices are contact-prone</h2>
  * First by the project's one body-part vocabulary, {@link BodyMap} (the landmarks the joint

@@ -3,8 +3,7 @@ package org.retarget.dgp;
 /**
  * Sine and cosine of many angles at once, for the forward kinematics of {@link Stress}: four short
  * straight loops over arrays, which HotSpot's C2 compiles to SIMD code, instead of two calls of
- * {@link Math#sin} / {@link Math#cos} per angle (measured on 93 angles, one CMU frame: 1.35 µs with
- * {@code Math}, 0.28 µs here; see {@code StressBenchmark}).
+ * {@link Math#sin} / {@link Math#cos} per angle (the gain: {@code scripts/bench Stress}, docs/dgp.md).
  *
  * <p>Method (fdlibm's): k = round(x·2/π) by adding and subtracting 1.5·2^52; the reduced angle
  * r = x − k·π/2 ∈ [−π/4, π/4] with π/2 split into three parts (33 + 33 + 53 bits, so k·part is exact

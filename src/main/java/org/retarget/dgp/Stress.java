@@ -29,10 +29,9 @@ import org.retarget.skeleton.Skeleton;
  * Forward kinematics is fused into the evaluation (one cos and one sin per variable, all computed
  * first by {@link SineCosine}; rotations kept column-major); the pair loop runs over segments of
  * one a and consecutive b (all pairs of a tree in DynDgp's order make ~50 segments for CMU's 685
- * pairs) on per-coordinate arrays, summing the force on a in registers. Measured in
- * {@code StressBenchmark}: 4.4–4.7 µs per evaluation on cmu/01_03 (685 pairs, 34 anchors, 93
- * variables), against 5.7–5.9 µs for the first, direct version and a floor of ~2.0 µs for the
- * square root and division per pair alone. An instance holds preallocated buffers and is not thread-safe.
+ * pairs) on per-coordinate arrays, summing the force on a in registers (cost per evaluation:
+ * {@code scripts/bench Stress}, docs/dgp.md). An instance holds preallocated buffers and is not
+ * thread-safe.
  */
 public final class Stress {
     private final int vertexCount;

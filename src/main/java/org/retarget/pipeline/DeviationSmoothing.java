@@ -18,11 +18,10 @@ import org.retarget.skeleton.Skeleton;
  * back as the joint's Euler angles in its own order — of the two Euler triples of a rotation and
  * their 2π shifts, the one nearest the solved angles. The deviation is taken between rotations, not
  * between Euler triples, because near gimbal lock the solver may reach the same rotation through
- * another triple (measured on cmu/13_26: Euler deviations of the hands up to 3.06 rad jumping by 2.9
- * rad between frames, for rotations that barely differ). Joints with other than three rotation
- * channels, or a repeated axis, get the same smoothing on each angle's wrapped difference.
- * A deviation near π is not handled specially (r and −r would average out); the largest measured on
- * the demo clip, cmu/13_26 and cmu/05_20 (clavicles × 0.7) is 0.41 rad.
+ * another triple (docs/dgp.md, "Measurements behind the code"). Joints with other than three
+ * rotation channels, or a repeated axis, get the same smoothing on each angle's wrapped difference.
+ * A deviation near π is not handled specially (r and −r would average out; the deviations stay far
+ * below it).
  *
  * <p>The source's own motion — every frequency of it — is carried by R_t untouched; only the
  * frame-to-frame noise a per-frame solve leaves in the correction (each frame stops somewhere in a

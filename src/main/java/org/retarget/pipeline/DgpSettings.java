@@ -42,8 +42,8 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
 
     /**
      * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
-     * −⟨g, d⟩ is at most τ_s × its stress ({@link SpgOptions#stepDecreaseTolerance()}); measured curve
-     * and the spread over the shared files in docs/dgp.md ("Solver cost").
+     * −⟨g, d⟩ is at most τ_s × its stress ({@link SpgOptions#stepDecreaseTolerance()}); why this value:
+     * docs/dgp.md ("Solver cost").
      */
     public static final double DEFAULT_STEP_TOLERANCE = 3e-4;
     /**
@@ -58,10 +58,8 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      */
     public static final double PRECONDITIONER_FLOOR = 0.1;
     /**
-     * Default weight of the inter-frame terms: 3.5 × the balanced weight (41 on a CMU skeleton). At
-     * the paper's 1 they are ~1e-3 of a frame's stress, below what the relative stop resolves, and the
-     * output jitters (demo clip: 3.0× the source's acceleration); measured sweep in the README
-     * ("Jitter").
+     * Default weight of the inter-frame terms: 3.5 × the balanced weight (41 on a CMU skeleton); at
+     * the paper's 1 the output jitters (docs/dgp.md, "Jitter").
      */
     public static final AnchorWeight DEFAULT_ANCHOR_WEIGHT = AnchorWeight.balanced(3.5);
     /**

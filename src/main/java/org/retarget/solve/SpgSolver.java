@@ -219,8 +219,7 @@ public final class SpgSolver {
     }
 
     // The loops over the variables are small methods of their own: compiled on their own, they spare
-    // the JIT several on-stack-replacement compiles of the whole iteration (measured in a cold run:
-    // 0.5 s of C2 time for minimize, on a single compiler thread).
+    // the JIT several on-stack-replacement compiles of the whole iteration.
 
     /** {@code out = x − λ D g} (D = I when {@code scale} is null). */
     private static void gradientStep(double[] x, double[] g, double lambda, double[] scale, double[] out, int n) {

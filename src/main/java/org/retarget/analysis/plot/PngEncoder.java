@@ -12,9 +12,9 @@ import java.util.zip.DeflaterOutputStream;
 
 /**
  * A small PNG writer for opaque charts: 8-bit RGB, every scanline with the "Sub" filter, one zlib
- * stream at a fast compression level. On the heat maps 2–3× faster than {@code ImageIO}'s writer
- * (11–15 ms against 30–50 ms per 760×480 picture, measured side by side; encoding was most of a
- * {@code retarget stats} run) for files about 20 % larger; any PNG reader reads it.
+ * stream at a fast compression level: faster than {@code ImageIO}'s writer on the heat maps of
+ * {@code retarget stats}, for somewhat larger files ({@code scripts/bench PngEncoder}); any PNG
+ * reader reads it.
  */
 final class PngEncoder {
     private static final byte[] SIGNATURE = {(byte) 137, 80, 78, 71, 13, 10, 26, 10};

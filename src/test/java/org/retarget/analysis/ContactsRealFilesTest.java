@@ -131,14 +131,31 @@ class ContactsRealFilesTest {
         }
     }
 
-    /** In 13_26 (directing traffic) the right hand comes to the top of the head around frame 1327. */
+    /**
+     * In 13_26 (directing traffic) the right hand comes to the top of the head around frame 1327
+     * (seen in the clip): the span holds it, and its closest frame is the one where the two vertices'
+     * forward-kinematics distance is smallest over the span, found here by a search of its own.
+     */
     @Test
     void trafficClipHandToHead() {
         Motion m = read("cmu/13_26_gzcommon.bvh");
         List<ContactSpan> spans = Contacts.detect(m, ContactOptions.defaults().withThresholdFraction(0.11));
         ContactSpan c = ContactsTest.only(spans, "Head_End", "RightHandIndex1_End");
         assertTrue(c.firstFrame() <= 1327 && 1327 <= c.lastFrame(), c.toString());
-        assertEquals(1327, c.minFrame());
+        ForwardKinematics fk = new ForwardKinematics(m.skeleton());
+        int head = m.skeleton().indexOf("Head_End");
+        int hand = m.skeleton().indexOf("RightHandIndex1_End");
+        int closest = -1;
+        double smallest = Double.POSITIVE_INFINITY;
+        for (int t = c.firstFrame(); t <= c.lastFrame(); t++) {
+            double d = ForwardKinematics.distance(fk.compute(m.frame(t)).positions(), head, hand);
+            if (d < smallest) {
+                smallest = d;
+                closest = t;
+            }
+        }
+        assertEquals(closest, c.minFrame());
+        assertTrue(Math.abs(closest - 1327) <= 15, "near the frame seen in the clip: " + closest);
     }
 
     static Skeleton anonymised(Skeleton s) {

@@ -40,17 +40,21 @@ class DgpOptionsTest {
         JsonNode summary = json.get("summary");
         assertEquals(2, summary.get("frames").asInt());
         assertEquals(2, summary.get("stages").asInt());
-        assertTrue(summary.get("iterations").asLong() >= 0);
         assertTrue(summary.get("evaluations").asLong() >= 4, summary.toString());
         assertTrue(summary.has("solveSeconds"));
         JsonNode frames = json.get("frames");
         assertEquals(2, frames.size());
         long evaluations = 0;
+        long iterations = 0;
         for (JsonNode f : frames) {
             evaluations += f.get("evaluations").asLong();
+            iterations += f.get("iterations").asLong();
             assertTrue(f.has("stress") && f.has("residual") && f.has("iterations") && f.has("stopReason"), f.toString());
         }
         assertEquals(summary.get("evaluations").asLong(), evaluations);
+        // the clavicle changed: the solver moved (it does not start at the answer)
+        assertEquals(summary.get("iterations").asLong(), iterations);
+        assertTrue(iterations > 0, summary.toString());
         assertTrue(json.get("contacts").isArray());
         assertTrue(Files.exists(out));
     }

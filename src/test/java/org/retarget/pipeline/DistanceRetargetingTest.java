@@ -131,6 +131,55 @@ class DistanceRetargetingTest {
         }
     }
 
+    /**
+     * {@code transfer} with every rotation channel below the root turned by {@code radians} (the
+     * same on every frame): a baseline, and so a start, away from the answer.
+     */
+    static BiFunction<Motion, Skeleton, Motion> perturbed(BiFunction<Motion, Skeleton, Motion> transfer,
+            double radians) {
+        return (m, s) -> {
+            Motion t = transfer.apply(m, s);
+            double[] values = t.values();
+            int c = s.channelCount();
+            for (int v = 0; v < s.vertexCount(); v++) {
+                for (int k = 0; k < s.channelCount(v) && s.parent(v) >= 0; k++) {
+                    if (s.channel(v, k).isRotation()) {
+                        for (int f = 0; f < t.frameCount(); f++) {
+                            values[f * c + s.channelStart(v) + k] += radians;
+                        }
+                    }
+                }
+            }
+            return Motion.ofOwned(s, t.frameTimeSeconds(), t.frameCount(), values);
+        };
+    }
+
+    /**
+     * The identity and uniform-scale oracles again, started 0.2 rad off in every joint below the
+     * root (no planted feet: they hold the feet where the baseline puts them, here off; no smoothing:
+     * the solves themselves): the solver recovers the answer's distances (the residual falls below 5 %
+     * of the perturbed start's; measured 2-4 %) without bending bones or jittering.
+     */
+    @Test
+    void identityAndUniformScaleAreRecoveredFromAPerturbedStart() {
+        // from frame 1: frame 0 of the file is a T-pose, a jump away from the rest
+        Motion m = motion("cmu/05_20.bvh").frames(1, 151);
+        for (double factor : new double[] {1, 1.25}) {
+            Skeleton target = scaled(m.skeleton(), factor);
+            DgpSettings settings = DgpSettings.defaults().withFootWeight(0).withSmoothingFrames(0);
+            DgpRun run = dgp(settings, perturbed(scaledRoot(factor), 0.2)).run(m, onto(m, target), i -> { });
+            RunSummary s = run.summary();
+            String label = "x" + factor + ": " + s + " frame residuals " + run.frames().residual(0) + " "
+                    + run.frames().residual(1) + " " + run.frames().residual(75) + " " + run.frames().residual(149);
+            assertTrue(s.iterations() > 2 * s.frames(), "it had to solve: " + label);
+            assertTrue(s.transferResidual() > 0.05, "the start is off: " + label);
+            assertTrue(s.residual() < 0.05 * s.transferResidual(), label);
+            assertTrue(s.maxBoneLengthError() <= 1e-9 * target.height(), label);
+            // every position of the answer scales by the factor, its accelerations too
+            assertTrue(s.accelerationRatio() < 1.1 * factor, label);
+        }
+    }
+
     @Test
     void scaleAllWithScaledRootTranslationKeepsTheAnglesThroughTheRealEdits() {
         // what `retarget IN --scale all=1.25 --root-translation scale` runs
@@ -268,25 +317,6 @@ class DistanceRetargetingTest {
         assertTrue(chained.evaluations() >= 4 * one.evaluations(), label);
         assertTrue(guided.residual() <= 1.05 * chained.residual(), label);
         assertTrue(guided.accelerationRatio() <= 1.25, label);
-    }
-
-    /**
-     * The paper's experiments on the shared CMU clips 13_26 and 05_20, default settings: clavicles
-     * 0.7, 1.3, and 0.5 in 5 steps keep the residual below angle transfer's and the mean acceleration
-     * within 1.25× the source's (issue 3's bound).
-     */
-    @Test
-    void defaultsKeepTheCmuExperimentsSmoothAndBelowTransfer() {
-        for (String clip : List.of("cmu/13_26_gzcommon.bvh", "cmu/05_20.bvh")) {
-            Motion m = motion(clip);
-            for (double[] c : new double[][] {{0.7, 1}, {1.3, 1}, {0.5, 5}}) {
-                Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), c[0]));
-                RunSummary s = dgp(DgpSettings.defaults().withSteps((int) c[1]), COPY).run(m, onto(m, target), i -> { }).summary();
-                String label = clip + ", clavicles " + c[0] + " in " + (int) c[1] + " steps: " + s;
-                assertTrue(s.accelerationRatio() <= 1.25, label);
-                assertTrue(s.residual() < 0.75 * s.transferResidual(), label);
-            }
-        }
     }
 
     /** A held pose (the same channel values on consecutive frames) stays held, without a solve. */

@@ -80,6 +80,16 @@ class ViewerBrowserTest {
     }
 
     @Test
+    void aNameThatRepeatsStandsForItsFirstVertex() throws Exception {
+        Path browser = chromium();
+        // 66 joints, 13 of them named Site (the reader warns and keeps them)
+        Path sites = SharedBvhData.file("edge/malformed/alinen_tpose_JOINT_root_and_JOINT_Site_CHANNELS0.bvh");
+        ViewerCheck.Result r = ViewerCheck.check(browser, view("sites.html", sites), List.of(sites), 0);
+        assertOk(r);
+        assertEquals(66 - 12, r.joints());
+    }
+
+    @Test
     void theCheckSeesAnotherMotionAndABadFrame() throws Exception {
         Path browser = chromium();
         Path walk = SharedBvhData.file("other/lo-th/avatarlab_walk_daz6ch.bvh");

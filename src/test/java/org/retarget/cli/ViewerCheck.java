@@ -167,10 +167,18 @@ public final class ViewerCheck {
             }
             double[] x = new ForwardKinematics(s).compute(m.frame(expectedFrame)).positions();
             JsonNode positions = clip.path("joints");
-            if (positions.size() != s.vertexCount()) {
-                problems.add(name + ": " + positions.size() + " joints in the page, " + s.vertexCount() + " in the file");
+            // a name that repeats in a file (the reader warns) stands for its first vertex, as everywhere
+            java.util.Set<String> names = new java.util.LinkedHashSet<>();
+            for (int v = 0; v < s.vertexCount(); v++) {
+                names.add(s.name(v));
+            }
+            if (positions.size() != names.size()) {
+                problems.add(name + ": " + positions.size() + " joints in the page, " + names.size() + " in the file");
             }
             for (int v = 0; v < s.vertexCount(); v++) {
+                if (s.indexOf(s.name(v)) != v) {
+                    continue;
+                }
                 JsonNode p = positions.get(s.name(v));
                 if (p == null || p.size() != 3) {
                     problems.add(name + ": no position for " + s.name(v));
@@ -264,9 +272,51 @@ public final class ViewerCheck {
     }
 
     /**
+     * Every {@code .bvh} file under {@code folder}: a page of it alone (written by the command, in
+     * {@code work}), checked at its middle frame. Files the command refuses are counted, not failed.
+     * One line per file, then the spread: the largest difference, the page sizes per frame.
+     */
+    static boolean all(Path chromium, Path folder, Path work) throws IOException, InterruptedException {
+        List<Path> files;
+        try (var walk = Files.walk(folder)) {
+            files = walk.filter(f -> f.toString().endsWith(".bvh") && Files.isRegularFile(f)).sorted().toList();
+        }
+        int checked = 0;
+        int refused = 0;
+        int failed = 0;
+        double max = 0;
+        List<Double> bytesPerFrame = new ArrayList<>();
+        for (Path f : files) {
+            Path page = work.resolve("page.html");
+            java.io.StringWriter err = new java.io.StringWriter();
+            picocli.CommandLine cl = RetargetCommand.commandLine();
+            cl.setErr(new java.io.PrintWriter(err, true));
+            int code = cl.execute("view", f.toString(), "-q", "-o", page.toString());
+            if (code != 0) {
+                refused++;
+                System.out.println(folder.relativize(f) + ": refused, " + err.toString().strip().replace('\n', ' '));
+                continue;
+            }
+            Motion m = BvhReader.read(f).motion();
+            Result r = check(chromium, page, List.of(f), m.frameCount() / 2);
+            checked++;
+            failed += r.ok() ? 0 : 1;
+            max = Math.max(max, r.maxDifference());
+            bytesPerFrame.add((double) Files.size(page) / m.frameCount());
+            System.out.printf(Locale.ROOT, "%s: frame %d, %d joints, max |page - FK| = %s, %.2f MB%s%n",
+                    folder.relativize(f), r.frame(), r.joints(), r.maxDifference(), Files.size(page) / 1e6,
+                    r.ok() ? "" : "  FAILED: " + String.join("; ", r.problems()));
+        }
+        System.out.printf(Locale.ROOT, "%d files: %d pages checked, %d failed, %d refused by the command (bad input);"
+                + " largest |page - FK| %s%n", files.size(), checked, failed, refused, max);
+        return failed == 0;
+    }
+
+    /**
      * {@code ViewerCheck PAGE.html FRAME[,FRAME...] IN.bvh...}: checks the page at each frame; one
      * line per frame; exits 1 on any difference or console message, 2 without Chromium.
-     * {@code ViewerCheck --time ROUNDS PAGE.html...}: {@link #time}.
+     * {@code ViewerCheck --time ROUNDS PAGE.html...}: {@link #time}. {@code ViewerCheck --all FOLDER WORKDIR}:
+     * {@link #all}.
      */
     public static void main(String[] args) throws Exception {
         if (args.length < 3) {
@@ -277,6 +327,9 @@ public final class ViewerCheck {
         if (chromium.isEmpty()) {
             System.err.println("check-viewer: no chromium on the PATH (apt-get install chromium) nor in $CHROMIUM");
             System.exit(2);
+        }
+        if (args[0].equals("--all")) {
+            System.exit(all(chromium.get(), Path.of(args[1]), Path.of(args[2])) ? 0 : 1);
         }
         if (args[0].equals("--time")) {
             List<Path> pages = new ArrayList<>();

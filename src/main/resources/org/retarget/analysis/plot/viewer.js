@@ -174,7 +174,9 @@
       var x = computeFrame(clip, f);
       var joints = {};
       for (var v = 0; v < clip.names.length; v++) {
-        joints[clip.names[v]] = [x[3 * v], x[3 * v + 1], x[3 * v + 2]];
+        if (!Object.prototype.hasOwnProperty.call(joints, clip.names[v])) { // a repeated name: its first vertex
+          joints[clip.names[v]] = [x[3 * v], x[3 * v + 1], x[3 * v + 2]];
+        }
       }
       return { file: clip.file, frame: f, joints: joints };
     });

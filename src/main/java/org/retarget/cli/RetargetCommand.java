@@ -273,7 +273,11 @@ public final class RetargetCommand implements Callable<Integer> {
                 try {
                     m = Morphology.onto(map);
                 } catch (MorphologyException e) {
-                    throw new UserError(ExitCode.USAGE, "--target-skeleton " + targetSkeleton + ": " + e.getMessage(), e);
+                    // too few joints matched: say how to give the matching
+                    String fix = map.mappedCount() < 2 ? " Write the correspondence with 'retarget map CLIP.bvh"
+                            + " CHARACTER.bvh -o map.tsv' and pass --map" : "";
+                    throw new UserError(ExitCode.USAGE, "--target-skeleton " + targetSkeleton + ": " + e.getMessage()
+                            + fix, e);
                 }
             }
         }

@@ -57,7 +57,7 @@ public final class Morphology {
         if (map.mappedCount() < 2) {
             throw new MorphologyException("only " + map.mappedCount() + " of the character's "
                     + map.target().vertexCount() + " joints and End Sites correspond to the clip's: is it a humanoid"
-                    + " rig? write the correspondence with 'retarget map CLIP.bvh CHARACTER.bvh -o map.tsv' and pass --map");
+                    + " rig?");
         }
         if (map.isIdentity()) {
             // the same tree: the target's offsets on the source tree

@@ -139,6 +139,9 @@ class CrossRigCommandTest {
         assertEquals(2, run.exitCode(), run.err());
         assertTrue(run.err().startsWith("retarget: --target-skeleton " + rig + ": only 0 of the character's 3 joints"
                 + " and End Sites correspond to the clip's: is it a humanoid rig?"), run.err());
+        // the command line, not the skeleton layer, names the command and option that fix it
+        assertTrue(run.err().strip().endsWith("Write the correspondence with 'retarget map CLIP.bvh CHARACTER.bvh"
+                + " -o map.tsv' and pass --map"), run.err());
         assertEquals(1, run.err().lines().count());
     }
 

@@ -156,8 +156,8 @@ class DistanceRetargetingTest {
 
     /**
      * The identity and uniform-scale oracles again, started 0.2 rad off in every joint below the
-     * root (no planted feet: they hold the feet where the baseline puts them, here off; no smoothing:
-     * the solves themselves): the solver recovers the answer's distances (the residual falls below 5 %
+     * root (no planted feet and no posture terms: they hold vertices where the baseline puts them, here
+     * off; no smoothing: the solves themselves): the solver recovers the answer's distances (the residual falls below 5 %
      * of the perturbed start's; measured 2-4 %) without bending bones or jittering.
      */
     @Test
@@ -166,7 +166,7 @@ class DistanceRetargetingTest {
         Motion m = motion("cmu/05_20.bvh").frames(1, 151);
         for (double factor : new double[] {1, 1.25}) {
             Skeleton target = scaled(m.skeleton(), factor);
-            DgpSettings settings = DgpSettings.defaults().withFootWeight(0).withSmoothingFrames(0);
+            DgpSettings settings = DgpSettings.defaults().withFootWeight(0).withPostureWeight(0).withSmoothingFrames(0);
             DgpRun run = dgp(settings, perturbed(scaledRoot(factor), 0.2)).run(m, onto(m, target), i -> { });
             RunSummary s = run.summary();
             String label = "x" + factor + ": " + s + " frame residuals " + run.frames().residual(0) + " "

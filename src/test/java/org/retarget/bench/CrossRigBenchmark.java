@@ -193,6 +193,19 @@ public final class CrossRigBenchmark {
         return s.endsWith(".bvh") ? s.substring(0, s.length() - 4) : s;
     }
 
+    /** cos of the angle between a → b in {@code x} and c → d in {@code y}; NaN for a zero vector. */
+    static double cosine(double[] x, int a, int b, double[] y, int c, int d) {
+        double ux = x[3 * b] - x[3 * a];
+        double uy = x[3 * b + 1] - x[3 * a + 1];
+        double uz = x[3 * b + 2] - x[3 * a + 2];
+        double vx = y[3 * d] - y[3 * c];
+        double vy = y[3 * d + 1] - y[3 * c + 1];
+        double vz = y[3 * d + 2] - y[3 * c + 2];
+        double nu = Math.sqrt(ux * ux + uy * uy + uz * uz);
+        double nv = Math.sqrt(vx * vx + vy * vy + vz * vz);
+        return nu == 0 || nv == 0 ? Double.NaN : (ux * vx + uy * vy + uz * vz) / (nu * nv);
+    }
+
     static Motion firstFrames(Motion m, int frames) {
         return m.frameCount() <= frames ? m : m.frames(0, frames);
     }
@@ -324,16 +337,5 @@ public final class CrossRigBenchmark {
         }
 
 
-        private static double cosine(double[] x, int a, int b, double[] y, int c, int d) {
-            double ux = x[3 * b] - x[3 * a];
-            double uy = x[3 * b + 1] - x[3 * a + 1];
-            double uz = x[3 * b + 2] - x[3 * a + 2];
-            double vx = y[3 * d] - y[3 * c];
-            double vy = y[3 * d + 1] - y[3 * c + 1];
-            double vz = y[3 * d + 2] - y[3 * c + 2];
-            double nu = Math.sqrt(ux * ux + uy * uy + uz * uz);
-            double nv = Math.sqrt(vx * vx + vy * vy + vz * vz);
-            return nu == 0 || nv == 0 ? Double.NaN : (ux * vx + uy * vy + uz * vz) / (nu * nv);
-        }
     }
 }

@@ -443,18 +443,7 @@ public final class EditSweepBenchmark {
 
         /** Degrees between a → b in {@code x} and in {@code y}; NaN for a zero vector. */
         private static double angle(double[] x, double[] y, int a, int b) {
-            double ux = x[3 * b] - x[3 * a];
-            double uy = x[3 * b + 1] - x[3 * a + 1];
-            double uz = x[3 * b + 2] - x[3 * a + 2];
-            double vx = y[3 * b] - y[3 * a];
-            double vy = y[3 * b + 1] - y[3 * a + 1];
-            double vz = y[3 * b + 2] - y[3 * a + 2];
-            double nu = Math.sqrt(ux * ux + uy * uy + uz * uz);
-            double nv = Math.sqrt(vx * vx + vy * vy + vz * vz);
-            if (nu == 0 || nv == 0) {
-                return Double.NaN;
-            }
-            return Math.toDegrees(Math.acos(Math.max(-1, Math.min(1, (ux * vx + uy * vy + uz * vz) / (nu * nv)))));
+            return Math.toDegrees(Math.acos(Math.max(-1, Math.min(1, CrossRigBenchmark.cosine(x, a, b, y, a, b)))));
         }
     }
 }

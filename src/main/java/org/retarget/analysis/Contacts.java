@@ -3,9 +3,12 @@ package org.retarget.analysis;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Set;
+import java.util.stream.IntStream;
 import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
@@ -178,25 +181,42 @@ public final class Contacts {
 
     /**
      * The candidate pairs {@code {a, b}} with {@code a < b}: both contact-prone, of different part
-     * instances, at least {@code minBonesApart} edges apart.
+     * instances, at least {@code minBonesApart} edges apart; as two parallel arrays
+     * {@code {a[], b[]}} (8 bytes a pair: a rig of thousands of finger joints has millions).
      */
-    public static List<int[]> candidatePairs(Skeleton s, int minBonesApart) {
+    public static int[][] candidatePairs(Skeleton s, int minBonesApart) {
         ContactPart[] parts = parts(s);
-        int n = s.vertexCount();
         int[] component = partInstances(s);
-        List<int[]> pairs = new ArrayList<>();
-        for (int a = 0; a < n; a++) {
-            if (parts[a] == ContactPart.NONE) {
-                continue;
-            }
-            for (int b = a + 1; b < n; b++) {
-                if (parts[b] != ContactPart.NONE && component[a] != component[b]
-                        && s.tree().edges(a, b) >= minBonesApart) {
-                    pairs.add(new int[] {a, b});
+        int[] prone = IntStream.range(0, s.vertexCount()).filter(v -> parts[v] != ContactPart.NONE).toArray();
+        long count = 0;
+        for (int i = 0; i < prone.length; i++) {
+            for (int j = i + 1; j < prone.length; j++) {
+                if (isCandidate(s, component, prone[i], prone[j], minBonesApart)) {
+                    count++;
                 }
             }
         }
-        return pairs;
+        if (count > Integer.MAX_VALUE - 16) {
+            throw new IllegalArgumentException("the skeleton has " + count + " pairs of contact-prone vertices, more"
+                    + " than " + (Integer.MAX_VALUE - 16));
+        }
+        int[] a = new int[(int) count];
+        int[] b = new int[(int) count];
+        int k = 0;
+        for (int i = 0; i < prone.length; i++) {
+            for (int j = i + 1; j < prone.length; j++) {
+                if (isCandidate(s, component, prone[i], prone[j], minBonesApart)) {
+                    a[k] = prone[i];
+                    b[k] = prone[j];
+                    k++;
+                }
+            }
+        }
+        return new int[][] {a, b};
+    }
+
+    private static boolean isCandidate(Skeleton s, int[] component, int a, int b, int minBonesApart) {
+        return component[a] != component[b] && s.tree().edges(a, b) >= minBonesApart;
     }
 
     /** The absolute contact threshold: {@code options.thresholdFraction() × s.height()}. */
@@ -270,11 +290,60 @@ public final class Contacts {
         return new PairDistance(min, sum / span.frameCount(), max, minFrame);
     }
 
-    /** {@link #measure(ContactSpan, Motion)} for each span, in order. */
+    /**
+     * {@link #measure(ContactSpan, Motion)} for each span, in order, with forward kinematics once per
+     * frame for all spans (not once per span and frame).
+     */
     public static List<PairDistance> measure(List<ContactSpan> spans, Motion other) {
-        List<PairDistance> result = new ArrayList<>(spans.size());
+        Skeleton s = other.skeleton();
+        int lastFrame = -1;
         for (ContactSpan span : spans) {
-            result.add(measure(span, other));
+            checkPair(span, s);
+            lastFrame = Math.max(lastFrame, span.lastFrame());
+        }
+        if (lastFrame >= other.frameCount()) {
+            throw new IllegalArgumentException("span ends at frame " + lastFrame + " but the motion has "
+                    + other.frameCount() + " frames");
+        }
+        // spans by first frame; the active ones are swept along
+        Integer[] order = new Integer[spans.size()];
+        for (int i = 0; i < order.length; i++) {
+            order[i] = i;
+        }
+        Arrays.sort(order, Comparator.comparingInt(i -> spans.get(i).firstFrame()));
+        double[] min = new double[order.length];
+        double[] max = new double[order.length];
+        double[] sum = new double[order.length];
+        int[] minFrame = new int[order.length];
+        Arrays.fill(min, Double.POSITIVE_INFINITY);
+        ForwardKinematics fk = new ForwardKinematics(s);
+        double[] row = new double[s.channelCount()];
+        List<Integer> active = new ArrayList<>();
+        int next = 0;
+        for (int t = 0; t <= lastFrame; t++) {
+            while (next < order.length && spans.get(order[next]).firstFrame() == t) {
+                active.add(order[next++]);
+            }
+            final int frame = t;
+            active.removeIf(i -> spans.get(i).lastFrame() < frame);
+            if (active.isEmpty()) {
+                continue;
+            }
+            double[] x = fk.compute(other.copyFrame(t, row)).positions();
+            for (int i : active) {
+                ContactSpan span = spans.get(i);
+                double d = distance(x, 0, span.vertexA(), span.vertexB());
+                sum[i] += d;
+                max[i] = Math.max(max[i], d);
+                if (d < min[i]) {
+                    min[i] = d;
+                    minFrame[i] = t;
+                }
+            }
+        }
+        List<PairDistance> result = new ArrayList<>(spans.size());
+        for (int i = 0; i < spans.size(); i++) {
+            result.add(new PairDistance(min[i], sum[i] / spans.get(i).frameCount(), max[i], minFrame[i]));
         }
         return result;
     }
@@ -289,30 +358,35 @@ public final class Contacts {
         int[] instance = partInstances(s);
         List<ContactSpan> sorted = new ArrayList<>(spans);
         sorted.sort(Comparator.comparingInt(ContactSpan::firstFrame));
-        List<ContactSpan> result = new ArrayList<>();
-        boolean[] used = new boolean[sorted.size()];
+        // per pair of part instances, in first-frame order: merge while the next starts by last + 1
+        Map<Long, List<Integer>> byParts = new HashMap<>();
         for (int i = 0; i < sorted.size(); i++) {
-            if (used[i]) {
-                continue;
-            }
-            ContactSpan best = sorted.get(i);
-            int first = best.firstFrame();
-            int last = best.lastFrame();
-            long key = instancePair(instance, best);
-            used[i] = true;
-            for (int j = i + 1; j < sorted.size(); j++) {
-                ContactSpan c = sorted.get(j);
-                if (used[j] || instancePair(instance, c) != key || c.firstFrame() > last + 1) {
-                    continue;
+            byParts.computeIfAbsent(instancePair(instance, sorted.get(i)), k -> new ArrayList<>()).add(i);
+        }
+        ContactSpan[] episodeAt = new ContactSpan[sorted.size()];
+        for (List<Integer> group : byParts.values()) {
+            int k = 0;
+            while (k < group.size()) {
+                int seed = group.get(k);
+                ContactSpan best = sorted.get(seed);
+                int first = best.firstFrame();
+                int last = best.lastFrame();
+                for (k++; k < group.size() && sorted.get(group.get(k)).firstFrame() <= last + 1; k++) {
+                    ContactSpan c = sorted.get(group.get(k));
+                    last = Math.max(last, c.lastFrame());
+                    if (c.minDistance() < best.minDistance()) {
+                        best = c;
+                    }
                 }
-                used[j] = true;
-                last = Math.max(last, c.lastFrame());
-                if (c.minDistance() < best.minDistance()) {
-                    best = c;
-                }
+                episodeAt[seed] = new ContactSpan(best.vertexA(), best.vertexB(), best.nameA(), best.nameB(), first,
+                        last, best.minDistance(), best.minFrame());
             }
-            result.add(new ContactSpan(best.vertexA(), best.vertexB(), best.nameA(), best.nameB(), first, last,
-                    best.minDistance(), best.minFrame()));
+        }
+        List<ContactSpan> result = new ArrayList<>();
+        for (ContactSpan e : episodeAt) {
+            if (e != null) {
+                result.add(e);
+            }
         }
         return List.copyOf(result);
     }
@@ -616,34 +690,41 @@ public final class Contacts {
     }
 
     /** Streaming span builder over frames. */
+    /**
+     * Follows every candidate pair through the frames; only pairs in an open span hold state (a map
+     * from pair index to its span so far), so memory is the pairs' 8 bytes each plus the contacts.
+     */
     private static final class Detector {
         private final Skeleton skeleton;
         private final int[] a;
         private final int[] b;
         private final double threshold;
         private final int gap;
-        private final int[] open;
-        private final int[] lastIn;
-        private final double[] minD;
-        private final int[] minT;
+        /** Open spans by pair index: first frame, last frame in contact, frame of the minimum. */
+        private final Map<Integer, OpenSpan> open = new HashMap<>();
         private final List<ContactSpan> spans = new ArrayList<>();
+
+        private static final class OpenSpan {
+            final int first;
+            int lastIn;
+            double minD;
+            int minT;
+
+            OpenSpan(int t, double d) {
+                first = t;
+                lastIn = t;
+                minD = d;
+                minT = t;
+            }
+        }
 
         Detector(Skeleton s, ContactOptions options) {
             this.skeleton = s;
-            List<int[]> pairs = candidatePairs(s, options.minBonesApart());
-            a = new int[pairs.size()];
-            b = new int[pairs.size()];
-            for (int i = 0; i < a.length; i++) {
-                a[i] = pairs.get(i)[0];
-                b[i] = pairs.get(i)[1];
-            }
+            int[][] pairs = candidatePairs(s, options.minBonesApart());
+            a = pairs[0];
+            b = pairs[1];
             threshold = threshold(s, options);
             gap = options.mergeGapFrames();
-            open = new int[a.length];
-            Arrays.fill(open, -1);
-            lastIn = new int[a.length];
-            minD = new double[a.length];
-            minT = new int[a.length];
         }
 
         void accept(double[] x, int offset, int t) {
@@ -652,32 +733,32 @@ public final class Contacts {
                 if (d >= threshold) {
                     continue;
                 }
-                if (open[i] >= 0 && t - lastIn[i] - 1 > gap) {
-                    close(i);
+                OpenSpan span = open.get(i);
+                if (span != null && t - span.lastIn - 1 > gap) {
+                    close(i, span);
+                    span = null;
                 }
-                if (open[i] < 0) {
-                    open[i] = t;
-                    minD[i] = d;
-                    minT[i] = t;
-                } else if (d < minD[i]) {
-                    minD[i] = d;
-                    minT[i] = t;
+                if (span == null) {
+                    open.put(i, new OpenSpan(t, d));
+                    continue;
                 }
-                lastIn[i] = t;
+                if (d < span.minD) {
+                    span.minD = d;
+                    span.minT = t;
+                }
+                span.lastIn = t;
             }
         }
 
-        private void close(int i) {
-            spans.add(new ContactSpan(a[i], b[i], skeleton.name(a[i]), skeleton.name(b[i]), open[i], lastIn[i],
-                    minD[i], minT[i]));
-            open[i] = -1;
+        private void close(int i, OpenSpan span) {
+            spans.add(new ContactSpan(a[i], b[i], skeleton.name(a[i]), skeleton.name(b[i]), span.first, span.lastIn,
+                    span.minD, span.minT));
+            open.remove(i);
         }
 
         List<ContactSpan> finish() {
-            for (int i = 0; i < a.length; i++) {
-                if (open[i] >= 0) {
-                    close(i);
-                }
+            for (Map.Entry<Integer, OpenSpan> e : List.copyOf(open.entrySet())) {
+                close(e.getKey(), e.getValue());
             }
             spans.sort(Comparator.comparingInt(ContactSpan::firstFrame).thenComparingInt(ContactSpan::vertexA)
                     .thenComparingInt(ContactSpan::vertexB));

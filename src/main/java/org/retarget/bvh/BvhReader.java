@@ -98,6 +98,12 @@ public final class BvhReader {
     }
 
     /** 10^0 to 10^15, exact doubles. */
+    /**
+     * The largest OFFSET or position value accepted: {@value}, so that a squared distance of such
+     * values (3 × 1e300) stays finite.
+     */
+    public static final double MAX_LENGTH = 1e150;
+
     private static final double[] POWERS_OF_TEN = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
         1e12, 1e13, 1e14, 1e15};
 
@@ -380,6 +386,10 @@ public final class BvhReader {
                     throw error(tokLine, "expected 3 numbers after OFFSET of " + of + ", found "
                             + (a == 0 ? "" : a + (a == 1 ? " number" : " numbers") + " and then ") + found(present));
                 }
+                if (Math.abs(v) > MAX_LENGTH) {
+                    throw error(tokLine, "expected OFFSET values of " + of + " within ±1e150"
+                            + " (distances square them), found " + text(tokStart, tokEnd));
+                }
                 offset[a] = v;
             }
             return offset;
@@ -621,6 +631,14 @@ public final class BvhReader {
             }
         }
 
+        private static int vertexOfColumn(Skeleton skeleton, int column) {
+            int v = 0;
+            while (v + 1 < skeleton.vertexCount() && skeleton.channelStart(v + 1) <= column) {
+                v++;
+            }
+            return v;
+        }
+
         private BvhFile readRows(Skeleton skeleton, double frameTime, long declared, int framesLine) {
             int columns = skeleton.channelCount();
             boolean[] rotation = new boolean[columns];
@@ -702,6 +720,11 @@ public final class BvhReader {
                             if (!Double.isFinite(v)) {
                                 throw error(ln, "frame " + (rows + 1) + ", value " + (count + 1)
                                         + ": expected a finite decimal number, found " + quote(text(start, p)));
+                            }
+                            if (!rotation[count] && Math.abs(v) > MAX_LENGTH) {
+                                throw error(ln, "frame " + (rows + 1) + ", value " + (count + 1) + " (a position of "
+                                        + skeleton.name(vertexOfColumn(skeleton, count)) + "): expected a position within ±1e150"
+                                        + " (distances square them), found " + quote(text(start, p)));
                             }
                         }
                         values[base + count] = rotation[count] ? Math.toRadians(v) : v;

@@ -42,6 +42,11 @@ public final class ContactsCommand implements Callable<Integer> {
     @Option(names = "--all-pairs", description = "One row per vertex pair and span instead of per episode.")
     boolean allPairs;
 
+    @Option(names = "--labels", paramLabel = "NAMES", split = ",",
+            description = "Column headings, one per IN in order, comma-separated (default: the file names, with their"
+                    + " folders where the names repeat). e.g. --labels source,transfer,dgp")
+    List<String> labels;
+
     @Mixin
     VerboseOption verbose;
 
@@ -51,6 +56,7 @@ public final class ContactsCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         Arguments.positive("--threshold", threshold);
+        List<String> columns = columnLabels();
         List<Motion> motions = new ArrayList<>();
         for (Path p : inputs) {
             BvhFile file = Inputs.read(p, spec.commandLine().getErr());
@@ -82,8 +88,8 @@ public final class ContactsCommand implements Callable<Integer> {
             return ExitCode.OK.code();
         }
         StringBuilder header = new StringBuilder(String.format(Locale.ROOT, "%-40s %11s", "pair", "frames"));
-        for (Path p : inputs) {
-            header.append(String.format(Locale.ROOT, "  %-24s", fit(fileName(p), 24)));
+        for (String label : columns) {
+            header.append(String.format(Locale.ROOT, "  %-24s", fit(label, 24)));
         }
         out.println(header.toString().stripTrailing());
         StringBuilder units = new StringBuilder(String.format(Locale.ROOT, "%-40s %11s", "", ""));
@@ -91,11 +97,17 @@ public final class ContactsCommand implements Callable<Integer> {
             units.append(String.format(Locale.ROOT, "  %-24s", "min / mean (% height)"));
         }
         out.println(units.toString().stripTrailing());
-        for (ContactSpan c : rows) {
+        List<List<PairDistance>> measured = new ArrayList<>();
+        for (Motion m : motions) {
+            measured.add(Contacts.measure(rows, m));
+        }
+        for (int r = 0; r < rows.size(); r++) {
+            ContactSpan c = rows.get(r);
             StringBuilder line = new StringBuilder(String.format(Locale.ROOT, "%-40s %11s", fit(c.pairName(), 40),
                     c.firstFrame() + "-" + c.lastFrame()));
-            for (Motion m : motions) {
-                PairDistance d = Contacts.measure(c, m);
+            for (int i = 0; i < motions.size(); i++) {
+                Motion m = motions.get(i);
+                PairDistance d = measured.get(i).get(r);
                 line.append(String.format(Locale.ROOT, "  %-24s", String.format(Locale.ROOT, "%.3f / %.3f (%.2f%%)",
                         d.min(), d.mean(), 100 * d.mean() / m.skeleton().height())));
             }
@@ -103,6 +115,29 @@ public final class ContactsCommand implements Callable<Integer> {
         }
         out.flush();
         return ExitCode.OK.code();
+    }
+
+    /**
+     * The column headings: {@code --labels}, else each file's name, with its folder's name where two
+     * inputs share a name (four {@code 94_01.bvh} from different folders: {@code dgp/94_01.bvh}, …).
+     */
+    List<String> columnLabels() {
+        if (labels != null) {
+            if (labels.size() != inputs.size()) {
+                throw new UserError(ExitCode.USAGE, "--labels gives " + labels.size() + " names for " + inputs.size()
+                        + " files; give one per IN, comma-separated");
+            }
+            return labels;
+        }
+        List<String> names = inputs.stream().map(ContactsCommand::fileName).toList();
+        List<String> result = new ArrayList<>();
+        for (int i = 0; i < inputs.size(); i++) {
+            boolean repeated = java.util.Collections.frequency(names, names.get(i)) > 1;
+            Path folder = inputs.get(i).toAbsolutePath().getParent();
+            result.add(repeated && folder != null && folder.getFileName() != null
+                    ? folder.getFileName() + "/" + names.get(i) : names.get(i));
+        }
+        return result;
     }
 
     private static String fileName(Path p) {

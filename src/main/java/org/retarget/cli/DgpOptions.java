@@ -143,10 +143,18 @@ public final class DgpOptions {
             description = "dgp: write a JSON run report. e.g. --report run.json")
     Path report;
 
+    /** --steps at most: each stage is one more pass over the clip. */
+    static final int MAX_STEPS = 100;
+    /** --memory at most: the line search keeps that many stress values. */
+    static final int MAX_MEMORY = 1000;
+    /** Weights of the inter-frame and planted-feet terms: beyond this range they drown the other terms or vanish. */
+    static final double MIN_WEIGHT = 1e-6;
+    static final double MAX_WEIGHT = 1e6;
+
     /** The settings these options describe. */
     DgpSettings settings() {
-        Arguments.atLeast("--steps", steps, 1);
-        Arguments.atLeast("--memory", memory, 1);
+        Arguments.between("--steps", steps, 1, MAX_STEPS);
+        Arguments.between("--memory", memory, 1, MAX_MEMORY);
         DgpSettings d = DgpSettings.defaults();
         SpgOptions spg = d.spg().withRule(rule).withMemory(memory);
         if (tolerance != null) {
@@ -179,15 +187,13 @@ public final class DgpOptions {
             s = s.withSmoothingFrames(smooth);
         }
         if (footWeight != null) {
-            nonNegative("--foot-weight", footWeight);
-            s = s.withFootWeight(footWeight);
+            s = s.withFootWeight(Arguments.between("--foot-weight", footWeight, 0, MAX_WEIGHT));
         }
         if (!keepFeet) {
             s = s.withFootWeight(0);
         }
         if (postureWeight != null) {
-            nonNegative("--posture-weight", postureWeight);
-            s = s.withPostureWeight(postureWeight);
+            s = s.withPostureWeight(Arguments.between("--posture-weight", postureWeight, 0, MAX_WEIGHT));
         }
         Arguments.positive("--contact-threshold", contactThreshold);
         return paper ? s.paperLiteral() : s;
@@ -206,9 +212,10 @@ public final class DgpOptions {
         } catch (NumberFormatException e) {
             w = Double.NaN;
         }
-        if (!(w > 0) || Double.isInfinite(w)) {
-            throw new UserError(ExitCode.USAGE, "--anchor-weight must be a number > 0, Nx (N times the balanced"
-                    + " weight, e.g. 3.5x) or 'balanced', was '" + value + "'");
+        if (!(w >= MIN_WEIGHT && w <= MAX_WEIGHT)) {
+            throw new UserError(ExitCode.USAGE, "--anchor-weight must be a number from " + Arguments.text(MIN_WEIGHT)
+                    + " to " + Arguments.text(MAX_WEIGHT) + ", Nx (N times the balanced weight, N in that range, e.g. 3.5x) or 'balanced', was '"
+                    + value + "'");
         }
         return relative ? AnchorWeight.balanced(w) : AnchorWeight.of(w);
     }

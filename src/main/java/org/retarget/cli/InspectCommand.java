@@ -112,9 +112,17 @@ public final class InspectCommand implements Callable<Integer> {
         }
     }
 
+    /** Deeper vertices are indented like this depth and labelled with theirs (a 5,000-joint chain: 0.4 MB, not 25 MB). */
+    static final int MAX_INDENT = 30;
+
     static String treeLine(Skeleton s, int v) {
         StringBuilder line = new StringBuilder();
-        line.append("  ".repeat(s.tree().depth(v) + 1)).append(s.isEndSite(v) ? "End Site " : "").append(s.name(v));
+        int depth = s.tree().depth(v);
+        line.append("  ".repeat(Math.min(depth, MAX_INDENT) + 1));
+        if (depth > MAX_INDENT) {
+            line.append("[depth ").append(depth).append("] ");
+        }
+        line.append(s.isEndSite(v) ? "End Site " : "").append(s.name(v));
         line.append("  ").append(number(s.offset(v, 0))).append(' ').append(number(s.offset(v, 1))).append(' ')
                 .append(number(s.offset(v, 2)));
         line.append("  |").append(number(s.boneLength(v))).append('|');

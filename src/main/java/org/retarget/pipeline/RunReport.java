@@ -64,11 +64,18 @@ public final class RunReport {
         Correspondence map = run.map();
         boolean identity = map.isIdentity();
         double scale = 1 / map.sizeRatio();
+        List<ContactSpan> onTarget = new ArrayList<>(spans.size());
         for (ContactSpan span : spans) {
-            ContactSpan there = identity ? span : onTarget(span, map);
-            PairDistance s = Contacts.measure(span, source);
-            PairDistance t = scaled(Contacts.measure(there, run.transfer()), scale);
-            PairDistance d = scaled(Contacts.measure(there, run.output()), scale);
+            onTarget.add(identity ? span : onTarget(span, map));
+        }
+        List<PairDistance> inSource = Contacts.measure(spans, source);
+        List<PairDistance> inTransfer = Contacts.measure(onTarget, run.transfer());
+        List<PairDistance> inOutput = Contacts.measure(onTarget, run.output());
+        for (int i = 0; i < spans.size(); i++) {
+            ContactSpan span = spans.get(i);
+            PairDistance s = inSource.get(i);
+            PairDistance t = scaled(inTransfer.get(i), scale);
+            PairDistance d = scaled(inOutput.get(i), scale);
             rows.add(new ContactKept(span.nameA(), span.nameB(), span.firstFrame(), span.lastFrame(), s.mean(),
                     t.mean(), d.mean(), s.min(), t.min(), d.min()));
         }

@@ -10,7 +10,7 @@ import java.util.Locale;
  * {@code group:} force one reading when a name is both.
  *
  * @param name   what to scale, as written by the user
- * @param factor the length factor, finite and {@code > 0}
+ * @param factor the length factor, from {@link #MIN_FACTOR} to {@link #MAX_FACTOR}
  */
 public record MorphologySpec(String name, double factor) {
 
@@ -18,10 +18,14 @@ public record MorphologySpec(String name, double factor) {
         if (name.isEmpty()) {
             throw new MorphologyException("a scale needs a name before '=', e.g. shoulders=0.7");
         }
-        if (!(factor > 0) || Double.isInfinite(factor)) {
-            throw new MorphologyException("the factor of " + name + " must be a finite number > 0, was " + factor);
+        if (!(factor >= MIN_FACTOR && factor <= MAX_FACTOR)) {
+            throw new MorphologyException("the factor of " + name + " must be a number from 1e-6 to 1e6, was " + factor);
         }
     }
+
+    /** The range of a factor: bone lengths change by at most six orders of magnitude per edit. */
+    public static final double MIN_FACTOR = 1e-6;
+    public static final double MAX_FACTOR = 1e6;
 
     /**
      * Parses {@code NAME=FACTOR}; the factor is split at the last {@code '='} and read with
@@ -41,9 +45,8 @@ public record MorphologySpec(String name, double factor) {
             throw new MorphologyException("the factor in \"" + text + "\" must be a finite number > 0, was \""
                     + number + "\"");
         }
-        if (!(factor > 0) || Double.isInfinite(factor)) {
-            throw new MorphologyException("the factor in \"" + text + "\" must be a finite number > 0, was \""
-                    + number + "\"");
+        if (!(factor >= MIN_FACTOR && factor <= MAX_FACTOR)) {
+            throw new MorphologyException("the factor in \"" + text + "\" must be a number from 1e-6 to 1e6, was \"" + number + "\"");
         }
         return new MorphologySpec(name, factor);
     }

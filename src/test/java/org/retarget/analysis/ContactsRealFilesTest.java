@@ -93,7 +93,7 @@ class ContactsRealFilesTest {
                 long count = java.util.Arrays.stream(parts).filter(x -> x == p).count();
                 assertTrue(count >= (p == ContactPart.HEAD ? 1 : 2), f + ": " + count + " " + p + " vertices");
             }
-            assertFalse(Contacts.candidatePairs(s, 4).isEmpty(), f);
+            assertTrue(Contacts.candidatePairs(s, 4)[0].length > 0, f);
         }
     }
 

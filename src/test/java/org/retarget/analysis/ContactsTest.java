@@ -55,8 +55,9 @@ class ContactsTest {
     void candidatePairsSkipOwnPartAndNearPairs() {
         Skeleton s = SyntheticSkeletons.humanoid(1);
         List<String> pairs = new ArrayList<>();
-        for (int[] p : Contacts.candidatePairs(s, 4)) {
-            pairs.add(s.name(p[0]) + "-" + s.name(p[1]));
+        int[][] candidates = Contacts.candidatePairs(s, 4);
+        for (int i = 0; i < candidates[0].length; i++) {
+            pairs.add(s.name(candidates[0][i]) + "-" + s.name(candidates[1][i]));
         }
         assertTrue(pairs.contains("LeftHand-RightHand"), pairs.toString());
         assertTrue(pairs.contains("Head-LeftHand"), pairs.toString());

@@ -66,7 +66,11 @@ class BvhReaderMalformedTest {
                 Arguments.of("float_suffix.bvh", 20,
                         "frame 2, value 9: expected a finite decimal number, found \"1.0f\""),
                 Arguments.of("overflowing_value.bvh", 20,
-                        "frame 2, value 9: expected a finite decimal number, found \"1e999\""));
+                        "frame 2, value 9: expected a finite decimal number, found \"1e999\""),
+                Arguments.of("offset_too_large.bvh", 8, "expected OFFSET values of \"Spine\" within ±1e150 (distances"
+                        + " square them), found 1e154"),
+                Arguments.of("position_too_large.bvh", 20, "frame 2, value 2 (a position of Hips): expected a position"
+                        + " within ±1e150 (distances square them), found \"-2e160\""));
     }
 
     @ParameterizedTest(name = "{0}")

@@ -47,4 +47,31 @@ class ContactsCommandTest {
         assertEquals(2, run.exitCode());
         assertTrue(run.err().contains("its joints differ"), run.err());
     }
+
+    @Test
+    void columnsAreLabelledByLabelsOrByFolderWhereNamesRepeat() throws java.io.IOException {
+        Path a = java.nio.file.Files.createDirectories(dir.resolve("transfer")).resolve("demo.bvh");
+        Path b = java.nio.file.Files.createDirectories(dir.resolve("dgp")).resolve("demo.bvh");
+        java.nio.file.Files.copy(Path.of(DEMO), a);
+        java.nio.file.Files.copy(Path.of(DEMO), b);
+        String header = CommandRun.of("contacts", a.toString(), b.toString(), "--threshold", "0.02").out()
+                .lines().toList().get(1);
+        assertTrue(header.matches("pair +frames +transfer/demo\\.bvh +dgp/demo\\.bvh"), header);
+        CommandRun labelled = CommandRun.of("contacts", a.toString(), b.toString(), "--threshold", "0.02", "--labels",
+                "source,retargeted");
+        assertTrue(labelled.out().lines().toList().get(1).matches("pair +frames +source +retargeted"), labelled.out());
+        assertEquals(new CommandRun(2, "", "retarget: --labels gives 1 names for 2 files; give one per IN,"
+                + " comma-separated\n"), CommandRun.of("contacts", a.toString(), b.toString(), "--labels", "x"));
+    }
+
+    @Test
+    void measuringAllSpansAtOnceEqualsMeasuringEach() {
+        org.retarget.skeleton.Motion demo = org.retarget.bvh.BvhReader.read(Path.of(DEMO)).motion();
+        java.util.List<org.retarget.analysis.ContactSpan> spans = org.retarget.analysis.Contacts.detect(demo,
+                org.retarget.analysis.ContactOptions.defaults().withThresholdFraction(0.02));
+        java.util.List<org.retarget.analysis.PairDistance> all = org.retarget.analysis.Contacts.measure(spans, demo);
+        for (int i = 0; i < spans.size(); i++) {
+            assertEquals(org.retarget.analysis.Contacts.measure(spans.get(i), demo), all.get(i));
+        }
+    }
 }

@@ -72,7 +72,7 @@ class DgpOptionsTest {
         String out = dir.resolve("o.bvh").toString();
         CommandRun steps = CommandRun.of(in, "--steps", "0", "-o", out);
         assertEquals(2, steps.exitCode());
-        assertEquals("retarget: --steps must be >= 1, was 0\n", steps.err());
+        assertEquals("retarget: --steps must be between 1 and 100, was 0\n", steps.err());
         CommandRun form = CommandRun.of(in, "--inter-frame", "sphere", "-o", out);
         assertEquals(2, form.exitCode());
         assertEquals("retarget: Invalid value for option '--inter-frame': expected position, distance or"
@@ -82,6 +82,26 @@ class DgpOptionsTest {
         CommandRun rule = CommandRun.of(in, "--nonmonotone", "armijo", "-o", out);
         assertEquals("retarget: Invalid value for option '--nonmonotone': expected gll or zh, was 'armijo'\n",
                 rule.err());
+        assertFalse(Files.exists(dir.resolve("o.bvh")));
+    }
+
+    @Test
+    void overflowingValuesAreUsageErrorsWithTheAllowedRange() throws IOException {
+        String in = small().toString();
+        String out = dir.resolve("o.bvh").toString();
+        assertEquals(new CommandRun(2, "", "retarget: --scale: the factor in \"all=1e308\" must be a number from 1e-6"
+                + " to 1e6, was \"1e308\"\n"), CommandRun.of(in, "--method", "transfer", "--scale", "all=1e308", "-o", out));
+        assertEquals(2, CommandRun.of(in, "--scale", "all=1e300", "-o", out).exitCode());
+        assertEquals(new CommandRun(2, "", "retarget: --anchor-weight must be a number from 1e-6 to 1e6, Nx (N times"
+                + " the balanced weight, N in that range, e.g. 3.5x) or 'balanced', was '1e308'\n"),
+                CommandRun.of(in, "--scale", "all=2", "--anchor-weight", "1e308", "-o", out));
+        assertEquals(2, CommandRun.of(in, "--scale", "all=2", "--anchor-weight", "1e308x", "-o", out).exitCode());
+        assertEquals(new CommandRun(2, "", "retarget: --foot-weight must be a number from 0 to 1e6, was 1e308\n"),
+                CommandRun.of(in, "--scale", "all=2", "--foot-weight", "1e308", "-o", out));
+        assertEquals(new CommandRun(2, "", "retarget: --memory must be between 1 and 1000, was 100000000\n"),
+                CommandRun.of(in, "--scale", "all=2", "--memory", "100000000", "-o", out));
+        assertEquals(new CommandRun(2, "", "retarget: --steps must be between 1 and 100, was 1000000\n"),
+                CommandRun.of(in, "--scale", "all=2", "--steps", "1000000", "-o", out));
         assertFalse(Files.exists(dir.resolve("o.bvh")));
     }
 

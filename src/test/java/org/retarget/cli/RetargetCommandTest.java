@@ -72,7 +72,7 @@ class RetargetCommandTest {
         CommandRun run = CommandRun.of(small().toString(), "--scale", "LeftShoulder=-2", "-o",
                 dir.resolve("out.bvh").toString());
         assertEquals(2, run.exitCode());
-        assertEquals("retarget: --scale: the factor in \"LeftShoulder=-2\" must be a finite number > 0, was \"-2\"\n",
+        assertEquals("retarget: --scale: the factor in \"LeftShoulder=-2\" must be a number from 1e-6 to 1e6, was \"-2\"\n",
                 run.err());
         CommandRun noEquals = CommandRun.of(small().toString(), "--scale", "LeftShoulder", "-o",
                 dir.resolve("out.bvh").toString());

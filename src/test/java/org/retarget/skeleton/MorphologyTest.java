@@ -48,11 +48,11 @@ class MorphologyTest {
     void parseReadsNameAndFactor() {
         assertEquals(new MorphologySpec("mixamorig:LeftArm", 0.7), MorphologySpec.parse("mixamorig:LeftArm=0.7"));
         assertEquals(new MorphologySpec("Left*", 1.1), MorphologySpec.parse(" Left* = 1.1 "));
-        assertEquals("the factor in \"a=0\" must be a finite number > 0, was \"0\"",
+        assertEquals("the factor in \"a=0\" must be a number from 1e-6 to 1e6, was \"0\"",
                 assertThrows(MorphologyException.class, () -> MorphologySpec.parse("a=0")).getMessage());
-        assertEquals("the factor in \"a=NaN\" must be a finite number > 0, was \"NaN\"",
+        assertEquals("the factor in \"a=NaN\" must be a number from 1e-6 to 1e6, was \"NaN\"",
                 assertThrows(MorphologyException.class, () -> MorphologySpec.parse("a=NaN")).getMessage());
-        assertEquals("the factor in \"a=Infinity\" must be a finite number > 0, was \"Infinity\"",
+        assertEquals("the factor in \"a=Infinity\" must be a number from 1e-6 to 1e6, was \"Infinity\"",
                 assertThrows(MorphologyException.class, () -> MorphologySpec.parse("a=Infinity")).getMessage());
         assertEquals("a scale needs a name before '=', e.g. shoulders=0.7",
                 assertThrows(MorphologyException.class, () -> MorphologySpec.parse("=2")).getMessage());

@@ -118,7 +118,8 @@ public final class Morphology {
     }
 
     /**
-     * Takes every offset from {@code other}, matched by vertex name (End Sites by their generated
+     * Takes every offset from {@code other}: vertex by vertex when it is the same tree
+     * ({@link Skeleton#sameTopology}), else matched by vertex name (End Sites by their generated
      * names {@code <parent>_End}); {@code other} may have extra joints. Fails naming the vertices
      * {@code other} lacks, or those whose parent differs.
      */
@@ -130,13 +131,15 @@ public final class Morphology {
         List<String> reparented = new ArrayList<>();
         double[] offsets = target.offsets();
         double[] f = factors.clone();
+        // the same tree (names, parents, channels): vertex by vertex, so repeated names cannot mislead
+        boolean sameTree = source.sameTopology(other);
         for (int v = 0; v < source.vertexCount(); v++) {
             String name = source.name(v);
-            if (!other.contains(name)) {
+            if (!sameTree && !other.contains(name)) {
                 missing.add(name);
                 continue;
             }
-            int w = other.indexOf(name);
+            int w = sameTree ? v : other.indexOf(name);
             int p = source.parent(v);
             int q = other.parent(w);
             String parentHere = p < 0 ? "(root)" : source.name(p);

@@ -23,6 +23,20 @@ class RetargetCommandTest {
     }
 
     @Test
+    void dgpWorksOnAFileWithRepeatedJointNames() throws IOException {
+        // LeftUpLeg renamed LeftArm: two joints of that name under different parents (the reader warns)
+        Path in = Fixtures.write(dir, "twice.bvh", Fixtures.SMALL.replace("JOINT LeftUpLeg", "JOINT LeftArm"));
+        Path out = dir.resolve("out.bvh");
+        CommandRun run = CommandRun.of(in.toString(), "-o", out.toString(), "--scale", "LeftShoulder=1.5", "-q");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.err().contains("expected unique joint names, found \"LeftArm\" 2 times"), run.err());
+        assertFalse(run.err().contains("the target skeleton"), run.err());
+        assertTrue(Files.readString(out).contains("JOINT LeftArm"));
+        CommandRun onto = CommandRun.of(in.toString(), "-o", out.toString(), "--target-skeleton", in.toString(), "-q");
+        assertEquals(0, onto.exitCode(), onto.err());
+    }
+
+    @Test
     void missingFileIsAnIoErrorNamingIt() {
         Path missing = dir.resolve("nothere.bvh");
         CommandRun run = CommandRun.of(missing.toString(), "-o", dir.resolve("out.bvh").toString());

@@ -5,7 +5,10 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.List;
+import java.util.Set;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
 import java.util.regex.Matcher;
@@ -13,7 +16,9 @@ import java.util.regex.Pattern;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhReader;
 import org.retarget.bvh.BvhWriter;
+import org.retarget.pipeline.BatchLog;
 import org.retarget.pipeline.BatchRunner;
+import picocli.CommandLine;
 import org.retarget.pipeline.Progress;
 import org.retarget.pipeline.Retargeted;
 import org.retarget.pipeline.Retargeter;
@@ -85,11 +90,12 @@ final class BatchRun {
         };
         BatchRunner.Summary summary;
         AtomicLong done = new AtomicLong();
-        try (Progress.Tracker bar = ConsoleProgress.of(c.spec, c.quietOption.quiet).start("files", jobs.size())) {
+        try (BatchLog log = BatchLog.open(c.outputDir, settings(c));
+                Progress.Tracker bar = ConsoleProgress.of(c.spec, c.quietOption.quiet).start("files", jobs.size())) {
             summary = BatchRunner.run(jobs, threads, c.skipExisting, work, r -> {
                 report.accept(r);
                 bar.stepTo(done.incrementAndGet());
-            });
+            }, log);
         }
         String base = shard == null ? "summary" : "summary-shard-" + shard[0] + "-of-" + shard[1];
         BatchRunner.writeSummary(summary, c.outputDir, base);
@@ -102,6 +108,33 @@ final class BatchRun {
             out.flush();
         }
         return summary.count(BatchRunner.Status.FAILED) > 0 ? ExitCode.SOME_FAILED.code() : ExitCode.OK.code();
+    }
+
+    /** Options that do not change what a file's output is. */
+    private static final Set<String> NOT_SETTINGS = Set.of("--output-dir", "--jobs", "--skip-existing", "--shard",
+            "--quiet", "--verbose", "--help", "--version");
+
+    /**
+     * The options a batch's outputs depend on, as given (sorted by option, repeated values such as
+     * {@code --scale} in their order): what {@link BatchLog} records with each output.
+     */
+    static String settings(RetargetCommand c) {
+        List<String> options = new ArrayList<>();
+        List<CommandLine.Model.OptionSpec> matched = new ArrayList<>(c.spec.commandLine().getParseResult()
+                .matchedOptions());
+        matched.sort(Comparator.comparing(CommandLine.Model.OptionSpec::longestName));
+        for (CommandLine.Model.OptionSpec o : matched) {
+            if (NOT_SETTINGS.contains(o.longestName())) {
+                continue;
+            }
+            if (o.originalStringValues().isEmpty() || o.arity().max() == 0) {
+                options.add(o.longestName());
+            }
+            for (String v : o.arity().max() == 0 ? List.<String>of() : o.originalStringValues()) {
+                options.add(o.longestName() + "=" + v);
+            }
+        }
+        return options.isEmpty() ? "(defaults)" : BatchLog.settingsOf(options);
     }
 
     /** {@code I/N} with {@code 1 <= I <= N}. */

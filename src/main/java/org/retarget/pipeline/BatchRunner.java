@@ -70,7 +70,8 @@ public final class BatchRunner {
      * @param file    the input path
      * @param output  the output path
      * @param message why it failed or was skipped; empty when written
-     * @param frames  frames written (0 unless {@link Status#OK}; the summary files leave it empty then)
+     * @param frames  frames written (0 when failed, or skipped without a record of the earlier run; the
+     *                summary files leave it empty then)
      * @param seconds wall time of this file
      */
     public record FileResult(Path file, Path output, Status status, int frames, double seconds,
@@ -149,13 +150,22 @@ public final class BatchRunner {
         return mine;
     }
 
-    /**
-     * Runs every job on {@code threads} worker threads. With {@code skipExisting}, a job whose output
-     * exists is skipped (outputs are written atomically, so an existing one is complete).
-     * {@code onEach} is called once per finished file, from the worker threads.
-     */
+    /** {@link #run(List, int, boolean, FileJob, Consumer, BatchLog)} without a log. */
     public static Summary run(List<Job> jobs, int threads, boolean skipExisting, FileJob work,
             Consumer<FileResult> onEach) {
+        return run(jobs, threads, skipExisting, work, onEach, null);
+    }
+
+    /**
+     * Runs every job on {@code threads} worker threads. With {@code skipExisting}, a job whose output
+     * exists is skipped (outputs are written atomically, so an existing one is complete) when
+     * {@code log} (may be null) has no record of it made with other settings; a skipped file carries
+     * the figures its record holds, and an output made with other settings is made again. Every
+     * written file is recorded in {@code log}. {@code onEach} is called once per finished file, from
+     * the worker threads.
+     */
+    public static Summary run(List<Job> jobs, int threads, boolean skipExisting, FileJob work,
+            Consumer<FileResult> onEach, BatchLog log) {
         long start = System.nanoTime();
         int n = Math.max(1, Math.min(threads, Math.max(1, jobs.size())));
         ExecutorService pool = Executors.newFixedThreadPool(n);
@@ -163,7 +173,7 @@ public final class BatchRunner {
             List<Future<FileResult>> futures = new ArrayList<>();
             for (Job job : jobs) {
                 futures.add(pool.submit(() -> {
-                    FileResult r = runOne(job, skipExisting, work);
+                    FileResult r = runOne(job, skipExisting, work, log);
                     onEach.accept(r);
                     return r;
                 }));
@@ -185,16 +195,29 @@ public final class BatchRunner {
         }
     }
 
-    private static FileResult runOne(Job job, boolean skipExisting, FileJob work) {
+    private static FileResult runOne(Job job, boolean skipExisting, FileJob work, BatchLog log) {
         long t0 = System.nanoTime();
+        String redone = "";
         if (skipExisting && Files.exists(job.output())) {
-            return new FileResult(job.input(), job.output(), Status.SKIPPED, 0, 0, OptionalDouble.empty(),
-                    OptionalDouble.empty(), "output exists");
+            BatchLog.Entry made = log == null ? null : log.latest(job.output());
+            if (made == null) {
+                return new FileResult(job.input(), job.output(), Status.SKIPPED, 0, 0, OptionalDouble.empty(),
+                        OptionalDouble.empty(), "output exists");
+            }
+            if (made.settings().equals(log.settings())) {
+                return new FileResult(job.input(), job.output(), Status.SKIPPED, made.frames(), made.seconds(),
+                        made.residual(), made.transferResidual(), "output exists (same settings; figures of that run)");
+            }
+            redone = "made again: the output existed with other settings (" + made.settings() + ")";
         }
         try {
             Outcome o = work.run(job.input(), job.output());
-            return new FileResult(job.input(), job.output(), Status.OK, o.frames(), (System.nanoTime() - t0) / 1e9,
-                    o.residual(), o.transferResidual(), "");
+            double seconds = (System.nanoTime() - t0) / 1e9;
+            if (log != null) {
+                log.record(job.output(), o, seconds);
+            }
+            return new FileResult(job.input(), job.output(), Status.OK, o.frames(), seconds,
+                    o.residual(), o.transferResidual(), redone);
         } catch (Exception | StackOverflowError | OutOfMemoryError e) {
             String message = e.getMessage() == null || e instanceof NullPointerException
                     || e instanceof Error ? e.toString() : e.getMessage();
@@ -214,8 +237,9 @@ public final class BatchRunner {
         b.append(String.format(Locale.ROOT, format, "file", "frames", "seconds", "residual", "transfer", "status",
                 "message"));
         for (FileResult r : s.files()) {
-            b.append(String.format(Locale.ROOT, format, r.file(), r.status() == Status.OK ? r.frames() : "-",
-                    r.status() == Status.SKIPPED ? "-" : String.format(Locale.ROOT, "%.2f", r.seconds()),
+            boolean hasFigures = r.status() == Status.OK || r.frames() > 0;
+            b.append(String.format(Locale.ROOT, format, r.file(), hasFigures ? r.frames() : "-",
+                    !hasFigures && r.status() == Status.SKIPPED ? "-" : String.format(Locale.ROOT, "%.2f", r.seconds()),
                     number(r.residual()), number(r.transferResidual()), r.status(), r.message()).stripTrailing())
                     .append('\n');
         }
@@ -246,7 +270,7 @@ public final class BatchRunner {
             row.put("file", r.file().toString());
             row.put("output", r.output().toString());
             row.put("status", r.status().toString());
-            row.put("frames", r.status() == Status.OK ? r.frames() : null);
+            row.put("frames", r.status() == Status.OK || r.frames() > 0 ? r.frames() : null);
             row.put("seconds", r.seconds());
             row.put("residual", r.residual().isPresent() ? r.residual().getAsDouble() : null);
             row.put("transferResidual", r.transferResidual().isPresent() ? r.transferResidual().getAsDouble() : null);
@@ -261,7 +285,7 @@ public final class BatchRunner {
         out.write("file,output,status,frames,seconds,residual,transfer_residual,message\n");
         for (FileResult r : s.files()) {
             out.write(String.join(",", CsvFields.quote(r.file().toString()), CsvFields.quote(r.output().toString()), r.status().toString(),
-                    r.status() == Status.OK ? Integer.toString(r.frames()) : "", String.format(Locale.ROOT, "%.4f", r.seconds()),
+                    r.status() == Status.OK || r.frames() > 0 ? Integer.toString(r.frames()) : "", String.format(Locale.ROOT, "%.4f", r.seconds()),
                     r.residual().isPresent() ? Double.toString(r.residual().getAsDouble()) : "",
                     r.transferResidual().isPresent() ? Double.toString(r.transferResidual().getAsDouble()) : "",
                     CsvFields.quote(r.message())));

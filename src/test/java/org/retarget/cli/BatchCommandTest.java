@@ -79,6 +79,29 @@ class BatchCommandTest {
         assertEquals(old, Files.getLastModifiedTime(out.resolve("a.bvh")));
         assertTrue(Files.exists(out.resolve("sub/b.bvh")));
         assertTrue(second.out().contains("2 files: 1 written, 1 skipped, 0 failed"), second.out());
+        // the resumed summary carries the skipped file's figures from the first run
+        String csv = Files.readString(out.resolve("summary.csv"));
+        assertTrue(csv.matches("(?s).*\n\"?[^\n]*a\\.bvh\"?,[^\n]*,skipped,2,[0-9.]+,.*"), csv);
+    }
+
+    @Test
+    void skipExistingRedoesOutputsMadeWithOtherSettings() throws IOException {
+        Path lib = library();
+        Files.delete(lib.resolve("sub/broken.bvh"));
+        Path out = dir.resolve("out");
+        assertEquals(0, CommandRun.of(lib.toString(), "-d", out.toString(), "--method", "transfer", "--scale",
+                "all=1.5", "-q").exitCode());
+        byte[] before = Files.readAllBytes(out.resolve("a.bvh"));
+        CommandRun same = CommandRun.of(lib.toString(), "-d", out.toString(), "--scale", "all=1.5", "--method",
+                "transfer", "--skip-existing", "--jobs", "1");
+        assertTrue(same.out().contains("2 files: 0 written, 2 skipped, 0 failed"), same.out());
+        CommandRun other = CommandRun.of(lib.toString(), "-d", out.toString(), "--method", "transfer", "--scale",
+                "all=2", "--skip-existing");
+        assertEquals(0, other.exitCode(), other.err());
+        assertTrue(other.out().contains("2 files: 2 written, 0 skipped, 0 failed"), other.out());
+        assertTrue(other.out().contains("made again: the output existed with other settings (--method=transfer"
+                + " --scale=all=1.5)"), other.out());
+        assertFalse(java.util.Arrays.equals(before, Files.readAllBytes(out.resolve("a.bvh"))));
     }
 
     @Test

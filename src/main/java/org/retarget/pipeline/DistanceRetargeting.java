@@ -110,7 +110,7 @@ public final class DistanceRetargeting {
      * every bone's length L + (i/k)(L̂ − L), its direction that of the linearly interpolated offset
      * (for edits that only change lengths, the common direction). Stage k is {@code to} itself.
      */
-    public static Skeleton intermediate(Skeleton from, Skeleton to, int i, int k) {
+    static Skeleton intermediate(Skeleton from, Skeleton to, int i, int k) {
         if (i == k) {
             return to;
         }
@@ -210,7 +210,7 @@ public final class DistanceRetargeting {
      * the other bones (below the mapped ones) by their parent bone's factor. Stage 1 of a K-stage
      * run across rigs retargets onto this skeleton moved 1/K of the way to the character.
      */
-    public static Skeleton proportioned(Correspondence map) {
+    static Skeleton proportioned(Correspondence map) {
         Skeleton s = map.source();
         Skeleton t = map.target();
         int n = t.vertexCount();

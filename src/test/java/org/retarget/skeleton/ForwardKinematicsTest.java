@@ -62,9 +62,6 @@ class ForwardKinematicsTest {
     @Property(tries = 300)
     void chainWithMixedOrdersMatchesCommonsGeometry(@ForAll("chains") List<Link> chain,
             @ForAll @IntRange(min = -100, max = 100) int rootX) {
-        if (chain.isEmpty()) {
-            return;
-        }
         Skeleton.Builder b = Skeleton.builder();
         List<Double> row = new ArrayList<>();
         for (int j = 0; j < chain.size(); j++) {
@@ -128,9 +125,6 @@ class ForwardKinematicsTest {
 
     @Property(tries = 200)
     void boneLengthsArePreserved(@ForAll("chains") List<Link> chain) {
-        if (chain.isEmpty()) {
-            return;
-        }
         Skeleton.Builder b = Skeleton.builder();
         double[] row = new double[3 * chain.size()];
         for (int j = 0; j < chain.size(); j++) {

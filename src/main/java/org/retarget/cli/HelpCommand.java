@@ -90,8 +90,8 @@ public final class HelpCommand implements Callable<Integer> {
             sections.addArgGroup(group.build());
         }
         StringBuilder text = new StringBuilder();
-        text.append(String.format("Solver and research options of --method dgp (defaults: the measured best, see"
-                + " docs/dgp.md;%nthe main options: retarget --help)%n"));
+        text.append(String.format("Solver and research options of --method dgp (main options: retarget --help;"
+                + " defaults: docs/dgp.md)%n"));
         text.append(new CommandLine.Help(sections, CommandLine.Help.defaultColorScheme(CommandLine.Help.Ansi.OFF))
                 .optionListGroupSections());
         text.append(String.format("%nExample:%n  retarget walk.bvh --scale shoulders=0.7 --paper --steps 5"

@@ -147,7 +147,6 @@ public final class DistanceRetargeting {
      * the stages run from the character with the clip's proportions ({@link #proportioned}) to the
      * character: stage 1 is the rig change ({@link DynDgp#across}, started from the {@link PoseTransfer}),
      * stages 2…K change only bone lengths on the character's tree.
-     *
      */
     private DgpRun run(Motion source, Correspondence map, IntConsumer progress) {
         boolean acrossRigs = !map.isIdentity();

@@ -71,7 +71,7 @@ public final class ViewerCheck {
     static List<String> command(Path chromium, Path profile, String url, String... extra) {
         List<String> cmd = new ArrayList<>(List.of(chromium.toString(), "--headless", "--no-sandbox",
                 "--user-data-dir=" + profile, "--enable-unsafe-swiftshader", "--enable-logging=stderr", "--v=0",
-                "--hide-scrollbars", "--no-first-run"));
+                "--hide-scrollbars", "--no-first-run", "--enable-precise-memory-info"));
         cmd.addAll(List.of(extra));
         cmd.add(url);
         return cmd;
@@ -253,8 +253,9 @@ public final class ViewerCheck {
         for (int i = 0; i < pages.size(); i++) {
             List<JsonNode> t = timings.get(i);
             lines.add(String.format(Locale.ROOT, "%s: %.2f MB; medians of %d: ready %.0f ms (decoding %.0f ms),"
-                    + " one frame %.3f ms of JavaScript, %.1f ms with drawing; chromium %.0f ms", pages.get(i).getFileName(),
-                    Files.size(pages.get(i)) / 1e6, rounds, median(t, "readyMs"), median(t, "decodeMs"),
+                    + " JavaScript heap %.0f MB, one frame %.3f ms of JavaScript, %.1f ms with drawing; chromium %.0f ms",
+                    pages.get(i).getFileName(), Files.size(pages.get(i)) / 1e6, rounds, median(t, "readyMs"),
+                    median(t, "decodeMs"), median(t, "heapMB"),
                     median(t, "updateMsPerFrame"), median(t, "drawMsPerFrame"),
                     median(walls.get(i).stream().mapToDouble(Double::doubleValue).toArray())));
         }

@@ -598,7 +598,8 @@
   window.requestAnimationFrame(tick);
   window.viewer = { clips: clips, positionsAt: positionsAt, clipFrame: clipFrame, timelineFrames: timelineFrames,
     goTo: goTo, advance: advance, frame: function () { return frame; } };
-  var timing = { decodeMs: decodeMs, readyMs: performance.now() };
+  var timing = { decodeMs: decodeMs, readyMs: performance.now(),
+    heapMB: performance.memory ? performance.memory.usedJSHeapSize / 1e6 : null };
   if (check !== null && params.get('bench') !== null && renderer) {
     // the cost of one frame: positions and meshes of every panel, then with drawing (software GL here)
     var steps = Math.min(300, timelineFrames), from = frame, t = performance.now();

@@ -18,6 +18,7 @@ import org.retarget.analysis.ContactOptions;
 import org.retarget.analysis.ContactSpan;
 import org.retarget.analysis.Contacts;
 import org.retarget.files.AtomicFile;
+import org.retarget.files.Json;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -103,9 +104,7 @@ public final class ViewerPage {
         write(out, "<script type=\"application/json\" id=\"viewer-data\">" + jsonInScript(json.toString()) + "</script>\n");
         for (int i = 0; i < clips.size(); i++) {
             write(out, "<script type=\"application/octet-stream\" id=\"clip-data-" + i + "\">");
-            OutputStream base64 = Base64.getEncoder().wrap(new NonClosing(out));
-            base64.write(packed.get(i).bytes());
-            base64.close();
+            out.write(Base64.getEncoder().encode(packed.get(i).bytes()));
             write(out, "</script>\n");
         }
         write(out, "<!-- three.js " + threeVersion() + ", " + resource(RESOURCES + "three-LICENSE.txt").strip() + " -->\n");
@@ -116,7 +115,7 @@ public final class ViewerPage {
 
     /** The page's data: per clip its skeleton, channels, placement, mapping and feet; the contact segments. */
     static ObjectNode describe(List<Clip> clips, Options options, List<PackedChannels> packed) {
-        ObjectMapper mapper = new ObjectMapper();
+        ObjectMapper mapper = Json.mapper();
         ObjectNode root = mapper.createObjectNode();
         root.put("overlay", options.overlay());
         root.put("up", options.up());
@@ -357,22 +356,5 @@ public final class ViewerPage {
 
     private static void write(OutputStream out, String text) throws IOException {
         out.write(text.getBytes(StandardCharsets.UTF_8));
-    }
-
-    /** Lets the base64 encoder be closed (to write its padding) without closing the page's stream. */
-    private static final class NonClosing extends java.io.FilterOutputStream {
-        NonClosing(OutputStream out) {
-            super(out);
-        }
-
-        @Override
-        public void write(byte[] b, int off, int len) throws IOException {
-            out.write(b, off, len);
-        }
-
-        @Override
-        public void close() throws IOException {
-            flush();
-        }
     }
 }

@@ -126,9 +126,9 @@ class ViewerBrowserTest {
         assertEquals(300, steps.get("slider 300").get("frame").asInt());
         assertTrue(steps.get("slider 300").get("footer").asText().startsWith("frame 300 \u00b7 2.500 s"),
                 steps.get("slider 300").toString());
-        // 120 frames/s at 2x for 1 s: 240 frames on
+        // 120 frames/s at 2x for 1 s: 240 frames on (give or take the milliseconds between the click and the step)
         int played = steps.get("play 1 s at 2x").get("frame").asInt();
-        assertTrue(played >= 538 && played <= 542, "played to " + played);
+        assertTrue(played >= 530 && played <= 550, "played to " + played);
         assertEquals("pause", steps.get("play 1 s at 2x").get("button").asText());
         assertEquals(played, steps.get("space, 2 s later").get("frame").asInt(), "space pauses");
         assertEquals("play", steps.get("space, 2 s later").get("button").asText());

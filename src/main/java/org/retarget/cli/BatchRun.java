@@ -65,6 +65,7 @@ final class BatchRun {
             throw new UserError(ExitCode.USAGE, "no .bvh files in " + String.join(", ",
                     c.inputs.stream().map(Path::toString).toList()));
         }
+        c.warnIfNoEdit(specs);
         int total = jobs.size();
         if (shard != null) {
             jobs = BatchRunner.shard(jobs, shard[0], shard[1]);

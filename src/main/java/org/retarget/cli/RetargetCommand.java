@@ -163,6 +163,11 @@ public final class RetargetCommand implements Callable<Integer> {
         if (output != null && outputDir != null) {
             throw new UserError(ExitCode.USAGE, "-o and -d are exclusive: -o OUT.bvh for one file, -d OUTDIR for a batch");
         }
+        List<String> unused = method == Method.TRANSFER ? dgpOptionsGiven() : List.of();
+        if (!unused.isEmpty()) {
+            throw new UserError(ExitCode.USAGE, String.join(", ", unused) + (unused.size() == 1 ? " is" : " are")
+                    + " for --method dgp; --method transfer does not use " + (unused.size() == 1 ? "it" : "them"));
+        }
         if (outputDir != null) {
             return BatchRun.run(this, specs);
         }
@@ -189,6 +194,7 @@ public final class RetargetCommand implements Callable<Integer> {
         }
         Outputs.checkOutput("--output", output, read);
         BvhFile file = Inputs.read(input, spec.commandLine().getErr());
+        warnIfNoEdit(specs);
         Motion source = file.motion();
         warnIfUpAxisDoubtful(input, source.skeleton(), spec.commandLine().getErr());
         Morphology morphology = morphology(source.skeleton(), specs);
@@ -234,6 +240,23 @@ public final class RetargetCommand implements Callable<Integer> {
                 err.flush();
             }
         }
+    }
+
+    /** Unless quiet, a warning when no option changes the morphology: the output would be a rewritten copy. */
+    void warnIfNoEdit(List<MorphologySpec> specs) {
+        if (specs.isEmpty() && targetSkeleton == null && !quietOption.quiet) {
+            spec.commandLine().getErr().println("retarget: warning: no --scale or --target-skeleton: the output is the"
+                    + " input's motion on its own skeleton (a rewritten copy)");
+            spec.commandLine().getErr().flush();
+        }
+    }
+
+    /** The options of {@link DgpOptions} given on the command line, by their longest names. */
+    List<String> dgpOptionsGiven() {
+        CommandLine.Model.CommandSpec dgp = spec.mixins().get("dgpOptions");
+        List<String> names = dgp.options().stream().map(CommandLine.Model.OptionSpec::longestName).toList();
+        return spec.commandLine().getParseResult().matchedOptions().stream()
+                .map(CommandLine.Model.OptionSpec::longestName).filter(names::contains).distinct().toList();
     }
 
     /** The method chosen by {@code --method}, configured by the options. */

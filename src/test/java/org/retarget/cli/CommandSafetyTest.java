@@ -156,10 +156,10 @@ class CommandSafetyTest {
     void fileSystemFailuresAreOneLineWithTheReason() throws IOException {
         Path in = small();
         Path folder = Files.createDirectories(dir.resolve("folder"));
-        CommandRun toFolder = CommandRun.of(in.toString(), "--method", "transfer", "-o", folder.toString());
+        CommandRun toFolder = CommandRun.of(in.toString(), "--method", "transfer", "-q", "-o", folder.toString());
         assertEquals(new CommandRun(4, "", "retarget: " + folder + ": is a folder, expected a file name\n"), toFolder);
         Path file = Files.writeString(dir.resolve("plain.txt"), "x");
-        CommandRun underFile = CommandRun.of(in.toString(), "--method", "transfer", "-o",
+        CommandRun underFile = CommandRun.of(in.toString(), "--method", "transfer", "-q", "-o",
                 file.resolve("x.bvh").toString());
         assertEquals(new CommandRun(4, "", "retarget: " + file + ": exists and is not a folder\n"), underFile);
         try (Stream<Path> files = Files.list(dir)) {

@@ -106,6 +106,21 @@ class DgpOptionsTest {
     }
 
     @Test
+    void optionsThatDoNothingAreRefusedOrWarned() throws IOException {
+        String in = small().toString();
+        String out = dir.resolve("o.bvh").toString();
+        assertEquals(new CommandRun(2, "", "retarget: --steps, --report are for --method dgp; --method transfer does"
+                + " not use them\n"), CommandRun.of(in, "--method", "transfer", "--steps", "5", "--report",
+                dir.resolve("x.json").toString(), "-o", out, "--scale", "all=2"));
+        assertEquals(2, CommandRun.of(in, "--method", "transfer", "--keep-feet", "-d", dir.resolve("d").toString())
+                .exitCode());
+        CommandRun copy = CommandRun.of(in, "--method", "transfer", "-o", out);
+        assertEquals(0, copy.exitCode(), copy.err());
+        assertTrue(copy.err().startsWith("retarget: warning: no --scale or --target-skeleton: the output is the"
+                + " input's motion on its own skeleton (a rewritten copy)\n"), copy.err());
+    }
+
+    @Test
     void optionsReachTheSettings() {
         RetargetCommand command = new RetargetCommand();
         new CommandLine(command).parseArgs("in.bvh", "-o", "x.bvh", "--inter-frame", "distance-unscaled",

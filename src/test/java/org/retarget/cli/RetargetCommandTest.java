@@ -147,7 +147,8 @@ class RetargetCommandTest {
         Path out = dir.resolve("sub/out.bvh");
         CommandRun run = CommandRun.of(small().toString(), "--method", "transfer", "-o", out.toString());
         assertEquals(0, run.exitCode(), run.err());
-        assertEquals("retarget: wrote " + out + " (2 frames, method transfer)\n", run.err());
+        assertEquals("retarget: warning: no --scale or --target-skeleton: the output is the input's motion on its own"
+                + " skeleton (a rewritten copy)\nretarget: wrote " + out + " (2 frames, method transfer)\n", run.err());
         Motion a = BvhReader.read(small()).motion();
         Motion b = BvhReader.read(out).motion();
         assertArrayEquals(a.values(), b.values(), 0.0);

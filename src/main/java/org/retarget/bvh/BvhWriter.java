@@ -283,6 +283,14 @@ public final class BvhWriter {
             if (q == decimals && scaled < CLEAN_LIMIT) {
                 return putUnits(buf, at, x < 0, units, q);
             }
+            // the fewest places that read back (a value read from a file: its own text, not the
+            // degree conversion's neighbour 7.292039999999999 of 7.29204)
+            for (int p = 0; p <= q; p++) {
+                long u = Math.round(magnitude * POWERS_OF_TEN[p]);
+                if (readsBackAs(u, p, x < 0, stored, rotation)) {
+                    return putUnits(buf, at, x < 0, u, p);
+                }
+            }
             for (long u = units - 1; u <= units + 1; u++) {
                 if (u >= 0 && readsBackAs(u, q, x < 0, stored, rotation)) {
                     return putUnits(buf, at, x < 0, u, q);

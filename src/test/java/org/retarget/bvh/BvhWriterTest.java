@@ -1,6 +1,7 @@
 package org.retarget.bvh;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import java.io.IOException;
@@ -35,6 +36,18 @@ class BvhWriterTest {
         BvhFile in = BvhReader.parse("input.bvh", BvhReaderMalformedTest.resource("/bvh/golden/input.bvh"));
         assertEquals(6, in.valueDecimals());
         assertEquals(golden("expected-6-decimals.bvh"), write(in.motion(), in.valueDecimals()));
+    }
+
+    @Test
+    void unchangedValuesKeepTheirTextWhenAnotherValueRaisesThePlaces() throws IOException {
+        // one value written with an exponent asks for 21 places; the others must not come out as the
+        // degree conversion's neighbour (7.29204 as 7.292039999999999)
+        String text = new String(BvhReaderMalformedTest.resource("/bvh/valid.bvh"), java.nio.charset.StandardCharsets.UTF_8)
+                .replace("1 90 0 10 20 30 5 5 5", "1 90 0 7.29204 20.5 -33.333 5 1.5e-20 0.1");
+        BvhFile in = BvhReader.parse("in.bvh", text);
+        assertEquals(21, in.valueDecimals());
+        String out = write(in.motion(), in.valueDecimals());
+        assertTrue(out.endsWith("\n1 90 0 7.29204 20.5 -33.333 5 0.000000000000000000015 0.1\n"), out);
     }
 
     @Test

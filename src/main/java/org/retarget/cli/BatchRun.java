@@ -22,6 +22,7 @@ import picocli.CommandLine;
 import org.retarget.pipeline.Progress;
 import org.retarget.pipeline.Retargeted;
 import org.retarget.pipeline.Retargeter;
+import org.retarget.pipeline.RootTranslation;
 import org.retarget.skeleton.MorphologySpec;
 
 /** {@code retarget IN... -d OUTDIR}: the batch mode of {@link RetargetCommand}. */
@@ -75,7 +76,12 @@ final class BatchRun {
             BvhFile file = BvhReader.read(in);
             Inputs.printWarnings(file, err);
             c.warnIfUpAxisDoubtful(in, file.motion().skeleton(), err);
-            Retargeted r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
+            Retargeted r;
+            try {
+                r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
+            } catch (RootTranslation.NoHipHeight e) {
+                throw new UserError(ExitCode.USAGE, RetargetCommand.noHipHeight(e), e);
+            }
             int places = c.decimals != null ? c.decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
             Outputs.writeBvh(outPath, r.motion(), places);
             return new BatchRunner.Outcome(r.motion().frameCount(), r.residual(), r.transferResidual());

@@ -201,6 +201,8 @@ public final class RetargetCommand implements Callable<Integer> {
         Retargeted result;
         try {
             result = retargeter.retarget(source, morphology);
+        } catch (RootTranslation.NoHipHeight e) {
+            throw new UserError(ExitCode.USAGE, input + ": " + noHipHeight(e), e);
         } catch (MorphologyException e) {
             throw new UserError(ExitCode.USAGE, input + ": " + e.getMessage(), e);
         }
@@ -257,6 +259,11 @@ public final class RetargetCommand implements Callable<Integer> {
         List<String> names = dgp.options().stream().map(CommandLine.Model.OptionSpec::longestName).toList();
         return spec.commandLine().getParseResult().matchedOptions().stream()
                 .map(CommandLine.Model.OptionSpec::longestName).filter(names::contains).distinct().toList();
+    }
+
+    /** What {@link RootTranslation.NoHipHeight} means on the command line. */
+    static String noHipHeight(RootTranslation.NoHipHeight e) {
+        return "--root-translation scale: " + e.getMessage() + "; try another --up-axis";
     }
 
     /** The method chosen by {@code --method}, configured by the options. */

@@ -1,7 +1,6 @@
 package org.retarget.pipeline;
 
 import org.retarget.skeleton.Channel;
-import org.retarget.skeleton.MorphologyException;
 import org.retarget.skeleton.Skeleton;
 
 /**
@@ -50,11 +49,19 @@ public enum RootTranslation {
         double before = hipHeight(source, upAxis);
         double after = hipHeight(target, upAxis);
         if (!(before > 0)) {
-            throw new MorphologyException("--root-translation scale: the root is not above the lowest"
-                    + " point of the rest pose along " + "xyz".charAt(upAxis) + " (hip height " + before
-                    + "); try another --up-axis");
+            throw new NoHipHeight("the root is not above the lowest point of the rest pose along "
+                    + "xyz".charAt(upAxis) + " (hip height " + before + ")");
         }
         return after / before;
+    }
+
+    /** {@link #SCALE} on a source whose hip height is not positive: no meaningful ratio. */
+    public static final class NoHipHeight extends IllegalArgumentException {
+        private static final long serialVersionUID = 1L;
+
+        NoHipHeight(String message) {
+            super(message);
+        }
     }
 
     /**

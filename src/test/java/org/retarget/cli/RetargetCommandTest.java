@@ -253,6 +253,19 @@ class RetargetCommandTest {
         }
     }
 
+    /** The hip-height failure of the pipeline reaches the user with the options that cause and fix it. */
+    @Test
+    void scalingTheRootOfARigStandingOnItsRootNamesTheOptions() throws IOException {
+        Path in = Fixtures.write(dir, "up.bvh", "HIERARCHY\nROOT Root\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition"
+                + " Yposition Zposition Zrotation Xrotation Yrotation\n JOINT Mid\n {\n  OFFSET 0 2 0\n  CHANNELS 3"
+                + " Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 3 0\n  }\n }\n}\nMOTION\nFrames: 1\n"
+                + "Frame Time: 0.01\n0 0 0 0 0 0 0 0 0\n");
+        CommandRun run = CommandRun.of(in.toString(), "--method", "transfer", "--scale", "Mid=2", "--root-translation",
+                "scale", "-q", "-o", dir.resolve("out.bvh").toString());
+        assertEquals(new CommandRun(2, "", "retarget: " + in + ": --root-translation scale: the root is not above the"
+                + " lowest point of the rest pose along y (hip height 0.0); try another --up-axis\n"), run);
+    }
+
     @Test
     void versionPrintsOneLine() {
         CommandRun run = CommandRun.of("--version");

@@ -13,7 +13,6 @@ import org.retarget.bvh.BvhReader;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
-import org.retarget.skeleton.MorphologyException;
 import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -62,10 +61,10 @@ class AngleTransferTest {
     void rootTranslationScaleNeedsAPositiveHipHeight() {
         Motion m = sixChannelChain();
         // Rest pose along y: root 0, Mid 2, End 5: the root is the lowest point, hip height 0.
-        MorphologyException e = assertThrows(MorphologyException.class,
+        RootTranslation.NoHipHeight e = assertThrows(RootTranslation.NoHipHeight.class,
                 () -> AngleTransfer.of(RootTranslation.SCALE, 1).transfer(m, Morphology.identity(m.skeleton())));
-        assertEquals("--root-translation scale: the root is not above the lowest point of the rest pose along y"
-                + " (hip height 0.0); try another --up-axis", e.getMessage());
+        assertEquals("the root is not above the lowest point of the rest pose along y (hip height 0.0)",
+                e.getMessage());
     }
 
     /**

@@ -166,9 +166,16 @@ final class StageLoop {
         }
     }
 
-    /** The stage's output, its correction over the transfer {@link DeviationSmoothing smoothed}. */
+    /**
+     * The stage's output, its correction over the transfer {@link DeviationSmoothing smoothed}, no
+     * frame's intra-frame error above the transfer's ({@link TransferFloor}; with smoothing only).
+     */
     Motion output() {
+        double[] solved = smoothingFrames > 0 ? out.clone() : null;
         DeviationSmoothing.smoothInPlace(out, base, smoothingFrames, segment);
+        if (solved != null) {
+            TransferFloor.apply(out, solved, base, source, dgp, turn);
+        }
         return Motion.ofOwned(target, source.frameTimeSeconds(), source.frameCount(), out);
     }
 }

@@ -67,6 +67,21 @@ class PostureRealFilesTest {
         assertTrue(run.summary().residual() < run.summary().transferResidual(), run.summary().toString());
     }
 
+    @Test
+    void theSmoothingDoesNotLiftAClipAboveTheTransfer() {
+        // around frames 992–1005 of this clip the correction's rotation turns fast and the smoothed
+        // poses fit no frame (residual 0.12–0.22 against the transfer's 0.015): without the floor of
+        // TransferFloor the clip's residual is 0.0217 against the transfer's 0.0141
+        Motion m = read("other/misc/woosubwon_Coda03_center_root.bvh");
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=1.3")));
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1))
+                .run(m, morphology, i -> { });
+        assertTrue(run.summary().residual() <= run.summary().transferResidual(), run.summary().toString());
+        for (int t = 990; t < 1010; t++) {
+            assertTrue(run.frames().residual(t) < 0.05, "frame " + t + ": " + run.frames().residual(t));
+        }
+    }
+
     /** Mean over frames of the angle between pelvis → first neck joint in {@code source} and {@code out}. */
     static double torsoDegrees(Motion source, Motion out) {
         BodyMap body = BodyMap.of(source.skeleton());

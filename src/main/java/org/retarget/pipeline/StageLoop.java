@@ -167,8 +167,9 @@ final class StageLoop {
     }
 
     /**
-     * The stage's output, its correction over the transfer {@link DeviationSmoothing smoothed}, no
-     * frame's intra-frame error above the transfer's ({@link TransferFloor}; with smoothing only).
+     * The stage's output, its correction over the transfer {@link DeviationSmoothing smoothed}; the
+     * smoothing lifts no frame's intra-frame error above the transfer's where the solve kept it below
+     * ({@link TransferFloor}).
      */
     Motion output() {
         double[] solved = smoothingFrames > 0 ? out.clone() : null;

@@ -76,12 +76,13 @@ class BvhReaderEdgeTest {
     }
 
     static Stream<Path> edgeFiles() {
-        return SharedBvhData.files("edge").stream();
+        return SharedBvhData.parameters("edge");
     }
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("edgeFiles")
     void hasItsDesignedOutcome(Path file) {
+        SharedBvhData.assumePresent();
         String key = SharedBvhData.ROOT.resolve("edge").relativize(file).toString().replace('\\', '/');
         Outcome expected = TABLE.get(key);
         assertTrue(expected != null, "no decided outcome for edge/" + key + "; add it to the table and docs/bad-input.md");

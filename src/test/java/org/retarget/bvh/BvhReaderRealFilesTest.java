@@ -3,6 +3,7 @@ package org.retarget.bvh;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
@@ -21,16 +22,18 @@ class BvhReaderRealFilesTest {
 
     @BeforeAll
     static void loadManifest() {
-        manifest = SharedBvhData.manifest();
+        // absent data: each case skips itself (an assumption here would hide them all)
+        manifest = Files.isDirectory(SharedBvhData.ROOT) ? SharedBvhData.manifest() : Map.of();
     }
 
     static Stream<Path> realFiles() {
-        return SharedBvhData.files("cmu", "other").stream();
+        return SharedBvhData.parameters("cmu", "other");
     }
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("realFiles")
     void readsAndMatchesTheManifest(Path file) {
+        SharedBvhData.assumePresent();
         BvhFile read = BvhReader.read(file);
         Map<String, String> row = manifest.get(SharedBvhData.relative(file));
         assertTrue(row != null, "MANIFEST.tsv lists " + file);

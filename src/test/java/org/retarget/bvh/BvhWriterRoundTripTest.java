@@ -21,12 +21,13 @@ import org.retarget.skeleton.Skeleton;
 class BvhWriterRoundTripTest {
 
     static Stream<Path> realFiles() {
-        return SharedBvhData.files("cmu", "other").stream();
+        return SharedBvhData.parameters("cmu", "other");
     }
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("realFiles")
     void everyValueSurvivesUnchanged(Path file) throws IOException {
+        SharedBvhData.assumePresent();
         BvhFile first = BvhReader.read(file);
         for (int decimals : new int[] {first.valueDecimals(), Math.max(BvhWriter.DEFAULT_DECIMALS,
                 first.valueDecimals())}) {

@@ -44,6 +44,16 @@ public final class SharedBvhData {
         return result;
     }
 
+    /**
+     * The arguments of a test parameterised over {@link #files}: those files, or, when the shared
+     * data is absent, the one absent {@link #ROOT}, so that the test runs once and is reported as
+     * skipped with the reason (an assumption in the argument factory would drop every case
+     * uncounted). Such a test starts with {@link #assumePresent()}.
+     */
+    public static Stream<Path> parameters(String... folders) {
+        return Files.isDirectory(ROOT) ? files(folders).stream() : Stream.of(ROOT);
+    }
+
     /** One file of the shared data, e.g. {@code file("edge/tiny/x.bvh")}. */
     public static Path file(String relative) {
         assumePresent();

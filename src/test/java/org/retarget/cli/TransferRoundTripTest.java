@@ -23,12 +23,13 @@ class TransferRoundTripTest {
     Path dir;
 
     static Stream<Path> realFiles() {
-        return SharedBvhData.files("cmu", "other").stream();
+        return SharedBvhData.parameters("cmu", "other");
     }
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("realFiles")
     void transferWithoutChangesReproducesEveryPosition(Path in) {
+        SharedBvhData.assumePresent();
         Path out = dir.resolve("out.bvh");
         CommandRun run = CommandRun.of(in.toString(), "--method", "transfer", "-q", "-o", out.toString());
         assertEquals(0, run.exitCode(), run.err());

@@ -21,21 +21,12 @@ import traceback
 
 import bpy
 
-import builtins
-import inspect
+import os
 
-PATCHED = False
-try:
-    from io_anim_bvh import import_bvh as _importer
-except ImportError:
-    _importer = None
-if _importer is not None and "'rU'" in inspect.getsource(_importer.read_bvh):
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_compat import patch_open_ru  # noqa: E402
 
-    def _open(path, mode="r", *args, **kwargs):
-        return builtins.open(path, "r" if mode == "rU" else mode, *args, **kwargs)
-
-    _importer.open = _open
-    PATCHED = True
+PATCHED = patch_open_ru()
 
 file, ref_path, out_path = sys.argv[sys.argv.index("--") + 1:][:3]
 with open(ref_path) as f:

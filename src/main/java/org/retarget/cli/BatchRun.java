@@ -75,7 +75,7 @@ final class BatchRun {
         BatchRunner.FileJob work = (in, outPath) -> {
             BvhFile file = BvhReader.read(in);
             Inputs.printWarnings(file, err);
-            c.warnIfUpAxisDoubtful(in, file.motion().skeleton(), err);
+            c.warnIfUpAxisDoubtful(in, file.motion(), err);
             Retargeted r;
             try {
                 r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));

@@ -196,7 +196,7 @@ public final class RetargetCommand implements Callable<Integer> {
         BvhFile file = Inputs.read(input, spec.commandLine().getErr());
         warnIfNoEdit(specs);
         Motion source = file.motion();
-        warnIfUpAxisDoubtful(input, source.skeleton(), spec.commandLine().getErr());
+        warnIfUpAxisDoubtful(input, source, spec.commandLine().getErr());
         Morphology morphology = morphology(source.skeleton(), specs);
         Retargeted result;
         try {
@@ -221,24 +221,23 @@ public final class RetargetCommand implements Callable<Integer> {
      * root would be scaled by the ratio of two meaningless numbers (a y-up file read with
      * {@code --up-axis z}, or a rest pose that does not stand, as in LaFAN1 or Rokoko files).
      */
-    void warnIfUpAxisDoubtful(Path file, Skeleton s, PrintWriter err) {
+    void warnIfUpAxisDoubtful(Path file, Motion motion, PrintWriter err) {
+        Skeleton s = motion.skeleton();
         if (rootTranslation != RootTranslation.SCALE || !(s.height() > 0)) {
             return;
         }
-        double here = RootTranslation.hipHeight(s, upAxis);
-        int best = upAxis;
-        for (int a = 0; a < 3; a++) {
-            if (RootTranslation.hipHeight(s, a) > RootTranslation.hipHeight(s, best)) {
-                best = a;
-            }
-        }
-        if (here < 0.2 * s.height() && best != upAxis) {
+        int joint = RootTranslation.translatedJoint(s, motion.values(), motion.frameCount());
+        double here = RootTranslation.hipHeight(s, upAxis, joint);
+        if (here < 0.2 * s.height()) {
+            int other = RootTranslation.standingAxis(s, upAxis, joint);
             synchronized (err) {
-                err.printf(Locale.ROOT, "retarget: warning: %s: the rest pose's hip height along %c is %.3g, %.1f %%"
-                        + " of the skeleton's height (along %c: %.3g), so --root-translation scale uses a doubtful"
-                        + " ratio: check --up-axis (%c?), or keep --root-translation copy%n", file,
-                        "xyz".charAt(upAxis), here, 100 * here / s.height(), "xyz".charAt(best),
-                        RootTranslation.hipHeight(s, best), "xyz".charAt(best));
+                err.printf(Locale.ROOT, "retarget: warning: %s: the rest pose's hip height (%s) along %c is %.3g, %.1f %%"
+                        + " of the skeleton's height, so --root-translation scale uses a doubtful ratio: %s%n", file,
+                        s.name(joint), "xyz".charAt(upAxis), here, 100 * here / s.height(),
+                        other >= 0 ? String.format(Locale.ROOT, "the rest pose stands along %c (%.3g): check --up-axis %c",
+                                "xyz".charAt(other), RootTranslation.hipHeight(s, other, joint), "xyz".charAt(other))
+                                : "the rest pose stands along no axis (it lies, as in LaFAN1 or Rokoko files): keep"
+                                + " --root-translation copy");
                 err.flush();
             }
         }
@@ -263,7 +262,10 @@ public final class RetargetCommand implements Callable<Integer> {
 
     /** What {@link RootTranslation.NoHipHeight} means on the command line. */
     static String noHipHeight(RootTranslation.NoHipHeight e) {
-        return "--root-translation scale: " + e.getMessage() + "; try another --up-axis";
+        return "--root-translation scale: " + e.getMessage() + (e.standingAxis() >= 0
+                ? "; the rest pose stands along " + "xyz".charAt(e.standingAxis()) + ": try --up-axis "
+                        + "xyz".charAt(e.standingAxis())
+                : "; the rest pose stands along no axis: use --root-translation copy");
     }
 
     /** The method chosen by {@code --method}, configured by the options. */

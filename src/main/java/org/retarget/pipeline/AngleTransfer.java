@@ -92,6 +92,7 @@ public final class AngleTransfer implements Retargeter {
         double[] values = source.values();
         int frames = source.frameCount();
         int width = from.channelCount();
+        int translated = RootTranslation.translatedJoint(from, values, frames);
         for (int v = 0; v < from.vertexCount(); v++) {
             double f = morphology.factor(v);
             if (from.parent(v) < 0 || f == 1.0) {
@@ -108,7 +109,7 @@ public final class AngleTransfer implements Retargeter {
             }
         }
         RootTranslation.scaleRootChannels(from, values, frames, upAxis,
-                rootTranslation.factor(from, to, upAxis));
+                rootTranslation.factor(from, to, upAxis, translated), translated);
         return Motion.ofOwned(to, source.frameTimeSeconds(), frames, values);
     }
 }

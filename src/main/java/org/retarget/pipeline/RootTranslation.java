@@ -1,5 +1,7 @@
 package org.retarget.pipeline;
 
+import java.util.List;
+import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Skeleton;
 
@@ -29,12 +31,80 @@ public enum RootTranslation {
      * above the root (an upside-down rest pose) gives a negative value.
      */
     public static double hipHeight(Skeleton skeleton, int upAxis) {
+        return hipHeight(skeleton, upAxis, 0);
+    }
+
+    /**
+     * {@link #hipHeight(Skeleton, int)} of vertex {@code joint}: its coordinate minus the smallest of
+     * its subtree (itself included), so that a still root on the floor above which the translated
+     * pelvis hangs (Bandai Namco's {@code joint_Root}) is not taken for the lowest point.
+     */
+    public static double hipHeight(Skeleton skeleton, int upAxis, int joint) {
         double[] x = skeleton.restPositions();
-        double lowest = Double.POSITIVE_INFINITY;
-        for (int v = 0; v < skeleton.vertexCount(); v++) {
-            lowest = Math.min(lowest, x[3 * v + upAxis]);
+        double lowest = x[3 * joint + upAxis];
+        for (int v = joint + 1; v < skeleton.vertexCount(); v++) {
+            if (skeleton.tree().isAncestor(joint, v)) {
+                lowest = Math.min(lowest, x[3 * v + upAxis]);
+            }
         }
-        return x[upAxis] - lowest;
+        return x[3 * joint + upAxis] - lowest;
+    }
+
+    /**
+     * The joint that carries the clip's translation: the first root when its position channels
+     * change over the frames (or none does), else the shallowest joint whose position channels do.
+     * Bandai Namco's layout puts a still {@code joint_Root} on the floor and the translation on
+     * {@code Hips} below it; files with position channels on every joint repeat a constant OFFSET on
+     * the others, so only the translated one changes.
+     */
+    public static int translatedJoint(Skeleton s, double[] values, int frameCount) {
+        int width = s.channelCount();
+        int best = 0;
+        int bestDepth = Integer.MAX_VALUE;
+        for (int v = 0; v < s.vertexCount(); v++) {
+            if (s.tree().depth(v) >= bestDepth) {
+                continue;
+            }
+            for (int k = 0; k < s.channelCount(v); k++) {
+                if (s.channel(v, k).isRotation()) {
+                    continue;
+                }
+                int column = s.channelStart(v) + k;
+                boolean moves = false;
+                for (int t = 1; t < frameCount && !moves; t++) {
+                    moves = values[t * width + column] != values[column];
+                }
+                if (moves) {
+                    best = v;
+                    bestDepth = s.tree().depth(v);
+                    break;
+                }
+            }
+        }
+        return best;
+    }
+
+    /**
+     * The other axis along which the rest pose stands (hip height at least a fifth of the skeleton's
+     * height), or −1 when none does: a lying rest pose (LaFAN1, Rokoko) stands along no axis, and
+     * suggesting the one with the larger number would measure along the wrong one.
+     */
+    public static int standingAxis(Skeleton s, int upAxis, int joint) {
+        double[] x = s.restPositions();
+        List<BodyMap.Leg> legs = BodyMap.of(s).legs();
+        int best = -1;
+        for (int a = 0; a < 3; a++) {
+            boolean feetDown = true;
+            for (BodyMap.Leg leg : legs) {
+                // legs spread along ±a (LaFAN1's rest pose) do not stand along a: every foot is below
+                feetDown &= leg.foot() < 0 || x[3 * joint + a] - x[3 * leg.foot() + a] >= 0.2 * s.height();
+            }
+            if (a != upAxis && feetDown && hipHeight(s, a, joint) >= 0.2 * s.height()
+                    && (best < 0 || hipHeight(s, a, joint) > hipHeight(s, best, joint))) {
+                best = a;
+            }
+        }
+        return best;
     }
 
     /**
@@ -43,14 +113,19 @@ public enum RootTranslation {
      * up axis is probably another one).
      */
     public double factor(Skeleton source, Skeleton target, int upAxis) {
+        return factor(source, target, upAxis, 0);
+    }
+
+    /** {@link #factor(Skeleton, Skeleton, int)} with the hip height of {@code joint} (the translated one). */
+    public double factor(Skeleton source, Skeleton target, int upAxis, int joint) {
         if (this == COPY) {
             return 1.0;
         }
-        double before = hipHeight(source, upAxis);
-        double after = hipHeight(target, upAxis);
+        double before = hipHeight(source, upAxis, joint);
+        double after = hipHeight(target, upAxis, joint);
         if (!(before > 0)) {
-            throw new NoHipHeight("the root is not above the lowest point of the rest pose along "
-                    + "xyz".charAt(upAxis) + " (hip height " + before + ")");
+            throw new NoHipHeight(source.name(joint) + " is not above the lowest point of the rest pose along "
+                    + "xyz".charAt(upAxis) + " (hip height " + before + ")", standingAxis(source, upAxis, joint));
         }
         return after / before;
     }
@@ -59,8 +134,16 @@ public enum RootTranslation {
     public static final class NoHipHeight extends IllegalArgumentException {
         private static final long serialVersionUID = 1L;
 
-        NoHipHeight(String message) {
+        private final int standingAxis;
+
+        NoHipHeight(String message, int standingAxis) {
             super(message);
+            this.standingAxis = standingAxis;
+        }
+
+        /** The axis the rest pose stands along ({@link #standingAxis(Skeleton, int, int)}), or −1. */
+        public int standingAxis() {
+            return standingAxis;
         }
     }
 
@@ -71,12 +154,22 @@ public enum RootTranslation {
      */
     public static void scaleRootChannels(Skeleton skeleton, double[] values, int frameCount, int upAxis,
             double factor) {
+        scaleRootChannels(skeleton, values, frameCount, upAxis, factor, 0);
+    }
+
+    /**
+     * {@link #scaleRootChannels(Skeleton, double[], int, int, double)} where the translation is on
+     * {@code joint} ({@link #translatedJoint}): its position channels are scaled instead when it is
+     * not a root.
+     */
+    public static void scaleRootChannels(Skeleton skeleton, double[] values, int frameCount, int upAxis,
+            double factor, int joint) {
         if (factor == 1.0 || frameCount == 0) {
             return;
         }
         int width = skeleton.channelCount();
         for (int v = 0; v < skeleton.vertexCount(); v++) {
-            if (skeleton.parent(v) >= 0) {
+            if (skeleton.parent(joint) < 0 ? skeleton.parent(v) >= 0 : v != joint) {
                 continue;
             }
             int start = skeleton.channelStart(v);

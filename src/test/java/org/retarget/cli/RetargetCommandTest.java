@@ -37,6 +37,21 @@ class RetargetCommandTest {
     }
 
     @Test
+    void aLyingRestPoseIsNotSentToAnotherUpAxis() throws IOException {
+        // LaFAN1 is y-up; its rest pose lies, so no axis gives a standing hip height (z gave 8.7 %)
+        Path lafan = org.retarget.bvh.SharedBvhData.file("other/lafan1/bvhio_file1_lafan1.bvh");
+        Path clip = dir.resolve("lafan.bvh");
+        Files.write(clip, String.join("\n", Files.readAllLines(lafan).subList(0, 200)).replaceFirst("Frames: \\d+",
+                "Frames: " + (200 - Files.readAllLines(lafan).indexOf("MOTION") - 3)).getBytes());
+        CommandRun run = CommandRun.of(clip.toString(), "-o", dir.resolve("out.bvh").toString(), "--method",
+                "transfer", "--scale", "legs=1.2", "--root-translation", "scale");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.err().contains("the rest pose stands along no axis (it lies, as in LaFAN1 or Rokoko files):"
+                + " keep --root-translation copy"), run.err());
+        assertFalse(run.err().contains("check --up-axis"), run.err());
+    }
+
+    @Test
     void missingFileIsAnIoErrorNamingIt() {
         Path missing = dir.resolve("nothere.bvh");
         CommandRun run = CommandRun.of(missing.toString(), "-o", dir.resolve("out.bvh").toString());
@@ -262,8 +277,9 @@ class RetargetCommandTest {
                 + "Frame Time: 0.01\n0 0 0 0 0 0 0 0 0\n");
         CommandRun run = CommandRun.of(in.toString(), "--method", "transfer", "--scale", "Mid=2", "--root-translation",
                 "scale", "-q", "-o", dir.resolve("out.bvh").toString());
-        assertEquals(new CommandRun(2, "", "retarget: " + in + ": --root-translation scale: the root is not above the"
-                + " lowest point of the rest pose along y (hip height 0.0); try another --up-axis\n"), run);
+        assertEquals(new CommandRun(2, "", "retarget: " + in + ": --root-translation scale: Root is not above the"
+                + " lowest point of the rest pose along y (hip height 0.0); the rest pose stands along no axis: use"
+                + " --root-translation copy\n"), run);
     }
 
     @Test

@@ -63,8 +63,44 @@ class AngleTransferTest {
         // Rest pose along y: root 0, Mid 2, End 5: the root is the lowest point, hip height 0.
         RootTranslation.NoHipHeight e = assertThrows(RootTranslation.NoHipHeight.class,
                 () -> AngleTransfer.of(RootTranslation.SCALE, 1).transfer(m, Morphology.identity(m.skeleton())));
-        assertEquals("the root is not above the lowest point of the rest pose along y (hip height 0.0)",
-                e.getMessage());
+        assertEquals("Root is not above the lowest point of the rest pose along y (hip height 0.0)", e.getMessage());
+        assertEquals(-1, e.standingAxis());
+    }
+
+    /**
+     * Bandai Namco's layout: a still joint_Root on the floor, the translation on Hips below it, legs
+     * hanging from Hips. The hip height is Hips' above its own subtree's lowest point (the former
+     * one, joint_Root's, was 0 and refused), and Hips' position channels are what is scaled.
+     */
+    @Test
+    void aStillFloorRootLeavesTheHipHeightAndTheScalingToThePelvis() {
+        Skeleton.Builder b = Skeleton.builder();
+        int root = b.addJoint("joint_Root", -1, 0, 0, 0, SIX);
+        int hips = b.addJoint("Hips", root, 0, 4, 0, SIX);
+        int thigh = b.addJoint("LeftUpLeg", hips, 1, 0, 0, SIX);
+        int shin = b.addJoint("LeftLeg", thigh, 0, -2, 0, SIX);
+        b.addEndSite(shin, 0, -2, 0);
+        Skeleton s = b.build();
+        int c = s.channelCount();
+        double[] values = new double[2 * c];
+        for (int t = 0; t < 2; t++) {
+            // joint_Root still at 0; Hips walks along x at height 4; the others repeat their OFFSETs
+            for (int v = 1; v < 4; v++) {
+                for (int a = 0; a < 3; a++) {
+                    values[t * c + s.channelStart(v) + a] = s.offset(v, a);
+                }
+            }
+            values[t * c + s.channelStart(hips)] = 3.0 * t;
+        }
+        Motion m = Motion.ofOwned(s, 1 / 30.0, 2, values);
+        assertEquals(hips, RootTranslation.translatedJoint(s, m.values(), 2));
+        assertEquals(4.0, RootTranslation.hipHeight(s, 1, hips), 0.0);
+        Motion out = AngleTransfer.of(RootTranslation.SCALE, 1)
+                .transfer(m, Morphology.identity(s).scaled(List.of(new MorphologySpec("LeftUpLeg", 1.5))));
+        // the shin (the LeftUpLeg bone, 2 -> 3) and the hip height (4 -> 5) scale; Hips' channels by 5/4
+        assertEquals(5.0, out.value(1, s.channelStart(hips) + 1), 1e-12);
+        assertEquals(3.0 * 1.25, out.value(1, s.channelStart(hips)), 1e-12);
+        assertEquals(0.0, out.value(1, s.channelStart(root) + 1), 0.0);
     }
 
     /**

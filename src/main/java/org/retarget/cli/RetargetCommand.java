@@ -228,7 +228,7 @@ public final class RetargetCommand implements Callable<Integer> {
         }
         int joint = RootTranslation.translatedJoint(s, motion.values(), motion.frameCount());
         double here = RootTranslation.hipHeight(s, upAxis, joint);
-        if (here < 0.2 * s.height()) {
+        if (here > 0 && here < 0.2 * s.height()) { // (not above at all: the scaling fails saying so)
             int other = RootTranslation.standingAxis(s, upAxis, joint);
             synchronized (err) {
                 err.printf(Locale.ROOT, "retarget: warning: %s: the rest pose's hip height (%s) along %c is %.3g, %.1f %%"

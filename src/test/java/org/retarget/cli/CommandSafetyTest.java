@@ -263,9 +263,9 @@ class CommandSafetyTest {
         CommandRun z = CommandRun.of(in.toString(), "--method", "transfer", "--root-translation", "scale",
                 "--up-axis", "z", "-q", "-o", dir.resolve("z.bvh").toString());
         assertEquals(0, z.exitCode(), z.err());
-        assertEquals("retarget: warning: " + in + ": the rest pose's hip height along z is 0.500, 2.9 % of the"
-                + " skeleton's height (along y: 9.00), so --root-translation scale uses a doubtful ratio: check"
-                + " --up-axis (y?), or keep --root-translation copy\n", z.err());
+        assertEquals("retarget: warning: " + in + ": the rest pose's hip height (Hips) along z is 0.500, 2.9 % of the"
+                + " skeleton's height, so --root-translation scale uses a doubtful ratio: the rest pose stands along y"
+                + " (9.00): check --up-axis y\n", z.err());
         CommandRun y = CommandRun.of(in.toString(), "--method", "transfer", "--root-translation", "scale",
                 "-q", "-o", dir.resolve("y.bvh").toString());
         assertEquals(new CommandRun(0, "", ""), y);

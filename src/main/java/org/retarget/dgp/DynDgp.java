@@ -3,6 +3,7 @@ package org.retarget.dgp;
 import java.util.Arrays;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.MorphologyException;
 import org.retarget.skeleton.Skeleton;
 import org.retarget.skeleton.TreeDistances;
 
@@ -229,8 +230,9 @@ public final class DynDgp {
     private static int pairsWithin(int vertices) {
         long pairs = (long) vertices * (vertices - 1) / 2;
         if (pairs > MAX_PAIRS) {
-            throw new IllegalArgumentException("the skeleton has " + vertices + " vertices (joints and End Sites), "
-                    + pairs + " pairs; the distance-based method holds at most " + MAX_PAIRS + " pairs (3,162 vertices)");
+            throw new MorphologyException("the skeleton has " + vertices + " vertices (joints and End Sites), "
+                    + pairs + " pairs; the distance-based method holds at most " + MAX_PAIRS + " pairs (3,162"
+                    + " vertices): use the angle transfer");
         }
         return (int) pairs;
     }

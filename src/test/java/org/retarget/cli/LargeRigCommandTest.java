@@ -55,4 +55,14 @@ class LargeRigCommandTest {
         assertEquals(0, p.waitFor(), output);
         assertTrue(Files.size(out) > 0);
     }
+
+    @Test
+    void dgpBeyondItsPairLimitIsAUserErrorNamingTheLimit() throws IOException {
+        Path file = LargeRigs.write(LargeRigs.motion(LargeRigs.chain(3_200), 2, 1), dir.resolve("chain.bvh"));
+        CommandRun run = CommandRun.of(file.toString(), "-o", dir.resolve("out.bvh").toString(), "--scale",
+                "Link1*=1.1", "-q");
+        assertEquals(new CommandRun(2, "", "retarget: " + file + ": the skeleton has 3201 vertices (joints and End"
+                + " Sites), 5121600 pairs; the distance-based method holds at most 5000000 pairs (3,162 vertices): use"
+                + " the angle transfer\n"), run);
+    }
 }

@@ -50,7 +50,7 @@ class DynDgpTest {
     @Test
     void tooManyPairsAreRefusedWithTheLimit() {
         Skeleton chain = LargeRigs.chain(3200);
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+        org.retarget.skeleton.MorphologyException e = assertThrows(org.retarget.skeleton.MorphologyException.class,
                 () -> DynDgp.of(chain, chain, 0.1, InterFrame.POSITION));
         assertTrue(e.getMessage().contains("3201 vertices"), e.getMessage());
     }

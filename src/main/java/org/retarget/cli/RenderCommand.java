@@ -60,10 +60,6 @@ public final class RenderCommand implements Callable<Integer> {
             description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}. e.g. --up-axis z")
     String up;
 
-    @Option(names = "--labels", paramLabel = "LABEL", split = ",", splitSynopsisLabel = ",",
-            description = "Panel labels, one per input (default: the file names). e.g. --labels original,transfer,retargeted")
-    List<String> labels;
-
     @Option(names = "--gif", paramLabel = "OUT.gif", description = "Also (or only) write an animated preview, looping forever. e.g. --gif out/walk.gif")
     Path gif;
 
@@ -87,9 +83,8 @@ public final class RenderCommand implements Callable<Integer> {
             description = "Size of one panel in pixels. Default: ${DEFAULT-VALUE}. e.g. --size 300x430")
     String size;
 
-    @Option(names = "--contact-threshold", paramLabel = "F", defaultValue = "0.05",
-            description = "Contact when closer than F x the skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
-    double contactThreshold;
+    @Mixin
+    PanelOptions panelOptions;
 
     @Mixin
     VerboseOption verbose;
@@ -122,7 +117,7 @@ public final class RenderCommand implements Callable<Integer> {
             throw new UserError(ExitCode.USAGE, "--time must be a number of seconds >= 0, was " + time);
         }
         Arguments.positive("--fps", fps);
-        Arguments.positive("--contact-threshold", contactThreshold);
+        ContactOptions options = panelOptions.contacts();
         Camera camera;
         try {
             Camera.parse(view, "y");
@@ -150,10 +145,7 @@ public final class RenderCommand implements Callable<Integer> {
         }
         int[] panelSize = parseSize(size);
         List<StickFigureRenderer.Panel> panels = new ArrayList<>();
-        if (labels != null && labels.size() != inputs.size()) {
-            throw new UserError(ExitCode.USAGE, "--labels has " + labels.size() + " names for " + inputs.size()
-                    + " input files");
-        }
+        panelOptions.checkLabels(inputs);
         int lastCommon = Integer.MAX_VALUE;
         for (int i = 0; i < inputs.size(); i++) {
             Path p = inputs.get(i);
@@ -163,12 +155,10 @@ public final class RenderCommand implements Callable<Integer> {
                 throw new UserError(ExitCode.BAD_INPUT, p + ": has no frames to draw");
             }
             lastCommon = Math.min(lastCommon, m.frameCount() - 1);
-            String name = p.getFileName() != null ? p.getFileName().toString() : p.toString();
-            panels.add(new StickFigureRenderer.Panel(labels != null ? labels.get(i) : name, m));
+            panels.add(new StickFigureRenderer.Panel(panelOptions.label(i, p), m));
         }
         Motion first = panels.get(0).motion();
         double frameTime = first.frameTimeSeconds();
-        ContactOptions options = ContactOptions.defaults().withThresholdFraction(contactThreshold);
         PrintWriter err = spec.commandLine().getErr();
 
         int single = -1;
@@ -198,7 +188,7 @@ public final class RenderCommand implements Callable<Integer> {
         if (keyFrames) {
             int[] frames = Contacts.keyFrames(Contacts.episodes(contacts, first.skeleton()));
             if (frames.length == 0) {
-                report(err, "no contacts within %s x height in %s: no key frames", number(contactThreshold),
+                report(err, "no contacts within %s x height in %s: no key frames", number(panelOptions.contactThreshold),
                         inputs.get(0));
             }
             for (int t : frames) {

@@ -46,10 +46,6 @@ public final class ViewCommand implements Callable<Integer> {
                 + " into place). e.g. -o out/walk.html")
     Path output;
 
-    @Option(names = "--labels", paramLabel = "LABEL", split = ",", splitSynopsisLabel = ",",
-            description = "Panel labels, one per input (default: the file names). e.g. --labels original,transfer,retargeted")
-    List<String> labels;
-
     @Option(names = "--overlay", description = "All motions in one panel, each in its colour, instead of side by side.")
     boolean overlay;
 
@@ -57,9 +53,8 @@ public final class ViewCommand implements Callable<Integer> {
             description = "The up axis: y (CMU and most BVH files) or z. Default: ${DEFAULT-VALUE}. e.g. --up-axis z")
     String up;
 
-    @Option(names = "--contact-threshold", paramLabel = "F", defaultValue = "0.05",
-            description = "Contact when closer than F x the skeleton's height. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
-    double contactThreshold;
+    @Mixin
+    PanelOptions panelOptions;
 
     @Mixin
     VerboseOption verbose;
@@ -72,16 +67,13 @@ public final class ViewCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        Arguments.positive("--contact-threshold", contactThreshold);
+        ContactOptions contacts = panelOptions.contacts();
         String axis = up.toLowerCase(Locale.ROOT);
         if (!axis.equals("y") && !axis.equals("z")) {
             throw new UserError(ExitCode.USAGE, "--up-axis must be y or z, was \"" + up + "\"");
         }
         int upAxis = axis.equals("y") ? 1 : 2;
-        if (labels != null && labels.size() != inputs.size()) {
-            throw new UserError(ExitCode.USAGE, "--labels has " + labels.size() + " names for " + inputs.size()
-                    + " input files");
-        }
+        panelOptions.checkLabels(inputs);
         Outputs.checkOutput("-o", output, inputs);
         PrintWriter err = spec.commandLine().getErr();
         List<ViewerPage.Clip> clips = new ArrayList<>();
@@ -92,7 +84,7 @@ public final class ViewCommand implements Callable<Integer> {
                 throw new UserError(ExitCode.BAD_INPUT, p + ": has no frames to show");
             }
             String name = p.getFileName() != null ? p.getFileName().toString() : p.toString();
-            clips.add(new ViewerPage.Clip(name, labels != null ? labels.get(i) : name, m, feet(m, upAxis)));
+            clips.add(new ViewerPage.Clip(name, panelOptions.label(i, p), m, feet(m, upAxis)));
         }
         Motion first = clips.get(0).motion();
         for (int i = 1; i < clips.size(); i++) {
@@ -103,7 +95,6 @@ public final class ViewCommand implements Callable<Integer> {
                 err.flush();
             }
         }
-        ContactOptions contacts = ContactOptions.defaults().withThresholdFraction(contactThreshold);
         ViewerPage.write(clips, new ViewerPage.Options(overlay, upAxis, contacts), output);
         report(err, "wrote %s (%d %s, %d frames, %.1f MB)", output, clips.size(), clips.size() == 1 ? "clip" : "clips",
                 first.frameCount(), Files.size(output) / 1e6);

@@ -81,14 +81,8 @@ final class RunFigures {
             if (p >= 0) {
                 // the bone of the target as the frame realises it: its OFFSET, or the position
                 // channels that replace it (carried unchanged from the transfer)
-                double dx = o[3 * v] - o[3 * p];
-                double dy = o[3 * v + 1] - o[3 * p + 1];
-                double dz = o[3 * v + 2] - o[3 * p + 2];
-                double bx = b[3 * v] - b[3 * p];
-                double by = b[3 * v + 1] - b[3 * p + 1];
-                double bz = b[3 * v + 2] - b[3 * p + 2];
-                boneError = Math.max(boneError, Math.abs(Math.sqrt(dx * dx + dy * dy + dz * dz)
-                        - Math.sqrt(bx * bx + by * by + bz * bz)));
+                boneError = Math.max(boneError, Math.abs(ForwardKinematics.distance(o, v, p)
+                        - ForwardKinematics.distance(b, v, p)));
             }
         }
         source.add(s);

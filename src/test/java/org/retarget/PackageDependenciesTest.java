@@ -74,8 +74,32 @@ class PackageDependenciesTest {
         assertEquals(List.of(), violations);
     }
 
+    /** A string literal naming a long option, e.g. {@code "... with --map FILE"}. */
+    private static final Pattern OPTION_IN_STRING = Pattern.compile("\"[^\"]*(?<![\\w-])--[a-z][a-z-]+[^\"]*\"");
+
+    /** Only {@code cli} knows the command line: the other layers' messages name no option (the CLI maps them). */
+    @Test
+    void onlyTheCliNamesOptions() throws IOException {
+        List<String> violations = new ArrayList<>();
+        for (Path file : sources()) {
+            if (packageOf(file).equals("cli")) {
+                continue;
+            }
+            int n = 0;
+            for (String line : Files.readAllLines(file)) {
+                n++;
+                if (OPTION_IN_STRING.matcher(code(line)).find()) {
+                    violations.add(file + ":" + n + ": " + line.strip());
+                }
+            }
+        }
+        assertEquals(List.of(), violations);
+    }
+
     @Test
     void theRulesSeeWhatTheyCheck() {
+        assertTrue(OPTION_IN_STRING.matcher("b.append(\"; edit and pass with --map FILE\");").find());
+        assertFalse(OPTION_IN_STRING.matcher("PosixFilePermissions.fromString(\"rw-r--r--\");").find());
         assertEquals("import org.retarget.cli.UserError;", code("import org.retarget.cli.UserError;"));
         assertEquals("", code("     * {@link org.retarget.solve.Objective}"));
         assertEquals("int x = 1; ", code("int x = 1; // org.retarget.cli.X"));

@@ -56,7 +56,7 @@ public final class MapCommand implements Callable<Integer> {
         Skeleton source = Inputs.readSkeleton(clip);
         Skeleton target = Inputs.readSkeleton(character);
         Correspondence c = RetargetCommand.correspondence(source, target, map, "retarget map", false, null);
-        String text = c.format(clip.toString(), character.toString());
+        String text = c.format(clip.toString(), character.toString(), "edit and pass with --map FILE");
         if (output == null) {
             PrintWriter out = spec.commandLine().getOut();
             out.print(text);

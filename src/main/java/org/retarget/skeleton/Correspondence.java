@@ -198,15 +198,16 @@ public final class Correspondence {
 
     /**
      * The map file text: a header, then per target vertex a {@code #} line saying how it was decided
-     * and the line {@code TARGET<TAB>SOURCE} ({@code -} where unmapped).
+     * and the line {@code TARGET<TAB>SOURCE} ({@code -} where unmapped). {@code howToUse}, when not
+     * empty, ends the header's second line (how the caller takes the file back).
      */
-    public String format(String sourceName, String targetName) {
+    public String format(String sourceName, String targetName, String howToUse) {
         StringBuilder b = new StringBuilder();
         b.append("# retarget map: joints of the character ").append(targetName).append(" <TAB> joints of the clip ")
                 .append(sourceName).append('\n');
         b.append("# ").append(mappedCount()).append(" of ").append(target.vertexCount())
-                .append(" character vertices mapped; '-' = unmapped (kept at its rest pose relative to its parent);")
-                .append(" edit and pass with --map FILE\n");
+                .append(" character vertices mapped; '-' = unmapped (kept at its rest pose relative to its parent)")
+                .append(howToUse.isEmpty() ? "" : "; " + howToUse).append('\n');
         for (int v = 0; v < target.vertexCount(); v++) {
             b.append("# ").append(reason[v]).append('\n');
             b.append(target.name(v)).append('\t').append(sourceOf[v] < 0 ? "-" : source.name(sourceOf[v])).append('\n');

@@ -99,7 +99,7 @@ class CorrespondenceRealFilesTest {
         Skeleton clip = read("cmu/05_20.bvh");
         Skeleton lafan = read("other/lafan1/bvhio_file1_lafan1.bvh");
         Correspondence auto = Correspondence.automatic(clip, lafan);
-        Correspondence again = Correspondence.parse(auto.format("a.bvh", "b.bvh"), "map.tsv", clip, lafan);
+        Correspondence again = Correspondence.parse(auto.format("a.bvh", "b.bvh", ""), "map.tsv", clip, lafan);
         for (int v = 0; v < lafan.vertexCount(); v++) {
             assertEquals(auto.sourceOf(v), again.sourceOf(v));
         }

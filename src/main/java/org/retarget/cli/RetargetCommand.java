@@ -216,10 +216,10 @@ public final class RetargetCommand implements Callable<Integer> {
     }
 
     /**
-     * With {@code --root-translation scale}, a warning when the rest pose's hip height along
-     * {@code --up-axis} is under a fifth of the skeleton's height while another axis gives more: the
-     * root would be scaled by the ratio of two meaningless numbers (a y-up file read with
-     * {@code --up-axis z}, or a rest pose that does not stand, as in LaFAN1 or Rokoko files).
+     * With {@code --root-translation scale}, a warning when the clip does not stand along
+     * {@code --up-axis} in its own poses (so the rest poses' ratio is used) and the rest pose's hip
+     * height along it is under a fifth of the skeleton's height: the root would be scaled by the
+     * ratio of two meaningless numbers (a y-up file read with {@code --up-axis z}, a lying clip).
      */
     void warnIfUpAxisDoubtful(Path file, Motion motion, PrintWriter err) {
         Skeleton s = motion.skeleton();
@@ -228,7 +228,7 @@ public final class RetargetCommand implements Callable<Integer> {
         }
         int joint = RootTranslation.translatedJoint(s, motion.values(), motion.frameCount());
         double here = RootTranslation.hipHeight(s, upAxis, joint);
-        if (here > 0 && here < 0.2 * s.height()) { // (not above at all: the scaling fails saying so)
+        if (here > 0 && here < 0.2 * s.height() && !RootTranslation.standsInPoses(motion, upAxis, joint)) { // (not above at all: the scaling fails saying so)
             int other = RootTranslation.standingAxis(s, upAxis, joint);
             synchronized (err) {
                 err.printf(Locale.ROOT, "retarget: warning: %s: the rest pose's hip height (%s) along %c is %.3g, %.1f %%"

@@ -109,7 +109,7 @@ public final class AngleTransfer implements Retargeter {
             }
         }
         RootTranslation.scaleRootChannels(from, values, frames, upAxis,
-                rootTranslation.factor(from, to, upAxis, translated), translated);
+                rootTranslation.factor(source, to, values, upAxis, translated), translated);
         return Motion.ofOwned(to, source.frameTimeSeconds(), frames, values);
     }
 }

@@ -225,61 +225,23 @@ public final class PoseTransfer {
         }
     }
 
-    /** Frames whose poses give the hip-height ratio. */
-    static final int HIP_SAMPLES = 16;
-
     /**
-     * The scale of the pelvis translation across rigs: the median over {@value #HIP_SAMPLES} frames
-     * of the pelvis's height above the lowest mapped foot vertex along the up axis, on the character
-     * posed like the clip over the clip's own — the hip-height ratio in the clip's poses, whatever the
-     * rest poses (LaFAN1 and Rokoko rigs lie down at posture 0); the leg-length ratio
-     * {@link #legRatio} where no frame stands (a crawl, a lying clip).
+     * The scale of the pelvis translation across rigs: {@link RootTranslation#hipRatioInPoses} of
+     * the pelvis above the mapped feet, on the character posed like the clip over the clip's own —
+     * the hip-height ratio in the clip's poses, whatever the rest poses (LaFAN1 and Rokoko rigs lie
+     * down at posture 0); the leg-length ratio {@link #legRatio} where no frame stands (a crawl, a
+     * lying clip).
      */
     private double hipRatio(Motion motion, ForwardKinematics sourceFk, ForwardKinematics targetFk, Scratch scratch) {
-        List<int[]> feet = new ArrayList<>();
-        List<BodyMap.Leg> sourceLegs = BodyMap.of(source).legs();
-        for (BodyMap.Leg leg : sourceLegs) {
-            for (int v : new int[] {leg.foot(), leg.toe(), leg.toeTip()}) {
-                if (v >= 0 && map.targetOf(v) >= 0) {
-                    feet.add(new int[] {v, map.targetOf(v)});
-                }
-            }
-        }
-        double legs = legRatio(map);
-        int frames = motion.frameCount();
-        int count = Math.min(HIP_SAMPLES, frames);
-        double[] ratios = new double[count];
-        int valid = 0;
         double[] row = new double[target.channelCount()];
         double[] sourceRow = new double[source.channelCount()];
-        double legLength = 0;
-        for (BodyMap.Leg leg : sourceLegs) {
-            if (leg.foot() >= 0 && sourcePelvis >= 0) {
-                legLength = Math.max(legLength, source.pathLengthDown(sourcePelvis, leg.foot()));
-            }
-        }
-        for (int i = 0; i < count && !feet.isEmpty(); i++) {
-            int t = count == 1 ? 0 : (int) ((long) i * (frames - 1) / (count - 1));
+        double ratio = RootTranslation.hipRatioInPoses(motion.frameCount(), t -> {
             double[] xs = sourceFk.compute(motion.copyFrame(t, sourceRow)).positions();
             rotations(sourceFk.rotations(), row, 0, null, scratch);
-            double[] xt = targetFk.compute(row).positions();
-            double lowS = Double.POSITIVE_INFINITY;
-            double lowT = Double.POSITIVE_INFINITY;
-            for (int[] f : feet) {
-                lowS = Math.min(lowS, xs[3 * f[0] + sourceUpAxis]);
-                lowT = Math.min(lowT, xt[3 * f[1] + targetUpAxis]);
-            }
-            double hs = xs[3 * sourcePelvis + sourceUpAxis] - lowS;
-            double ht = xt[3 * targetPelvis + targetUpAxis] - lowT;
-            if (hs > 0.5 * legLength && ht > 0) {
-                ratios[valid++] = ht / hs;
-            }
-        }
-        if (valid == 0) {
-            return legs;
-        }
-        Arrays.sort(ratios, 0, valid);
-        return valid % 2 == 1 ? ratios[valid / 2] : 0.5 * (ratios[valid / 2 - 1] + ratios[valid / 2]);
+            return new double[][] {xs, targetFk.compute(row).positions()};
+        }, sourcePelvis, targetPelvis, RootTranslation.feet(source, map::targetOf), sourceUpAxis, targetUpAxis,
+                RootTranslation.legLength(source, sourcePelvis));
+        return Double.isNaN(ratio) ? legRatio(map) : ratio;
     }
 
     private void placePelvis(double[] out, int row, double[] xs, ForwardKinematics fk, double factor) {

@@ -1,8 +1,13 @@
 package org.retarget.pipeline;
 
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
+import java.util.function.IntUnaryOperator;
 import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /**
@@ -17,9 +22,12 @@ import org.retarget.skeleton.Skeleton;
  *     their value on frame 0 (the clip starts where it started; the travelled distance scales).</li>
  * </ul>
  *
- * <p>Hip height {@code h}: in posture 0 (all channels zero, offsets only, eq. (1)), the root's
- * height above the lowest vertex (joint or End Site) along the up axis. It is taken from offsets
- * alone, so that it compares the two skeletons and not the two clips.
+ * <p>Hip height {@code h}: the translated joint's height above the lowest foot vertex (foot, toe,
+ * toe tip) along the up axis in the clip's own poses, the ratio being the median over
+ * {@value #HIP_SAMPLES} frames ({@link #hipRatioInPoses}, shared with {@link PoseTransfer}), so that a
+ * rest pose that lies (LaFAN1, Bandai Namco's {@code joint_Root} files) does not give a ratio of 1.
+ * Where no sampled frame stands, or the rig has no legs, the rest poses' ratio: the height above
+ * the lowest vertex (joint or End Site) in posture 0 (all channels zero, offsets only, eq. (1)).
  */
 public enum RootTranslation {
     COPY,
@@ -107,16 +115,123 @@ public enum RootTranslation {
         return best;
     }
 
+    /** Frames whose poses give the hip-height ratio. */
+    static final int HIP_SAMPLES = 16;
+
+    /** A frame posed on the source and on the target skeleton. */
+    interface PosedFrame {
+        /** The world positions {source, target} of frame {@code t} (arrays that may be reused). */
+        double[][] positions(int t);
+    }
+
+    /**
+     * The hip-height ratio in the clip's own poses: over {@value #HIP_SAMPLES} evenly spaced frames,
+     * h = the pelvis's coordinate along the up axis minus the lowest of the feet's; the median of
+     * h_target / h_source over the frames where the source stands (h_source above half
+     * {@code legLength}) and h_target is positive. NaN where no frame does (a crawl, a lying clip, a
+     * rig without feet).
+     *
+     * @param feet pairs {source vertex, target vertex} of the feet, toes and toe tips ({@link #feet})
+     */
+    static double hipRatioInPoses(int frames, PosedFrame poses, int sourcePelvis, int targetPelvis, List<int[]> feet,
+            int sourceUpAxis, int targetUpAxis, double legLength) {
+        int count = Math.min(HIP_SAMPLES, frames);
+        double[] ratios = new double[count];
+        int valid = 0;
+        for (int i = 0; i < count && !feet.isEmpty(); i++) {
+            int t = count == 1 ? 0 : (int) ((long) i * (frames - 1) / (count - 1));
+            double[][] x = poses.positions(t);
+            double lowS = Double.POSITIVE_INFINITY;
+            double lowT = Double.POSITIVE_INFINITY;
+            for (int[] f : feet) {
+                lowS = Math.min(lowS, x[0][3 * f[0] + sourceUpAxis]);
+                lowT = Math.min(lowT, x[1][3 * f[1] + targetUpAxis]);
+            }
+            double hs = x[0][3 * sourcePelvis + sourceUpAxis] - lowS;
+            double ht = x[1][3 * targetPelvis + targetUpAxis] - lowT;
+            if (hs > 0.5 * legLength && ht > 0) {
+                ratios[valid++] = ht / hs;
+            }
+        }
+        if (valid == 0) {
+            return Double.NaN;
+        }
+        Arrays.sort(ratios, 0, valid);
+        return valid % 2 == 1 ? ratios[valid / 2] : 0.5 * (ratios[valid / 2 - 1] + ratios[valid / 2]);
+    }
+
+    /** The pairs {source vertex, target vertex} of every leg's foot, toe and toe tip that {@code targetOf} maps. */
+    static List<int[]> feet(Skeleton source, IntUnaryOperator targetOf) {
+        List<int[]> feet = new ArrayList<>();
+        for (BodyMap.Leg leg : BodyMap.of(source).legs()) {
+            for (int v : new int[] {leg.foot(), leg.toe(), leg.toeTip()}) {
+                if (v >= 0 && targetOf.applyAsInt(v) >= 0) {
+                    feet.add(new int[] {v, targetOf.applyAsInt(v)});
+                }
+            }
+        }
+        return feet;
+    }
+
+    /** The longest tree path from {@code pelvis} down to a leg's foot (0 without feet below it). */
+    static double legLength(Skeleton s, int pelvis) {
+        double longest = 0;
+        for (BodyMap.Leg leg : BodyMap.of(s).legs()) {
+            double length = leg.foot() >= 0 ? s.pathLengthDown(pelvis, leg.foot()) : Double.NaN;
+            if (length > longest) {
+                longest = length;
+            }
+        }
+        return longest;
+    }
+
+    /**
+     * The factor applied to the translation of {@code joint} on one tree: 1 for {@link #COPY}; for
+     * {@link #SCALE} the hip-height ratio in the clip's poses ({@link #hipRatioInPoses}), the source
+     * posed by {@code source}'s frames, the target skeleton by the rows {@code targetValues} (the same
+     * channels, non-root position channels already edited); where no sampled frame stands, the rest
+     * poses' ratio {@link #factor(Skeleton, Skeleton, int, int)}.
+     */
+    public double factor(Motion source, Skeleton target, double[] targetValues, int upAxis, int joint) {
+        if (this == COPY) {
+            return 1.0;
+        }
+        double ratio = ratioInPoses(source, target, targetValues, upAxis, joint);
+        return Double.isNaN(ratio) ? factor(source.skeleton(), target, upAxis, joint) : ratio;
+    }
+
+    /**
+     * Whether {@code motion} stands along {@code upAxis} in its own poses: some sampled frame has
+     * {@code joint} above the feet by half the leg length, so {@link #SCALE} does not fall back on the
+     * rest poses.
+     */
+    public static boolean standsInPoses(Motion motion, int upAxis, int joint) {
+        return !Double.isNaN(ratioInPoses(motion, motion.skeleton(), motion.values(), upAxis, joint));
+    }
+
+    private static double ratioInPoses(Motion source, Skeleton target, double[] targetValues, int upAxis, int joint) {
+        Skeleton s = source.skeleton();
+        ForwardKinematics sourceFk = new ForwardKinematics(s);
+        ForwardKinematics targetFk = new ForwardKinematics(target);
+        double[] sourceRow = new double[s.channelCount()];
+        double[] targetRow = new double[s.channelCount()];
+        return hipRatioInPoses(source.frameCount(), t -> {
+            System.arraycopy(targetValues, t * targetRow.length, targetRow, 0, targetRow.length);
+            return new double[][] {sourceFk.compute(source.copyFrame(t, sourceRow)).positions(),
+                targetFk.compute(targetRow).positions()};
+        }, joint, joint, feet(s, v -> v), upAxis, upAxis, legLength(s, joint));
+    }
+
     /**
      * The factor applied to the root translation: 1 for {@link #COPY}; for {@link #SCALE} the
-     * hip-height ratio. Fails when the source hip height is not positive (no meaningful ratio: the
+     * rest poses' hip-height ratio. Fails when the source hip height is not positive (no meaningful ratio: the
      * up axis is probably another one).
      */
     public double factor(Skeleton source, Skeleton target, int upAxis) {
         return factor(source, target, upAxis, 0);
     }
 
-    /** {@link #factor(Skeleton, Skeleton, int)} with the hip height of {@code joint} (the translated one). */
+    /** {@link #factor(Skeleton, Skeleton, int)} with the rest hip height of {@code joint} (the translated one). */
     public double factor(Skeleton source, Skeleton target, int upAxis, int joint) {
         if (this == COPY) {
             return 1.0;

@@ -38,13 +38,19 @@ class RetargetCommandTest {
 
     @Test
     void aLyingRestPoseIsNotSentToAnotherUpAxis() throws IOException {
-        // LaFAN1 is y-up; its rest pose lies, so no axis gives a standing hip height (z gave 8.7 %)
+        // LaFAN1 is y-up; its rest pose lies, so no axis gives a standing rest hip height (z gave 8.7 %).
+        // Along y the clip stands in its poses, whose hip heights scale it: no warning. Along z it
+        // does not: the rest poses' ratio is doubtful, and no other axis is suggested.
         Path lafan = org.retarget.bvh.SharedBvhData.file("other/lafan1/bvhio_file1_lafan1.bvh");
         Path clip = dir.resolve("lafan.bvh");
         Files.write(clip, String.join("\n", Files.readAllLines(lafan).subList(0, 200)).replaceFirst("Frames: \\d+",
                 "Frames: " + (200 - Files.readAllLines(lafan).indexOf("MOTION") - 3)).getBytes());
-        CommandRun run = CommandRun.of(clip.toString(), "-o", dir.resolve("out.bvh").toString(), "--method",
+        CommandRun standing = CommandRun.of(clip.toString(), "-o", dir.resolve("out.bvh").toString(), "--method",
                 "transfer", "--scale", "legs=1.2", "--root-translation", "scale");
+        assertEquals(0, standing.exitCode(), standing.err());
+        assertFalse(standing.err().contains("warning: " + clip), standing.err());
+        CommandRun run = CommandRun.of(clip.toString(), "-o", dir.resolve("out.bvh").toString(), "--method",
+                "transfer", "--scale", "legs=1.2", "--root-translation", "scale", "--up-axis", "z");
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.err().contains("the rest pose stands along no axis (it lies, as in LaFAN1 or Rokoko files):"
                 + " keep --root-translation copy"), run.err());

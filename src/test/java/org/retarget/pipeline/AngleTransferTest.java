@@ -2,7 +2,9 @@ package org.retarget.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -101,6 +103,35 @@ class AngleTransferTest {
         assertEquals(5.0, out.value(1, s.channelStart(hips) + 1), 1e-12);
         assertEquals(3.0 * 1.25, out.value(1, s.channelStart(hips)), 1e-12);
         assertEquals(0.0, out.value(1, s.channelStart(root) + 1), 0.0);
+    }
+
+    /**
+     * Bandai Namco's {@code joint_Root} file lies in its rest pose (legs along ±x, rest hip height
+     * along y 3.5 % of the height): the rest poses' ratio was 1 and the pelvis stayed where it was
+     * with legs 1.2 times as long. Measured in the clip's poses, the pelvis rises with the legs: its
+     * height above the floor is 1.2 times the source's over the clip.
+     */
+    @Test
+    void aLyingRestPoseScalesTheTranslationByTheHipHeightInTheClipsPoses() {
+        Motion m = BvhReader.read(org.retarget.bvh.SharedBvhData.file("other/bvhio/bvhio_file2_jointRoot_6ch.bvh"))
+                .motion();
+        Skeleton s = m.skeleton();
+        int hips = s.indexOf("Hips");
+        assertEquals(hips, RootTranslation.translatedJoint(s, m.values(), m.frameCount()));
+        Motion out = AngleTransfer.of(RootTranslation.SCALE, 1)
+                .transfer(m, Morphology.identity(s).scaled(List.of(MorphologySpec.parse("legs=1.2"))));
+        ForwardKinematics a = new ForwardKinematics(s);
+        ForwardKinematics b = new ForwardKinematics(out.skeleton());
+        double[] ratios = new double[m.frameCount()];
+        for (int t = 0; t < m.frameCount(); t++) {
+            ratios[t] = b.compute(out.frame(t)).positions()[3 * hips + 1] / a.compute(m.frame(t)).positions()[3 * hips + 1];
+        }
+        java.util.Arrays.sort(ratios);
+        assertEquals(1.2, ratios[ratios.length / 2], 0.03, "median ratio of the pelvis heights");
+        assertEquals(1.2, ratios[ratios.length / 10], 0.05, "10th percentile");
+        assertEquals(1.2, ratios[ratios.length * 9 / 10], 0.05, "90th percentile");
+        assertTrue(RootTranslation.standsInPoses(m, 1, hips));
+        assertFalse(RootTranslation.standsInPoses(m, 0, hips), "along x the clip does not stand");
     }
 
     /**

@@ -6,13 +6,22 @@ import org.retarget.skeleton.Motion;
 /**
  * What the reader found in one file.
  *
- * @param motion        the skeleton and its frames
- * @param valueDecimals the most decimal places any motion value was written with (capped at
- *                      {@link BvhWriter#MAX_DECIMALS}); writing with this many keeps every value
- * @param warnings      repairs made while reading, each {@code FILE:LINE: what and what was done}
+ * @param motion         the skeleton and its frames
+ * @param valueDecimals  the most decimal places any motion value needs in plain form (capped at
+ *                       {@link BvhWriter#MAX_DECIMALS}); writing with this many keeps every value
+ * @param warnings       repairs made while reading, each {@code FILE:LINE: what and what was done}
+ * @param plainDecimals  the most decimal places of the values written without an exponent: the
+ *                       file's usual precision, which a value such as {@code 1.5e-20} does not raise
+ * @param exponentValues the values written with an exponent, with their texts
  */
-public record BvhFile(Motion motion, int valueDecimals, List<String> warnings) {
+public record BvhFile(Motion motion, int valueDecimals, List<String> warnings, int plainDecimals,
+        ExponentValues exponentValues) {
     public BvhFile {
         warnings = List.copyOf(warnings);
+    }
+
+    /** A file without values written with an exponent. */
+    public BvhFile(Motion motion, int valueDecimals, List<String> warnings) {
+        this(motion, valueDecimals, warnings, valueDecimals, ExponentValues.NONE);
     }
 }

@@ -653,6 +653,8 @@ public final class BvhReader {
             double[] values = new double[(int) (capacityRows * Math.max(columns, 1))];
             int rows = 0;
             int decimals = 0;
+            int plainDecimals = 0;
+            ExponentValues.Builder exponents = new ExponentValues.Builder();
             int firstRowLine = 0;
             final byte[] s = b;
             final BvhNumbers num = numbers;
@@ -713,6 +715,9 @@ public final class BvhReader {
                                 v = -v;
                             }
                             p = q;
+                            if (places > plainDecimals) {
+                                plainDecimals = places;
+                            }
                         } else {
                             v = num.parseToken(s, p, end);
                             p = num.end();
@@ -725,6 +730,11 @@ public final class BvhReader {
                                 throw error(ln, "frame " + (rows + 1) + ", value " + (count + 1) + " (a position of "
                                         + skeleton.name(vertexOfColumn(skeleton, count)) + "): expected a position within ±1e150"
                                         + " (distances square them), found " + quote(text(start, p)));
+                            }
+                            if (hasExponent(s, start, p)) {
+                                exponents.add(base + count, s, start, p);
+                            } else if (places > plainDecimals) {
+                                plainDecimals = places;
                             }
                         }
                         values[base + count] = rotation[count] ? Math.toRadians(v) : v;
@@ -763,7 +773,17 @@ public final class BvhReader {
             }
             double[] exact = values.length == rows * columns ? values : Arrays.copyOf(values, rows * columns);
             Motion motion = Motion.ofOwned(skeleton, frameTime, rows, exact);
-            return new BvhFile(motion, Math.min(decimals, BvhWriter.MAX_DECIMALS), warnings);
+            return new BvhFile(motion, Math.min(decimals, BvhWriter.MAX_DECIMALS), warnings,
+                    Math.min(plainDecimals, BvhWriter.MAX_DECIMALS), exponents.build());
+        }
+
+        private static boolean hasExponent(byte[] s, int from, int to) {
+            for (int i = from; i < to; i++) {
+                if (s[i] == 'e' || s[i] == 'E') {
+                    return true;
+                }
+            }
+            return false;
         }
 
         private static String names(int count) {

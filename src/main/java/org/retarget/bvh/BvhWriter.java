@@ -22,6 +22,12 @@ import org.retarget.skeleton.Skeleton;
  * {@code Math.toRadians} is exactly {@code r} again (the reader's conversion), preferring the
  * shortest text. Offsets and the frame time are written with the shortest decimal that reads back
  * as the same double. Negative zero is written {@code -0}.
+ *
+ * <p>{@link #keeping(BvhFile)}: a value the source file wrote with an exponent ({@code 1.5e-20})
+ * that is unchanged (the same double at the same frame and column, on the same tree) is written
+ * with its own text; changed values follow the grid. With the file's
+ * {@link BvhFile#plainDecimals()} places, every unchanged value then comes out as its own text
+ * (plain values in their shortest form).
  */
 public final class BvhWriter {
     /**
@@ -76,9 +82,12 @@ public final class BvhWriter {
     }
 
     private final int decimals;
+    /** The file whose exponent-form values are kept where unchanged, or null. */
+    private final BvhFile source;
 
-    private BvhWriter(int decimals) {
+    private BvhWriter(int decimals, BvhFile source) {
         this.decimals = decimals;
+        this.source = source;
     }
 
     /** A writer with {@code decimals} places (0 to {@link #MAX_DECIMALS}) for motion values. */
@@ -86,7 +95,15 @@ public final class BvhWriter {
         if (decimals < 0 || decimals > MAX_DECIMALS) {
             throw new IllegalArgumentException("decimals must be in 0.." + MAX_DECIMALS + ", was " + decimals);
         }
-        return new BvhWriter(decimals);
+        return new BvhWriter(decimals, null);
+    }
+
+    /**
+     * This writer, writing the values that {@code file} wrote with an exponent with their own text
+     * where the motion written has them unchanged.
+     */
+    public BvhWriter keeping(BvhFile file) {
+        return new BvhWriter(decimals, file);
     }
 
     public int decimals() {
@@ -149,6 +166,9 @@ public final class BvhWriter {
         double[] row = new double[columns];
         byte[] buf = new byte[CHUNK];
         int len = 0;
+        ExponentValues kept = source != null && source.motion().frameCount() == motion.frameCount()
+                && source.motion().skeleton().sameTopology(s) ? source.exponentValues() : ExponentValues.NONE;
+        int next = 0;
         for (int t = 0; t < motion.frameCount(); t++) {
             motion.copyFrame(t, row);
             for (int c = 0; c < columns; c++) {
@@ -159,7 +179,16 @@ public final class BvhWriter {
                 if (c > 0) {
                     buf[len++] = ' ';
                 }
-                len = putValue(buf, len, row[c], rotation[c], decimals);
+                int position = t * columns + c;
+                while (next < kept.count() && kept.position(next) < position) {
+                    next++;
+                }
+                if (next < kept.count() && kept.position(next) == position && Double.doubleToRawLongBits(row[c])
+                        == Double.doubleToRawLongBits(source.motion().value(t, c))) {
+                    len = kept.putText(next, buf, len);
+                } else {
+                    len = putValue(buf, len, row[c], rotation[c], decimals);
+                }
             }
             if (len > buf.length - SLACK) {
                 out.accept(buf, len);

@@ -15,7 +15,6 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhReader;
-import org.retarget.bvh.BvhWriter;
 import org.retarget.pipeline.BatchLog;
 import org.retarget.pipeline.BatchRunner;
 import picocli.CommandLine;
@@ -82,8 +81,7 @@ final class BatchRun {
             } catch (RootTranslation.NoHipHeight e) {
                 throw new UserError(ExitCode.USAGE, RetargetCommand.noHipHeight(e), e);
             }
-            int places = c.decimals != null ? c.decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
-            Outputs.writeBvh(outPath, r.motion(), places);
+            Outputs.writeBvh(outPath, r.motion(), file, c.decimals);
             return new BatchRunner.Outcome(r.motion().frameCount(), r.residual(), r.transferResidual());
         };
         Consumer<BatchRunner.FileResult> report = r -> {

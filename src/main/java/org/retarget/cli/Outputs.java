@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhWriter;
 import org.retarget.files.AtomicFile;
 import org.retarget.skeleton.Motion;
@@ -36,8 +37,15 @@ final class Outputs {
         }
     }
 
-    static void writeBvh(Path target, Motion motion, int decimals) throws IOException {
-        BvhWriter writer = BvhWriter.withDecimals(Math.min(decimals, BvhWriter.MAX_DECIMALS));
+    /**
+     * Writes the result {@code motion} of {@code source}: with {@code --decimals} ({@code decimals}
+     * not null) rounded to that many places; else with the file's usual places
+     * ({@link BvhFile#plainDecimals()}, at least {@link BvhWriter#DEFAULT_DECIMALS}), the values it
+     * wrote with an exponent kept as they were where unchanged.
+     */
+    static void writeBvh(Path target, Motion motion, BvhFile source, Integer decimals) throws IOException {
+        BvhWriter writer = decimals != null ? BvhWriter.withDecimals(Math.min(decimals, BvhWriter.MAX_DECIMALS))
+                : BvhWriter.withDecimals(Math.max(BvhWriter.DEFAULT_DECIMALS, source.plainDecimals())).keeping(source);
         AtomicFile.writeText(target, out -> writer.write(motion, out));
     }
 }

@@ -206,8 +206,7 @@ public final class RetargetCommand implements Callable<Integer> {
         } catch (MorphologyException e) {
             throw new UserError(ExitCode.USAGE, input + ": " + e.getMessage(), e);
         }
-        int places = decimals != null ? decimals : Math.max(BvhWriter.DEFAULT_DECIMALS, file.valueDecimals());
-        Outputs.writeBvh(output, result.motion(), places);
+        Outputs.writeBvh(output, result.motion(), file, decimals);
         if (!quietOption.quiet) {
             spec.commandLine().getErr().printf("retarget: wrote %s (%d frames, method %s)%n", output,
                     result.motion().frameCount(), method);

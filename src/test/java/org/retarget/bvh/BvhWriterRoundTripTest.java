@@ -36,6 +36,30 @@ class BvhWriterRoundTripTest {
         }
     }
 
+    /**
+     * What the CLI writes by default: the file's plain places (at least 6), the values written with
+     * an exponent kept as their text; every value survives, each exponent text comes back as it was.
+     */
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("realFiles")
+    void theFilesUsualPlacesAndItsExponentTextsKeepEveryValue(Path file) throws IOException {
+        SharedBvhData.assumePresent();
+        BvhFile first = BvhReader.read(file);
+        StringWriter out = new StringWriter();
+        BvhWriter.withDecimals(Math.max(BvhWriter.DEFAULT_DECIMALS, first.plainDecimals())).keeping(first)
+                .write(first.motion(), out);
+        BvhFile reread = BvhReader.parse("rewritten.bvh", out.toString());
+        assertBitIdentical(first.motion(), reread.motion());
+        assertTrue(reread.plainDecimals() <= Math.max(BvhWriter.DEFAULT_DECIMALS, first.plainDecimals()),
+                "plain places " + reread.plainDecimals());
+        ExponentValues a = first.exponentValues();
+        ExponentValues b = reread.exponentValues();
+        assertEquals(a.count(), b.count(), "values written with an exponent");
+        for (int k = 0; k < a.count(); k++) {
+            assertEquals(a.text(k), b.text(k));
+        }
+    }
+
     static Motion rewrite(Motion motion, int decimals) throws IOException {
         StringWriter out = new StringWriter();
         BvhWriter.withDecimals(decimals).write(motion, out);

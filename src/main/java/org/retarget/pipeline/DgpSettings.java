@@ -63,11 +63,9 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      */
     public static final AnchorWeight DEFAULT_ANCHOR_WEIGHT = AnchorWeight.balanced(3.5);
     /**
-     * Default weight of the posture terms: 0.1 × the balanced weight (1.2 on a CMU skeleton, against
-     * 41 for each inter-frame term). Over the shared files and the edits of docs/quality.md it keeps
-     * the pelvis → neck direction within ~0.6° of the source's (median; without: 2.4–3.6°, up to 38°)
-     * and the residual below the transfer's on all but 3 of 680 file-edits (without: 18); heavier (0.2)
-     * loses more of the hands' contacts.
+     * Default weight of the posture terms: 0.1 × the balanced weight (each inter-frame term has
+     * 3.5 ×); lighter ones let whole-body pairs bend the torso, heavier ones pull
+     * the hands toward the transfer's (measurements: docs/quality.md).
      */
     public static final double DEFAULT_POSTURE_WEIGHT = 0.1;
     /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */

@@ -7,14 +7,12 @@ import org.retarget.skeleton.Motion;
 /**
  * The smoothing never makes a frame worse than the transfer (not in the paper). Smoothing blends the
  * correction over neighbouring frames; where the correction turns fast (a joint's rotation jumping
- * between two nearly equivalent solutions) the blend can be a pose that fits no frame (measured: a
- * 1,580-frame clip at 0.12–0.22 residual over 8 frames against the transfer's 0.015, the whole clip
- * above the transfer's residual). So where a {@link DeviationSmoothing smoothed} frame has a larger
- * intra-frame error Σ π (‖x_a − x_b‖ − δ)² than the angle transfer's frame while the frame as solved
- * has not, it is moved, angle by angle, the least fraction toward the solved frame that brings its
- * error to at most the transfer's (bisection). Frames whose solve is above the transfer's are left
- * as smoothed: moving them to the transfer's pose would be a jump (measured: the demo clip's frames
- * 300–301 at clavicles 0.7, 0.98 → 1.36× the source's acceleration).
+ * between two nearly equivalent solutions) the blend can be a pose that fits no frame. So where a
+ * {@link DeviationSmoothing smoothed} frame has a larger intra-frame error Σ π (‖x_a − x_b‖ − δ)²
+ * than the angle transfer's frame while the frame as solved has not, it is moved, angle by angle, the
+ * least fraction toward the solved frame that brings its error to at most the transfer's (bisection).
+ * Frames whose solve is above the transfer's are left as smoothed: moving them to the transfer's pose
+ * would be a jump. Measurements: docs/quality.md.
  */
 final class TransferFloor {
     private TransferFloor() {

@@ -42,7 +42,7 @@ public final class BvhLibrary {
      * recursively (through symbolic links), each folder's files sorted by path; a file given directly is taken whatever its
      * extension, keyed by its name. A file reached twice (overlapping inputs such as {@code lib} and
      * {@code lib/sub}, or one named twice) is listed once, as first reached, so that nothing is
-     * counted or retargeted twice. A missing input is a {@link NoSuchFileException}
+     * counted or retargeted twice; a file linked under another name is another entry (its own output). A missing input is a {@link NoSuchFileException}
      * ({@code "X: no such file or folder"}).
      */
     public static List<Entry> under(List<Path> inputs) throws IOException {
@@ -51,12 +51,12 @@ public final class BvhLibrary {
         for (Path in : inputs) {
             if (Files.isDirectory(in)) {
                 for (Path p : filesUnder(in)) {
-                    if (seen.add(p.toRealPath())) {
+                    if (seen.add(p.toAbsolutePath().normalize())) {
                         out.add(new Entry(p, in.relativize(p)));
                     }
                 }
             } else if (Files.isRegularFile(in)) {
-                if (seen.add(in.toRealPath())) {
+                if (seen.add(in.toAbsolutePath().normalize())) {
                     out.add(new Entry(in, in.getFileName()));
                 }
             } else {

@@ -59,6 +59,17 @@ class BvhLibraryTest {
     }
 
     @Test
+    void aFileLinkedUnderAnotherNameIsAnEntryOfItsOwn() throws IOException {
+        Path lib = Files.createDirectories(dir.resolve("lib/a"));
+        Files.writeString(lib.resolve("x.bvh"), "x");
+        Path b = Files.createDirectories(dir.resolve("lib/b"));
+        Files.createSymbolicLink(b.resolve("x.bvh"), lib.resolve("x.bvh"));
+        List<BvhLibrary.Entry> found = BvhLibrary.under(List.of(dir.resolve("lib"), dir.resolve("lib/a")));
+        assertEquals(List.of(new BvhLibrary.Entry(dir.resolve("lib/a/x.bvh"), Path.of("a/x.bvh")),
+                new BvhLibrary.Entry(dir.resolve("lib/b/x.bvh"), Path.of("b/x.bvh"))), found);
+    }
+
+    @Test
     void aNameThatIsNotUtf8KeepsItsBytesInTheOutputPath() throws Exception {
         Path lib = Files.createDirectories(dir.resolve("lib"));
         // the name a\xFFb.bvh: made by the shell, since a Java string cannot name it under UTF-8

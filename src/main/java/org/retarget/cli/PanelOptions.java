@@ -2,11 +2,20 @@ package org.retarget.cli;
 
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Locale;
 import org.retarget.analysis.ContactOptions;
+import picocli.CommandLine;
 import picocli.CommandLine.Option;
 
-/** {@code --labels} and {@code --contact-threshold} of the commands that draw panels ({@code render}, {@code view}), a picocli mixin. */
+/**
+ * {@code --up-axis}, {@code --labels} and {@code --contact-threshold} of the commands that draw panels
+ * ({@code render}, {@code view}), a picocli mixin.
+ */
 final class PanelOptions {
+    @Option(names = {"--up-axis", "--up"}, paramLabel = "AXIS", defaultValue = "y", converter = DrawingAxis.class,
+            description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}. e.g. --up-axis z")
+    int upAxis;
+
     @Option(names = "--labels", paramLabel = "LABEL", split = ",", splitSynopsisLabel = ",",
             description = "Panel labels, one per input (default: the file names). e.g. --labels original,transfer,retargeted")
     List<String> labels;
@@ -34,6 +43,18 @@ final class PanelOptions {
         if (labels != null && labels.size() != inputs.size()) {
             throw new UserError(ExitCode.USAGE, "--labels has " + labels.size() + " names for " + inputs.size()
                     + " input files");
+        }
+    }
+
+    /** The up axes a picture can be drawn with: y or z, as the index 1 or 2. */
+    static final class DrawingAxis implements CommandLine.ITypeConverter<Integer> {
+        @Override
+        public Integer convert(String value) {
+            return switch (value.toLowerCase(Locale.ROOT)) {
+                case "y" -> 1;
+                case "z" -> 2;
+                default -> throw new CommandLine.TypeConversionException("expected y or z, was '" + value + "'");
+            };
         }
     }
 }

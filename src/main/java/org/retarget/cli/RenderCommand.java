@@ -56,10 +56,6 @@ public final class RenderCommand implements Callable<Integer> {
                 + " (0 = front, 90 = side). Default: ${DEFAULT-VALUE}. e.g. --view 30")
     String view;
 
-    @Option(names = {"--up-axis", "--up"}, paramLabel = "AXIS", defaultValue = "y",
-            description = "The up axis: y (CMU and most BVH files, facing +z) or z (facing -y). Default: ${DEFAULT-VALUE}. e.g. --up-axis z")
-    String up;
-
     @Option(names = "--gif", paramLabel = "OUT.gif", description = "Also (or only) write an animated preview, looping forever. e.g. --gif out/walk.gif")
     Path gif;
 
@@ -120,14 +116,9 @@ public final class RenderCommand implements Callable<Integer> {
         ContactOptions options = panelOptions.contacts();
         Camera camera;
         try {
-            Camera.parse(view, "y");
+            camera = Camera.parse(view, panelOptions.upAxis);
         } catch (IllegalArgumentException e) {
             throw new UserError(ExitCode.USAGE, "--view: " + e.getMessage());
-        }
-        try {
-            camera = Camera.parse(view, up);
-        } catch (IllegalArgumentException e) {
-            throw new UserError(ExitCode.USAGE, "--up-axis: " + e.getMessage());
         }
         if (output != null && output.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".gif")) {
             throw new UserError(ExitCode.USAGE, "-o " + output + " writes PNG pictures; for an animation use --gif "

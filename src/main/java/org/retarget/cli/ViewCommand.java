@@ -49,10 +49,6 @@ public final class ViewCommand implements Callable<Integer> {
     @Option(names = "--overlay", description = "All motions in one panel, each in its colour, instead of side by side.")
     boolean overlay;
 
-    @Option(names = {"--up-axis", "--up"}, paramLabel = "AXIS", defaultValue = "y",
-            description = "The up axis: y (CMU and most BVH files) or z. Default: ${DEFAULT-VALUE}. e.g. --up-axis z")
-    String up;
-
     @Mixin
     PanelOptions panelOptions;
 
@@ -68,11 +64,7 @@ public final class ViewCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         ContactOptions contacts = panelOptions.contacts();
-        String axis = up.toLowerCase(Locale.ROOT);
-        if (!axis.equals("y") && !axis.equals("z")) {
-            throw new UserError(ExitCode.USAGE, "--up-axis must be y or z, was \"" + up + "\"");
-        }
-        int upAxis = axis.equals("y") ? 1 : 2;
+        int upAxis = panelOptions.upAxis;
         panelOptions.checkLabels(inputs);
         Outputs.checkOutput("-o", output, inputs);
         PrintWriter err = spec.commandLine().getErr();

@@ -96,7 +96,7 @@ class RenderCommandTest {
         assertTrue(view.err().startsWith("retarget: --view: ") && view.err().contains("sideways"), view.err());
         CommandRun up = CommandRun.of("render", DEMO, "--frame", "3", "--up", "x", "-o", dir.resolve("x.png").toString());
         assertEquals(2, up.exitCode());
-        assertTrue(up.err().startsWith("retarget: --up-axis: "), up.err());
+        assertEquals("retarget: Invalid value for option '--up-axis': expected y or z, was 'x'\n", up.err());
         CommandRun upAxis = CommandRun.of("render", DEMO, "--frame", "3", "--up-axis", "x", "-o",
                 dir.resolve("x.png").toString());
         assertEquals(up, upAxis);

@@ -118,7 +118,7 @@ class ViewCommandTest {
         assertArrayEquals(demo, Files.readAllBytes(Path.of(DEMO)));
         assertEquals(new CommandRun(2, "", "retarget: --labels has 1 names for 2 input files\n"),
                 CommandRun.of("view", DEMO, DEMO, "--labels", "a", "-o", out.toString()));
-        assertEquals(new CommandRun(2, "", "retarget: --up-axis must be y or z, was \"x\"\n"),
+        assertEquals(new CommandRun(2, "", "retarget: Invalid value for option '--up-axis': expected y or z, was 'x'\n"),
                 CommandRun.of("view", DEMO, "--up-axis", "x", "-o", out.toString()));
         CommandRun noOutput = CommandRun.of("view", DEMO);
         assertEquals(2, noOutput.exitCode());

@@ -35,14 +35,12 @@ public record Camera(double azimuthDegrees, boolean top, int upAxis) {
 
     /**
      * Parses a view name ({@code front}, {@code side}, {@code back}, {@code top}) or an azimuth in
-     * degrees (e.g. {@code 45}) and an up axis ({@code y} or {@code z}).
+     * degrees (e.g. {@code 45}) and an up axis (1 for y, 2 for z).
      */
-    public static Camera parse(String view, String up) {
-        int axis = switch (up.toLowerCase(Locale.ROOT)) {
-            case "y" -> 1;
-            case "z" -> 2;
-            default -> throw new IllegalArgumentException("up axis must be y or z, was \"" + up + "\"");
-        };
+    public static Camera parse(String view, int axis) {
+        if (axis != 1 && axis != 2) {
+            throw new IllegalArgumentException("up axis must be 1 (y) or 2 (z), was " + axis);
+        }
         return switch (view.toLowerCase(Locale.ROOT)) {
             case "front" -> new Camera(0, false, axis);
             case "side" -> new Camera(90, false, axis);

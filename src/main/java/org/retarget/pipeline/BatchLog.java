@@ -14,6 +14,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.OptionalDouble;
+import org.retarget.files.AtomicFile;
 import org.retarget.files.Json;
 
 /**
@@ -23,6 +24,8 @@ import org.retarget.files.Json;
  * keeps the lines of the files it finished. A later {@code --skip-existing} run reads it to tell
  * outputs of the same settings (skipped, their figures carried into the summary) from outputs made
  * otherwise (made again). A line cut short by a kill is ignored; the latest line of a file counts.
+ * Opening a log whose lines repeat a file or were cut short rewrites it (atomically) with the latest
+ * line of each file, so re-running a batch into the same folder does not grow it without end.
  */
 public final class BatchLog implements AutoCloseable {
     /** The log's name inside the output folder. */
@@ -51,15 +54,28 @@ public final class BatchLog implements AutoCloseable {
         Path file = folder.resolve(FILE_NAME);
         if (Files.isRegularFile(file)) {
             ObjectMapper json = Json.mapper();
-            for (String line : Files.readAllLines(file, StandardCharsets.UTF_8)) {
+            List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+            Map<String, String> latestLines = new LinkedHashMap<>();
+            for (String line : lines) {
                 try {
                     JsonNode n = json.readTree(line);
-                    earlier.put(n.get("output").asText(), new Entry(n.get("settings").asText(),
+                    String output = n.get("output").asText();
+                    earlier.put(output, new Entry(n.get("settings").asText(),
                             n.get("frames").asInt(), n.get("seconds").asDouble(), number(n.get("residual")),
                             number(n.get("transferResidual"))));
+                    latestLines.remove(output);
+                    latestLines.put(output, line);
                 } catch (IOException | NullPointerException e) {
                     // a line cut short by a killed run: that file has no record
                 }
+            }
+            if (latestLines.size() < lines.size()) {
+                AtomicFile.writeText(file, w -> {
+                    for (String line : latestLines.values()) {
+                        w.write(line);
+                        w.write('\n');
+                    }
+                });
             }
         }
         return new BatchLog(folder, settings, earlier);

@@ -44,7 +44,8 @@ final class BatchRun {
         if (Files.exists(c.outputDir) && !Files.isDirectory(c.outputDir)) {
             throw new UserError(ExitCode.USAGE, "-d " + c.outputDir + " is a file; expected a folder");
         }
-        Retargeter retargeter = c.retargeter(true);
+        // one thread per job when the jobs fill the cores; the output is the same either way
+        Retargeter retargeter = c.retargeter(true, Runtime.getRuntime().availableProcessors() / threads);
         if (c.targetSkeleton != null) {
             c.otherSkeleton();
         }

@@ -229,11 +229,11 @@ public final class DgpOptions {
     /**
      * The distance-based retargeter of {@code --method dgp} with these settings, showing
      * {@code progress}, printing its summary on {@code summary} (null: quiet) and writing
-     * {@code --report}.
+     * {@code --report}; a run on at most {@code runThreads} threads.
      */
-    Retargeter retargeter(AngleTransfer transfer, Progress progress, PrintWriter summary) {
+    Retargeter retargeter(AngleTransfer transfer, Progress progress, PrintWriter summary, int runThreads) {
         DgpSettings settings = settings();
-        return new DgpRetargeter(DistanceRetargeting.of(settings, transfer),
+        return new DgpRetargeter(DistanceRetargeting.of(settings, transfer).withThreads(Math.max(1, runThreads)),
                 ContactOptions.defaults().withThresholdFraction(contactThreshold), progress, summary, report);
     }
 

@@ -269,17 +269,20 @@ public final class RetargetCommand implements Callable<Integer> {
 
     /** The method chosen by {@code --method}, configured by the options. */
     Retargeter retargeter() {
-        return retargeter(quietOption.quiet);
+        return retargeter(quietOption.quiet, Runtime.getRuntime().availableProcessors());
     }
 
-    /** The method; {@code quietRun} silences per-run reports (a batch prints its own summary). */
-    Retargeter retargeter(boolean quietRun) {
+    /**
+     * The method; {@code quietRun} silences per-run reports (a batch prints its own summary);
+     * {@code runThreads} the threads one run may use (a batch: the cores over the jobs).
+     */
+    Retargeter retargeter(boolean quietRun, int runThreads) {
         AngleTransfer transfer = AngleTransfer.of(rootTranslation == null ? RootTranslation.COPY : rootTranslation, upAxis)
                 .acrossRigs(rootTranslation == null ? RootTranslation.SCALE : rootTranslation, targetUpAxis);
         return switch (method) {
             case TRANSFER -> transfer;
             case DGP -> dgpOptions.retargeter(transfer, quietRun ? Progress.NONE : ConsoleProgress.of(spec, false),
-                    quietRun ? null : spec.commandLine().getErr());
+                    quietRun ? null : spec.commandLine().getErr(), runThreads);
         };
     }
 

@@ -1,6 +1,8 @@
 package org.retarget.pipeline;
 
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.List;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
 import org.apache.commons.geometry.euclidean.threed.rotation.QuaternionRotation;
@@ -68,27 +70,9 @@ public final class DeviationSmoothing {
      * {@code segment} ({@link #segments}; null: none).
      */
     static void smoothInPlace(double[] solved, Motion transfer, double sigmaFrames, int[] segment) {
-        Skeleton skeleton = transfer.skeleton();
-        int channels = skeleton.channelCount();
-        int frames = transfer.frameCount();
-        if (solved.length != frames * channels) {
-            throw new IllegalArgumentException("the solved and transfer motions differ in frames or channels");
-        }
-        if (sigmaFrames == 0 || frames < 2) {
-            return;
-        }
-        double[] kernel = kernel(sigmaFrames, frames - 1);
-        int[] segments = segment != null ? segment : new int[frames];
-        for (int v = 0; v < skeleton.vertexCount(); v++) {
-            int[] columns = rotationColumns(skeleton, v);
-            AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
-            if (order != null) {
-                smoothRotations(solved, transfer, channels, frames, columns, order, kernel, segments);
-            } else {
-                for (int c : columns) {
-                    smoothAngle(solved, transfer, channels, frames, c, kernel, segments);
-                }
-            }
+        Trailing smoothing = new Trailing(transfer, sigmaFrames, segment, solved, solved);
+        for (int t = 0; t < transfer.frameCount(); t++) {
+            smoothing.add(t);
         }
     }
 
@@ -154,22 +138,6 @@ public final class DeviationSmoothing {
         return g;
     }
 
-    /** Σ_s g(s − t) y_s / Σ_s g(s − t) over the frames of t's segment within the kernel's radius. */
-    private static double smoothed(double[] y, int t, double[] kernel, int[] segment) {
-        int radius = kernel.length - 1;
-        double sum = 0;
-        double weight = 0;
-        for (int s = Math.max(0, t - radius); s <= Math.min(y.length - 1, t + radius); s++) {
-            if (segment[s] != segment[t]) {
-                continue;
-            }
-            double g = kernel[Math.abs(s - t)];
-            sum += g * y[s];
-            weight += g;
-        }
-        return sum / weight;
-    }
-
     /** The columns of the rotation channels of {@code v}, in channel order. */
     static int[] rotationColumns(Skeleton skeleton, int v) {
         int count = 0;
@@ -200,72 +168,192 @@ public final class DeviationSmoothing {
         return distinct ? AxisSequence.valueOf(s) : null;
     }
 
-    private static void smoothAngle(double[] out, Motion base, int channels, int frames, int c, double[] kernel,
-            int[] segment) {
-        double[] deviation = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            int i = t * channels + c;
-            deviation[t] = Angles.wrap(out[i] - base.value(t, c));
+    /**
+     * The smoothing of rows solved in order, frame by frame: {@link #add}(t) takes frame t's
+     * deviation once its row of {@code solved} is final, and smooths into {@code out} every frame
+     * whose kernel that completes (frame t − ⌈3σ⌉; at the last frame, the rest). The deviations
+     * are kept for the kernel's width only, and the figures are those of smoothing the whole clip:
+     * each frame's sums run over the same frames in the same order. Not safe for concurrent use;
+     * one thread may add frames while another reads the rows of {@code out} {@link #done()} says
+     * are final only through a happens-before edge (a task handed over).
+     */
+    static final class Trailing {
+        private final Motion transfer;
+        private final double[] solved;
+        private final double[] out;
+        private final int channels;
+        private final int frames;
+        private final double[] kernel;
+        private final int[] segment;
+        /** The rotation columns of each joint smoothed as a rotation, its axis sequence and axes. */
+        private final int[][] rotations;
+        private final AxisSequence[] orders;
+        private final int[][] axes;
+        /** The other rotation channels, each smoothed on its own. */
+        private final int[] angles;
+        /** Per slot (frame t at t mod slots): 3 per rotation, then 1 per angle. */
+        private final double[][] deviation;
+        /** Per slot: the transfer's quaternion of each rotation. */
+        private final double[][] transferQuaternion;
+        private final double[] sums;
+        private final double[] q = new double[4];
+        private final double[] solvedQuaternion = new double[4];
+        private final double[] d = new double[4];
+        private final double[] baseAngles = new double[3];
+        private final double[] reference = new double[3];
+        private final double[] step = new double[4];
+        private final double[] result = new double[4];
+        private int done;
+
+        /**
+         * @param solved the rows as solved, on {@code transfer}'s skeleton with as many frames
+         * @param out where the smoothed rows go: {@code solved} itself (in place) or rows of the same size
+         * @param segment the cuts ({@link #segments}); null: none
+         */
+        Trailing(Motion transfer, double sigmaFrames, int[] segment, double[] solved, double[] out) {
+            Skeleton skeleton = transfer.skeleton();
+            this.transfer = transfer;
+            this.solved = solved;
+            this.out = out;
+            this.channels = skeleton.channelCount();
+            this.frames = transfer.frameCount();
+            if (solved.length != frames * channels || out.length != solved.length) {
+                throw new IllegalArgumentException("the solved and transfer motions differ in frames or channels");
+            }
+            boolean none = sigmaFrames == 0 || frames < 2;
+            this.kernel = none ? new double[] {1} : kernel(sigmaFrames, frames - 1);
+            this.segment = segment != null ? segment : new int[frames];
+            List<int[]> rotationList = new ArrayList<>();
+            List<AxisSequence> orderList = new ArrayList<>();
+            List<Integer> angleList = new ArrayList<>();
+            for (int v = 0; v < skeleton.vertexCount() && !none; v++) {
+                int[] columns = rotationColumns(skeleton, v);
+                AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
+                if (order != null) {
+                    rotationList.add(columns);
+                    orderList.add(order);
+                } else {
+                    for (int c : columns) {
+                        angleList.add(c);
+                    }
+                }
+            }
+            this.rotations = rotationList.toArray(new int[0][]);
+            this.orders = orderList.toArray(new AxisSequence[0]);
+            this.axes = new int[rotations.length][3];
+            for (int j = 0; j < rotations.length; j++) {
+                for (int k = 0; k < 3; k++) {
+                    axes[j][k] = orders[j].name().charAt(k) - 'X';
+                }
+            }
+            this.angles = angleList.stream().mapToInt(Integer::intValue).toArray();
+            int slots = Math.min(frames, 2 * (kernel.length - 1) + 1);
+            this.deviation = new double[slots][3 * rotations.length + angles.length];
+            this.transferQuaternion = new double[slots][4 * rotations.length];
+            this.sums = new double[3 * rotations.length + angles.length];
         }
-        for (int t = 0; t < frames; t++) {
-            // next to the solved value: no 2π jump from it
-            out[t * channels + c] += smoothed(deviation, t, kernel, segment) - deviation[t];
+
+        /** Frame {@code t}'s row of {@code solved} is final (t = 0, 1, … in order); returns {@link #done()}. */
+        int add(int t) {
+            if (out != solved) {
+                System.arraycopy(solved, t * channels, out, t * channels, channels);
+            }
+            if (kernel.length > 1) {
+                deviations(t);
+            }
+            int radius = kernel.length - 1;
+            int last = t == frames - 1 ? t : t - radius;
+            while (done <= last) {
+                smoothFrame(done++);
+            }
+            return done;
+        }
+
+        /** The frames of {@code out} smoothed so far: 0 … done() − 1. */
+        int done() {
+            return done;
+        }
+
+        /** r_t of every joint: the log of R_t⁻¹ R̂_t, or an angle's wrapped difference. */
+        private void deviations(int t) {
+            double[] r = deviation[t % deviation.length];
+            double[] quaternions = transferQuaternion[t % deviation.length];
+            for (int j = 0; j < rotations.length; j++) {
+                int[] columns = rotations[j];
+                for (int k = 0; k < 3; k++) {
+                    baseAngles[k] = transfer.value(t, columns[k]);
+                }
+                eulerQuaternion(baseAngles, 0, FIRST_THREE, axes[j], q);
+                System.arraycopy(q, 0, quaternions, 4 * j, 4);
+                eulerQuaternion(solved, t * channels, columns, axes[j], solvedQuaternion);
+                // d = conj(q) · solved
+                q[1] = -q[1];
+                q[2] = -q[2];
+                q[3] = -q[3];
+                multiply(q, 0, solvedQuaternion, d);
+                double sign = d[0] < 0 ? -1 : 1;
+                double w = sign * d[0];
+                double x = sign * d[1];
+                double y = sign * d[2];
+                double z = sign * d[3];
+                double sine = Math.sqrt(x * x + y * y + z * z);
+                // log: angle 2·atan2(|v|, w) about v / |v|; 2v in the limit |v| → 0
+                double scale = sine < 1e-12 ? 2 : 2 * Math.atan2(sine, w) / sine;
+                r[3 * j] = scale * x;
+                r[3 * j + 1] = scale * y;
+                r[3 * j + 2] = scale * z;
+            }
+            for (int i = 0; i < angles.length; i++) {
+                int c = angles[i];
+                r[3 * rotations.length + i] = Angles.wrap(solved[t * channels + c] - transfer.value(t, c));
+            }
+        }
+
+        /**
+         * Frame t of {@code out}: Σ_s g(s − t) r_s / Σ_s g(s − t) over the frames of t's segment
+         * within the kernel's radius, applied to the transfer's rotation (or added to the angle).
+         */
+        private void smoothFrame(int t) {
+            if (kernel.length == 1) {
+                return;
+            }
+            int radius = kernel.length - 1;
+            Arrays.fill(sums, 0);
+            double weight = 0;
+            for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
+                if (segment[s] != segment[t]) {
+                    continue;
+                }
+                double g = kernel[Math.abs(s - t)];
+                double[] r = deviation[s % deviation.length];
+                for (int k = 0; k < sums.length; k++) {
+                    sums[k] += g * r[k];
+                }
+                weight += g;
+            }
+            double[] r = deviation[t % deviation.length];
+            for (int j = 0; j < rotations.length; j++) {
+                double rx = sums[3 * j] / weight;
+                double ry = sums[3 * j + 1] / weight;
+                double rz = sums[3 * j + 2] / weight;
+                double cx = rx - r[3 * j];
+                double cy = ry - r[3 * j + 1];
+                double cz = rz - r[3 * j + 2];
+                if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
+                    // (else nothing to smooth here, e.g. no correction at all: the solved angles, bit for bit)
+                    applyCorrection(out, t * channels, rotations[j], orders[j], transferQuaternion[t % deviation.length],
+                            4 * j, rx, ry, rz, reference, step, result);
+                }
+            }
+            for (int i = 0; i < angles.length; i++) {
+                int k = 3 * rotations.length + i;
+                // next to the solved value: no 2π jump from it
+                out[t * channels + angles[i]] += sums[k] / weight - r[k];
+            }
         }
     }
 
-    private static void smoothRotations(double[] out, Motion base, int channels, int frames, int[] columns,
-            AxisSequence order, double[] kernel, int[] segment) {
-        int[] axes = new int[3];
-        for (int k = 0; k < 3; k++) {
-            axes[k] = order.name().charAt(k) - 'X';
-        }
-        double[] transfer = new double[4 * frames];
-        double[][] deviation = new double[3][frames];
-        double[] q = new double[4];
-        double[] solved = new double[4];
-        double[] d = new double[4];
-        double[] baseAngles = new double[3];
-        int[] first3 = {0, 1, 2};
-        for (int t = 0; t < frames; t++) {
-            for (int k = 0; k < 3; k++) {
-                baseAngles[k] = base.value(t, columns[k]);
-            }
-            eulerQuaternion(baseAngles, 0, first3, axes, q);
-            System.arraycopy(q, 0, transfer, 4 * t, 4);
-            eulerQuaternion(out, t * channels, columns, axes, solved);
-            // d = conj(q) · solved
-            q[1] = -q[1];
-            q[2] = -q[2];
-            q[3] = -q[3];
-            multiply(q, 0, solved, d);
-            double sign = d[0] < 0 ? -1 : 1;
-            double w = sign * d[0];
-            double x = sign * d[1];
-            double y = sign * d[2];
-            double z = sign * d[3];
-            double sine = Math.sqrt(x * x + y * y + z * z);
-            // log: angle 2·atan2(|v|, w) about v / |v|; 2v in the limit |v| → 0
-            double scale = sine < 1e-12 ? 2 : 2 * Math.atan2(sine, w) / sine;
-            deviation[0][t] = scale * x;
-            deviation[1][t] = scale * y;
-            deviation[2][t] = scale * z;
-        }
-        double[] reference = new double[3];
-        double[] step = new double[4];
-        double[] result = new double[4];
-        for (int t = 0; t < frames; t++) {
-            double rx = smoothed(deviation[0], t, kernel, segment);
-            double ry = smoothed(deviation[1], t, kernel, segment);
-            double rz = smoothed(deviation[2], t, kernel, segment);
-            double cx = rx - deviation[0][t];
-            double cy = ry - deviation[1][t];
-            double cz = rz - deviation[2][t];
-            if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
-                // (else nothing to smooth here, e.g. no correction at all: the solved angles, bit for bit)
-                applyCorrection(out, t * channels, columns, order, transfer, 4 * t, rx, ry, rz, reference, step, result);
-            }
-        }
-    }
+    private static final int[] FIRST_THREE = {0, 1, 2};
 
     /**
      * Writes into the row at {@code row} the Euler triple (in {@code order}, nearest the row's own)

@@ -1,5 +1,8 @@
 package org.retarget.pipeline;
 
+import java.util.concurrent.Executor;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
 import java.util.function.BiFunction;
 import java.util.function.IntConsumer;
 import org.retarget.dgp.DynDgp;
@@ -57,14 +60,38 @@ public final class DistanceRetargeting {
 
     private final int upAxis;
     private final int targetUpAxis;
+    /** The threads one run may use: 1, or 2 (the output smoothed on a helper thread, {@link StageOutput}). */
+    private final int threads;
 
     private DistanceRetargeting(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer,
-            BiFunction<Motion, Correspondence, Motion> rigTransfer, int upAxis, int targetUpAxis) {
+            BiFunction<Motion, Correspondence, Motion> rigTransfer, int upAxis, int targetUpAxis, int threads) {
         this.settings = settings;
         this.transfer = transfer;
         this.rigTransfer = rigTransfer;
         this.upAxis = upAxis;
         this.targetUpAxis = targetUpAxis;
+        this.threads = threads;
+    }
+
+    /** The threads a run uses by default: 2 (a helper thread) when the machine has two cores or more. */
+    static int defaultThreads() {
+        return Math.min(2, Runtime.getRuntime().availableProcessors());
+    }
+
+    /**
+     * This retargeter with runs on at most {@code threads} threads (at least 1; a batch running one
+     * job per core gives each 1). The output does not depend on it.
+     */
+    public DistanceRetargeting withThreads(int threads) {
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be >= 1, was " + threads);
+        }
+        return new DistanceRetargeting(settings, transfer, rigTransfer, upAxis, targetUpAxis, Math.min(2, threads));
+    }
+
+    /** The threads one run uses. */
+    public int threads() {
+        return threads;
     }
 
     /**
@@ -75,7 +102,7 @@ public final class DistanceRetargeting {
         return new DistanceRetargeting(settings, (motion, skeleton) -> transfer.transfer(motion,
                 Morphology.identity(motion.skeleton()).withOffsetsOf(skeleton, "the target skeleton")),
                 (motion, map) -> transfer.poseTransfer(Morphology.onto(map)).transfer(motion), transfer.upAxis(),
-                transfer.targetUpAxis());
+                transfer.targetUpAxis(), defaultThreads());
     }
 
     /**
@@ -83,7 +110,7 @@ public final class DistanceRetargeting {
      * target skeleton, also used for every stage), the clip's up axis {@code upAxis}.
      */
     static DistanceRetargeting of(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer, int upAxis) {
-        return new DistanceRetargeting(settings, transfer, null, upAxis, upAxis);
+        return new DistanceRetargeting(settings, transfer, null, upAxis, upAxis, defaultThreads());
     }
 
     /**
@@ -153,6 +180,22 @@ public final class DistanceRetargeting {
         if (acrossRigs && rigTransfer == null) {
             throw new IllegalArgumentException("this retargeter was made without a transfer across rigs");
         }
+        ExecutorService helper = threads > 1 ? Executors.newSingleThreadExecutor(r -> {
+            Thread thread = new Thread(r, "retarget-smoothing");
+            thread.setDaemon(true);
+            return thread;
+        }) : null;
+        try {
+            return run(source, map, progress, helper);
+        } finally {
+            if (helper != null) {
+                helper.shutdown();
+            }
+        }
+    }
+
+    private DgpRun run(Motion source, Correspondence map, IntConsumer progress, Executor helper) {
+        boolean acrossRigs = !map.isIdentity();
         Skeleton target = map.target();
         int frames = source.frameCount();
         int k = settings.steps();
@@ -175,19 +218,20 @@ public final class DistanceRetargeting {
             if (guided && i == k) {
                 Motion base = acrossRigs ? crossBase : transfer.apply(source, target);
                 stage = solveStage(source, target, oneStage, base, map, upAxis, log, progress, (i - 1) * frames, spg,
-                        stageInput);
+                        stageInput, helper);
             } else if (i == 1 && acrossRigs) {
                 Correspondence stageMap = map.withTarget(stageTarget);
                 Motion base = k == 1 ? crossBase : rigTransfer.apply(stageInput, stageMap);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, base);
-                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, upAxis, log, progress, 0, spg, base);
+                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, upAxis, log, progress, 0, spg, base,
+                        helper);
             } else {
                 Correspondence stageMap = Correspondence.identity(stageInput.skeleton()).withTarget(stageTarget);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, null);
                 // after a change of rig the stage input is in the character's world
                 Motion base = transfer.apply(stageInput, stageTarget);
                 stage = solveStage(stageInput, stageTarget, dgp, base, stageMap,
-                        acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, spg, base);
+                        acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, spg, base, helper);
             }
             stageInput = stage.output();
             baseline = stage.transfer();
@@ -263,12 +307,13 @@ public final class DistanceRetargeting {
     /**
      * Solves one stage frame by frame ({@link StageLoop}): {@code dgp} is the instance from
      * {@code source}'s skeleton to {@code target} along {@code map}, {@code base} the transfer,
-     * {@code guide} what restarts start from and the warm start follows.
+     * {@code guide} what restarts start from and the warm start follows, {@code helper} the thread
+     * its output is smoothed on (null: this one).
      */
     private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map,
-            int sourceUp, FrameLog log, IntConsumer progress, int done, SpgOptions spg, Motion guide) {
+            int sourceUp, FrameLog log, IntConsumer progress, int done, SpgOptions spg, Motion guide, Executor helper) {
         StageLoop loop = new StageLoop(settings, spg, source, target, dgp, base, guide, map, sourceUp, targetUpAxis,
-                log);
+                log, helper);
         for (int t = 0; t < source.frameCount(); t++) {
             loop.frame(t);
             progress.accept(done + t + 1);

@@ -1,6 +1,7 @@
 package org.retarget.pipeline;
 
 import java.util.Arrays;
+import java.util.concurrent.Executor;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.Correspondence;
@@ -34,7 +35,6 @@ final class StageLoop {
     private final Motion base;
     private final Motion guide;
     private final FrameLog log;
-    private final double smoothingFrames;
 
     private final FrameSolver solver;
     private final WarmStartPredictor start;
@@ -46,6 +46,7 @@ final class StageLoop {
     private final ForwardKinematics sourceFk;
     private final ForwardKinematics targetFk;
     private final int channels;
+    private final StageOutput rows;
     private final double[] out;
 
     private final double[] theta0;
@@ -65,18 +66,18 @@ final class StageLoop {
      * @param base the transfer: pinned joints, the proximal centre, feet and position channels
      * @param guide the angles a restart starts from and whose change the warm start follows
      *     (the transfer, or stage K − 1's output for the last stage of {@link StageChain#GUIDED})
+     * @param helper the thread the output is smoothed on while the frames are solved (null: the caller's)
      * @param sourceUp the source's up axis; across rigs the source positions are turned into the
      *     character's world ({@link PoseTransfer#upRotation}) before they make the instance
      */
     StageLoop(DgpSettings settings, SpgOptions spg, Motion source, Skeleton target, DynDgp dgp, Motion base,
-            Motion guide, Correspondence map, int sourceUp, int targetUp, FrameLog log) {
+            Motion guide, Correspondence map, int sourceUp, int targetUp, FrameLog log, Executor helper) {
         this.source = source;
         this.target = target;
         this.dgp = dgp;
         this.base = base;
         this.guide = guide;
         this.log = log;
-        this.smoothingFrames = settings.smoothingFrames();
         boolean acrossRigs = !map.isIdentity();
         this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs);
         this.columns = solver.columns();
@@ -91,7 +92,8 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
-        this.out = new double[source.frameCount() * channels];
+        this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, turn, helper);
+        this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];
         this.transferRow = new double[channels];
@@ -149,6 +151,7 @@ final class StageLoop {
             System.arraycopy(targetFk.compute(row).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
+        rows.solved(t);
         double[] swap = previousX;
         previousX = x;
         x = swap;
@@ -167,16 +170,11 @@ final class StageLoop {
     }
 
     /**
-     * The stage's output, its correction over the transfer {@link DeviationSmoothing smoothed}; the
-     * smoothing lifts no frame's intra-frame error above the transfer's where the solve kept it below
-     * ({@link TransferFloor}).
+     * The stage's output ({@link StageOutput}): its correction over the transfer
+     * {@link DeviationSmoothing smoothed}, no frame's intra-frame error lifted above the transfer's
+     * where the solve kept it below ({@link TransferFloor}).
      */
     Motion output() {
-        double[] solved = smoothingFrames > 0 ? out.clone() : null;
-        DeviationSmoothing.smoothInPlace(out, base, smoothingFrames, segment);
-        if (solved != null) {
-            TransferFloor.apply(out, solved, base, source, dgp, turn);
-        }
-        return Motion.ofOwned(target, source.frameTimeSeconds(), source.frameCount(), out);
+        return rows.output();
     }
 }

@@ -1,0 +1,85 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.Correspondence;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+
+/**
+ * A run's output does not depend on the threads it may use ({@link DistanceRetargeting#withThreads}):
+ * the output smoothed and floored behind the solve on a helper thread ({@link StageOutput}) equals,
+ * bit for bit, the same run on one thread, on real files of one tree and across rigs (where the
+ * smoothing does not cross cuts).
+ */
+class ThreadsRealFilesTest {
+    private static final Path DATA = Path.of("../shared/data/bvh");
+
+    private static Motion read(String file) {
+        Path p = DATA.resolve(file);
+        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+        return BvhReader.read(p).motion();
+    }
+
+    private static void sameOnOneAndTwoThreads(Motion clip, Morphology morphology, DgpSettings settings,
+            AngleTransfer transfer) {
+        DistanceRetargeting dgp = DistanceRetargeting.of(settings, transfer);
+        DgpRun one = dgp.withThreads(1).run(clip, morphology, i -> { });
+        DgpRun two = dgp.withThreads(2).run(clip, morphology, i -> { });
+        assertEquals(1, dgp.withThreads(1).threads());
+        assertEquals(2, dgp.withThreads(2).threads());
+        assertArrayEquals(one.output().values(), two.output().values());
+        assertEquals(one.summary().residual(), two.summary().residual());
+        assertEquals(one.summary().evaluations(), two.summary().evaluations());
+    }
+
+    @Test
+    void aLongCmuClipIsTheSameOnOneAndTwoThreads() {
+        // 700 frames: 10 blocks handed to the helper and a part block
+        Motion clip = read("cmu/05_20.bvh").frames(0, 700);
+        Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults().withSteps(2),
+                AngleTransfer.of(RootTranslation.COPY, 1));
+    }
+
+    @Test
+    void aRunAcrossRigsIsTheSameOnOneAndTwoThreads() {
+        Motion clip = read("cmu/05_20.bvh").frames(0, 300);
+        Path rig = DATA.resolve("other/lafan1/bvhio_file1_lafan1.bvh");
+        Assumptions.assumeTrue(Files.isRegularFile(rig), "shared test data not found: " + rig.toAbsolutePath());
+        Correspondence map = Correspondence.automatic(clip.skeleton(), BvhReader.readSkeleton(rig));
+        sameOnOneAndTwoThreads(clip, Morphology.onto(map), DgpSettings.defaults(),
+                AngleTransfer.of(RootTranslation.COPY, 1).acrossRigs(RootTranslation.SCALE, 1));
+    }
+
+    @Test
+    void theSmoothingChangesTheOutputItHandsBack() {
+        // the helper's rows are the ones returned: without smoothing the same run differs
+        Motion clip = read("cmu/05_20.bvh").frames(0, 200);
+        Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1);
+        double[] smoothed = DistanceRetargeting.of(DgpSettings.defaults(), transfer).withThreads(2)
+                .run(clip, shorter, i -> { }).output().values();
+        double[] raw = DistanceRetargeting.of(DgpSettings.defaults().withSmoothingFrames(0), transfer).withThreads(2)
+                .run(clip, shorter, i -> { }).output().values();
+        assertFalse(Arrays.equals(smoothed, raw));
+    }
+
+    @Test
+    void threadsAreAtLeastOne() {
+        DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        assertThrows(IllegalArgumentException.class, () -> dgp.withThreads(0));
+    }
+}

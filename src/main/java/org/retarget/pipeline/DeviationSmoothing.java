@@ -3,9 +3,7 @@ package org.retarget.pipeline;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import org.apache.commons.geometry.euclidean.threed.rotation.AxisReferenceFrame;
 import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
-import org.apache.commons.geometry.euclidean.threed.rotation.QuaternionRotation;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -187,7 +185,6 @@ public final class DeviationSmoothing {
         private final int[] segment;
         /** The rotation columns of each joint smoothed as a rotation, its axis sequence and axes. */
         private final int[][] rotations;
-        private final AxisSequence[] orders;
         private final int[][] axes;
         /** The other rotation channels, each smoothed on its own. */
         private final int[] angles;
@@ -239,11 +236,10 @@ public final class DeviationSmoothing {
                 }
             }
             this.rotations = rotationList.toArray(new int[0][]);
-            this.orders = orderList.toArray(new AxisSequence[0]);
             this.axes = new int[rotations.length][3];
             for (int j = 0; j < rotations.length; j++) {
                 for (int k = 0; k < 3; k++) {
-                    axes[j][k] = orders[j].name().charAt(k) - 'X';
+                    axes[j][k] = orderList.get(j).name().charAt(k) - 'X';
                 }
             }
             this.angles = angleList.stream().mapToInt(Integer::intValue).toArray();
@@ -341,7 +337,7 @@ public final class DeviationSmoothing {
                 double cz = rz - r[3 * j + 2];
                 if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
                     // (else nothing to smooth here, e.g. no correction at all: the solved angles, bit for bit)
-                    applyCorrection(out, t * channels, rotations[j], orders[j], transferQuaternion[t % deviation.length],
+                    applyCorrection(out, t * channels, rotations[j], axes[j], transferQuaternion[t % deviation.length],
                             4 * j, rx, ry, rz, reference, step, result);
                 }
             }
@@ -360,7 +356,7 @@ public final class DeviationSmoothing {
      * of the transfer's quaternion at {@code transfer[at…]} times exp of the rotation vector r.
      * A method of its own per frame, so the JIT compiles it once rather than inside the frame loop.
      */
-    private static void applyCorrection(double[] out, int row, int[] columns, AxisSequence order, double[] transfer,
+    private static void applyCorrection(double[] out, int row, int[] columns, int[] axes, double[] transfer,
             int at, double rx, double ry, double rz, double[] reference, double[] step, double[] result) {
         double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
         double half = angle / 2;
@@ -370,8 +366,7 @@ public final class DeviationSmoothing {
         step[2] = s * ry;
         step[3] = s * rz;
         multiply(transfer, at, step, result);
-        double[] angles = QuaternionRotation.of(result[0], result[1], result[2], result[3])
-                .toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order).getAngles();
+        double[] angles = taitBryanAngles(result, axes);
         for (int k = 0; k < 3; k++) {
             reference[k] = out[row + columns[k]];
         }
@@ -379,6 +374,45 @@ public final class DeviationSmoothing {
         for (int k = 0; k < 3; k++) {
             out[row + columns[k]] = nearest[k];
         }
+    }
+
+    /** Above this |sin θ2| a Tait–Bryan triple is taken as at gimbal lock (Commons Geometry's threshold). */
+    static final double GIMBAL_LOCK = 0.9999999999;
+
+    /**
+     * The intrinsic Tait–Bryan angles (θ1, θ2, θ3), R = R_i(θ1) R_j(θ2) R_k(θ3) about the distinct
+     * axes i, j, k = {@code axes}, of the rotation of the quaternion q (w, x, y, z; normalised here),
+     * θ2 ∈ [−π/2, π/2]: with e = +1 for a cyclic order (XYZ, YZX, ZXY), −1 otherwise, and R the
+     * rotation matrix, sin θ2 = e R_ik, θ1 = atan2(−e R_jk, R_kk), θ3 = atan2(−e R_ij, R_ii); at gimbal
+     * lock (|sin θ2| above {@value #GIMBAL_LOCK}) θ3 = 0 and θ1 = atan2(e R_kj, R_jj). The same
+     * rotation as Commons Geometry's {@code QuaternionRotation.toAxisAngleSequence} (tested), in
+     * plain arithmetic: a cold run compiles and runs it in a fraction of the time (docs/dgp.md).
+     */
+    static double[] taitBryanAngles(double[] q, int[] axes) {
+        double norm = Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        double w = q[0] / norm;
+        double[] v = {q[1] / norm, q[2] / norm, q[3] / norm};
+        int i = axes[0];
+        int j = axes[1];
+        int k = axes[2];
+        double e = (j - i + 3) % 3 == 1 ? 1 : -1;
+        double sine = e * matrix(w, v, i, k);
+        if (Math.abs(sine) > GIMBAL_LOCK) {
+            return new double[] {Math.atan2(e * matrix(w, v, k, j), matrix(w, v, j, j)), Math.copySign(Math.PI / 2, sine), 0};
+        }
+        return new double[] {Math.atan2(-e * matrix(w, v, j, k), matrix(w, v, k, k)), Math.asin(sine),
+            Math.atan2(-e * matrix(w, v, i, j), matrix(w, v, i, i))};
+    }
+
+    /** R_ab of the unit quaternion (w, v): δ_ab (1 − 2|v|²) + 2 v_a v_b + 2 w ε_acb v_c. */
+    private static double matrix(double w, double[] v, int a, int b) {
+        if (a == b) {
+            return 1 - 2 * (v[(a + 1) % 3] * v[(a + 1) % 3] + v[(a + 2) % 3] * v[(a + 2) % 3]);
+        }
+        // the third axis c and the sign of ε_abc
+        int c = 3 - a - b;
+        double sign = (b - a + 3) % 3 == 1 ? -1 : 1;
+        return 2 * (v[a] * v[b] + sign * w * v[c]);
     }
 
     /**

@@ -22,13 +22,14 @@ import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /**
- * Speed of distance-based retargeting on one core (the frame loop is single-threaded):
+ * Speed of distance-based retargeting (the frame loop is single-threaded; the smoothing runs behind it
+ * on a helper thread, {@code retarget, 1 thread} on the loop's own):
  * {@code scripts/bench Retarget [--warmup N] [--rounds N] [FILE.bvh] [SHOULDER_FACTOR]}, by default
  * {@code ../shared/data/bvh/cmu/01_03.bvh} (4511 frames, 38 vertices) with the clavicles
  * (LeftShoulder→LeftArm, RightShoulder→RightArm) scaled by 0.7, default settings.
  *
  * <p>Tasks, side by side: {@code retarget} (the whole run with the default tolerance, including
- * the final measuring pass), {@code one-evaluation} (the same run limited to one evaluation per
+ * the final measuring pass), {@code retarget, 1 thread} (the same without the helper thread), {@code one-evaluation} (the same run limited to one evaluation per
  * frame: the floor of this design — building each frame's instance, forward kinematics, one
  * stress+gradient, the measuring pass), and {@code evaluations} (4511 stress+gradient evaluations
  * on one fixed frame: the cost of an evaluation alone). Printed: frames/s, evaluations per frame
@@ -61,6 +62,7 @@ public final class RetargetBenchmark {
         Skeleton target = shoulders(source.skeleton(), factor);
         DgpSettings settings = DgpSettings.defaults();
         DistanceRetargeting dgp = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1));
+        DistanceRetargeting oneThread = dgp.withThreads(1);
         DistanceRetargeting floor = DistanceRetargeting.of(
                 settings.withSpg(settings.spg().withMaxEvaluations(1)), AngleTransfer.of(RootTranslation.COPY, 1));
         int frames = source.frameCount();
@@ -83,7 +85,7 @@ public final class RetargetBenchmark {
         double[] gradient = new double[theta.length];
 
         ThreadMXBean threads = ManagementFactory.getThreadMXBean();
-        long[] cpu = new long[3];
+        long[] cpu = new long[4];
         RunSummary[] last = new RunSummary[2];
         List<Bench.Result> results = bench.run(List.of(
                 Bench.task("retarget", 0, () -> {
@@ -98,6 +100,13 @@ public final class RetargetBenchmark {
                     DgpRun r = floor.run(source, Morphology.identity(source.skeleton()).withOffsetsOf(target, "the target"), i -> { });
                     cpu[1] += threads.getCurrentThreadCpuTime() - c;
                     last[1] = r.summary();
+                    return r.summary().evaluations();
+                }),
+                Bench.task("retarget, 1 thread", 0, () -> {
+                    long c = threads.getCurrentThreadCpuTime();
+                    DgpRun r = oneThread.run(source, Morphology.identity(source.skeleton()).withOffsetsOf(target, "the target"),
+                            i -> { });
+                    cpu[3] += threads.getCurrentThreadCpuTime() - c;
                     return r.summary().evaluations();
                 }),
                 Bench.task("evaluations", 0, () -> {
@@ -117,12 +126,17 @@ public final class RetargetBenchmark {
         bench.print(results, "one-evaluation");
         Bench.Result full = results.get(0);
         Bench.Result one = results.get(1);
-        Bench.Result evals = results.get(2);
+        Bench.Result single = results.get(2);
+        Bench.Result evals = results.get(3);
         double evalMicros = evals.medianNanos() / 1e3 / frames;
         System.out.printf(Locale.ROOT, "retarget (default): %.0f frames/s wall (median), %.1f evaluations/frame "
                 + "(max %d), %.1f iterations/frame, residual %.4f vs transfer %.4f, acceleration x%.3f%n",
                 frames / (full.medianNanos() / 1e9), r.meanEvaluations(), r.maxEvaluations(), r.meanIterations(),
                 r.residual(), r.transferResidual(), r.accelerationRatio());
+        System.out.printf(Locale.ROOT, "the same on 1 thread (the smoothing on the solve's thread): %.0f frames/s wall, "
+                + "%.0f frames/s of that thread's CPU; with the helper: %.0f of the solve thread's CPU%n",
+                frames / (single.medianNanos() / 1e9), frames / (cpu[3] / 1e9 / (calls + warmups(args))),
+                frames / (cpu[0] / 1e9 / (calls + warmups(args))));
         System.out.printf(Locale.ROOT, "one evaluation per frame: %.0f frames/s wall; the default run costs %.2fx that%n",
                 frames / (one.medianNanos() / 1e9), full.medianNanos() / one.medianNanos());
         System.out.printf(Locale.ROOT, "stress+gradient: %.2f us per evaluation (median wall); %.2f us CPU (mean)%n",

@@ -275,4 +275,37 @@ class DeviationSmoothingTest {
             }
         }
     }
+
+    @Test
+    void taitBryanAnglesGiveTheQuaternionsRotationInEveryOrder() {
+        Random random = new Random(11);
+        for (AxisSequence order : List.of(AxisSequence.XYZ, AxisSequence.XZY, AxisSequence.YXZ, AxisSequence.YZX,
+                AxisSequence.ZXY, AxisSequence.ZYX)) {
+            int[] axes = new int[3];
+            for (int k = 0; k < 3; k++) {
+                axes[k] = order.name().charAt(k) - 'X';
+            }
+            for (int n = 0; n < 2000; n++) {
+                double[] triple = {random.nextGaussian() * 2, random.nextGaussian(), random.nextGaussian() * 2};
+                if (n % 10 == 0) {
+                    // at and next to gimbal lock, both ways
+                    triple[1] = (n % 20 == 0 ? 1 : -1) * (Math.PI / 2 - (n % 30 == 0 ? 0 : 1e-11 * n));
+                }
+                double[] q = new double[4];
+                DeviationSmoothing.eulerQuaternion(triple, 0, new int[] {0, 1, 2}, axes, q);
+                double[] angles = DeviationSmoothing.taitBryanAngles(q, axes);
+                assertTrue(Math.abs(angles[1]) <= Math.PI / 2, order + " " + angles[1]);
+                double[] back = new double[4];
+                DeviationSmoothing.eulerQuaternion(angles, 0, new int[] {0, 1, 2}, axes, back);
+                double dot = Math.abs(q[0] * back[0] + q[1] * back[1] + q[2] * back[2] + q[3] * back[3]);
+                assertEquals(1, dot, 1e-12, order + " " + java.util.Arrays.toString(triple));
+                // Commons Geometry's triple away from gimbal lock: the same, to rounding
+                if (Math.abs(Math.abs(triple[1]) - Math.PI / 2) > 1e-3) {
+                    double[] commons = QuaternionRotation.of(q[0], q[1], q[2], q[3])
+                            .toAxisAngleSequence(AxisReferenceFrame.RELATIVE, order).getAngles();
+                    assertArrayEquals(commons, angles, 1e-12, order + " " + java.util.Arrays.toString(triple));
+                }
+            }
+        }
+    }
 }

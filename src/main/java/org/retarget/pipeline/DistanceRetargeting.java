@@ -30,7 +30,7 @@ import org.retarget.solve.SpgOptions;
  * <li>the smoothing of each stage's output, {@link DeviationSmoothing}: what the solver changed
  *     relative to the transfer, over σ = {@link DgpSettings#smoothingFrames()} frames (0: the
  *     paper's output);</li>
- * <li>the figures, {@link RunFigures}: one pass over the written output against the one-stage
+ * <li>the figures, {@link RunFigures}: measured on the written output against the one-stage
  *     instance, whatever the stages and the smoothing.</li>
  * </ul>
  * Position channels are not variables: they come from the angle-transfer baseline, so the root
@@ -209,8 +209,13 @@ public final class DistanceRetargeting {
         DynDgp oneStage = instance(map, delta, source, crossBase);
         Skeleton from = acrossRigs ? proportioned(map) : source.skeleton();
         boolean guided = settings.stageChain() == StageChain.GUIDED && k > 1;
+        // a last stage on the one-stage instance and the baseline, smoothed and floored, measures the
+        // figures as it floors (no second pass); else RunFigures' pass after the stages
+        RunFigures measured = settings.smoothingFrames() > 0 && (k == 1 || guided)
+                ? RunFigures.accumulating(map, log) : null;
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(from, target, i, k);
+            RunFigures stageFigures = i == k ? measured : null;
             Stage stage;
             // guided: the intermediate stages are a path, solved to an absolute floor
             SpgOptions spg = guided && i < k
@@ -218,20 +223,21 @@ public final class DistanceRetargeting {
             if (guided && i == k) {
                 Motion base = acrossRigs ? crossBase : transfer.apply(source, target);
                 stage = solveStage(source, target, oneStage, base, map, upAxis, log, progress, (i - 1) * frames, spg,
-                        stageInput, helper);
+                        stageInput, helper, stageFigures);
             } else if (i == 1 && acrossRigs) {
                 Correspondence stageMap = map.withTarget(stageTarget);
                 Motion base = k == 1 ? crossBase : rigTransfer.apply(stageInput, stageMap);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, base);
                 stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, upAxis, log, progress, 0, spg, base,
-                        helper);
+                        helper, stageFigures);
             } else {
                 Correspondence stageMap = Correspondence.identity(stageInput.skeleton()).withTarget(stageTarget);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, null);
                 // after a change of rig the stage input is in the character's world
                 Motion base = transfer.apply(stageInput, stageTarget);
                 stage = solveStage(stageInput, stageTarget, dgp, base, stageMap,
-                        acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, spg, base, helper);
+                        acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, spg, base, helper,
+                        stageFigures);
             }
             stageInput = stage.output();
             baseline = stage.transfer();
@@ -243,7 +249,8 @@ public final class DistanceRetargeting {
             baseline = acrossRigs ? crossBase : transfer.apply(source, target);
         }
         double[] turn = acrossRigs && upAxis != targetUpAxis ? PoseTransfer.upRotation(upAxis, targetUpAxis) : null;
-        RunFigures figures = RunFigures.measure(source, stageInput, baseline, oneStage, map, turn, log);
+        RunFigures figures = measured != null ? measured
+                : RunFigures.measure(source, stageInput, baseline, oneStage, map, turn, log);
         return new DgpRun(stageInput, baseline, log, figures.summary(log, k, oneStage, delta, seconds), map);
     }
 
@@ -308,12 +315,14 @@ public final class DistanceRetargeting {
      * Solves one stage frame by frame ({@link StageLoop}): {@code dgp} is the instance from
      * {@code source}'s skeleton to {@code target} along {@code map}, {@code base} the transfer,
      * {@code guide} what restarts start from and the warm start follows, {@code helper} the thread
-     * its output is smoothed on (null: this one).
+     * its output is smoothed on (null: this one), {@code figures} fed the run's figures as the
+     * output is floored (null: none).
      */
     private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map,
-            int sourceUp, FrameLog log, IntConsumer progress, int done, SpgOptions spg, Motion guide, Executor helper) {
+            int sourceUp, FrameLog log, IntConsumer progress, int done, SpgOptions spg, Motion guide, Executor helper,
+            RunFigures figures) {
         StageLoop loop = new StageLoop(settings, spg, source, target, dgp, base, guide, map, sourceUp, targetUpAxis,
-                log, helper);
+                log, helper, figures);
         for (int t = 0; t < source.frameCount(); t++) {
             loop.frame(t);
             progress.accept(done + t + 1);

@@ -34,6 +34,14 @@ final class RunFigures {
     }
 
     /**
+     * Figures fed frame by frame ({@link #add}) by the pass that already has each frame's positions
+     * and sums: the last stage's {@link TransferFloor}, whose instance is the one-stage one.
+     */
+    static RunFigures accumulating(Correspondence map, FrameLog log) {
+        return new RunFigures(map, log);
+    }
+
+    /**
      * Measures {@code output} and {@code transfer} (on {@code map.target()}) against {@code dgp},
      * the instance of {@code source} along {@code map}; writes the per-frame residuals into
      * {@code log}. {@code turn}: the rotation of the source's positions into the target's world
@@ -70,8 +78,12 @@ final class RunFigures {
         return figures;
     }
 
-    /** Frame t with its terms' Σ π δ² ({@code den}) and Σ π (d − δ)² at the output and the transfer. */
-    private void add(int t, double den, double num, double tnum, double[] s, double[] o, double[] b) {
+    /**
+     * Frame t (t = 0, 1, … in order) with its terms' Σ π δ² ({@code den}) and Σ π (d − δ)² at the
+     * output and the transfer, the source's positions {@code s} (in the target's world), the output's
+     * {@code o} and the transfer's {@code b}.
+     */
+    void add(int t, double den, double num, double tnum, double[] s, double[] o, double[] b) {
         log.residuals(t, DynDgp.relativeResidual(num, den), DynDgp.relativeResidual(tnum, den));
         numerator += num;
         transferNumerator += tnum;

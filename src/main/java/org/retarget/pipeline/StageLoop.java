@@ -67,11 +67,13 @@ final class StageLoop {
      * @param guide the angles a restart starts from and whose change the warm start follows
      *     (the transfer, or stage K − 1's output for the last stage of {@link StageChain#GUIDED})
      * @param helper the thread the output is smoothed on while the frames are solved (null: the caller's)
+     * @param figures fed the run's figures as the output is floored (null: none; {@link StageOutput})
      * @param sourceUp the source's up axis; across rigs the source positions are turned into the
      *     character's world ({@link PoseTransfer#upRotation}) before they make the instance
      */
     StageLoop(DgpSettings settings, SpgOptions spg, Motion source, Skeleton target, DynDgp dgp, Motion base,
-            Motion guide, Correspondence map, int sourceUp, int targetUp, FrameLog log, Executor helper) {
+            Motion guide, Correspondence map, int sourceUp, int targetUp, FrameLog log, Executor helper,
+            RunFigures figures) {
         this.source = source;
         this.target = target;
         this.dgp = dgp;
@@ -92,7 +94,8 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
-        this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, turn, helper);
+        this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, turn, helper,
+                figures);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];

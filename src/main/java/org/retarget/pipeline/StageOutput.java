@@ -40,9 +40,11 @@ final class StageOutput {
      * @param segment the cuts the smoothing does not cross (null: none)
      * @param turn the rotation of the source's positions into the target's world (null: none)
      * @param helper the thread the smoothing runs on (null: the caller's)
+     * @param figures fed the run's figures frame by frame by the floor (null: none; see
+     *     {@link TransferFloor}); nothing is fed without smoothing
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
-            double[] turn, Executor helper) {
+            double[] turn, Executor helper, RunFigures figures) {
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -51,7 +53,7 @@ final class StageOutput {
         boolean smooth = smoothingFrames > 0;
         this.out = smooth ? new double[solved.length] : solved;
         this.smoothing = smooth ? new DeviationSmoothing.Trailing(base, smoothingFrames, segment, solved, out) : null;
-        this.floor = smooth ? new TransferFloor(base, source, dgp, turn) : null;
+        this.floor = smooth ? new TransferFloor(base, source, dgp, turn, figures) : null;
         this.helper = smooth ? helper : null;
     }
 

@@ -21,6 +21,8 @@ final class TransferFloor {
     private final Motion source;
     private final DynDgp dgp;
     private final double[] turn;
+    /** Fed every frame's figures at its final row; null: none. */
+    private final RunFigures figures;
     private final int channels;
     private final ForwardKinematics sourceFk;
     private final ForwardKinematics outFk;
@@ -35,16 +37,23 @@ final class TransferFloor {
     private double[] x;
     private double[] z;
     private int next;
+    /** Whether the last {@link #error} was at the row the frame keeps. */
+    private boolean atFinalRow;
 
     /**
      * The floor against {@code transfer} (rows of the target), the source and the stage's instance
      * {@code dgp}; {@code turn} turns the source positions into the target's world (null: none).
+     * {@code figures} (null: none) is fed each frame's sums and positions at the row the floor
+     * leaves, so that a run whose last stage is floored needs no second pass for its figures
+     * ({@link RunFigures}: {@code dgp} must then be the one-stage instance and {@code transfer} the
+     * run's baseline).
      */
-    TransferFloor(Motion transfer, Motion source, DynDgp dgp, double[] turn) {
+    TransferFloor(Motion transfer, Motion source, DynDgp dgp, double[] turn, RunFigures figures) {
         this.transfer = transfer;
         this.source = source;
         this.dgp = dgp;
         this.turn = turn;
+        this.figures = figures;
         this.channels = transfer.skeleton().channelCount();
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.outFk = new ForwardKinematics(transfer.skeleton());
@@ -75,7 +84,14 @@ final class TransferFloor {
         if (t == 0) {
             System.arraycopy(x, 0, previous, 0, x.length);
         }
-        return floorFrame(t, smoothed, solved);
+        boolean moved = floorFrame(t, smoothed, solved);
+        if (figures != null) {
+            if (!atFinalRow) {
+                error(from, from, 0);
+            }
+            figures.add(t, sums[0], sums[1], sums[2], x, outFk.positions(), z);
+        }
+        return moved;
     }
 
     /**
@@ -88,12 +104,14 @@ final class TransferFloor {
         System.arraycopy(smoothed, t * channels, from, 0, channels);
         double limit = error(from, from, 0);
         double transferError = sums[2];
+        atFinalRow = true;
         if (limit <= transferError) {
             return false;
         }
         System.arraycopy(solved, t * channels, to, 0, channels);
         if (error(from, to, 1) > transferError) {
             // the solve itself is above the transfer here: not the smoothing's doing
+            atFinalRow = false;
             return false;
         }
         double lo = 0;

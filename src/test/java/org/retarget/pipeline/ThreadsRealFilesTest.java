@@ -12,6 +12,7 @@ import java.util.List;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.MorphologySpec;
@@ -21,7 +22,8 @@ import org.retarget.skeleton.Motion;
  * A run's output does not depend on the threads it may use ({@link DistanceRetargeting#withThreads}):
  * the output smoothed and floored behind the solve on a helper thread ({@link StageOutput}) equals,
  * bit for bit, the same run on one thread, on real files of one tree and across rigs (where the
- * smoothing does not cross cuts).
+ * smoothing does not cross cuts); the figures the floor measures on the way are those of a pass
+ * over the output.
  */
 class ThreadsRealFilesTest {
     private static final Path DATA = Path.of("../shared/data/bvh");
@@ -75,6 +77,33 @@ class ThreadsRealFilesTest {
         double[] raw = DistanceRetargeting.of(DgpSettings.defaults().withSmoothingFrames(0), transfer).withThreads(2)
                 .run(clip, shorter, i -> { }).output().values();
         assertFalse(Arrays.equals(smoothed, raw));
+    }
+
+    @Test
+    void theFiguresMeasuredAsTheOutputIsFlooredAreThoseOfAPassOverIt() {
+        // one stage and a guided last stage feed RunFigures from TransferFloor: the same figures,
+        // bit for bit, as RunFigures' own pass over the output
+        Motion clip = read("cmu/05_20.bvh").frames(0, 400);
+        Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        for (DgpSettings settings : List.of(DgpSettings.defaults(), DgpSettings.defaults().withSteps(2))) {
+            DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1))
+                    .run(clip, shorter, i -> { });
+            DynDgp dgp = DynDgp.of(clip.skeleton(), shorter.target(), settings.delta(clip.skeleton().height()),
+                    settings.interFrame(), settings.interactionHorizonFrames());
+            FrameLog log = new FrameLog(clip.frameCount());
+            RunFigures pass = RunFigures.measure(clip, run.output(), run.transfer(), dgp, run.map(), null, log);
+            RunSummary s = run.summary();
+            assertEquals(pass.residual(), s.residual());
+            assertEquals(pass.transferResidual(), s.transferResidual());
+            assertEquals(pass.maxBoneLengthError(), s.maxBoneLengthError());
+            assertEquals(pass.sourceAcceleration(), s.sourceAcceleration());
+            assertEquals(pass.accelerationRatio(), s.accelerationRatio());
+            assertEquals(pass.transferAccelerationRatio(), s.transferAccelerationRatio());
+            for (int t = 0; t < clip.frameCount(); t++) {
+                assertEquals(log.residual(t), run.frames().residual(t), "frame " + t);
+                assertEquals(log.transferResidual(t), run.frames().transferResidual(t), "frame " + t);
+            }
+        }
     }
 
     @Test

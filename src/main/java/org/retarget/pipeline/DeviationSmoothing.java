@@ -265,6 +265,11 @@ public final class DeviationSmoothing {
             return done;
         }
 
+        /** ⌈3σ⌉ (0 without smoothing): frame t is smoothed once frame t + radius() is added. */
+        int radius() {
+            return kernel.length - 1;
+        }
+
         /** The frames of {@code out} smoothed so far: 0 … done() − 1. */
         int done() {
             return done;

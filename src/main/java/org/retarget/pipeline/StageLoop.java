@@ -94,8 +94,7 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
-        this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, turn, helper,
-                figures);
+        this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];
@@ -154,7 +153,7 @@ final class StageLoop {
             System.arraycopy(targetFk.compute(row).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
-        rows.solved(t);
+        rows.solved(t, x, basePositions);
         double[] swap = previousX;
         previousX = x;
         x = swap;

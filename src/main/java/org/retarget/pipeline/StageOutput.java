@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import java.util.ArrayDeque;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
@@ -14,11 +15,15 @@ import org.retarget.skeleton.Skeleton;
  * The output is the same either way, bit for bit: the same arithmetic on the same rows in the same
  * order. Frames are handed to the helper in blocks of {@value #BLOCK}; the helper only reads rows
  * the solve has finished, and the solve reads the output only after {@link #output()} has waited for
- * the helper.
+ * the helper. The floor takes the source's and the transfer's positions the solve computed (kept
+ * for the last {@link #slots} frames; the solve waits for the helper rather than overwrite
+ * positions it has not used).
  */
 final class StageOutput {
     /** Frames handed to the helper at once. */
     static final int BLOCK = 64;
+    /** Frames of positions kept at least (fewer only in shorter clips). */
+    static final int MIN_SLOTS = 1024;
 
     private final Skeleton target;
     private final Motion source;
@@ -31,20 +36,28 @@ final class StageOutput {
     private final TransferFloor floor;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
+    /** Frame t's source and transfer positions are at t mod slots. */
+    private final int slots;
+    private final double[][] sourcePositions;
+    private final double[][] transferPositions;
     private CompletableFuture<Void> pending = CompletableFuture.completedFuture(null);
+    /** The blocks handed to the helper and not yet known done: their last frame and completion. */
+    private final ArrayDeque<Handed> inFlight = new ArrayDeque<>();
     private int handed;
     private int floored;
+
+    private record Handed(int last, CompletableFuture<Void> done) {
+    }
 
     /**
      * @param base the transfer the stage started from; the smoothing's reference and the floor's
      * @param segment the cuts the smoothing does not cross (null: none)
-     * @param turn the rotation of the source's positions into the target's world (null: none)
      * @param helper the thread the smoothing runs on (null: the caller's)
      * @param figures fed the run's figures frame by frame by the floor (null: none; see
      *     {@link TransferFloor}); nothing is fed without smoothing
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
-            double[] turn, Executor helper, RunFigures figures) {
+            Executor helper, RunFigures figures) {
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -53,8 +66,11 @@ final class StageOutput {
         boolean smooth = smoothingFrames > 0;
         this.out = smooth ? new double[solved.length] : solved;
         this.smoothing = smooth ? new DeviationSmoothing.Trailing(base, smoothingFrames, segment, solved, out) : null;
-        this.floor = smooth ? new TransferFloor(base, source, dgp, turn, figures) : null;
+        this.floor = smooth ? new TransferFloor(target, dgp, figures) : null;
         this.helper = smooth ? helper : null;
+        this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;
+        this.sourcePositions = new double[slots][3 * source.skeleton().vertexCount()];
+        this.transferPositions = new double[slots][3 * target.vertexCount()];
     }
 
     /** The rows as solved: frame t's row is written there before {@link #solved}(t). */
@@ -62,17 +78,41 @@ final class StageOutput {
         return solved;
     }
 
-    /** Frame {@code t}'s row is final (t = 0, 1, … in order). */
-    void solved(int t) {
+    /**
+     * Frame {@code t}'s row is final (t = 0, 1, … in order); {@code source} are the source's
+     * positions at t in the target's world, {@code transfer} the transfer's (copied).
+     */
+    void solved(int t, double[] source, double[] transfer) {
         if (smoothing == null) {
             return;
         }
+        if (helper != null && t >= slots) {
+            // frame t − slots must be floored before its positions are overwritten
+            awaitFloored(t - slots);
+        }
+        System.arraycopy(source, 0, sourcePositions[t % slots], 0, source.length);
+        System.arraycopy(transfer, 0, transferPositions[t % slots], 0, transfer.length);
         if (helper == null) {
             smooth(t, t);
         } else if (t + 1 - handed >= BLOCK || t == frames - 1) {
             int from = handed;
             pending = pending.thenRunAsync(() -> smooth(from, t), helper);
+            inFlight.add(new Handed(t, pending));
             handed = t + 1;
+        }
+    }
+
+    /** Waits until the helper has floored frame {@code f} (smoothed once frame f + radius is added). */
+    private void awaitFloored(int f) {
+        int needed = Math.min(frames - 1, f + smoothing.radius());
+        while (!inFlight.isEmpty()) {
+            Handed first = inFlight.peekFirst();
+            if (first.last() >= needed) {
+                await(first.done());
+                return;
+            }
+            // blocks finish in order: a later one's completion covers this one
+            inFlight.pollFirst();
         }
     }
 
@@ -81,7 +121,9 @@ final class StageOutput {
         for (int t = from; t <= to; t++) {
             int done = smoothing.add(t);
             for (; floored < done; floored++) {
-                floor.floor(floored, out, solved);
+                int f = floored;
+                floor.floor(f, out, solved, sourcePositions[(f == 0 ? 0 : f - 1) % slots], sourcePositions[f % slots],
+                        transferPositions[f % slots]);
             }
         }
     }
@@ -91,8 +133,14 @@ final class StageOutput {
      * no frame's intra-frame error lifted above the transfer's where the solve kept it below.
      */
     Motion output() {
+        await(pending);
+        return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
+    }
+
+    /** Waits for {@code done}, rethrowing what the helper threw. */
+    private static void await(CompletableFuture<Void> done) {
         try {
-            pending.join();
+            done.join();
         } catch (CompletionException e) {
             if (e.getCause() instanceof RuntimeException r) {
                 throw r;
@@ -102,6 +150,5 @@ final class StageOutput {
             }
             throw e;
         }
-        return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }
 }

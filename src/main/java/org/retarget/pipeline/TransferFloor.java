@@ -2,7 +2,7 @@ package org.retarget.pipeline;
 
 import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.ForwardKinematics;
-import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
 
 /**
  * The smoothing never makes a frame worse than the transfer (not in the paper). Smoothing blends the
@@ -17,20 +17,13 @@ import org.retarget.skeleton.Motion;
 final class TransferFloor {
     /** Halvings of the search from the smoothed frame toward the solved one (to 1/256 of the way). */
     private static final int HALVINGS = 8;
-    private final Motion transfer;
-    private final Motion source;
     private final DynDgp dgp;
-    private final double[] turn;
     /** Fed every frame's figures at its final row; null: none. */
     private final RunFigures figures;
     private final int channels;
-    private final ForwardKinematics sourceFk;
     private final ForwardKinematics outFk;
-    private final ForwardKinematics transferFk;
-    private final double[] sourceRow;
     private final double[] from;
     private final double[] to;
-    private final double[] transferRow;
     private final double[] row;
     private final double[] sums = new double[3];
     private double[] previous;
@@ -41,49 +34,37 @@ final class TransferFloor {
     private boolean atFinalRow;
 
     /**
-     * The floor against {@code transfer} (rows of the target), the source and the stage's instance
-     * {@code dgp}; {@code turn} turns the source positions into the target's world (null: none).
+     * The floor on {@code target} (the transfer's skeleton) of the stage's instance {@code dgp}.
      * {@code figures} (null: none) is fed each frame's sums and positions at the row the floor
      * leaves, so that a run whose last stage is floored needs no second pass for its figures
-     * ({@link RunFigures}: {@code dgp} must then be the one-stage instance and {@code transfer} the
+     * ({@link RunFigures}: {@code dgp} must then be the one-stage instance and the transfer the
      * run's baseline).
      */
-    TransferFloor(Motion transfer, Motion source, DynDgp dgp, double[] turn, RunFigures figures) {
-        this.transfer = transfer;
-        this.source = source;
+    TransferFloor(Skeleton target, DynDgp dgp, RunFigures figures) {
         this.dgp = dgp;
-        this.turn = turn;
         this.figures = figures;
-        this.channels = transfer.skeleton().channelCount();
-        this.sourceFk = new ForwardKinematics(source.skeleton());
-        this.outFk = new ForwardKinematics(transfer.skeleton());
-        this.transferFk = new ForwardKinematics(transfer.skeleton());
-        this.sourceRow = new double[source.skeleton().channelCount()];
+        this.channels = target.channelCount();
+        this.outFk = new ForwardKinematics(target);
         this.from = new double[channels];
         this.to = new double[channels];
-        this.transferRow = new double[channels];
         this.row = new double[channels];
-        this.previous = new double[3 * source.skeleton().vertexCount()];
-        this.x = new double[previous.length];
     }
 
     /**
      * Applies the floor in place to frame {@code t} of {@code smoothed} (t = 0, 1, … in order),
-     * given the frames as solved ({@code solved}, rows of the same size); whether it moved.
+     * given the frames as solved ({@code solved}, rows of the same size), the source's positions at
+     * t − 1 and t ({@code previousSource}, {@code source}; in the target's world; at t = 0 the same)
+     * and the transfer's at t; whether it moved.
      */
-    boolean floor(int t, double[] smoothed, double[] solved) {
+    boolean floor(int t, double[] smoothed, double[] solved, double[] previousSource, double[] source,
+            double[] transferPositions) {
         if (t != next) {
             throw new IllegalStateException("frame " + t + " out of order, expected " + next);
         }
         next++;
-        double[] swap = previous;
-        previous = x;
-        x = swap;
-        System.arraycopy(sourceFk.compute(source.copyFrame(t, sourceRow)).positions(), 0, x, 0, x.length);
-        PoseTransfer.turn(turn, x);
-        if (t == 0) {
-            System.arraycopy(x, 0, previous, 0, x.length);
-        }
+        this.previous = previousSource;
+        this.x = source;
+        this.z = transferPositions;
         boolean moved = floorFrame(t, smoothed, solved);
         if (figures != null) {
             if (!atFinalRow) {
@@ -100,7 +81,6 @@ final class TransferFloor {
      * transfer's; whether it moved.
      */
     private boolean floorFrame(int t, double[] smoothed, double[] solved) {
-        this.z = transferFk.compute(transfer.copyFrame(t, transferRow)).positions();
         System.arraycopy(smoothed, t * channels, from, 0, channels);
         double limit = error(from, from, 0);
         double transferError = sums[2];

@@ -48,8 +48,9 @@ class ThreadsRealFilesTest {
 
     @Test
     void aLongCmuClipIsTheSameOnOneAndTwoThreads() {
-        // 700 frames: 10 blocks handed to the helper and a part block
-        Motion clip = read("cmu/05_20.bvh").frames(0, 700);
+        // 1,500 frames: 23 blocks handed to the helper and a part block, the positions the floor
+        // takes kept for 1,024 frames (the solve waits for the helper before overwriting them)
+        Motion clip = read("cmu/13_26_gzcommon.bvh").frames(0, 1500);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults().withSteps(2),
@@ -82,8 +83,9 @@ class ThreadsRealFilesTest {
     @Test
     void theFiguresMeasuredAsTheOutputIsFlooredAreThoseOfAPassOverIt() {
         // one stage and a guided last stage feed RunFigures from TransferFloor: the same figures,
-        // bit for bit, as RunFigures' own pass over the output
-        Motion clip = read("cmu/05_20.bvh").frames(0, 400);
+        // bit for bit, as RunFigures' own pass over the output (which computes its own positions;
+        // 1,300 frames: beyond the 1,024 frames of positions StageOutput keeps)
+        Motion clip = read("cmu/13_26_gzcommon.bvh").frames(0, 1300);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         for (DgpSettings settings : List.of(DgpSettings.defaults(), DgpSettings.defaults().withSteps(2))) {
             DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1))

@@ -40,7 +40,7 @@ public final class DgpOptions {
         Map<String, List<String>> g = new LinkedHashMap<>();
         g.put("The paper's method", List.of("--paper", "--chained-steps"));
         g.put("Terms of the instance", List.of("--delta", "--interaction-horizon", "--inter-frame", "--anchor-weight",
-                "--keep-feet", "--foot-weight", "--posture-weight"));
+                "--keep-feet", "--foot-weight", "--posture-weight", "--edit-reach"));
         g.put("Start of each frame", List.of("--warm-start", "--transfer-check"));
         g.put("Solver and stop rule", List.of("--tolerance", "--gradient-tolerance", "--max-iterations",
                 "--max-evaluations", "--nonmonotone", "--memory", "--precondition", "--fresh-spectral-step"));
@@ -135,6 +135,10 @@ public final class DgpOptions {
             description = "Hold the transfer's posture: N x balanced (not in the paper; 0: off). Default: " + DgpSettings.DEFAULT_POSTURE_WEIGHT + ". e.g. --posture-weight 0")
     Double postureWeight;
 
+    @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "Hold every joint the --scale edit does not reach at the transfer's rotation (default; one tree only, not in the paper). --no-edit-reach: every joint moves.")
+    boolean editReach;
+
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
             description = "Report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
     double contactThreshold;
@@ -195,6 +199,7 @@ public final class DgpOptions {
         if (postureWeight != null) {
             s = s.withPostureWeight(Arguments.between("--posture-weight", postureWeight, 0, MAX_WEIGHT));
         }
+        s = s.withEditReach(editReach);
         Arguments.positive("--contact-threshold", contactThreshold);
         return paper ? s.paperLiteral() : s;
     }

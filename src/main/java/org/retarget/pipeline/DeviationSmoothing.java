@@ -357,6 +357,55 @@ public final class DeviationSmoothing {
     private static final int[] FIRST_THREE = {0, 1, 2};
 
     /**
+     * Into {@code result} (a full row): the row {@code solved} with each joint's deviation from the
+     * row {@code transfer} (same skeleton) scaled by {@code keep}, R · exp(keep · log(R⁻¹ R̂)) for a
+     * joint of three distinct rotation axes (the Euler triple nearest the solved one), the wrapped
+     * difference of each angle scaled for the others; position channels from {@code solved}.
+     * {@code keep} = 1 gives the solved rotations, 0 the transfer's.
+     */
+    static void scaleDeviation(Skeleton skeleton, double[] solved, double[] transfer, double keep, double[] result) {
+        System.arraycopy(solved, 0, result, 0, result.length);
+        double[] q = new double[4];
+        double[] r = new double[4];
+        double[] d = new double[4];
+        double[] reference = new double[3];
+        double[] step = new double[4];
+        double[] product = new double[4];
+        int[] axes = new int[3];
+        for (int v = 0; v < skeleton.vertexCount(); v++) {
+            int[] columns = rotationColumns(skeleton, v);
+            AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
+            if (order == null) {
+                for (int c : columns) {
+                    result[c] = transfer[c] + keep * Angles.wrap(solved[c] - transfer[c]);
+                }
+                continue;
+            }
+            for (int k = 0; k < 3; k++) {
+                axes[k] = order.name().charAt(k) - 'X';
+            }
+            eulerQuaternion(solved, 0, columns, axes, r);
+            eulerQuaternion(transfer, 0, columns, axes, q);
+            // d = conj(q) · r, the deviation; its log scaled by keep is applied to q
+            q[1] = -q[1];
+            q[2] = -q[2];
+            q[3] = -q[3];
+            multiply(q, 0, r, d);
+            q[1] = -q[1];
+            q[2] = -q[2];
+            q[3] = -q[3];
+            double sign = d[0] < 0 ? -1 : 1;
+            double sine = Math.sqrt(d[1] * d[1] + d[2] * d[2] + d[3] * d[3]);
+            if (sine < UNCHANGED) {
+                continue;
+            }
+            double scale = sign * keep * 2 * Math.atan2(sine, sign * d[0]) / sine;
+            applyCorrection(result, 0, columns, axes, q, 0, scale * d[1], scale * d[2], scale * d[3], reference, step,
+                    product);
+        }
+    }
+
+    /**
      * Writes into the row at {@code row} the Euler triple (in {@code order}, nearest the row's own)
      * of the transfer's quaternion at {@code transfer[at…]} times exp of the rotation vector r.
      * A method of its own per frame, so the JIT compiles it once rather than inside the frame loop.

@@ -34,11 +34,16 @@ import org.retarget.solve.SpgOptions;
  *     angle transfer puts it, as a multiple of the balanced weight ({@link AnchorWeight}); 0: off, the
  *     paper's instance; on one tree only (across rigs the proximal term of {@link FrameSolver} holds
  *     the transfer's angles)
+ * @param editReach whether, on one tree, the joints the edit does not reach ({@link EditReach}) keep the
+ *     transfer's rotations; off: every rotation is a variable, the paper's instance
+ * @param transferFloor whether, on one tree, a clip whose intra-frame error summed over its frames is
+ *     above the angle transfer's has its frames above the transfer's moved toward it
+ *     ({@link ClipFloor}; not in the paper)
  */
 public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
         SpgOptions spg, AnchorWeight anchorWeight, OptionalDouble footWeight, double smoothingFrames, boolean precondition,
-        StageChain stageChain, double postureWeight) {
+        StageChain stageChain, double postureWeight, boolean editReach, boolean transferFloor) {
 
     /**
      * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
@@ -118,7 +123,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),
                 DEFAULT_ANCHOR_WEIGHT, OptionalDouble.empty(), DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED,
-                DEFAULT_POSTURE_WEIGHT);
+                DEFAULT_POSTURE_WEIGHT, true, true);
     }
 
     /**
@@ -132,7 +137,8 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings paperLiteral() {
         return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
                 .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false)
-                .withPrecondition(false).withStageChain(StageChain.CHAINED).withPostureWeight(0);
+                .withPrecondition(false).withStageChain(StageChain.CHAINED).withPostureWeight(0).withEditReach(false)
+                .withTransferFloor(false);
     }
 
     /** Δ in file units for a source skeleton of this height. */
@@ -143,54 +149,54 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight);
+                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, check, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, weight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     /** The inter-frame weight {@code weight} > 0. */
@@ -211,7 +217,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     private DgpSettings withFootWeight(OptionalDouble weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
-                smoothingFrames, precondition, stageChain, postureWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     /** The planted-feet anchors' weight where the inter-frame terms weigh {@code anchorWeight}. */
@@ -223,26 +229,40 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withSmoothingFrames(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                frames, precondition, stageChain, postureWeight);
+                frames, precondition, stageChain, postureWeight, editReach, transferFloor);
     }
 
     /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, on, stageChain, postureWeight);
+                smoothingFrames, on, stageChain, postureWeight, editReach, transferFloor);
     }
 
     public DgpSettings withStageChain(StageChain chain) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, chain, postureWeight);
+                smoothingFrames, precondition, chain, postureWeight, editReach, transferFloor);
     }
 
     /** {@code multiple} ≥ 0 of the balanced weight for the {@link PostureTerms}; 0 switches them off. */
     public DgpSettings withPostureWeight(double multiple) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, multiple);
+                smoothingFrames, precondition, stageChain, multiple, editReach, transferFloor);
+    }
+
+    /** Whether the joints the edit does not reach keep the transfer's rotations (see {@link #editReach()}). */
+    public DgpSettings withEditReach(boolean on) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain, postureWeight, on, transferFloor);
+    }
+
+    /** Whether a clip whose residual is above the transfer's is floored at it (see {@link #transferFloor()}). */
+    public DgpSettings withTransferFloor(boolean on) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, on);
     }
 }

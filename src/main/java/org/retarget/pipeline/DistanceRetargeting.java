@@ -213,34 +213,40 @@ public final class DistanceRetargeting {
         // figures as it floors (no second pass); else RunFigures' pass after the stages
         RunFigures measured = settings.smoothingFrames() > 0 && (k == 1 || guided)
                 ? RunFigures.accumulating(map, log) : null;
+        // the edit's reach and the clip's floor are the one-tree method's: across rigs no stage has
+        // them; the clip's floor is the last stage's
+        DgpSettings lastStage = acrossRigs ? settings.withEditReach(false).withTransferFloor(false) : settings;
+        boolean clipFloored = false;
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(from, target, i, k);
             RunFigures stageFigures = i == k ? measured : null;
+            DgpSettings stageSettings = i == k ? lastStage : lastStage.withTransferFloor(false);
             Stage stage;
             // guided: the intermediate stages are a path, solved to an absolute floor
             SpgOptions spg = guided && i < k
                     ? settings.spg().withStepDecreaseFloor(DgpSettings.INTERMEDIATE_STAGE_FLOOR) : settings.spg();
             if (guided && i == k) {
                 Motion base = acrossRigs ? crossBase : transfer.apply(source, target);
-                stage = solveStage(source, target, oneStage, base, map, upAxis, log, progress, (i - 1) * frames, spg,
-                        stageInput, helper, stageFigures);
+                stage = solveStage(stageSettings, source, target, oneStage, base, map, upAxis, log, progress,
+                        (i - 1) * frames, spg, stageInput, helper, stageFigures);
             } else if (i == 1 && acrossRigs) {
                 Correspondence stageMap = map.withTarget(stageTarget);
                 Motion base = k == 1 ? crossBase : rigTransfer.apply(stageInput, stageMap);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, base);
-                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap, upAxis, log, progress, 0, spg, base,
-                        helper, stageFigures);
+                stage = solveStage(stageSettings, stageInput, stageTarget, dgp, base, stageMap, upAxis, log,
+                        progress, 0, spg, base, helper, stageFigures);
             } else {
                 Correspondence stageMap = Correspondence.identity(stageInput.skeleton()).withTarget(stageTarget);
                 DynDgp dgp = k == 1 ? oneStage : instance(stageMap, delta, stageInput, null);
                 // after a change of rig the stage input is in the character's world
                 Motion base = transfer.apply(stageInput, stageTarget);
-                stage = solveStage(stageInput, stageTarget, dgp, base, stageMap,
+                stage = solveStage(stageSettings, stageInput, stageTarget, dgp, base, stageMap,
                         acrossRigs ? targetUpAxis : upAxis, log, progress, (i - 1) * frames, spg, base, helper,
                         stageFigures);
             }
             stageInput = stage.output();
             baseline = stage.transfer();
+            clipFloored = stage.clipFloored();
         }
         double seconds = (System.nanoTime() - start) / 1e9;
         if (k > 1 && !guided) {
@@ -249,7 +255,8 @@ public final class DistanceRetargeting {
             baseline = acrossRigs ? crossBase : transfer.apply(source, target);
         }
         double[] turn = acrossRigs && upAxis != targetUpAxis ? PoseTransfer.upRotation(upAxis, targetUpAxis) : null;
-        RunFigures figures = measured != null ? measured
+        // the clip floor moved frames after the figures were fed: measure the output as written
+        RunFigures figures = measured != null && !clipFloored ? measured
                 : RunFigures.measure(source, stageInput, baseline, oneStage, map, turn, log);
         return new DgpRun(stageInput, baseline, log, figures.summary(log, k, oneStage, delta, seconds), map);
     }
@@ -307,8 +314,8 @@ public final class DistanceRetargeting {
         return t.withOffsets(offsets);
     }
 
-    /** The output of one stage and the angle-transfer baseline it started from. */
-    private record Stage(Motion output, Motion transfer) {
+    /** The output of one stage, the angle-transfer baseline it started from, and whether the clip floor moved it. */
+    private record Stage(Motion output, Motion transfer, boolean clipFloored) {
     }
 
     /**
@@ -318,16 +325,17 @@ public final class DistanceRetargeting {
      * its output is smoothed on (null: this one), {@code figures} fed the run's figures as the
      * output is floored (null: none).
      */
-    private Stage solveStage(Motion source, Skeleton target, DynDgp dgp, Motion base, Correspondence map,
-            int sourceUp, FrameLog log, IntConsumer progress, int done, SpgOptions spg, Motion guide, Executor helper,
-            RunFigures figures) {
-        StageLoop loop = new StageLoop(settings, spg, source, target, dgp, base, guide, map, sourceUp, targetUpAxis,
-                log, helper, figures);
+    private Stage solveStage(DgpSettings stageSettings, Motion source, Skeleton target, DynDgp dgp, Motion base,
+            Correspondence map, int sourceUp, FrameLog log, IntConsumer progress, int done, SpgOptions spg, Motion guide,
+            Executor helper, RunFigures figures) {
+        StageLoop loop = new StageLoop(stageSettings, spg, source, target, dgp, base, guide, map, sourceUp,
+                targetUpAxis, log, helper, figures);
         for (int t = 0; t < source.frameCount(); t++) {
             loop.frame(t);
             progress.accept(done + t + 1);
         }
-        return new Stage(loop.output(), base);
+        Motion output = loop.output();
+        return new Stage(output, base, loop.clipFloored());
     }
 
     /**

@@ -22,8 +22,9 @@ import org.retarget.solve.StopReason;
  * <li>μ = {@link #PROXIMAL} × height² across rigs, 0 on one tree: the proximal term (not in the
  *     paper) holds the directions no distance sees (a twist about a bone with nothing off its axis)
  *     at the transfer's;</li>
- * <li>joints with no vertex of the instance below them ({@link #pinnedVariables}) are held at the
- *     transfer's angles;</li>
+ * <li>joints with no vertex of the instance below them ({@link #pinnedVariables}), and on one tree
+ *     with {@link DgpSettings#editReach()} the joints the edit does not reach ({@link EditReach}), are
+ *     held at the transfer's angles;</li>
  * <li>the step is scaled per angle by the inverse kinematic diagonal ({@link #preconditioner}) when
  *     {@link DgpSettings#precondition()}, recomputed at restarts and every
  *     {@value #PRECONDITIONER_PERIOD} frames;</li>
@@ -67,15 +68,17 @@ final class FrameSolver {
     /**
      * @param instanceVertices the target vertices of the instance ({@link DynDgp#targetVertices()})
      * @param acrossRigs whether the proximal term is on
+     * @param heldJoints per target joint, whether it keeps the transfer's rotation; null: none
      */
-    FrameSolver(DgpSettings settings, SpgOptions spg, Skeleton target, int[] instanceVertices, boolean acrossRigs) {
+    FrameSolver(DgpSettings settings, SpgOptions spg, Skeleton target, int[] instanceVertices, boolean acrossRigs,
+            boolean[] heldJoints) {
         this.transferCheck = settings.transferCheck();
         this.carrySpectralStep = settings.carrySpectralStep();
         this.stress = new Stress(target);
         this.solver = new SpgSolver(spg);
         this.columns = stress.variableColumns();
         int n = columns.length;
-        this.pinned = pinnedVariables(target, columns, instanceVertices);
+        this.pinned = pinnedVariables(target, columns, instanceVertices, heldJoints);
         this.mu = acrossRigs ? PROXIMAL * target.height() * target.height() : 0;
         this.scale = settings.precondition() ? new double[n] : null;
         this.proximalCentre = new double[n];
@@ -194,9 +197,10 @@ final class FrameSolver {
      * The variables (rotation channels in {@code columns}) of joints with no vertex of the instance
      * ({@code vertices}) strictly below them: their gradient is identically 0, and a spectral step
      * grown in flat directions would move them by rounding noise times a huge λ. On one tree no
-     * joint is pinned (every vertex is in the instance and every joint has a child).
+     * joint is pinned so (every vertex is in the instance and every joint has a child). The joints
+     * {@code held} (null: none) are pinned too.
      */
-    static boolean[] pinnedVariables(Skeleton target, int[] columns, int[] vertices) {
+    static boolean[] pinnedVariables(Skeleton target, int[] columns, int[] vertices, boolean[] held) {
         int n = target.vertexCount();
         boolean[] below = new boolean[n];
         for (int v : vertices) {
@@ -210,7 +214,7 @@ final class FrameSolver {
             while (target.channelStart(v) + target.channelCount(v) <= columns[j]) {
                 v++;
             }
-            pinned[j] = !below[v];
+            pinned[j] = !below[v] || (held != null && held[v]);
         }
         return pinned;
     }

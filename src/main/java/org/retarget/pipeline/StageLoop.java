@@ -81,7 +81,8 @@ final class StageLoop {
         this.guide = guide;
         this.log = log;
         boolean acrossRigs = !map.isIdentity();
-        this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs);
+        boolean[] held = !acrossRigs && settings.editReach() ? EditReach.heldJoints(source.skeleton(), target) : null;
+        this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held);
         this.columns = solver.columns();
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
         double footWeight = settings.footWeight(dgp.anchorWeight());
@@ -94,7 +95,8 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
-        this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures);
+        this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
+                settings.transferFloor() && !acrossRigs, turn);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];
@@ -178,5 +180,10 @@ final class StageLoop {
      */
     Motion output() {
         return rows.output();
+    }
+
+    /** Whether {@link #output()} moved frames by the clip floor ({@link ClipFloor}). */
+    boolean clipFloored() {
+        return rows.clipFloored();
     }
 }

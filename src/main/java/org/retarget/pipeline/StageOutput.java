@@ -34,6 +34,12 @@ final class StageOutput {
     /** Null without smoothing: the output is the rows as solved. */
     private final DeviationSmoothing.Trailing smoothing;
     private final TransferFloor floor;
+    private final Motion base;
+    private final DynDgp dgp;
+    private final double[] turn;
+    private final boolean clipFloor;
+    private final RunFigures figures;
+    private boolean clipFloored;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
     /** Frame t's source and transfer positions are at t mod slots. */
@@ -55,9 +61,11 @@ final class StageOutput {
      * @param helper the thread the smoothing runs on (null: the caller's)
      * @param figures fed the run's figures frame by frame by the floor (null: none; see
      *     {@link TransferFloor}); nothing is fed without smoothing
+     * @param clipFloor whether a clip above the transfer's residual is floored at it ({@link ClipFloor})
+     * @param turn the rotation of the source's positions into the target's world, for the clip floor (null: none)
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
-            Executor helper, RunFigures figures) {
+            Executor helper, RunFigures figures, boolean clipFloor, double[] turn) {
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -71,6 +79,19 @@ final class StageOutput {
         this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;
         this.sourcePositions = new double[slots][3 * source.skeleton().vertexCount()];
         this.transferPositions = new double[slots][3 * target.vertexCount()];
+        this.base = base;
+        this.dgp = dgp;
+        this.turn = turn;
+        this.clipFloor = clipFloor;
+        this.figures = smooth ? figures : null;
+    }
+
+    /**
+     * Whether {@link #output()} moved frames by the clip floor: the figures fed by the floor are then
+     * those of the rows before it.
+     */
+    boolean clipFloored() {
+        return clipFloored;
     }
 
     /** The rows as solved: frame t's row is written there before {@link #solved}(t). */
@@ -130,10 +151,16 @@ final class StageOutput {
 
     /**
      * The stage's output once every frame is solved: the correction over the transfer smoothed,
-     * no frame's intra-frame error lifted above the transfer's where the solve kept it below.
+     * no frame's intra-frame error lifted above the transfer's where the solve kept it below; with
+     * the clip floor, a clip whose error is then above the transfer's floored at it ({@link ClipFloor},
+     * on the caller's thread: it needs every frame).
      */
     Motion output() {
         await(pending);
+        // the figures fed by the floor already say whether the clip is above the transfer
+        if (clipFloor && (figures == null || figures.residual() > figures.transferResidual())) {
+            clipFloored = ClipFloor.apply(out, base, source, dgp, turn) > 0;
+        }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }
 

@@ -45,7 +45,7 @@ public final class JitterBenchmark {
      * {@code -}-separated tokens, applied in order: {@code awW} (inter-frame weight W), {@code awNx}
      * (N × the balanced weight), {@code aw-balanced}, {@code feetW} (planted-feet weight W),
      * {@code feet} (the inter-frame weight), {@code no-feet}, {@code tX} (relative stop X; {@code t0}: off), {@code sdX} (step-decrease stop X),
-     * {@code smS} (smoothing σ = S frames), {@code pwN} (posture terms N × balanced; {@code pw0}: off), {@code check} / {@code nocheck} (transfer check),
+     * {@code smS} (smoothing σ = S frames), {@code pwN} (posture terms N × balanced; {@code pw0}: off), {@code check} / {@code nocheck} (transfer check), {@code reach} / {@code noreach} (edit reach), {@code floor} / {@code nofloor} (the clip's floor at the transfer),
      * {@code paper} (weight 1, no feet, no smoothing, no posture terms). Example: {@code aw80-t0.01-feet-sm2}; the old
      * defaults: {@code aw1-feet1-t0.003-check-sm0}.
      */
@@ -57,7 +57,8 @@ public final class JitterBenchmark {
         String normalised = name.replace("no-feet", "nofeet").replace("aw-balanced", "awbalanced");
         for (String token : normalised.split("-(?=[a-z])")) {
             if (token.equals("paper")) {
-                s = s.withAnchorWeight(1).withFootWeight(0).withSmoothingFrames(0).withPostureWeight(0);
+                s = s.withAnchorWeight(1).withFootWeight(0).withSmoothingFrames(0).withPostureWeight(0)
+                        .withEditReach(false).withTransferFloor(false);
             } else if (token.equals("awbalanced")) {
                 s = s.withAnchorWeight(AnchorWeight.balanced(1));
             } else if (token.startsWith("aw") && token.endsWith("x")) {
@@ -70,6 +71,10 @@ public final class JitterBenchmark {
                 s = s.withFootWeight(0);
             } else if (token.startsWith("feet")) {
                 s = s.withFootWeight(Double.parseDouble(token.substring(4)));
+            } else if (token.equals("floor") || token.equals("nofloor")) {
+                s = s.withTransferFloor(token.equals("floor"));
+            } else if (token.equals("reach") || token.equals("noreach")) {
+                s = s.withEditReach(token.equals("reach"));
             } else if (token.equals("check") || token.equals("nocheck")) {
                 s = s.withTransferCheck(token.equals("check"));
             } else if (token.startsWith("t")) {

@@ -168,6 +168,20 @@ class DgpOptionsTest {
         assertFalse(s.precondition());
         assertEquals(StageChain.CHAINED, s.stageChain());
         assertEquals(0.0, s.postureWeight(), "the paper's instance has no posture terms");
+        assertFalse(s.editReach(), "the paper's instance moves every joint");
+    }
+
+    @Test
+    void editReachOption() {
+        DgpOptions o = new DgpOptions();
+        new CommandLine(o).parseArgs();
+        assertTrue(o.settings().editReach());
+        DgpOptions off = new DgpOptions();
+        new CommandLine(off).parseArgs("--no-edit-reach");
+        assertFalse(off.settings().editReach());
+        DgpOptions paper = new DgpOptions();
+        new CommandLine(paper).parseArgs("--paper", "--edit-reach");
+        assertFalse(paper.settings().editReach());
     }
 
     @Test

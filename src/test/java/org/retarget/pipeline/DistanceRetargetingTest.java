@@ -166,7 +166,9 @@ class DistanceRetargetingTest {
         Motion m = motion("cmu/05_20.bvh").frames(1, 151);
         for (double factor : new double[] {1, 1.25}) {
             Skeleton target = scaled(m.skeleton(), factor);
-            DgpSettings settings = DgpSettings.defaults().withFootWeight(0).withPostureWeight(0).withSmoothingFrames(0);
+            // (and every joint free: with the edit's reach a uniform scale holds every joint at the start)
+            DgpSettings settings = DgpSettings.defaults().withFootWeight(0).withPostureWeight(0).withSmoothingFrames(0)
+                    .withEditReach(false);
             DgpRun run = dgp(settings, perturbed(scaledRoot(factor), 0.2)).run(m, onto(m, target), i -> { });
             RunSummary s = run.summary();
             String label = "x" + factor + ": " + s + " frame residuals " + run.frames().residual(0) + " "
@@ -197,8 +199,10 @@ class DistanceRetargetingTest {
     void theLiteralUnscaledInterFrameDistanceBendsAUniformlyScaledMotion() {
         Motion m = motion("cmu/05_20.bvh").frames(0, 200);
         Skeleton target = scaled(m.skeleton(), 1.25);
-        DgpRun run = dgp(DgpSettings.defaults().withInterFrame(InterFrame.DISTANCE_UNSCALED),
-                scaledRoot(1.25)).run(m, onto(m, target), i -> { });
+        // every joint free and no floor at the transfer: the inter-frame form alone
+        DgpSettings settings = DgpSettings.defaults().withInterFrame(InterFrame.DISTANCE_UNSCALED).withEditReach(false)
+                .withTransferFloor(false);
+        DgpRun run = dgp(settings, scaledRoot(1.25)).run(m, onto(m, target), i -> { });
         assertTrue(largestDeviation(m, run.output(), 1.25, true) > 1e-3 * m.skeleton().height());
     }
 

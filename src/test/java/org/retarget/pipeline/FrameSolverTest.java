@@ -43,7 +43,7 @@ class FrameSolverTest {
         FrameInstance terms = new FrameInstance(pa, pb, target, priority, new int[0], new double[0], new double[0],
                 new double[0]);
         FrameSolver solver = new FrameSolver(DgpSettings.defaults(), DgpSettings.defaults().spg()
-                .withStepDecreaseTolerance(0).withProjectedGradientTolerance(1e-12), s, new int[] {0, 1, 2, 3}, false);
+                .withStepDecreaseTolerance(0).withProjectedGradientTolerance(1e-12), s, new int[] {0, 1, 2, 3}, false, null);
         // start bent elsewhere (a straight chain is a saddle: zero gradient)
         double[] straight = new double[s.channelCount()];
         double[] theta0 = new double[solver.columns().length];
@@ -68,10 +68,10 @@ class FrameSolverTest {
         int[] columns = {3, 4, 5, 6, 7, 8, 9, 10, 11};
         // only the root and a are in the instance: b (whose only child is its End Site, vertex 3) is pinned,
         // and so is a (nothing of the instance strictly below it but b, which is not in it)
-        boolean[] pinned = FrameSolver.pinnedVariables(s, columns, new int[] {0, 1});
+        boolean[] pinned = FrameSolver.pinnedVariables(s, columns, new int[] {0, 1}, null);
         assertArrayEquals(new boolean[] {false, false, false, true, true, true, true, true, true}, pinned);
         FrameSolver solver = new FrameSolver(DgpSettings.defaults(), DgpSettings.defaults().spg(), s, new int[] {0, 1},
-                false);
+                false, null);
         double[] transfer = new double[s.channelCount()];
         transfer[6] = 0.4;
         double[] theta0 = new double[columns.length];
@@ -79,7 +79,7 @@ class FrameSolverTest {
         solver.prepare(transfer, theta0);
         assertEquals(0.4, theta0[3]);
         assertArrayEquals(new boolean[] {false, false, false, false, false, false, false, false, false},
-                FrameSolver.pinnedVariables(s, columns, new int[] {0, 1, 2, 3}));
+                FrameSolver.pinnedVariables(s, columns, new int[] {0, 1, 2, 3}, null));
     }
 
     @Test

@@ -73,8 +73,9 @@ class PlantedFeetTest {
         double[] drift = new double[2];
         double[] residual = new double[2];
         double[] transferResidual = new double[2];
-        // the foot terms alone: the posture terms hold the feet near the transfer too
-        DgpSettings noPosture = DgpSettings.defaults().withPostureWeight(0);
+        // the foot terms alone: the posture terms hold the feet near the transfer too, and with the
+        // edit's reach a shoulders edit does not move the legs at all
+        DgpSettings noPosture = DgpSettings.defaults().withPostureWeight(0).withEditReach(false);
         List<DgpSettings> settings = List.of(noPosture.withFootWeight(0), noPosture);
         for (int k = 0; k < 2; k++) {
             DgpRun run = DistanceRetargetingTest.dgp(settings.get(k),

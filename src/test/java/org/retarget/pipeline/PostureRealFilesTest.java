@@ -53,10 +53,14 @@ class PostureRealFilesTest {
         double transfer = torsoDegrees(m, run.transfer());
         double dgp = torsoDegrees(m, run.output());
         assertEquals(0, transfer, 1e-6, "the transfer keeps every joint's world direction");
-        assertTrue(dgp < 3, "pelvis→neck " + dgp + "° from the source's");
-        // without the posture terms the hand–foot pairs lean the torso back (measured 6.9°)
-        double without = torsoDegrees(m, legs(m, DgpSettings.defaults().withPostureWeight(0)).output());
-        assertTrue(without > dgp + 2, "without posture terms " + without + "°, with " + dgp + "°");
+        assertTrue(dgp < 1e-6, "pelvis→neck " + dgp + "° from the source's: a legs edit does not reach the torso");
+        // with every joint free (and no floor at the transfer) the hand–foot pairs lean the torso back
+        // without the posture terms (measured 6.9°), less with them
+        DgpSettings everyJoint = DgpSettings.defaults().withEditReach(false).withTransferFloor(false);
+        double with = torsoDegrees(m, legs(m, everyJoint).output());
+        double without = torsoDegrees(m, legs(m, everyJoint.withPostureWeight(0)).output());
+        assertTrue(with < 3, "pelvis→neck " + with + "° from the source's");
+        assertTrue(without > with + 2, "without posture terms " + without + "°, with " + with + "°");
     }
 
     @Test

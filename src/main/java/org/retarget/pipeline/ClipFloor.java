@@ -1,0 +1,172 @@
+package org.retarget.pipeline;
+
+import org.retarget.dgp.DynDgp;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+
+/**
+ * A clip is never worse than the angle transfer ({@link DgpSettings#transferFloor()}; not in the
+ * paper): where the clip's intra-frame error Σ_t Σ π (‖x_a − x_b‖ − δ)² is above the transfer's —
+ * its residual is — every frame whose error is above the transfer frame's is moved toward the
+ * transfer, each joint's rotation along the geodesic to the transfer's
+ * ({@link DeviationSmoothing#scaleDeviation}), by a fraction that changes smoothly over time:
+ * <ul>
+ * <li>α_t, the least fraction (bisection) that brings frame t to at most the transfer's error (0 for
+ *     a frame already there);</li>
+ * <li>ᾱ, the maximum of α over ±{@value #WINDOW} frames blurred by a Gaussian of σ = {@value #WINDOW}/2
+ *     frames, so the move ramps in and out instead of jumping;</li>
+ * <li>frame t moved by a_t = max(α_t, ᾱ_t), or, where that pose is above the transfer's error (the
+ *     error is not monotone along the way), by the largest fraction between α_t and a_t that is not.</li>
+ * </ul>
+ * So no frame ends above the transfer's error, and the clip's residual is at most the transfer's. A
+ * clip already at most the transfer's is left as it is: frames above the transfer within a clip below
+ * it stay (moving a contact clip's two frames there raised its acceleration from 0.98 to 1.20×:
+ * docs/quality.md).
+ */
+final class ClipFloor {
+    /** The half-width, in frames, of the envelope of the fractions. */
+    static final int WINDOW = 4;
+    /** Halvings of every bisection (to 1/256 of the way). */
+    private static final int HALVINGS = 8;
+
+    private final Motion transfer;
+    private final DynDgp dgp;
+    private final int channels;
+    private final ForwardKinematics outFk;
+    private final ForwardKinematics transferFk;
+    private final double[] transferRow;
+    private final double[] from;
+    private final double[] to;
+    private final double[] moved;
+    private final double[] sums = new double[3];
+    private double[] previous;
+    private double[] x;
+    private double[] z;
+    private double transferError;
+
+    private ClipFloor(Motion transfer, DynDgp dgp) {
+        this.transfer = transfer;
+        this.dgp = dgp;
+        this.channels = transfer.skeleton().channelCount();
+        this.outFk = new ForwardKinematics(transfer.skeleton());
+        this.transferFk = new ForwardKinematics(transfer.skeleton());
+        this.transferRow = new double[channels];
+        this.from = new double[channels];
+        this.to = new double[channels];
+        this.moved = new double[channels];
+    }
+
+    /**
+     * Applies the floor in place to {@code out} (rows of the target) against {@code transfer}, with
+     * the source and the stage's instance {@code dgp}; {@code turn} turns the source positions into
+     * the target's world (null: none). Returns how many frames moved (0 when the clip is at most the
+     * transfer's).
+     */
+    static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn) {
+        int frames = source.frameCount();
+        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
+        double[] sourceRow = new double[source.skeleton().channelCount()];
+        double[][] sourcePositions = new double[frames][];
+        for (int t = 0; t < frames; t++) {
+            sourcePositions[t] = sourceFk.compute(source.copyFrame(t, sourceRow)).positions().clone();
+            PoseTransfer.turn(turn, sourcePositions[t]);
+        }
+        ClipFloor floor = new ClipFloor(transfer, dgp);
+        double[] transferRows = transfer.values();
+        double clipError = 0;
+        double clipTransferError = 0;
+        double[] alpha = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            floor.frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
+            double e = floor.errorAt(0);
+            clipError += e;
+            clipTransferError += floor.transferError;
+            alpha[t] = e <= floor.transferError ? 0 : floor.boundary(0, 1, false);
+        }
+        if (clipError <= clipTransferError) {
+            return 0;
+        }
+        double[] envelope = blurredMaximum(alpha);
+        int count = 0;
+        for (int t = 0; t < frames; t++) {
+            double a = Math.min(1, Math.max(alpha[t], envelope[t]));
+            if (a <= 0) {
+                continue;
+            }
+            floor.frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
+            if (a > alpha[t] && floor.errorAt(a) > floor.transferError) {
+                a = floor.boundary(alpha[t], a, true);
+            }
+            floor.errorAt(a);
+            System.arraycopy(floor.moved, 0, out, t * floor.channels, floor.channels);
+            count++;
+        }
+        return count;
+    }
+
+    /** The maximum of {@code alpha} over ±{@value #WINDOW} frames, blurred by a Gaussian of σ = {@value #WINDOW}/2. */
+    static double[] blurredMaximum(double[] alpha) {
+        int frames = alpha.length;
+        double[] envelope = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            for (int s = Math.max(0, t - WINDOW); s <= Math.min(frames - 1, t + WINDOW); s++) {
+                envelope[t] = Math.max(envelope[t], alpha[s]);
+            }
+        }
+        double sigma = WINDOW / 2.0;
+        int radius = (int) Math.ceil(3 * sigma);
+        double[] blurred = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            double sum = 0;
+            double weight = 0;
+            for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
+                double w = Math.exp(-0.5 * (s - t) * (s - t) / (sigma * sigma));
+                sum += w * envelope[s];
+                weight += w;
+            }
+            blurred[t] = sum / weight;
+        }
+        return blurred;
+    }
+
+    /** Frame t of {@code out} and of the transfer for {@link #errorAt}. */
+    private void frame(int t, double[] previousSource, double[] source, double[] out, double[] transferRows) {
+        previous = previousSource;
+        x = source;
+        z = transferFk.compute(transfer.copyFrame(t, transferRow)).positions();
+        System.arraycopy(out, t * channels, from, 0, channels);
+        System.arraycopy(transferRows, t * channels, to, 0, channels);
+    }
+
+    /**
+     * Σ π (d − δ)² of the frame moved the fraction {@code a} toward the transfer, left in
+     * {@link #moved}; the transfer frame's in {@link #transferError}.
+     */
+    private double errorAt(double a) {
+        if (a == 0) {
+            System.arraycopy(from, 0, moved, 0, channels);
+        } else {
+            DeviationSmoothing.scaleDeviation(transfer.skeleton(), from, to, 1 - a, moved);
+        }
+        dgp.pairSums(previous, x, outFk.compute(moved).positions(), z, sums);
+        transferError = sums[2];
+        return sums[1];
+    }
+
+    /**
+     * Bisection between {@code lo} and {@code hi}: {@code upward}, lo is at most the transfer's error
+     * and hi above it, and the result is the highest fraction found at most it; else lo is above and
+     * hi at most, and the result is the lowest found at most it.
+     */
+    private double boundary(double lo, double hi, boolean upward) {
+        for (int k = 0; k < HALVINGS; k++) {
+            double mid = 0.5 * (lo + hi);
+            if ((errorAt(mid) <= transferError) == upward) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return upward ? lo : hi;
+    }
+}

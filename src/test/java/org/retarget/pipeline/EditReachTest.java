@@ -1,0 +1,196 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Set;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.BvhReader;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/** What an edit reaches ({@link EditReach}) on a CMU skeleton, and what holding the rest does on real clips. */
+class EditReachTest {
+    private static final Path DATA = Path.of("../shared/data/bvh");
+
+    private static Motion read(String file) {
+        Path p = DATA.resolve(file);
+        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+        return BvhReader.read(p).motion();
+    }
+
+    private static Skeleton edited(Skeleton s, String... specs) {
+        return Morphology.identity(s).scaled(Arrays.stream(specs).map(MorphologySpec::parse).toList()).target();
+    }
+
+    /** The joints at or below any of {@code tops}, by name. */
+    private static boolean[] atOrBelow(Skeleton s, Set<String> tops) {
+        boolean[] below = new boolean[s.vertexCount()];
+        for (int v = 0; v < s.vertexCount(); v++) {
+            int p = s.parent(v);
+            below[v] = tops.contains(s.name(v)) || (p >= 0 && below[p]);
+        }
+        return below;
+    }
+
+    private static void assertFreeExactly(Skeleton s, boolean[] held, Set<String> tops) {
+        boolean[] free = atOrBelow(s, tops);
+        for (int v = 0; v < s.vertexCount(); v++) {
+            assertEquals(free[v], !held[v], s.name(v) + " (" + v + ")");
+        }
+    }
+
+    @Test
+    void aLimbEditFreesTheJointAboveItsFirstEditedBoneAndEverythingBelow() {
+        Skeleton s = read("cmu/05_20.bvh").skeleton();
+        // legs = thighs and shins: the OFFSETs of LeftLeg (below LeftUpLeg) and LeftFoot
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "legs=0.8")), Set.of("LeftUpLeg", "RightUpLeg"));
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "arms=1.2")), Set.of("LeftArm", "RightArm"));
+        // shoulders = the OFFSET of LeftArm, below the clavicle joint LeftShoulder
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "shoulders=0.7")), Set.of("LeftShoulder", "RightShoulder"));
+    }
+
+    @Test
+    void aUniformScaleUnderAnEditCountsOnlyWhatDepartsFromIt() {
+        Skeleton s = read("cmu/05_20.bvh").skeleton();
+        assertEquals(0.9, EditReach.uniformScale(s, edited(s, "all=0.9", "shoulders=0.7")), 1e-12);
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "all=0.9", "shoulders=0.7")),
+                Set.of("LeftShoulder", "RightShoulder"));
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "all=0.9")), Set.of());
+        assertFreeExactly(s, EditReach.heldJoints(s, s), Set.of());
+    }
+
+    @Test
+    void aSpineEditHangingOffTheRootKeepsTheRootsOrientationAndTheLegs() {
+        Skeleton s = read("cmu/05_20.bvh").skeleton();
+        // spine = root → chest, starting with the OFFSET of LowerBack below the root Hips
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "spine=1.2")), Set.of("LowerBack"));
+    }
+
+    private static DgpRun run(Motion m, DgpSettings settings, RootTranslation root, String spec) {
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse(spec)));
+        return DistanceRetargeting.of(settings, AngleTransfer.of(root, 1)).run(m, morphology, i -> { });
+    }
+
+    /**
+     * The largest difference, over frames and the bones of {@code bones}, between the unit world
+     * directions of {@code a} and {@code b} (same skeleton).
+     */
+    private static double largestDirectionDifference(Motion a, Motion b, boolean[] bones) {
+        Skeleton s = a.skeleton();
+        int n = s.vertexCount();
+        double[] xa = ForwardKinematics.positionsOfAllFrames(a);
+        double[] xb = ForwardKinematics.positionsOfAllFrames(b);
+        double worst = 0;
+        for (int f = 0; f < a.frameCount(); f++) {
+            for (int v = 0; v < n; v++) {
+                int p = s.parent(v);
+                if (p < 0 || !bones[v] || s.boneLength(v) == 0) {
+                    continue;
+                }
+                double[] ua = new double[3];
+                double[] ub = new double[3];
+                double na = 0;
+                double nb = 0;
+                for (int c = 0; c < 3; c++) {
+                    ua[c] = xa[3 * (f * n + v) + c] - xa[3 * (f * n + p) + c];
+                    ub[c] = xb[3 * (f * n + v) + c] - xb[3 * (f * n + p) + c];
+                    na += ua[c] * ua[c];
+                    nb += ub[c] * ub[c];
+                }
+                for (int c = 0; c < 3; c++) {
+                    worst = Math.max(worst, Math.abs(ua[c] / Math.sqrt(na) - ub[c] / Math.sqrt(nb)));
+                }
+            }
+        }
+        return worst;
+    }
+
+    private static boolean[] not(boolean[] a) {
+        boolean[] r = new boolean[a.length];
+        for (int i = 0; i < a.length; i++) {
+            r[i] = !a[i];
+        }
+        return r;
+    }
+
+    @Test
+    void aLegsEditLeavesEveryArmAndTorsoDirectionTheTransfers() {
+        Motion m = read("cmu/05_20.bvh").frames(0, 150);
+        Skeleton s = m.skeleton();
+        // the bones a held joint turns: those whose parent is not at or below a thigh joint
+        boolean[] legs = atOrBelow(s, Set.of("LeftUpLeg", "RightUpLeg"));
+        boolean[] rest = new boolean[s.vertexCount()];
+        for (int v = 0; v < s.vertexCount(); v++) {
+            rest[v] = s.parent(v) >= 0 && !legs[s.parent(v)];
+        }
+        DgpRun reach = run(m, DgpSettings.defaults().withEditReach(true), RootTranslation.SCALE, "legs=0.8");
+        assertTrue(largestDirectionDifference(reach.output(), reach.transfer(), rest) <= 1e-9);
+        assertTrue(largestDirectionDifference(reach.output(), reach.transfer(), legs) > 1e-3, "the legs were solved");
+        assertTrue(reach.summary().residual() < reach.summary().transferResidual(), reach.summary().toString());
+        // without the reach the arms and the torso turn too
+        DgpRun all = run(m, DgpSettings.defaults().withEditReach(false), RootTranslation.SCALE, "legs=0.8");
+        assertTrue(largestDirectionDifference(all.output(), all.transfer(), rest) > 1e-3);
+    }
+
+    @Test
+    void aShouldersEditMovesNoLegAndNoTorsoVertex() {
+        Motion m = read("cmu/13_26_gzcommon.bvh").frames(0, 150);
+        Skeleton s = m.skeleton();
+        boolean[] arms = atOrBelow(s, Set.of("LeftShoulder", "RightShoulder"));
+        DgpRun reach = run(m, DgpSettings.defaults().withEditReach(true), RootTranslation.COPY, "shoulders=0.7");
+        double[] out = ForwardKinematics.positionsOfAllFrames(reach.output());
+        double[] transfer = ForwardKinematics.positionsOfAllFrames(reach.transfer());
+        int n = s.vertexCount();
+        double worst = 0;
+        for (int i = 0; i < out.length; i++) {
+            if (!arms[(i / 3) % n]) {
+                worst = Math.max(worst, Math.abs(out[i] - transfer[i]));
+            }
+        }
+        assertTrue(worst <= 1e-9 * s.height(), "a leg or torso vertex moved by " + worst);
+        assertTrue(largestDirectionDifference(reach.output(), reach.transfer(), arms) > 1e-3, "the arms were solved");
+        assertTrue(largestDirectionDifference(reach.output(), reach.transfer(), not(arms)) <= 1e-9);
+    }
+
+    @Test
+    void aUniformScaleHoldsEveryJointAtTheTransfer() {
+        Motion m = read("cmu/05_20.bvh").frames(0, 100);
+        DgpRun run = run(m, DgpSettings.defaults(), RootTranslation.SCALE, "all=0.9");
+        double[] a = run.transfer().values();
+        double[] b = run.output().values();
+        int c = m.skeleton().channelCount();
+        for (int i = 0; i < a.length; i++) {
+            assertEquals(a[i], b[i], 0.0, "frame " + i / c + " channel " + i % c);
+        }
+        DgpRun free = run(m, DgpSettings.defaults().withEditReach(false), RootTranslation.SCALE, "all=0.9");
+        assertTrue(!Arrays.equals(free.transfer().values(), free.output().values()), "every joint free: a solve");
+    }
+
+    /**
+     * The clip's floor ({@link ClipFloor}): a 30 fps clip whose arms edit the
+     * inter-frame terms hold above the transfer's residual (measured 0.0147 against 0.0118) ends at
+     * most at it; a clip already below is left bit for bit.
+     */
+    @Test
+    void aClipAboveTheTransferIsFlooredAtItAndAClipBelowIsLeft() {
+        Motion m = read("other/misc/alpttex19_result_virtual_joints.bvh");
+        RunSummary off = run(m, DgpSettings.defaults().withTransferFloor(false), RootTranslation.COPY, "arms=1.2").summary();
+        assertTrue(off.residual() > off.transferResidual(), off.toString());
+        RunSummary on = run(m, DgpSettings.defaults(), RootTranslation.COPY, "arms=1.2").summary();
+        assertTrue(on.residual() <= on.transferResidual(), on.toString());
+        Motion below = read("cmu/05_20.bvh").frames(0, 200);
+        DgpRun a = run(below, DgpSettings.defaults(), RootTranslation.COPY, "shoulders=0.7");
+        DgpRun b = run(below, DgpSettings.defaults().withTransferFloor(false), RootTranslation.COPY, "shoulders=0.7");
+        assertTrue(a.summary().residual() < a.summary().transferResidual());
+        assertTrue(Arrays.equals(a.output().values(), b.output().values()));
+    }
+}

@@ -33,7 +33,7 @@ final class EditReach {
         for (int v = 0; v < n; v++) {
             int p = target.parent(v);
             if (p >= 0 && edited(source, target, v, s)) {
-                free[target.parent(p) >= 0 || rootFreesAll() ? p : v] = true;
+                free[target.parent(p) >= 0 ? p : v] = true;
             }
         }
         boolean[] held = new boolean[n];
@@ -44,10 +44,6 @@ final class EditReach {
             held[v] = !free[v];
         }
         return held;
-    }
-
-    private static boolean rootFreesAll() {
-        return Boolean.getBoolean("retarget.reachRootFree");
     }
 
     /** Whether bone {@code v}'s target offset differs from {@code s} times the source's. */

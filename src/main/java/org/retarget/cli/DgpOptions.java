@@ -136,7 +136,7 @@ public final class DgpOptions {
     Double postureWeight;
 
     @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "Hold every joint the --scale edit does not reach at the transfer's rotation (default; one tree only, not in the paper). --no-edit-reach: every joint moves.")
+            description = "Move only the joints the --scale edit reaches (default).")
     boolean editReach;
 
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",

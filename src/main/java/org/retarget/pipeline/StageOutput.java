@@ -16,7 +16,7 @@ import org.retarget.skeleton.Skeleton;
  * order. Frames are handed to the helper in blocks of {@value #BLOCK}; the helper only reads rows
  * the solve has finished, and the solve reads the output only after {@link #output()} has waited for
  * the helper. The floor takes the source's and the transfer's positions the solve computed (kept
- * for the last {@link #slots} frames; the solve waits for the helper rather than overwrite
+ * for the last {@value #MIN_SLOTS} frames or more; the solve waits for the helper rather than overwrite
  * positions it has not used).
  */
 final class StageOutput {

@@ -46,26 +46,45 @@ final class SineCosine {
 
     /** {@code cos[i] = cos(x[i])}, {@code sin[i] = sin(x[i])} for {@code i < n} (n ≤ capacity). */
     void compute(double[] x, int n, double[] cos, double[] sin) {
-        final double[] r = reduced;
-        final double[] m = quadrant;
+        // a method per loop: a cold run compiles each small loop on its own instead of the whole
+        // method once per loop on the stack (docs/dgp.md, "The JIT in a cold run")
+        reduce(x, n, reduced, quadrant);
+        sines(reduced, n, sin);
+        cosines(reduced, n, cos);
+        turn(quadrant, n, sin, cos);
+        large(x, n, cos, sin);
+    }
+
+    /** k = round(x·2/π), the quadrant m = k − 4·round(k/4) and r = x − k·π/2. */
+    private static void reduce(double[] x, int n, double[] r, double[] m) {
         for (int i = 0; i < n; i++) {
             double a = x[i];
             double k = (a * TWO_OVER_PI + SHIFT) - SHIFT;
             m[i] = k - 4 * ((k * 0.25 + SHIFT) - SHIFT);
             r[i] = ((a - k * PIO2_1) - k * PIO2_2) - k * PIO2_2T;
         }
+    }
+
+    private static void sines(double[] r, int n, double[] sin) {
         for (int i = 0; i < n; i++) {
             double ri = r[i];
             double z = ri * ri;
             double p = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
             sin[i] = ri + z * ri * (S1 + z * p);
         }
+    }
+
+    private static void cosines(double[] r, int n, double[] cos) {
         for (int i = 0; i < n; i++) {
             double ri = r[i];
             double z = ri * ri;
             double p = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
             cos[i] = 1 - (0.5 * z - z * p);
         }
+    }
+
+    /** The quadrant's swap and signs, through exact multiplications by 0 and ±1. */
+    private static void turn(double[] m, int n, double[] sin, double[] cos) {
         for (int i = 0; i < n; i++) {
             double q = m[i];
             double abs = Math.abs(q);
@@ -77,6 +96,10 @@ final class SineCosine {
             sin[i] = (1 - 2 * half - swap * (1 - q)) * (s * keep + c * swap);
             cos[i] = (1 - 2 * half - swap * (1 + q)) * (c * keep + s * swap);
         }
+    }
+
+    /** Angles beyond the reduction's range, and non-finite ones, with {@code Math}. */
+    private static void large(double[] x, int n, double[] cos, double[] sin) {
         for (int i = 0; i < n; i++) {
             if (!(Math.abs(x[i]) <= LIMIT)) {
                 cos[i] = Math.cos(x[i]);

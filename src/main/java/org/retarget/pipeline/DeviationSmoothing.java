@@ -279,35 +279,41 @@ public final class DeviationSmoothing {
         private void deviations(int t) {
             double[] r = deviation[t % deviation.length];
             double[] quaternions = transferQuaternion[t % deviation.length];
+            // a method per joint: short loops here, so a cold run compiles no copy of this one on the stack
             for (int j = 0; j < rotations.length; j++) {
-                int[] columns = rotations[j];
-                for (int k = 0; k < 3; k++) {
-                    baseAngles[k] = transfer.value(t, columns[k]);
-                }
-                eulerQuaternion(baseAngles, 0, FIRST_THREE, axes[j], q);
-                System.arraycopy(q, 0, quaternions, 4 * j, 4);
-                eulerQuaternion(solved, t * channels, columns, axes[j], solvedQuaternion);
-                // d = conj(q) · solved
-                q[1] = -q[1];
-                q[2] = -q[2];
-                q[3] = -q[3];
-                multiply(q, 0, solvedQuaternion, d);
-                double sign = d[0] < 0 ? -1 : 1;
-                double w = sign * d[0];
-                double x = sign * d[1];
-                double y = sign * d[2];
-                double z = sign * d[3];
-                double sine = Math.sqrt(x * x + y * y + z * z);
-                // log: angle 2·atan2(|v|, w) about v / |v|; 2v in the limit |v| → 0
-                double scale = sine < 1e-12 ? 2 : 2 * Math.atan2(sine, w) / sine;
-                r[3 * j] = scale * x;
-                r[3 * j + 1] = scale * y;
-                r[3 * j + 2] = scale * z;
+                rotationDeviation(t, j, r, quaternions);
             }
             for (int i = 0; i < angles.length; i++) {
                 int c = angles[i];
                 r[3 * rotations.length + i] = Angles.wrap(solved[t * channels + c] - transfer.value(t, c));
             }
+        }
+
+        /** r_t of rotation j into r[3j…], the transfer's quaternion into quaternions[4j…]. */
+        private void rotationDeviation(int t, int j, double[] r, double[] quaternions) {
+            int[] columns = rotations[j];
+            for (int k = 0; k < 3; k++) {
+                baseAngles[k] = transfer.value(t, columns[k]);
+            }
+            eulerQuaternion(baseAngles, 0, FIRST_THREE, axes[j], q);
+            System.arraycopy(q, 0, quaternions, 4 * j, 4);
+            eulerQuaternion(solved, t * channels, columns, axes[j], solvedQuaternion);
+            // d = conj(q) · solved
+            q[1] = -q[1];
+            q[2] = -q[2];
+            q[3] = -q[3];
+            multiply(q, 0, solvedQuaternion, d);
+            double sign = d[0] < 0 ? -1 : 1;
+            double w = sign * d[0];
+            double x = sign * d[1];
+            double y = sign * d[2];
+            double z = sign * d[3];
+            double sine = Math.sqrt(x * x + y * y + z * z);
+            // log: angle 2·atan2(|v|, w) about v / |v|; 2v in the limit |v| → 0
+            double scale = sine < 1e-12 ? 2 : 2 * Math.atan2(sine, w) / sine;
+            r[3 * j] = scale * x;
+            r[3 * j + 1] = scale * y;
+            r[3 * j + 2] = scale * z;
         }
 
         /**
@@ -326,10 +332,7 @@ public final class DeviationSmoothing {
                     continue;
                 }
                 double g = kernel[Math.abs(s - t)];
-                double[] r = deviation[s % deviation.length];
-                for (int k = 0; k < sums.length; k++) {
-                    sums[k] += g * r[k];
-                }
+                accumulate(sums, g, deviation[s % deviation.length]);
                 weight += g;
             }
             double[] r = deviation[t % deviation.length];
@@ -355,6 +358,13 @@ public final class DeviationSmoothing {
     }
 
     private static final int[] FIRST_THREE = {0, 1, 2};
+
+    /** sums += g · r, component by component. */
+    private static void accumulate(double[] sums, double g, double[] r) {
+        for (int k = 0; k < sums.length; k++) {
+            sums[k] += g * r[k];
+        }
+    }
 
     /**
      * Into {@code result} (a full row): the row {@code solved} with each joint's deviation from the

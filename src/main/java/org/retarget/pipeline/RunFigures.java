@@ -88,18 +88,28 @@ final class RunFigures {
         numerator += num;
         transferNumerator += tnum;
         denominator += den;
-        for (int v = 0; v < target.vertexCount(); v++) {
-            int p = target.parent(v);
-            if (p >= 0) {
-                // the bone of the target as the frame realises it: its OFFSET, or the position
-                // channels that replace it (carried unchanged from the transfer)
-                boneError = Math.max(boneError, Math.abs(ForwardKinematics.distance(o, v, p)
-                        - ForwardKinematics.distance(b, v, p)));
-            }
-        }
+        boneError = Math.max(boneError, boneError(o, b));
         source.add(s);
         output.add(o);
         transfer.add(b);
+    }
+
+    /**
+     * The largest difference between a bone of the target as the output realises it and as the
+     * transfer does (its OFFSET, or the position channels that replace it, carried unchanged from
+     * the transfer). A method of its own: {@link #add} has no loop, so a cold run compiles no copy
+     * of it on the stack.
+     */
+    private double boneError(double[] o, double[] b) {
+        double largest = 0;
+        for (int v = 0; v < target.vertexCount(); v++) {
+            int p = target.parent(v);
+            if (p >= 0) {
+                largest = Math.max(largest, Math.abs(ForwardKinematics.distance(o, v, p)
+                        - ForwardKinematics.distance(b, v, p)));
+            }
+        }
+        return largest;
     }
 
     /** The pooled residual sqrt(Σ_t Σ π (d − δ)² / Σ_t Σ π δ²) of the output. */

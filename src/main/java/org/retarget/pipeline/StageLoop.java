@@ -145,11 +145,7 @@ final class StageLoop {
             FrameSolver.Solution s = solver.solve(t, terms, transferRow, theta0, restart);
             log.solved(t, s.stress(), s.iterations(), s.evaluations(), s.stopReason());
             double[] theta = s.theta();
-            for (int j = 0; j < columns.length; j++) {
-                // the same rotation, written next to the transfer's angle (no drift by 2π)
-                double reference = transferRow[columns[j]];
-                theta[j] = reference + Angles.wrap(theta[j] - reference);
-            }
+            nextToTransfer(theta);
             start.solved(theta, guideRow, restart);
             write(theta);
             System.arraycopy(targetFk.compute(row).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
@@ -165,6 +161,18 @@ final class StageLoop {
         swap = previousGuideRow;
         previousGuideRow = guideRow;
         guideRow = swap;
+    }
+
+    /**
+     * Each angle as the same rotation next to the transfer's angle (no drift by 2π). A method of its
+     * own, as {@link #write}: {@link #frame} has no loop, so a cold run compiles no copy of it on the
+     * stack.
+     */
+    private void nextToTransfer(double[] theta) {
+        for (int j = 0; j < columns.length; j++) {
+            double reference = transferRow[columns[j]];
+            theta[j] = reference + Angles.wrap(theta[j] - reference);
+        }
     }
 
     private void write(double[] theta) {

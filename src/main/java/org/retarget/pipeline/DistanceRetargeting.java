@@ -27,9 +27,14 @@ import org.retarget.solve.SpgOptions;
  *     carried over and the optional transfer check;</li>
  * <li>the planted feet, {@link FootTerms} over {@link PlantedFeet} (weight
  *     {@link DgpSettings#footWeight()}; not in the paper);</li>
+ * <li>on one tree, the joints the edit reaches, {@link EditReach}: the others keep the transfer's
+ *     rotations ({@link DgpSettings#editReach()}; not in the paper);</li>
  * <li>the smoothing of each stage's output, {@link DeviationSmoothing}: what the solver changed
  *     relative to the transfer, over σ = {@link DgpSettings#smoothingFrames()} frames (0: the
  *     paper's output);</li>
+ * <li>on one tree, the clip floor of the last stage, {@link ClipFloor}: a clip above the transfer's
+ *     residual has its frames above the transfer's moved toward it ({@link DgpSettings#transferFloor()};
+ *     not in the paper);</li>
  * <li>the figures, {@link RunFigures}: measured on the written output against the one-stage
  *     instance, whatever the stages and the smoothing.</li>
  * </ul>

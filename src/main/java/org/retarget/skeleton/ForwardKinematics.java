@@ -59,57 +59,63 @@ public final class ForwardKinematics {
      * is fixed: golden files depend on it).
      */
     public ForwardKinematics compute(double[] row) {
-        final double[] x = positions;
-        final double[] g = rotations;
+        // a method per vertex: this loop is short, so a cold run compiles no copy of it on the stack
         for (int v = 0; v < n; v++) {
-            int p = parents[v];
-            double tx = offsets[3 * v];
-            double ty = offsets[3 * v + 1];
-            double tz = offsets[3 * v + 2];
-            int start = starts[v];
-            int end = start + counts[v];
-            for (int c = start; c < end; c++) {
-                int kind = kinds[c];
-                if (kind == 0) {
-                    tx = row[c];
-                } else if (kind == 1) {
-                    ty = row[c];
-                } else if (kind == 2) {
-                    tz = row[c];
-                }
-            }
-            double[] m = local;
-            m[0] = 1; m[1] = 0; m[2] = 0;
-            m[3] = 0; m[4] = 1; m[5] = 0;
-            m[6] = 0; m[7] = 0; m[8] = 1;
-            for (int c = start; c < end; c++) {
-                int kind = kinds[c];
-                if (kind >= 3) {
-                    rotateRight(m, 0, kind - 3, row[c]);
-                }
-            }
-            int r = 9 * v;
-            if (p < 0) {
-                x[3 * v] = tx;
-                x[3 * v + 1] = ty;
-                x[3 * v + 2] = tz;
-                System.arraycopy(m, 0, g, r, 9);
-            } else {
-                int q = 9 * p;
-                x[3 * v] = x[3 * p] + g[q] * tx + g[q + 1] * ty + g[q + 2] * tz;
-                x[3 * v + 1] = x[3 * p + 1] + g[q + 3] * tx + g[q + 4] * ty + g[q + 5] * tz;
-                x[3 * v + 2] = x[3 * p + 2] + g[q + 6] * tx + g[q + 7] * ty + g[q + 8] * tz;
-                for (int i = 0; i < 9; i += 3) {
-                    double a0 = g[q + i];
-                    double a1 = g[q + i + 1];
-                    double a2 = g[q + i + 2];
-                    g[r + i] = a0 * m[0] + a1 * m[3] + a2 * m[6];
-                    g[r + i + 1] = a0 * m[1] + a1 * m[4] + a2 * m[7];
-                    g[r + i + 2] = a0 * m[2] + a1 * m[5] + a2 * m[8];
-                }
-            }
+            vertex(v, row);
         }
         return this;
+    }
+
+    /** x_v and Rg_v of {@code row}, from its parent's (computed before it). */
+    private void vertex(int v, double[] row) {
+        final double[] x = positions;
+        final double[] g = rotations;
+        int p = parents[v];
+        double tx = offsets[3 * v];
+        double ty = offsets[3 * v + 1];
+        double tz = offsets[3 * v + 2];
+        int start = starts[v];
+        int end = start + counts[v];
+        for (int c = start; c < end; c++) {
+            int kind = kinds[c];
+            if (kind == 0) {
+                tx = row[c];
+            } else if (kind == 1) {
+                ty = row[c];
+            } else if (kind == 2) {
+                tz = row[c];
+            }
+        }
+        double[] m = local;
+        m[0] = 1; m[1] = 0; m[2] = 0;
+        m[3] = 0; m[4] = 1; m[5] = 0;
+        m[6] = 0; m[7] = 0; m[8] = 1;
+        for (int c = start; c < end; c++) {
+            int kind = kinds[c];
+            if (kind >= 3) {
+                rotateRight(m, 0, kind - 3, row[c]);
+            }
+        }
+        int r = 9 * v;
+        if (p < 0) {
+            x[3 * v] = tx;
+            x[3 * v + 1] = ty;
+            x[3 * v + 2] = tz;
+            System.arraycopy(m, 0, g, r, 9);
+        } else {
+            int q = 9 * p;
+            x[3 * v] = x[3 * p] + g[q] * tx + g[q + 1] * ty + g[q + 2] * tz;
+            x[3 * v + 1] = x[3 * p + 1] + g[q + 3] * tx + g[q + 4] * ty + g[q + 5] * tz;
+            x[3 * v + 2] = x[3 * p + 2] + g[q + 6] * tx + g[q + 7] * ty + g[q + 8] * tz;
+            for (int i = 0; i < 9; i += 3) {
+                double a0 = g[q + i];
+                double a1 = g[q + i + 1];
+                double a2 = g[q + i + 2];
+                g[r + i] = a0 * m[0] + a1 * m[3] + a2 * m[6];
+                g[r + i + 1] = a0 * m[1] + a1 * m[4] + a2 * m[7];
+                g[r + i + 2] = a0 * m[2] + a1 * m[5] + a2 * m[8];
+            }
+        }
     }
 
     /** World positions of the last {@link #compute}, three per vertex; owned by this object. */

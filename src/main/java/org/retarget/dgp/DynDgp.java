@@ -452,30 +452,37 @@ public final class DynDgp {
         int k = anchorVertex.length;
         double[] position = new double[3 * k];
         double[] distance = interFrame == InterFrame.POSITION ? zeroTargets : new double[k];
+        // a method per anchor: this loop is short, so a cold run compiles no copy of it on the stack
         for (int i = 0; i < k; i++) {
-            int u = 3 * anchorSource[i];
-            int r = 3 * anchorRootSource[i];
-            int ut = 3 * anchorVertex[i];
-            int rt = 3 * anchorRoot[i];
-            double lever = leverRatio[i];
-            double sq = 0;
-            double sourceSq = 0;
-            for (int c = 0; c < 3; c++) {
-                double rootShift = targetRoots[rt + c] - solvedPrevious[rt + c];
-                double relative = (x[u + c] - x[r + c]) - (xPrevious[u + c] - xPrevious[r + c]);
-                double step = rootShift + lever * relative;
-                double sourceStep = x[u + c] - xPrevious[u + c];
-                sq += step * step;
-                sourceSq += sourceStep * sourceStep;
-                position[3 * i + c] = solvedPrevious[ut + c] + (interFrame == InterFrame.POSITION ? step : 0);
-            }
-            if (interFrame == InterFrame.DISTANCE) {
-                distance[i] = Math.sqrt(sq);
-            } else if (interFrame == InterFrame.DISTANCE_UNSCALED) {
-                distance[i] = Math.sqrt(sourceSq);
-            }
+            anchor(i, xPrevious, x, solvedPrevious, targetRoots, position, distance);
         }
         return intraFrame(xPrevious, x, anchorVertex, position, distance, anchorPriority);
+    }
+
+    /** Anchor i's position (and, for the distance forms, its target distance) of {@link #nextFrame}. */
+    private void anchor(int i, double[] xPrevious, double[] x, double[] solvedPrevious, double[] targetRoots,
+            double[] position, double[] distance) {
+        int u = 3 * anchorSource[i];
+        int r = 3 * anchorRootSource[i];
+        int ut = 3 * anchorVertex[i];
+        int rt = 3 * anchorRoot[i];
+        double lever = leverRatio[i];
+        double sq = 0;
+        double sourceSq = 0;
+        for (int c = 0; c < 3; c++) {
+            double rootShift = targetRoots[rt + c] - solvedPrevious[rt + c];
+            double relative = (x[u + c] - x[r + c]) - (xPrevious[u + c] - xPrevious[r + c]);
+            double step = rootShift + lever * relative;
+            double sourceStep = x[u + c] - xPrevious[u + c];
+            sq += step * step;
+            sourceSq += sourceStep * sourceStep;
+            position[3 * i + c] = solvedPrevious[ut + c] + (interFrame == InterFrame.POSITION ? step : 0);
+        }
+        if (interFrame == InterFrame.DISTANCE) {
+            distance[i] = Math.sqrt(sq);
+        } else if (interFrame == InterFrame.DISTANCE_UNSCALED) {
+            distance[i] = Math.sqrt(sourceSq);
+        }
     }
 
     private FrameInstance intraFrame(double[] xPrevious, double[] x, int[] av, double[] ap, double[] ad,

@@ -348,16 +348,6 @@ public final class Stress {
      * the vertex is zero), then ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j).
      */
     private void backPropagate(double[] gradient) {
-        java.util.Arrays.fill(subtreeForce, 0);
-        java.util.Arrays.fill(subtreeMoment, 0);
-        // a method per vertex: this loop is short, so a cold run compiles no copy of it on the stack
-        for (int v = vertexCount - 1; v >= 0; v--) {
-            propagate(v, gradient);
-        }
-    }
-
-    /** Vertex v's gradient entries, and its subtree's F and T added to its parent's. */
-    private void propagate(int v, double[] gradient) {
         final double[] x = positions;
         final double[] ownX = forceX;
         final double[] ownY = forceY;
@@ -365,38 +355,42 @@ public final class Stress {
         final double[] sf = subtreeForce;
         final double[] sm = subtreeMoment;
         final double[] w = axes;
-        int i = 3 * v;
-        double px = x[i];
-        double py = x[i + 1];
-        double pz = x[i + 2];
-        double fx = sf[i];
-        double fy = sf[i + 1];
-        double fz = sf[i + 2];
-        double tx = sm[i];
-        double ty = sm[i + 1];
-        double tz = sm[i + 2];
-        int first = variableStart[v];
-        int end = variableStart[v + 1];
-        if (first < end) {
-            double mx = tx - (py * fz - pz * fy);
-            double my = ty - (pz * fx - px * fz);
-            double mz = tz - (px * fy - py * fx);
-            for (int k = first; k < end; k++) {
-                gradient[k] = w[3 * k] * mx + w[3 * k + 1] * my + w[3 * k + 2] * mz;
+        java.util.Arrays.fill(sf, 0);
+        java.util.Arrays.fill(sm, 0);
+        for (int v = vertexCount - 1; v >= 0; v--) {
+            int i = 3 * v;
+            double px = x[i];
+            double py = x[i + 1];
+            double pz = x[i + 2];
+            double fx = sf[i];
+            double fy = sf[i + 1];
+            double fz = sf[i + 2];
+            double tx = sm[i];
+            double ty = sm[i + 1];
+            double tz = sm[i + 2];
+            int first = variableStart[v];
+            int end = variableStart[v + 1];
+            if (first < end) {
+                double mx = tx - (py * fz - pz * fy);
+                double my = ty - (pz * fx - px * fz);
+                double mz = tz - (px * fy - py * fx);
+                for (int k = first; k < end; k++) {
+                    gradient[k] = w[3 * k] * mx + w[3 * k + 1] * my + w[3 * k + 2] * mz;
+                }
             }
-        }
-        int p = parent[v];
-        if (p >= 0) {
-            double ox = ownX[v];
-            double oy = ownY[v];
-            double oz = ownZ[v];
-            int j = 3 * p;
-            sf[j] += fx + ox;
-            sf[j + 1] += fy + oy;
-            sf[j + 2] += fz + oz;
-            sm[j] += tx + (py * oz - pz * oy);
-            sm[j + 1] += ty + (pz * ox - px * oz);
-            sm[j + 2] += tz + (px * oy - py * ox);
+            int p = parent[v];
+            if (p >= 0) {
+                double ox = ownX[v];
+                double oy = ownY[v];
+                double oz = ownZ[v];
+                int j = 3 * p;
+                sf[j] += fx + ox;
+                sf[j + 1] += fy + oy;
+                sf[j + 2] += fz + oz;
+                sm[j] += tx + (py * oz - pz * oy);
+                sm[j + 1] += ty + (pz * ox - px * oz);
+                sm[j + 2] += tz + (px * oy - py * ox);
+            }
         }
     }
 
@@ -409,15 +403,6 @@ public final class Stress {
             throw new IllegalArgumentException("theta has " + theta.length + " components, expected "
                     + variableColumn.length);
         }
-        trigonometry.compute(theta, theta.length, cosines, sines);
-        // a method per vertex: this loop is short, so a cold run compiles no copy of it on the stack
-        for (int v = 0; v < vertexCount; v++) {
-            vertexFrame(v);
-        }
-    }
-
-    /** x_v, its world rotation and the world axes of its variables, from its parent's (done before it). */
-    private void vertexFrame(int v) {
         final double[] x = positions;
         final double[] px = positionX;
         final double[] py = positionY;
@@ -428,119 +413,122 @@ public final class Stress {
         final int[] axis = variableAxis;
         final double[] cs = cosines;
         final double[] sn = sines;
-        int p = parent[v];
-        double m00;
-        double m10;
-        double m20;
-        double m01;
-        double m11;
-        double m21;
-        double m02;
-        double m12;
-        double m22;
-        double bx;
-        double by;
-        double bz;
-        if (p >= 0) {
-            int r = 9 * p;
-            m00 = rot[r];
-            m10 = rot[r + 1];
-            m20 = rot[r + 2];
-            m01 = rot[r + 3];
-            m11 = rot[r + 4];
-            m21 = rot[r + 5];
-            m02 = rot[r + 6];
-            m12 = rot[r + 7];
-            m22 = rot[r + 8];
-            bx = x[3 * p];
-            by = x[3 * p + 1];
-            bz = x[3 * p + 2];
-        } else {
-            m00 = 1;
-            m10 = 0;
-            m20 = 0;
-            m01 = 0;
-            m11 = 1;
-            m21 = 0;
-            m02 = 0;
-            m12 = 0;
-            m22 = 1;
-            bx = 0;
-            by = 0;
-            bz = 0;
-        }
-        int i = 3 * v;
-        double tx = t[i];
-        double ty = t[i + 1];
-        double tz = t[i + 2];
-        double wx = bx + m00 * tx + m01 * ty + m02 * tz;
-        double wy = by + m10 * tx + m11 * ty + m12 * tz;
-        double wz = bz + m20 * tx + m21 * ty + m22 * tz;
-        x[i] = wx;
-        x[i + 1] = wy;
-        x[i + 2] = wz;
-        px[v] = wx;
-        py[v] = wy;
-        pz[v] = wz;
-        for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
-            double c = cs[k];
-            double s = sn[k];
-            int j = 3 * k;
-            switch (axis[k]) {
-                case 0 -> {
-                    w[j] = m00;
-                    w[j + 1] = m10;
-                    w[j + 2] = m20;
-                    double n0 = c * m01 + s * m02;
-                    double n1 = c * m11 + s * m12;
-                    double n2 = c * m21 + s * m22;
-                    m02 = c * m02 - s * m01;
-                    m12 = c * m12 - s * m11;
-                    m22 = c * m22 - s * m21;
-                    m01 = n0;
-                    m11 = n1;
-                    m21 = n2;
-                }
-                case 1 -> {
-                    w[j] = m01;
-                    w[j + 1] = m11;
-                    w[j + 2] = m21;
-                    double n0 = c * m00 - s * m02;
-                    double n1 = c * m10 - s * m12;
-                    double n2 = c * m20 - s * m22;
-                    m02 = s * m00 + c * m02;
-                    m12 = s * m10 + c * m12;
-                    m22 = s * m20 + c * m22;
-                    m00 = n0;
-                    m10 = n1;
-                    m20 = n2;
-                }
-                default -> {
-                    w[j] = m02;
-                    w[j + 1] = m12;
-                    w[j + 2] = m22;
-                    double n0 = c * m00 + s * m01;
-                    double n1 = c * m10 + s * m11;
-                    double n2 = c * m20 + s * m21;
-                    m01 = c * m01 - s * m00;
-                    m11 = c * m11 - s * m10;
-                    m21 = c * m21 - s * m20;
-                    m00 = n0;
-                    m10 = n1;
-                    m20 = n2;
+        trigonometry.compute(theta, theta.length, cs, sn);
+        for (int v = 0; v < vertexCount; v++) {
+            int p = parent[v];
+            double m00;
+            double m10;
+            double m20;
+            double m01;
+            double m11;
+            double m21;
+            double m02;
+            double m12;
+            double m22;
+            double bx;
+            double by;
+            double bz;
+            if (p >= 0) {
+                int r = 9 * p;
+                m00 = rot[r];
+                m10 = rot[r + 1];
+                m20 = rot[r + 2];
+                m01 = rot[r + 3];
+                m11 = rot[r + 4];
+                m21 = rot[r + 5];
+                m02 = rot[r + 6];
+                m12 = rot[r + 7];
+                m22 = rot[r + 8];
+                bx = x[3 * p];
+                by = x[3 * p + 1];
+                bz = x[3 * p + 2];
+            } else {
+                m00 = 1;
+                m10 = 0;
+                m20 = 0;
+                m01 = 0;
+                m11 = 1;
+                m21 = 0;
+                m02 = 0;
+                m12 = 0;
+                m22 = 1;
+                bx = 0;
+                by = 0;
+                bz = 0;
+            }
+            int i = 3 * v;
+            double tx = t[i];
+            double ty = t[i + 1];
+            double tz = t[i + 2];
+            double wx = bx + m00 * tx + m01 * ty + m02 * tz;
+            double wy = by + m10 * tx + m11 * ty + m12 * tz;
+            double wz = bz + m20 * tx + m21 * ty + m22 * tz;
+            x[i] = wx;
+            x[i + 1] = wy;
+            x[i + 2] = wz;
+            px[v] = wx;
+            py[v] = wy;
+            pz[v] = wz;
+            for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
+                double c = cs[k];
+                double s = sn[k];
+                int j = 3 * k;
+                switch (axis[k]) {
+                    case 0 -> {
+                        w[j] = m00;
+                        w[j + 1] = m10;
+                        w[j + 2] = m20;
+                        double n0 = c * m01 + s * m02;
+                        double n1 = c * m11 + s * m12;
+                        double n2 = c * m21 + s * m22;
+                        m02 = c * m02 - s * m01;
+                        m12 = c * m12 - s * m11;
+                        m22 = c * m22 - s * m21;
+                        m01 = n0;
+                        m11 = n1;
+                        m21 = n2;
+                    }
+                    case 1 -> {
+                        w[j] = m01;
+                        w[j + 1] = m11;
+                        w[j + 2] = m21;
+                        double n0 = c * m00 - s * m02;
+                        double n1 = c * m10 - s * m12;
+                        double n2 = c * m20 - s * m22;
+                        m02 = s * m00 + c * m02;
+                        m12 = s * m10 + c * m12;
+                        m22 = s * m20 + c * m22;
+                        m00 = n0;
+                        m10 = n1;
+                        m20 = n2;
+                    }
+                    default -> {
+                        w[j] = m02;
+                        w[j + 1] = m12;
+                        w[j + 2] = m22;
+                        double n0 = c * m00 + s * m01;
+                        double n1 = c * m10 + s * m11;
+                        double n2 = c * m20 + s * m21;
+                        m01 = c * m01 - s * m00;
+                        m11 = c * m11 - s * m10;
+                        m21 = c * m21 - s * m20;
+                        m00 = n0;
+                        m10 = n1;
+                        m20 = n2;
+                    }
                 }
             }
+            int r = 9 * v;
+            rot[r] = m00;
+            rot[r + 1] = m10;
+            rot[r + 2] = m20;
+            rot[r + 3] = m01;
+            rot[r + 4] = m11;
+            rot[r + 5] = m21;
+            rot[r + 6] = m02;
+            rot[r + 7] = m12;
+            rot[r + 8] = m22;
         }
-        int r = 9 * v;
-        rot[r] = m00;
-        rot[r + 1] = m10;
-        rot[r + 2] = m20;
-        rot[r + 3] = m01;
-        rot[r + 4] = m11;
-        rot[r + 5] = m21;
-        rot[r + 6] = m02;
-        rot[r + 7] = m12;
-        rot[r + 8] = m22;
     }
 
     /**

@@ -28,7 +28,8 @@ class PostureTermsTest {
         assertArrayEquals(new int[] {2, 1, 2}, with.anchorVertex());
         assertArrayEquals(new double[] {9, 9, 9, 0, 2, 0, 0, 5, 0}, with.anchorPosition());
         assertArrayEquals(new double[] {0, 0, 0}, with.anchorTarget());
-        assertArrayEquals(new double[] {41, 1.5, 1.5}, with.anchorPriority());
+        // no arm on this rig: every vertex is of the trunk
+        assertArrayEquals(new double[] {41, 15, 15}, with.anchorPriority());
         assertSame(terms.pairTarget(), with.pairTarget(), "the pairs are not touched");
         assertEquals(1, terms.anchorCount(), "the frame's own terms are not changed");
     }
@@ -38,5 +39,28 @@ class PostureTermsTest {
         FrameInstance terms = new FrameInstance(new int[0], new int[0], new double[0], new double[0], new int[0],
                 new double[0], new double[0], new double[0]);
         assertSame(terms, terms.withAnchorsAt(0, new int[0], new double[0], new double[0]));
+    }
+
+    @Test
+    void theArmsWeighTheirWeightTheRestTenTimesIt() {
+        java.nio.file.Path p = java.nio.file.Path.of("../shared/data/bvh/cmu/05_20.bvh");
+        org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.isRegularFile(p), "shared test data not found: " + p);
+        Skeleton s = org.retarget.bvh.BvhReader.read(p).motion().skeleton();
+        int[] all = new int[s.vertexCount()];
+        for (int v = 0; v < all.length; v++) {
+            all[v] = v;
+        }
+        FrameInstance none = new FrameInstance(new int[0], new int[0], new double[0], new double[0], new int[0],
+                new double[0], new double[0], new double[0]);
+        FrameInstance with = PostureTerms.of(s, all, 2).addTo(none, new double[3 * s.vertexCount()]);
+        for (int i = 0; i < with.anchorCount(); i++) {
+            int v = with.anchorVertex()[i];
+            boolean arm = false;
+            for (int a = v; a >= 0; a = s.parent(a)) {
+                arm |= s.name(a).equals("LeftShoulder") || s.name(a).equals("RightShoulder");
+            }
+            assertEquals(arm ? 2 : 20, with.anchorPriority()[i], s.name(v));
+        }
+        assertEquals(s.vertexCount() - 1, with.anchorCount(), "every vertex but the root");
     }
 }

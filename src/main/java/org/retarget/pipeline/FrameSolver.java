@@ -145,7 +145,7 @@ final class FrameSolver {
             extraEvaluations = 2;
         }
         if (scale != null && (restart || t % PRECONDITIONER_PERIOD == 0)) {
-            preconditioner(stress, theta0, 2 * mu, scale);
+            preconditioner(stress, theta0, 2 * mu, pinned, scale);
         }
         SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
                 carrySpectralStep ? lambda : OptionalDouble.empty(), scale);
@@ -177,15 +177,19 @@ final class FrameSolver {
     /**
      * The diagonal D of preconditioned SPG at the frame's start θ0: D_j = 1 / max(H_j, φ·max H),
      * H the stress's kinematic diagonal ({@link Stress#kinematicDiagonal}) plus
-     * {@code extra} (the proximal term's curvature), φ = {@link DgpSettings#PRECONDITIONER_FLOOR}.
-     * Only the ratios matter: the spectral step sets the scale.
+     * {@code extra} (the proximal term's curvature), φ = {@link DgpSettings#PRECONDITIONER_FLOOR},
+     * the maximum over the variables not {@code pinned} (null: none pinned; a pinned joint's terms
+     * below it, e.g. a held trunk's, do not move). Only the ratios matter: the spectral step sets
+     * the scale.
      */
-    static void preconditioner(Stress stress, double[] theta0, double extra, double[] scale) {
+    static void preconditioner(Stress stress, double[] theta0, double extra, boolean[] pinned, double[] scale) {
         stress.kinematicDiagonal(theta0, scale);
         double max = 0;
         for (int j = 0; j < scale.length; j++) {
             scale[j] += extra;
-            max = Math.max(max, scale[j]);
+            if (pinned == null || !pinned[j]) {
+                max = Math.max(max, scale[j]);
+            }
         }
         double floor = DgpSettings.PRECONDITIONER_FLOOR * max;
         for (int j = 0; j < scale.length; j++) {

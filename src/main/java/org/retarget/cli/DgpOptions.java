@@ -132,7 +132,7 @@ public final class DgpOptions {
     Double footWeight;
 
     @Option(hidden = true, names = "--posture-weight", paramLabel = "N",
-            description = "Hold the transfer's posture: N x balanced on the arms, 10 N elsewhere (0: off). Default: " + DgpSettings.DEFAULT_POSTURE_WEIGHT + ". e.g. --posture-weight 0")
+            description = "Hold the transfer's posture: N x balanced (10 N off the arms with the edit's reach; 0: off). Default: " + DgpSettings.DEFAULT_POSTURE_WEIGHT + ". e.g. --posture-weight 0")
     Double postureWeight;
 
     @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",

@@ -32,7 +32,7 @@ import org.retarget.solve.SpgOptions;
  * @param stageChain how the stages of {@code steps > 1} feed one another
  * @param postureWeight the weight of the {@link PostureTerms} that hold every vertex near where the
  *     angle transfer puts it, on the arms, as a multiple of the balanced weight ({@link AnchorWeight});
- *     the trunk's and legs' are {@link PostureTerms#TRUNK_FACTOR} times it; 0: off, the
+ *     with the edit's reach the trunk's and legs' are {@link PostureTerms#TRUNK_FACTOR} times it; 0: off, the
  *     paper's instance; on one tree only (across rigs the proximal term of {@link FrameSolver} holds
  *     the transfer's angles)
  * @param editReach whether, on one tree, the joints the edit does not reach ({@link EditReach}) keep the
@@ -70,7 +70,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public static final AnchorWeight DEFAULT_ANCHOR_WEIGHT = AnchorWeight.balanced(3.5);
     /**
      * Default weight of the posture terms on the arms: 0.1 × the balanced weight (each inter-frame
-     * term has 3.5 ×; the trunk's and legs' 1 ×); lighter ones let whole-body pairs bend the torso,
+     * term has 3.5 ×; with the edit's reach the trunk's and legs' 1 ×); lighter ones let whole-body pairs bend the torso,
      * heavier ones pull the hands toward the transfer's (measurements: docs/quality.md).
      */
     public static final double DEFAULT_POSTURE_WEIGHT = 0.1;

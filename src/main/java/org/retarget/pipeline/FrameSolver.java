@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import java.util.Arrays;
 import java.util.OptionalDouble;
 
 import org.retarget.dgp.DynDgp;
@@ -53,6 +54,8 @@ final class FrameSolver {
     private final Objective objective = this::objective;
     private final int[] columns;
     private final boolean[] pinned;
+    /** The variables of the joints the edit does not reach; null: none. */
+    private final boolean[] held;
     private final double mu;
     private final double[] scale;
     private final double[] proximalCentre;
@@ -79,6 +82,7 @@ final class FrameSolver {
         this.columns = stress.variableColumns();
         int n = columns.length;
         this.pinned = pinnedVariables(target, columns, instanceVertices, heldJoints);
+        this.held = heldJoints == null ? null : ofJoints(target, columns, heldJoints);
         this.mu = acrossRigs ? PROXIMAL * target.height() * target.height() : 0;
         this.scale = settings.precondition() ? new double[n] : null;
         this.proximalCentre = new double[n];
@@ -145,7 +149,7 @@ final class FrameSolver {
             extraEvaluations = 2;
         }
         if (scale != null && (restart || t % PRECONDITIONER_PERIOD == 0)) {
-            preconditioner(stress, theta0, 2 * mu, pinned, scale);
+            preconditioner(stress, theta0, 2 * mu, held, scale);
         }
         SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
                 carrySpectralStep ? lambda : OptionalDouble.empty(), scale);
@@ -178,16 +182,16 @@ final class FrameSolver {
      * The diagonal D of preconditioned SPG at the frame's start θ0: D_j = 1 / max(H_j, φ·max H),
      * H the stress's kinematic diagonal ({@link Stress#kinematicDiagonal}) plus
      * {@code extra} (the proximal term's curvature), φ = {@link DgpSettings#PRECONDITIONER_FLOOR},
-     * the maximum over the variables not {@code pinned} (null: none pinned; a pinned joint's terms
-     * below it, e.g. a held trunk's, do not move). Only the ratios matter: the spectral step sets
-     * the scale.
+     * the maximum over the variables not {@code held} (null: none; the joints the edit does not
+     * reach, whose terms below, e.g. a held trunk's, do not move). Only the ratios matter: the
+     * spectral step sets the scale.
      */
-    static void preconditioner(Stress stress, double[] theta0, double extra, boolean[] pinned, double[] scale) {
+    static void preconditioner(Stress stress, double[] theta0, double extra, boolean[] held, double[] scale) {
         stress.kinematicDiagonal(theta0, scale);
         double max = 0;
         for (int j = 0; j < scale.length; j++) {
             scale[j] += extra;
-            if (pinned == null || !pinned[j]) {
+            if (held == null || !held[j]) {
                 max = Math.max(max, scale[j]);
             }
         }
@@ -206,20 +210,30 @@ final class FrameSolver {
      */
     static boolean[] pinnedVariables(Skeleton target, int[] columns, int[] vertices, boolean[] held) {
         int n = target.vertexCount();
-        boolean[] below = new boolean[n];
+        boolean[] pinnedJoint = new boolean[n];
+        Arrays.fill(pinnedJoint, true);
         for (int v : vertices) {
-            for (int p = target.parent(v); p >= 0 && !below[p]; p = target.parent(p)) {
-                below[p] = true;
+            for (int p = target.parent(v); p >= 0 && pinnedJoint[p]; p = target.parent(p)) {
+                pinnedJoint[p] = false;
             }
         }
-        boolean[] pinned = new boolean[columns.length];
+        for (int v = 0; v < n && held != null; v++) {
+            pinnedJoint[v] |= held[v];
+        }
+        return ofJoints(target, columns, pinnedJoint);
+    }
+
+    /** Per variable (rotation channel in {@code columns}), whether its joint is one of {@code joints}. */
+    private static boolean[] ofJoints(Skeleton target, int[] columns, boolean[] joints) {
+        boolean[] of = new boolean[columns.length];
         int v = 0;
         for (int j = 0; j < columns.length; j++) {
             while (target.channelStart(v) + target.channelCount(v) <= columns[j]) {
                 v++;
             }
-            pinned[j] = !below[v] || (held != null && held[v]);
+            of[j] = joints[v];
         }
-        return pinned;
+        return of;
     }
+
 }

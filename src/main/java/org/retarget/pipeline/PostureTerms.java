@@ -11,7 +11,8 @@ import org.retarget.skeleton.Skeleton;
  * transfer puts it:
  * <pre>  Σ_u w_u ‖x_u(θ) − x̃_u^t‖²,   x̃^t the transfer's positions of frame t,</pre>
  * w_u = w_P on the arms (each arm's clavicle joint, else its upper-arm joint, and below:
- * {@link BodyMap#arms()}) and {@value #TRUNK_FACTOR} w_P on the trunk, head and legs. The transfer
+ * {@link BodyMap#arms()}) and k w_P on the trunk, head and legs, k = {@value #TRUNK_FACTOR} with the
+ * edit's reach ({@link EditReach}: only the freed joints' vertices feel the terms), else 1. The transfer
  * keeps every joint's world direction, so these terms keep what no edited distance asks to change
  * where the source had it: without them the rescaled distances of pairs spanning the whole body (a
  * hand and a foot, whose path ratio τ̂/τ is exact only for a straight chain) bend the torso to absorb
@@ -19,7 +20,7 @@ import org.retarget.skeleton.Skeleton;
  * their contacts (docs/quality.md).
  */
 final class PostureTerms {
-    /** The weight of the trunk's, head's and legs' terms over the arms'. */
+    /** The weight of the trunk's, head's and legs' terms over the arms' with the edit's reach. */
     static final double TRUNK_FACTOR = 10;
 
     private final int[] vertices;
@@ -32,9 +33,9 @@ final class PostureTerms {
 
     /**
      * The terms on {@code instanceVertices} of {@code target} (roots left out): {@code weight} on the
-     * arms' vertices, {@value #TRUNK_FACTOR} × {@code weight} on the others.
+     * arms' vertices, {@code trunkFactor} × {@code weight} on the others.
      */
-    static PostureTerms of(Skeleton target, int[] instanceVertices, double weight) {
+    static PostureTerms of(Skeleton target, int[] instanceVertices, double weight, double trunkFactor) {
         boolean[] arm = new boolean[target.vertexCount()];
         for (BodyMap.Arm a : BodyMap.of(target).arms()) {
             int top = a.clavicle() >= 0 ? a.clavicle() : a.upperArm();
@@ -50,7 +51,7 @@ final class PostureTerms {
         int[] vertices = Arrays.stream(instanceVertices).filter(v -> target.parent(v) >= 0).toArray();
         double[] weights = new double[vertices.length];
         for (int i = 0; i < vertices.length; i++) {
-            weights[i] = arm[vertices[i]] ? weight : TRUNK_FACTOR * weight;
+            weights[i] = arm[vertices[i]] ? weight : trunkFactor * weight;
         }
         return new PostureTerms(vertices, weights);
     }

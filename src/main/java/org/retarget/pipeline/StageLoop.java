@@ -89,7 +89,9 @@ final class StageLoop {
         this.feet = footWeight > 0 ? FootTerms.along(PlantedFeet.of(source, sourceUp), map, footWeight) : null;
         // on one tree only: across rigs the transfer is a pose transfer, and the proximal term holds its angles
         double postureWeight = acrossRigs ? 0 : settings.postureWeight() * dgp.balancedAnchorWeight();
-        this.posture = postureWeight > 0 ? PostureTerms.of(target, dgp.targetVertices(), postureWeight) : null;
+        this.posture = postureWeight > 0
+                ? PostureTerms.of(target, dgp.targetVertices(), postureWeight, held != null ? PostureTerms.TRUNK_FACTOR : 1)
+                : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
         this.segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
         this.sourceFk = new ForwardKinematics(source.skeleton());

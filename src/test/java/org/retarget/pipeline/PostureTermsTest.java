@@ -24,7 +24,7 @@ class PostureTermsTest {
         FrameInstance terms = new FrameInstance(new int[] {0}, new int[] {2}, new double[] {5}, new double[] {1},
                 new int[] {2}, new double[] {9, 9, 9}, new double[] {0}, new double[] {41});
         double[] transfer = {0, 0, 0, 0, 2, 0, 0, 5, 0};
-        FrameInstance with = PostureTerms.of(s, new int[] {0, 1, 2}, 1.5).addTo(terms, transfer);
+        FrameInstance with = PostureTerms.of(s, new int[] {0, 1, 2}, 1.5, 10).addTo(terms, transfer);
         assertArrayEquals(new int[] {2, 1, 2}, with.anchorVertex());
         assertArrayEquals(new double[] {9, 9, 9, 0, 2, 0, 0, 5, 0}, with.anchorPosition());
         assertArrayEquals(new double[] {0, 0, 0}, with.anchorTarget());
@@ -42,7 +42,7 @@ class PostureTermsTest {
     }
 
     @Test
-    void theArmsWeighTheirWeightTheRestTenTimesIt() {
+    void withTheEditsReachTheArmsWeighTheirWeightTheRestTenTimesIt() {
         java.nio.file.Path p = java.nio.file.Path.of("../shared/data/bvh/cmu/05_20.bvh");
         org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.isRegularFile(p), "shared test data not found: " + p);
         Skeleton s = org.retarget.bvh.BvhReader.read(p).motion().skeleton();
@@ -52,7 +52,7 @@ class PostureTermsTest {
         }
         FrameInstance none = new FrameInstance(new int[0], new int[0], new double[0], new double[0], new int[0],
                 new double[0], new double[0], new double[0]);
-        FrameInstance with = PostureTerms.of(s, all, 2).addTo(none, new double[3 * s.vertexCount()]);
+        FrameInstance with = PostureTerms.of(s, all, 2, PostureTerms.TRUNK_FACTOR).addTo(none, new double[3 * s.vertexCount()]);
         for (int i = 0; i < with.anchorCount(); i++) {
             int v = with.anchorVertex()[i];
             boolean arm = false;

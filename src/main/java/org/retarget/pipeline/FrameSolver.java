@@ -54,8 +54,6 @@ final class FrameSolver {
     private final Objective objective = this::objective;
     private final int[] columns;
     private final boolean[] pinned;
-    /** The variables of the joints the edit does not reach; null: none. */
-    private final boolean[] held;
     private final double mu;
     private final double[] scale;
     private final double[] proximalCentre;
@@ -82,7 +80,6 @@ final class FrameSolver {
         this.columns = stress.variableColumns();
         int n = columns.length;
         this.pinned = pinnedVariables(target, columns, instanceVertices, heldJoints);
-        this.held = heldJoints == null ? null : ofJoints(target, columns, heldJoints);
         this.mu = acrossRigs ? PROXIMAL * target.height() * target.height() : 0;
         this.scale = settings.precondition() ? new double[n] : null;
         this.proximalCentre = new double[n];
@@ -149,7 +146,7 @@ final class FrameSolver {
             extraEvaluations = 2;
         }
         if (scale != null && (restart || t % PRECONDITIONER_PERIOD == 0)) {
-            preconditioner(stress, theta0, 2 * mu, held, scale);
+            preconditioner(stress, theta0, 2 * mu, scale);
         }
         SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
                 carrySpectralStep ? lambda : OptionalDouble.empty(), scale);
@@ -181,19 +178,15 @@ final class FrameSolver {
     /**
      * The diagonal D of preconditioned SPG at the frame's start θ0: D_j = 1 / max(H_j, φ·max H),
      * H the stress's kinematic diagonal ({@link Stress#kinematicDiagonal}) plus
-     * {@code extra} (the proximal term's curvature), φ = {@link DgpSettings#PRECONDITIONER_FLOOR},
-     * the maximum over the variables not {@code held} (null: none; the joints the edit does not
-     * reach, whose terms below, e.g. a held trunk's, do not move). Only the ratios matter: the
-     * spectral step sets the scale.
+     * {@code extra} (the proximal term's curvature), φ = {@link DgpSettings#PRECONDITIONER_FLOOR}.
+     * Only the ratios matter: the spectral step sets the scale.
      */
-    static void preconditioner(Stress stress, double[] theta0, double extra, boolean[] held, double[] scale) {
+    static void preconditioner(Stress stress, double[] theta0, double extra, double[] scale) {
         stress.kinematicDiagonal(theta0, scale);
         double max = 0;
         for (int j = 0; j < scale.length; j++) {
             scale[j] += extra;
-            if (held == null || !held[j]) {
-                max = Math.max(max, scale[j]);
-            }
+            max = Math.max(max, scale[j]);
         }
         double floor = DgpSettings.PRECONDITIONER_FLOOR * max;
         for (int j = 0; j < scale.length; j++) {

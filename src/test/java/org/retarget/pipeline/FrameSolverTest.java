@@ -96,7 +96,7 @@ class FrameSolverTest {
         theta[6] = -0.4;
         double[] h = stress.kinematicDiagonal(theta, new double[theta.length]).clone();
         double[] scale = new double[theta.length];
-        FrameSolver.preconditioner(stress, theta, 0, null, scale);
+        FrameSolver.preconditioner(stress, theta, 0, scale);
         double max = 0;
         for (double v : h) {
             max = Math.max(max, v);
@@ -104,23 +104,6 @@ class FrameSolverTest {
         assertTrue(max > 0, "the pair across the chain moves with the joints");
         for (int j = 0; j < h.length; j++) {
             assertEquals(1 / Math.max(h[j], DgpSettings.PRECONDITIONER_FLOOR * max), scale[j], 1e-12 / max, "" + j);
-        }
-        // a pinned variable's curvature does not set the floor of the others
-        int top = 0;
-        for (int j = 0; j < h.length; j++) {
-            top = h[j] > h[top] ? j : top;
-        }
-        boolean[] pinned = new boolean[h.length];
-        pinned[top] = true;
-        double freeMax = 0;
-        for (int j = 0; j < h.length; j++) {
-            freeMax = j == top ? freeMax : Math.max(freeMax, h[j]);
-        }
-        FrameSolver.preconditioner(stress, theta, 0, pinned, scale);
-        for (int j = 0; j < h.length; j++) {
-            if (j != top) {
-                assertEquals(1 / Math.max(h[j], DgpSettings.PRECONDITIONER_FLOOR * freeMax), scale[j], 1e-12 / max, "" + j);
-            }
         }
         assertEquals(0, x[1], 0.0);
     }

@@ -20,8 +20,7 @@ import org.retarget.skeleton.Motion;
  * </ul>
  * So no frame ends above the transfer's error, and the clip's residual is at most the transfer's. A
  * clip already at most the transfer's is left as it is: frames above the transfer within a clip below
- * it stay (moving a contact clip's two frames there raised its acceleration from 0.98 to 1.20×:
- * docs/quality.md).
+ * it stay, as moving them would jump where the clip needs no floor (docs/quality.md).
  */
 final class ClipFloor {
     /** The half-width, in frames, of the envelope of the fractions. */

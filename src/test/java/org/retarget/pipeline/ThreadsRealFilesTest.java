@@ -12,6 +12,7 @@ import java.util.List;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.represent.SharedFiles;
 import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Morphology;
@@ -26,14 +27,6 @@ import org.retarget.skeleton.Motion;
  * over the output.
  */
 class ThreadsRealFilesTest {
-    private static final Path DATA = Path.of("../shared/data/bvh");
-
-    private static Motion read(String file) {
-        Path p = DATA.resolve(file);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
-        return BvhReader.read(p).motion();
-    }
-
     private static void sameOnOneAndTwoThreads(Motion clip, Morphology morphology, DgpSettings settings,
             AngleTransfer transfer) {
         DistanceRetargeting dgp = DistanceRetargeting.of(settings, transfer);
@@ -50,7 +43,7 @@ class ThreadsRealFilesTest {
     void aLongCmuClipIsTheSameOnOneAndTwoThreads() {
         // 1,500 frames: 23 blocks handed to the helper and a part block, the positions the floor
         // takes kept for 1,024 frames (the solve waits for the helper before overwriting them)
-        Motion clip = read("cmu/13_26_gzcommon.bvh").frames(0, 1500);
+        Motion clip = SharedFiles.read("cmu/13_26_gzcommon.bvh").frames(0, 1500);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults().withSteps(2),
@@ -59,8 +52,8 @@ class ThreadsRealFilesTest {
 
     @Test
     void aRunAcrossRigsIsTheSameOnOneAndTwoThreads() {
-        Motion clip = read("cmu/05_20.bvh").frames(0, 300);
-        Path rig = DATA.resolve("other/lafan1/bvhio_file1_lafan1.bvh");
+        Motion clip = SharedFiles.read("cmu/05_20.bvh").frames(0, 300);
+        Path rig = SharedFiles.DATA.resolve("other/lafan1/bvhio_file1_lafan1.bvh");
         Assumptions.assumeTrue(Files.isRegularFile(rig), "shared test data not found: " + rig.toAbsolutePath());
         Correspondence map = Correspondence.automatic(clip.skeleton(), BvhReader.readSkeleton(rig));
         sameOnOneAndTwoThreads(clip, Morphology.onto(map), DgpSettings.defaults(),
@@ -70,7 +63,7 @@ class ThreadsRealFilesTest {
     @Test
     void theSmoothingChangesTheOutputItHandsBack() {
         // the helper's rows are the ones returned: without smoothing the same run differs
-        Motion clip = read("cmu/05_20.bvh").frames(0, 200);
+        Motion clip = SharedFiles.read("cmu/05_20.bvh").frames(0, 200);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1);
         double[] smoothed = DistanceRetargeting.of(DgpSettings.defaults(), transfer).withThreads(2)
@@ -85,7 +78,7 @@ class ThreadsRealFilesTest {
         // one stage and a guided last stage feed RunFigures from TransferFloor: the same figures,
         // bit for bit, as RunFigures' own pass over the output (which computes its own positions;
         // 1,300 frames: beyond the 1,024 frames of positions StageOutput keeps)
-        Motion clip = read("cmu/13_26_gzcommon.bvh").frames(0, 1300);
+        Motion clip = SharedFiles.read("cmu/13_26_gzcommon.bvh").frames(0, 1300);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         for (DgpSettings settings : List.of(DgpSettings.defaults(), DgpSettings.defaults().withSteps(2))) {
             DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1))

@@ -5,20 +5,21 @@ import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 
 /**
- * A clip is never worse than the angle transfer ({@link DgpSettings#transferFloor()}; not in the
+ * A clip is never worse than the angle transfer ({@link DgpSettings#clipFloor()}; not in the
  * paper): where the clip's intra-frame error Σ_t Σ π (‖x_a − x_b‖ − δ)² is above the transfer's —
  * its residual is — every frame whose error is above the transfer frame's is moved toward the
  * transfer, each joint's rotation along the geodesic to the transfer's
  * ({@link DeviationSmoothing#scaleDeviation}), by a fraction that changes smoothly over time:
  * <ul>
- * <li>α_t, the least fraction (bisection) that brings frame t to at most the transfer's error (0 for
- *     a frame already there);</li>
+ * <li>α_t, a fraction that brings frame t to at most the transfer's error, found by bisection from
+ *     the solved frame (0 for a frame already there; the error need not be monotone along the way);</li>
  * <li>ᾱ, the maximum of α over ±{@value #WINDOW} frames blurred by a Gaussian of σ = {@value #WINDOW}/2
  *     frames, so the move ramps in and out instead of jumping;</li>
  * <li>frame t moved by a_t = max(α_t, ᾱ_t), or, where that pose is above the transfer's error (the
  *     error is not monotone along the way), by the largest fraction between α_t and a_t that is not.</li>
  * </ul>
- * So no frame ends above the transfer's error, and the clip's residual is at most the transfer's. A
+ * So no frame ends above the transfer's error (to the rounding of a full move, whose rotations come
+ * back through Euler angles), and the clip's residual is at most the transfer's. A
  * clip already at most the transfer's is left as it is: frames above the transfer within a clip below
  * it stay, as moving them would jump where the clip needs no floor (docs/quality.md).
  */

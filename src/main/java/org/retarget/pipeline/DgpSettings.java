@@ -37,14 +37,15 @@ import org.retarget.solve.SpgOptions;
  *     the transfer's angles)
  * @param editReach whether, on one tree, the joints the edit does not reach ({@link EditReach}) keep the
  *     transfer's rotations; off: every rotation is a variable, the paper's instance
- * @param transferFloor whether, on one tree, a clip whose intra-frame error summed over its frames is
+ * @param clipFloor whether, on one tree, a clip whose intra-frame error summed over its frames is
  *     above the angle transfer's has its frames above the transfer's moved toward it
- *     ({@link ClipFloor}; not in the paper)
+ *     ({@link ClipFloor}; not in the paper); on the last stage when it solves the one-stage instance
+ *     (one stage, or guided stages), not on a chain, whose last stage has another instance
  */
 public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
         SpgOptions spg, AnchorWeight anchorWeight, OptionalDouble footWeight, double smoothingFrames, boolean precondition,
-        StageChain stageChain, double postureWeight, boolean editReach, boolean transferFloor) {
+        StageChain stageChain, double postureWeight, boolean editReach, boolean clipFloor) {
 
     /**
      * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
@@ -140,7 +141,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
         return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
                 .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false)
                 .withPrecondition(false).withStageChain(StageChain.CHAINED).withPostureWeight(0).withEditReach(false)
-                .withTransferFloor(false);
+                .withClipFloor(false);
     }
 
     /** Δ in file units for a source skeleton of this height. */
@@ -151,54 +152,54 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, check, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, weight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     /** The inter-frame weight {@code weight} > 0. */
@@ -219,7 +220,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     private DgpSettings withFootWeight(OptionalDouble weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     /** The planted-feet anchors' weight where the inter-frame terms weigh {@code anchorWeight}. */
@@ -231,38 +232,38 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withSmoothingFrames(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                frames, precondition, stageChain, postureWeight, editReach, transferFloor);
+                frames, precondition, stageChain, postureWeight, editReach, clipFloor);
     }
 
     /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, on, stageChain, postureWeight, editReach, transferFloor);
+                smoothingFrames, on, stageChain, postureWeight, editReach, clipFloor);
     }
 
     public DgpSettings withStageChain(StageChain chain) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, chain, postureWeight, editReach, transferFloor);
+                smoothingFrames, precondition, chain, postureWeight, editReach, clipFloor);
     }
 
     /** {@code multiple} ≥ 0 of the balanced weight for the {@link PostureTerms}; 0 switches them off. */
     public DgpSettings withPostureWeight(double multiple) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, multiple, editReach, transferFloor);
+                smoothingFrames, precondition, stageChain, multiple, editReach, clipFloor);
     }
 
     /** Whether the joints the edit does not reach keep the transfer's rotations (see {@link #editReach()}). */
     public DgpSettings withEditReach(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, on, transferFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, on, clipFloor);
     }
 
-    /** Whether a clip whose residual is above the transfer's is floored at it (see {@link #transferFloor()}). */
-    public DgpSettings withTransferFloor(boolean on) {
+    /** Whether a clip whose residual is above the transfer's is floored at it (see {@link #clipFloor()}). */
+    public DgpSettings withClipFloor(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, on);

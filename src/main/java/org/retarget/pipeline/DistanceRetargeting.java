@@ -33,7 +33,7 @@ import org.retarget.solve.SpgOptions;
  *     relative to the transfer, over σ = {@link DgpSettings#smoothingFrames()} frames (0: the
  *     paper's output);</li>
  * <li>on one tree, the clip floor of the last stage, {@link ClipFloor}: a clip above the transfer's
- *     residual has its frames above the transfer's moved toward it ({@link DgpSettings#transferFloor()};
+ *     residual has its frames above the transfer's moved toward it ({@link DgpSettings#clipFloor()};
  *     not in the paper);</li>
  * <li>the figures, {@link RunFigures}: measured on the written output against the one-stage
  *     instance, whatever the stages and the smoothing.</li>
@@ -194,12 +194,14 @@ public final class DistanceRetargeting {
             return run(source, map, progress, helper);
         } finally {
             if (helper != null) {
-                helper.shutdown();
+                // after a failed solve, blocks still queued are dropped
+                helper.shutdownNow();
             }
         }
     }
 
-    private DgpRun run(Motion source, Correspondence map, IntConsumer progress, Executor helper) {
+    /** {@link #run(Motion, Correspondence, IntConsumer)} with {@code helper} as the smoothing's thread (null: the caller's). */
+    DgpRun run(Motion source, Correspondence map, IntConsumer progress, Executor helper) {
         boolean acrossRigs = !map.isIdentity();
         Skeleton target = map.target();
         int frames = source.frameCount();
@@ -219,13 +221,14 @@ public final class DistanceRetargeting {
         RunFigures measured = settings.smoothingFrames() > 0 && (k == 1 || guided)
                 ? RunFigures.accumulating(map, log) : null;
         // the edit's reach and the clip's floor are the one-tree method's: across rigs no stage has
-        // them; the clip's floor is the last stage's
-        DgpSettings lastStage = acrossRigs ? settings.withEditReach(false).withTransferFloor(false) : settings;
+        // them; the clip's floor is the last stage's, when that stage solves the one-stage instance
+        DgpSettings lastStage = acrossRigs ? settings.withEditReach(false).withClipFloor(false)
+                : k == 1 || guided ? settings : settings.withClipFloor(false);
         boolean clipFloored = false;
         for (int i = 1; i <= k; i++) {
             Skeleton stageTarget = intermediate(from, target, i, k);
             RunFigures stageFigures = i == k ? measured : null;
-            DgpSettings stageSettings = i == k ? lastStage : lastStage.withTransferFloor(false);
+            DgpSettings stageSettings = i == k ? lastStage : lastStage.withClipFloor(false);
             Stage stage;
             // guided: the intermediate stages are a path, solved to an absolute floor
             SpgOptions spg = guided && i < k

@@ -6,8 +6,9 @@ import org.retarget.skeleton.Skeleton;
 /**
  * What a bone-length edit on one tree reaches: the joints whose rotation the solve may change
  * ({@link DgpSettings#editReach()}; not in the paper). The edit's uniform scale s is the
- * length-weighted median of the bones' length ratios ‖χ̂(v)‖ / ‖χ(v)‖ (1 for a limb or trunk edit,
- * 0.9 for {@code all=0.9} then {@code shoulders=0.7}); bone v (the OFFSET of v from parent(v)) is
+ * length-weighted median of the bones' length ratios ‖χ̂(v)‖ / ‖χ(v)‖ (1 when the edited bones make
+ * less than half the length, e.g. one limb group or the trunk; 0.9 for {@code all=0.9} then
+ * {@code shoulders=0.7}; 0.8 for {@code legs=0.8 arms=0.8}, which then frees the trunk); bone v (the OFFSET of v from parent(v)) is
  * <em>edited</em> when its target offset is not s times the source's. The angle transfer is exact up
  * to s wherever no edited bone lies between two vertices, so the joints the solve may turn are, for
  * every edited bone v, parent(v) and every joint below it; when parent(v) is a root, only v and the

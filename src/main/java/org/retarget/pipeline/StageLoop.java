@@ -98,7 +98,7 @@ final class StageLoop {
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
-                settings.transferFloor() && !acrossRigs, turn);
+                settings.clipFloor() && !acrossRigs, turn);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];

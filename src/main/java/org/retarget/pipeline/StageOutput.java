@@ -46,6 +46,8 @@ final class StageOutput {
     private final int slots;
     private final double[][] sourcePositions;
     private final double[][] transferPositions;
+    /** The frame whose positions each slot holds (a check that the helper reads what it should). */
+    private final int[] slotFrame;
     private CompletableFuture<Void> pending = CompletableFuture.completedFuture(null);
     /** The blocks handed to the helper and not yet known done: their last frame and completion. */
     private final ArrayDeque<Handed> inFlight = new ArrayDeque<>();
@@ -79,6 +81,7 @@ final class StageOutput {
         this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;
         this.sourcePositions = new double[slots][3 * source.skeleton().vertexCount()];
         this.transferPositions = new double[slots][3 * target.vertexCount()];
+        this.slotFrame = new int[slots];
         this.base = base;
         this.dgp = dgp;
         this.turn = turn;
@@ -108,9 +111,11 @@ final class StageOutput {
             return;
         }
         if (helper != null && t >= slots) {
-            // frame t − slots must be floored before its positions are overwritten
-            awaitFloored(t - slots);
+            // frame t − slots + 1 takes frame t − slots's source positions as its previous frame's:
+            // it must be floored before they are overwritten
+            awaitFloored(t - slots + 1);
         }
+        slotFrame[t % slots] = t;
         System.arraycopy(source, 0, sourcePositions[t % slots], 0, source.length);
         System.arraycopy(transfer, 0, transferPositions[t % slots], 0, transfer.length);
         if (helper == null) {
@@ -143,7 +148,12 @@ final class StageOutput {
             int done = smoothing.add(t);
             for (; floored < done; floored++) {
                 int f = floored;
-                floor.floor(f, out, solved, sourcePositions[(f == 0 ? 0 : f - 1) % slots], sourcePositions[f % slots],
+                int previous = f == 0 ? 0 : f - 1;
+                if (slotFrame[previous % slots] != previous) {
+                    throw new IllegalStateException("the positions of frame " + previous
+                            + " were overwritten before frame " + f + " was floored");
+                }
+                floor.floor(f, out, solved, sourcePositions[previous % slots], sourcePositions[f % slots],
                         transferPositions[f % slots]);
             }
         }

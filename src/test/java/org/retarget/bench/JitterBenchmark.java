@@ -58,7 +58,7 @@ public final class JitterBenchmark {
         for (String token : normalised.split("-(?=[a-z])")) {
             if (token.equals("paper")) {
                 s = s.withAnchorWeight(1).withFootWeight(0).withSmoothingFrames(0).withPostureWeight(0)
-                        .withEditReach(false).withTransferFloor(false);
+                        .withEditReach(false).withClipFloor(false);
             } else if (token.equals("awbalanced")) {
                 s = s.withAnchorWeight(AnchorWeight.balanced(1));
             } else if (token.startsWith("aw") && token.endsWith("x")) {
@@ -72,7 +72,7 @@ public final class JitterBenchmark {
             } else if (token.startsWith("feet")) {
                 s = s.withFootWeight(Double.parseDouble(token.substring(4)));
             } else if (token.equals("floor") || token.equals("nofloor")) {
-                s = s.withTransferFloor(token.equals("floor"));
+                s = s.withClipFloor(token.equals("floor"));
             } else if (token.equals("reach") || token.equals("noreach")) {
                 s = s.withEditReach(token.equals("reach"));
             } else if (token.equals("check") || token.equals("nocheck")) {

@@ -199,9 +199,9 @@ class DistanceRetargetingTest {
     void theLiteralUnscaledInterFrameDistanceBendsAUniformlyScaledMotion() {
         Motion m = motion("cmu/05_20.bvh").frames(0, 200);
         Skeleton target = scaled(m.skeleton(), 1.25);
-        // every joint free and no floor at the transfer: the inter-frame form alone
+        // every joint free and no clip floor: the inter-frame form alone
         DgpSettings settings = DgpSettings.defaults().withInterFrame(InterFrame.DISTANCE_UNSCALED).withEditReach(false)
-                .withTransferFloor(false);
+                .withClipFloor(false);
         DgpRun run = dgp(settings, scaledRoot(1.25)).run(m, onto(m, target), i -> { });
         assertTrue(largestDeviation(m, run.output(), 1.25, true) > 1e-3 * m.skeleton().height());
     }

@@ -172,13 +172,13 @@ class EditReachTest {
     @Test
     void aClipAboveTheTransferIsFlooredAtItAndAClipBelowIsLeft() {
         Motion m = SharedFiles.read("other/misc/alpttex19_result_virtual_joints.bvh");
-        RunSummary off = run(m, DgpSettings.defaults().withTransferFloor(false), RootTranslation.COPY, "arms=1.2").summary();
+        RunSummary off = run(m, DgpSettings.defaults().withClipFloor(false), RootTranslation.COPY, "arms=1.2").summary();
         assertTrue(off.residual() > off.transferResidual(), off.toString());
         RunSummary on = run(m, DgpSettings.defaults(), RootTranslation.COPY, "arms=1.2").summary();
         assertTrue(on.residual() <= on.transferResidual(), on.toString());
         Motion below = SharedFiles.read("cmu/05_20.bvh").frames(0, 200);
         DgpRun a = run(below, DgpSettings.defaults(), RootTranslation.COPY, "shoulders=0.7");
-        DgpRun b = run(below, DgpSettings.defaults().withTransferFloor(false), RootTranslation.COPY, "shoulders=0.7");
+        DgpRun b = run(below, DgpSettings.defaults().withClipFloor(false), RootTranslation.COPY, "shoulders=0.7");
         assertTrue(a.summary().residual() < a.summary().transferResidual());
         assertTrue(Arrays.equals(a.output().values(), b.output().values()));
     }

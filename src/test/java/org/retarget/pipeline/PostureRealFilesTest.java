@@ -43,9 +43,9 @@ class PostureRealFilesTest {
         double dgp = torsoDegrees(m, run.output());
         assertEquals(0, transfer, 1e-6, "the transfer keeps every joint's world direction");
         assertTrue(dgp < 1e-6, "pelvis→neck " + dgp + "° from the source's: a legs edit does not reach the torso");
-        // with every joint free (and no floor at the transfer) the hand–foot pairs lean the torso back
+        // with every joint free (and no clip floor) the hand–foot pairs lean the torso back
         // without the posture terms (measured 6.9°), less with them
-        DgpSettings everyJoint = DgpSettings.defaults().withEditReach(false).withTransferFloor(false);
+        DgpSettings everyJoint = DgpSettings.defaults().withEditReach(false).withClipFloor(false);
         double with = torsoDegrees(m, legs(m, everyJoint).output());
         double without = torsoDegrees(m, legs(m, everyJoint.withPostureWeight(0)).output());
         assertTrue(with < 3, "pelvis→neck " + with + "° from the source's");

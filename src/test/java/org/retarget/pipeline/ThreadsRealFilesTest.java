@@ -9,6 +9,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
+import java.util.concurrent.Executor;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
@@ -48,6 +52,34 @@ class ThreadsRealFilesTest {
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults().withSteps(2),
                 AngleTransfer.of(RootTranslation.COPY, 1));
+    }
+
+    @Test
+    void aHelperFarBehindTheSolveGivesTheSameOutput() throws InterruptedException {
+        // every block handed to the helper starts 30 ms late: the solve runs ahead until it must wait
+        // before overwriting the positions kept for 1,024 frames, the previous frame's included
+        Motion clip = SharedFiles.read("cmu/13_26_gzcommon.bvh").frames(0, 1400);
+        Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        DgpRun one = dgp.withThreads(1).run(clip, shorter, i -> { });
+        ExecutorService thread = Executors.newSingleThreadExecutor();
+        try {
+            Executor late = task -> thread.execute(() -> {
+                try {
+                    Thread.sleep(30);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+                task.run();
+            });
+            DgpRun lagging = dgp.run(clip, Correspondence.identity(clip.skeleton()).withTarget(shorter.target()),
+                    i -> { }, late);
+            assertArrayEquals(one.output().values(), lagging.output().values());
+            assertEquals(one.summary().residual(), lagging.summary().residual());
+        } finally {
+            thread.shutdownNow();
+            thread.awaitTermination(10, TimeUnit.SECONDS);
+        }
     }
 
     @Test

@@ -9,6 +9,7 @@ import org.junit.jupiter.api.Test;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Skeleton;
+import org.retarget.represent.SharedFiles;
 
 class PostureTermsTest {
     private static final List<Channel> ROT = List.of(Channel.Z_ROTATION, Channel.X_ROTATION, Channel.Y_ROTATION);
@@ -43,9 +44,7 @@ class PostureTermsTest {
 
     @Test
     void withTheEditsReachTheArmsWeighTheirWeightTheRestTenTimesIt() {
-        java.nio.file.Path p = java.nio.file.Path.of("../shared/data/bvh/cmu/05_20.bvh");
-        org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.isRegularFile(p), "shared test data not found: " + p);
-        Skeleton s = org.retarget.bvh.BvhReader.read(p).motion().skeleton();
+        Skeleton s = SharedFiles.read("cmu/05_20.bvh").skeleton();
         int[] all = new int[s.vertexCount()];
         for (int v = 0; v < all.length; v++) {
             all[v] = v;

@@ -11,6 +11,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.Executor;
 import java.util.concurrent.ExecutorService;
+import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.Executors;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Assumptions;
@@ -80,6 +81,19 @@ class ThreadsRealFilesTest {
             thread.shutdownNow();
             thread.awaitTermination(10, TimeUnit.SECONDS);
         }
+    }
+
+    @Test
+    void whatTheHelperFailsWithReachesTheCaller() {
+        Motion clip = SharedFiles.read("cmu/05_20.bvh").frames(0, 200);
+        Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        Executor refusing = task -> {
+            throw new RejectedExecutionException("no helper today");
+        };
+        RejectedExecutionException e = assertThrows(RejectedExecutionException.class, () -> dgp.run(clip,
+                Correspondence.identity(clip.skeleton()).withTarget(shorter.target()), i -> { }, refusing));
+        assertEquals("no helper today", e.getMessage());
     }
 
     @Test

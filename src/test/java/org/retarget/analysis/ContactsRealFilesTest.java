@@ -4,22 +4,19 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 class ContactsRealFilesTest {
-    static final Path DATA = Path.of("../shared/data/bvh");
 
     static Motion read(String relative) {
-        Path p = DATA.resolve(relative);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data absent: " + p.toAbsolutePath());
+        Path p = SharedBvhData.file(relative);
         return BvhReader.read(p).motion();
     }
 

@@ -7,16 +7,15 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.represent.AncestorChains;
 import org.retarget.represent.AncestorRule;
 import org.retarget.skeleton.Motion;
 
 class DatabaseSamplerTest {
-    static final Path DATA = Path.of("../shared/data/bvh");
     static final List<String> FILES = List.of("cmu/01_02_25frames.bvh", "cmu/02_02_javabvhparser.bvh",
             "other/snu/eunhoj_sample-walk_15joints.bvh");
 
@@ -24,8 +23,7 @@ class DatabaseSamplerTest {
     static AngleDatabase sample(SamplingOptions options, List<String> files) {
         DatabaseSampler sampler = DatabaseSampler.with(options);
         for (String f : files) {
-            Path p = DATA.resolve(f);
-            Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+            Path p = SharedBvhData.file(f);
             sampler.add(f, BvhReader.read(p).motion());
         }
         return sampler.database();
@@ -37,7 +35,7 @@ class DatabaseSamplerTest {
         assertEquals(3, db.files());
         long frames = 0;
         for (String f : FILES) {
-            frames += BvhReader.read(DATA.resolve(f)).motion().frameCount();
+            frames += SharedBvhData.motion(f).frameCount();
         }
         assertEquals(frames, db.frames());
         for (int r = 0; r < 3; r++) {
@@ -73,7 +71,7 @@ class DatabaseSamplerTest {
     @Test
     void theWholeSampleCountsEveryFrameOfEveryDefinedJoint() throws IOException {
         AngleDatabase db = sample(new SamplingOptions(1.0, 2, 1, 5, AncestorRule.SKIP_ZERO_LENGTH), FILES.subList(0, 1));
-        Motion m = BvhReader.read(DATA.resolve(FILES.get(0))).motion();
+        Motion m = SharedBvhData.motion(FILES.get(0));
         AncestorChains chains = AncestorChains.of(m.skeleton(), AncestorRule.SKIP_ZERO_LENGTH);
         int defined = 0;
         for (int v = 0; v < m.skeleton().vertexCount(); v++) {

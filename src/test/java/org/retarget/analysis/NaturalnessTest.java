@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.represent.AncestorRule;
 import org.retarget.skeleton.Motion;
 
@@ -16,7 +16,7 @@ class NaturalnessTest {
         String file = DatabaseSamplerTest.FILES.get(1);
         AngleDatabase db = DatabaseSamplerTest.sample(new SamplingOptions(1.0, 1, 1, 2, AncestorRule.SKIP_ZERO_LENGTH),
                 List.of(file));
-        Motion m = BvhReader.read(DatabaseSamplerTest.DATA.resolve(file)).motion();
+        Motion m = SharedBvhData.motion(file);
         Naturalness.Report r = Naturalness.check(m, db, 0.05);
         assertEquals(m.frameCount(), r.frames());
         assertEquals(0, r.framesAnyNever());
@@ -32,7 +32,7 @@ class NaturalnessTest {
     void aMotionAgainstAnotherMotionsDatabaseIsLessNatural() {
         AngleDatabase walk = DatabaseSamplerTest.sample(new SamplingOptions(1.0, 1, 1, 2,
                 AncestorRule.SKIP_ZERO_LENGTH), DatabaseSamplerTest.FILES.subList(0, 1));
-        Motion other = BvhReader.read(DatabaseSamplerTest.DATA.resolve(DatabaseSamplerTest.FILES.get(1))).motion();
+        Motion other = SharedBvhData.motion(DatabaseSamplerTest.FILES.get(1));
         Naturalness.Report r = Naturalness.check(other, walk, 0.0);
         assertTrue(r.meanNeverShare() > 0.5, "a 25-frame database visits few bins: " + r.meanNeverShare());
         // coarser bins: fewer never-visited frames

@@ -11,6 +11,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.stream.Stream;
+import org.retarget.skeleton.Motion;
 
 /**
  * The shared real BVH files under {@code ../shared/data/bvh} (relative to the project root), for
@@ -54,10 +55,17 @@ public final class SharedBvhData {
         return Files.isDirectory(ROOT) ? files(folders).stream() : Stream.of(ROOT);
     }
 
-    /** One file of the shared data, e.g. {@code file("edge/tiny/x.bvh")}. */
+    /** One file of the shared data, e.g. {@code file("edge/tiny/x.bvh")}; skips the test if it is absent. */
     public static Path file(String relative) {
         assumePresent();
-        return ROOT.resolve(relative);
+        Path p = ROOT.resolve(relative);
+        assumeTrue(Files.exists(p), "shared BVH file not found: " + p.toAbsolutePath());
+        return p;
+    }
+
+    /** The motion of one file of the shared data, e.g. {@code motion("cmu/05_20.bvh")}; skips the test if absent. */
+    public static Motion motion(String relative) {
+        return BvhReader.read(file(relative)).motion();
     }
 
     /** The path of {@code file} relative to {@link #ROOT}, with {@code /}, as MANIFEST.tsv names it. */

@@ -12,21 +12,20 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /** {@code retarget map} and {@code --target-skeleton} onto another rig, end to end on shared files. */
 class CrossRigCommandTest {
-    private static final Path DATA = Path.of("../shared/data/bvh");
     private static final Path CLIP = Path.of("testdata/demo_contact.bvh");
 
     @TempDir
     Path dir;
 
     private static Path rig(String file) {
-        Path p = DATA.resolve(file);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "skipped: shared test data absent (" + p + ")");
+        Path p = SharedBvhData.file(file);
         return p;
     }
 

@@ -7,6 +7,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.retarget.bvh.SharedBvhData;
 
 class InspectCommandTest {
     @TempDir
@@ -44,9 +45,7 @@ class InspectCommandTest {
 
     @Test
     void showsTheBonesOfEachGroupOnARealCmuFile() {
-        Path file = Path.of("../shared/data/bvh/cmu/01_01.bvh");
-        org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.exists(file),
-                "skipped: shared test data absent: " + file);
+        Path file = SharedBvhData.file("cmu/01_01.bvh");
         CommandRun run = CommandRun.of("inspect", file.toString());
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.out().contains("\n  shoulders   LeftShoulder→LeftArm, RightShoulder→RightArm\n"), run.out());

@@ -8,13 +8,13 @@ import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.retarget.bvh.SharedBvhData;
 import picocli.CommandLine;
 
 class RepresentCommandTest {
-    private static final Path CMU_25 = Path.of("../shared/data/bvh/cmu/01_02_25frames.bvh");
+    private static final String CMU_25 = "cmu/01_02_25frames.bvh";
 
     static int run(StringWriter err, Object command, String... args) {
         CommandLine cl = new CommandLine(command);
@@ -25,10 +25,9 @@ class RepresentCommandTest {
 
     @Test
     void writesARowPerFrameAndVertex(@TempDir Path dir) throws Exception {
-        Assumptions.assumeTrue(Files.isRegularFile(CMU_25), "shared test data not found: " + CMU_25.toAbsolutePath());
         Path out = dir.resolve("rep.csv");
         StringWriter err = new StringWriter();
-        assertEquals(0, run(err, new RepresentCommand(), CMU_25.toString(), "-o", out.toString()), err.toString());
+        assertEquals(0, run(err, new RepresentCommand(), SharedBvhData.file(CMU_25).toString(), "-o", out.toString()), err.toString());
         List<String> lines = Files.readAllLines(out);
         assertEquals("frame,joint,representation,v1,v2,v3", lines.get(0));
         // 25 frames × (38 vertices + 1 position row for Hips)
@@ -54,8 +53,7 @@ class RepresentCommandTest {
 
     @Test
     void aBoneThatChangesLengthIsWarnedAboutWithReadableNumbers(@TempDir Path dir) throws Exception {
-        Path walk = Path.of("../shared/data/bvh/other/misc/walk-cycle.bvh");
-        Assumptions.assumeTrue(Files.isRegularFile(walk), "shared test data not found: " + walk.toAbsolutePath());
+        Path walk = SharedBvhData.file("other/misc/walk-cycle.bvh");
         StringWriter err = new StringWriter();
         assertEquals(0, run(err, new RepresentCommand(), walk.toString(), "-o", dir.resolve("rep.csv").toString()),
                 err.toString());
@@ -75,10 +73,9 @@ class RepresentCommandTest {
 
     @Test
     void endSitesCanBeLeftOut(@TempDir Path dir) throws Exception {
-        Assumptions.assumeTrue(Files.isRegularFile(CMU_25), "shared test data not found");
         Path out = dir.resolve("rep.csv");
         StringWriter err = new StringWriter();
-        assertEquals(0, run(err, new RepresentCommand(), CMU_25.toString(), "-o", out.toString(), "--no-end-sites",
+        assertEquals(0, run(err, new RepresentCommand(), SharedBvhData.file(CMU_25).toString(), "-o", out.toString(), "--no-end-sites",
                 "--ancestors", "literal", "-q"));
         List<String> lines = Files.readAllLines(out);
         assertEquals(1 + 25 * 32, lines.size());
@@ -88,12 +85,11 @@ class RepresentCommandTest {
 
     @Test
     void inspectPrintsTheDegreesOfFreedom() {
-        Assumptions.assumeTrue(Files.isRegularFile(CMU_25), "shared test data not found");
         CommandLine cl = RetargetCommand.commandLine();
         StringWriter out = new StringWriter();
         cl.setOut(new PrintWriter(out, true));
         cl.setErr(new PrintWriter(new StringWriter(), true));
-        assertEquals(0, cl.execute("inspect", CMU_25.toString()));
+        assertEquals(0, cl.execute("inspect", SharedBvhData.file(CMU_25).toString()));
         String text = out.toString();
         assertTrue(text.matches("(?s).*rho \\(Euler angles\\) +93 .*"), text);
         assertTrue(text.matches("(?s).*rho' --ancestors literal +69 .* 66 if v0 counts as an ancestor.*"), text);

@@ -11,6 +11,7 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
@@ -41,7 +42,7 @@ class RetargetCommandTest {
         // LaFAN1 is y-up; its rest pose lies, so no axis gives a standing rest hip height (z gave 8.7 %).
         // Along y the clip stands in its poses, whose hip heights scale it: no warning. Along z it
         // does not: the rest poses' ratio is doubtful, and no other axis is suggested.
-        Path lafan = org.retarget.bvh.SharedBvhData.file("other/lafan1/bvhio_file1_lafan1.bvh");
+        Path lafan = SharedBvhData.file("other/lafan1/bvhio_file1_lafan1.bvh");
         Path clip = dir.resolve("lafan.bvh");
         Files.write(clip, String.join("\n", Files.readAllLines(lafan).subList(0, 200)).replaceFirst("Frames: \\d+",
                 "Frames: " + (200 - Files.readAllLines(lafan).indexOf("MOTION") - 3)).getBytes());
@@ -297,8 +298,7 @@ class RetargetCommandTest {
 
     @Test
     void targetSkeletonFromAnotherRealFile() throws IOException {
-        Path data = Path.of("../shared/data/bvh/cmu");
-        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(data), "skipped: shared test data absent");
+        Path data = SharedBvhData.file("cmu");
         Path in = data.resolve("variants/131_01_max.bvh");
         Path metres = data.resolve("variants/scaled_131_01_max.bvh");
         Path out = dir.resolve("metres.bvh");

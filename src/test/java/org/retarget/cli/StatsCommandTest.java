@@ -11,13 +11,13 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import javax.imageio.ImageIO;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.retarget.bvh.SharedBvhData;
 import picocli.CommandLine;
 
 class StatsCommandTest {
-    private static final Path CMU = Path.of("../shared/data/bvh/cmu");
+    private static final Path CMU = SharedBvhData.ROOT.resolve("cmu");
 
     private static int run(StringWriter out, StringWriter err, String... args) {
         CommandLine cl = RetargetCommand.commandLine();
@@ -28,9 +28,8 @@ class StatsCommandTest {
 
     @Test
     void statsThenCheck(@TempDir Path dir) throws Exception {
-        Path a = CMU.resolve("01_02_25frames.bvh");
-        Path b = CMU.resolve("02_02_javabvhparser.bvh");
-        Assumptions.assumeTrue(Files.isRegularFile(a) && Files.isRegularFile(b), "shared test data not found");
+        Path a = SharedBvhData.file("cmu/01_02_25frames.bvh");
+        Path b = SharedBvhData.file("cmu/02_02_javabvhparser.bvh");
         Path junk = dir.resolve("in");
         Files.createDirectories(junk);
         Files.writeString(junk.resolve("broken.bvh"), "HIERARCHY\nROOT Hips\n");
@@ -94,8 +93,7 @@ class StatsCommandTest {
 
     @Test
     void checkNeedsAStatisticsFolder(@TempDir Path dir) {
-        Path a = CMU.resolve("01_02_25frames.bvh");
-        Assumptions.assumeTrue(Files.isRegularFile(a), "shared test data not found");
+        Path a = SharedBvhData.file("cmu/01_02_25frames.bvh");
         StringWriter err = new StringWriter();
         assertEquals(ExitCode.IO_ERROR.code(), run(new StringWriter(), err, "check", a.toString(), "--against",
                 dir.toString()));

@@ -1,17 +1,15 @@
 package org.retarget.dgp;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.junit.jupiter.api.Assumptions;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /** Hand-made skeletons and access to the shared real files for the dgp tests. */
 public final class SmallSkeletons {
-    public static final Path DATA = Path.of("../shared/data/bvh");
     private static final List<Channel> ROOT = List.of(Channel.X_POSITION, Channel.Y_POSITION, Channel.Z_POSITION,
             Channel.Z_ROTATION, Channel.X_ROTATION, Channel.Y_ROTATION);
     private static final List<Channel> ZXY = List.of(Channel.Z_ROTATION, Channel.X_ROTATION, Channel.Y_ROTATION);
@@ -43,8 +41,7 @@ public final class SmallSkeletons {
 
     /** A real shared file, or the test is skipped with a message when the data folder is absent. */
     public static Motion real(String relative) {
-        Path p = DATA.resolve(relative);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+        Path p = SharedBvhData.file(relative);
         return BvhReader.read(p).motion();
     }
 

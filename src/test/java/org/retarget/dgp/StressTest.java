@@ -4,25 +4,23 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Arrays;
 import java.util.Random;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 class StressTest {
-    private static final Path DATA = Path.of("../shared/data/bvh");
 
     static Stream<String> realFiles() {
         return Stream.of("cmu/01_01.bvh", "cmu/variants/131_01_max.bvh", "other/misc/walk-cycle.bvh",
@@ -31,8 +29,7 @@ class StressTest {
     }
 
     private static Motion read(String relative) {
-        Path file = DATA.resolve(relative);
-        Assumptions.assumeTrue(Files.isRegularFile(file), "shared data absent: " + file.toAbsolutePath());
+        Path file = SharedBvhData.file(relative);
         return BvhReader.read(file).motion();
     }
 

@@ -6,12 +6,11 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
@@ -141,8 +140,7 @@ class AngleTransferTest {
      */
     @Test
     void uniformScalingWithScaledRootScalesEveryPosition() {
-        Path file = Path.of("../shared/data/bvh/cmu/02_02_javabvhparser.bvh");
-        Assumptions.assumeTrue(Files.exists(file), "skipped: shared test data absent: " + file);
+        Path file = SharedBvhData.file("cmu/02_02_javabvhparser.bvh");
         Motion m = BvhReader.read(file).motion();
         double s = 1.3;
         Morphology big = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("all=" + s)));

@@ -3,16 +3,15 @@ package org.retarget.pipeline;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.ForwardKinematics;
@@ -27,7 +26,6 @@ import org.retarget.skeleton.Skeleton;
  * back the clip's joint positions × 0.01, with the cross-rig transfer and with dgp.
  */
 class CrossRigInvarianceTest {
-    private static final Path DATA = Path.of("../shared/data/bvh");
     private static final int FRAMES = 240;
     private static final double UNITS = 0.01;
     private static final double ARM_DEGREES = 40;
@@ -40,8 +38,7 @@ class CrossRigInvarianceTest {
     @ParameterizedTest
     @MethodSource("clips")
     void disguisedOwnRigReproducesThePositions(String file) {
-        Path path = DATA.resolve(file);
-        Assumptions.assumeTrue(Files.isRegularFile(path), "skipped: shared test data absent (" + path + ")");
+        Path path = SharedBvhData.file(file);
         Motion clip = firstFrames(BvhReader.read(path).motion(), FRAMES);
         Skeleton source = clip.skeleton();
         Skeleton disguised = disguise(source);
@@ -61,8 +58,7 @@ class CrossRigInvarianceTest {
     /** The same onto the disguise turned z-up (y → z, z → −y), with the character's up axis z. */
     @org.junit.jupiter.api.Test
     void disguisedZUpRigWithTargetUpAxisZ() {
-        Path path = DATA.resolve("cmu/12_01.bvh");
-        Assumptions.assumeTrue(Files.isRegularFile(path), "skipped: shared test data absent (" + path + ")");
+        Path path = SharedBvhData.file("cmu/12_01.bvh");
         Motion clip = firstFrames(BvhReader.read(path).motion(), 120);
         Skeleton zUp = zUp(disguise(clip.skeleton()));
         Morphology onto = Morphology.onto(Correspondence.automatic(clip.skeleton(), zUp));

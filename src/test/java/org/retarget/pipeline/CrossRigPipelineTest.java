@@ -3,11 +3,10 @@ package org.retarget.pipeline;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.Motion;
@@ -15,11 +14,9 @@ import org.retarget.skeleton.Skeleton;
 
 /** What no pair pins keeps its rest pose; --steps across rigs; the character's hierarchy out. */
 class CrossRigPipelineTest {
-    private static final Path DATA = Path.of("../shared/data/bvh");
 
     private static Path file(String name) {
-        Path p = DATA.resolve(name);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "skipped: shared test data absent (" + p + ")");
+        Path p = SharedBvhData.file(name);
         return p;
     }
 

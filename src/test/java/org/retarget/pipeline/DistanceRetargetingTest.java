@@ -5,15 +5,13 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.function.BiFunction;
-import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.analysis.ContactOptions;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.InterFrame;
 import org.retarget.skeleton.Channel;
@@ -24,7 +22,6 @@ import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 class DistanceRetargetingTest {
-    private static final Path DATA = Path.of("../shared/data/bvh");
 
     /** The retargeter of {@code settings} on one tree with {@code transfer} as its baseline, y up. */
     static DistanceRetargeting dgp(DgpSettings settings, BiFunction<Motion, Skeleton, Motion> transfer) {
@@ -64,12 +61,8 @@ class DistanceRetargetingTest {
         };
     }
 
-    static List<Path> cmuFiles() throws IOException {
-        Path cmu = DATA.resolve("cmu");
-        Assumptions.assumeTrue(Files.isDirectory(cmu), "shared test data not found: " + cmu.toAbsolutePath());
-        try (Stream<Path> s = Files.walk(cmu)) {
-            return s.filter(p -> p.toString().endsWith(".bvh")).sorted().toList();
-        }
+    static List<Path> cmuFiles() {
+        return SharedBvhData.files("cmu");
     }
 
     static Skeleton scaled(Skeleton s, double factor) {
@@ -361,8 +354,7 @@ class DistanceRetargetingTest {
     }
 
     private static Motion motion(String relative) {
-        Path p = DATA.resolve(relative);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+        Path p = SharedBvhData.file(relative);
         return BvhReader.read(p).motion();
     }
 }

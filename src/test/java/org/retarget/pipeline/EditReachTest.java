@@ -7,7 +7,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Set;
 import org.junit.jupiter.api.Test;
-import org.retarget.represent.SharedFiles;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.MorphologySpec;
@@ -39,7 +39,7 @@ class EditReachTest {
 
     @Test
     void aLimbEditFreesTheJointAboveItsFirstEditedBoneAndEverythingBelow() {
-        Skeleton s = SharedFiles.read("cmu/05_20.bvh").skeleton();
+        Skeleton s = SharedBvhData.motion("cmu/05_20.bvh").skeleton();
         // legs = thighs and shins: the OFFSETs of LeftLeg (below LeftUpLeg) and LeftFoot
         assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "legs=0.8")), Set.of("LeftUpLeg", "RightUpLeg"));
         assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "arms=1.2")), Set.of("LeftArm", "RightArm"));
@@ -49,7 +49,7 @@ class EditReachTest {
 
     @Test
     void aUniformScaleUnderAnEditCountsOnlyWhatDepartsFromIt() {
-        Skeleton s = SharedFiles.read("cmu/05_20.bvh").skeleton();
+        Skeleton s = SharedBvhData.motion("cmu/05_20.bvh").skeleton();
         assertEquals(0.9, EditReach.uniformScale(s, edited(s, "all=0.9", "shoulders=0.7")), 1e-12);
         assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "all=0.9", "shoulders=0.7")),
                 Set.of("LeftShoulder", "RightShoulder"));
@@ -59,7 +59,7 @@ class EditReachTest {
 
     @Test
     void aSpineEditHangingOffTheRootKeepsTheRootsOrientationAndTheLegs() {
-        Skeleton s = SharedFiles.read("cmu/05_20.bvh").skeleton();
+        Skeleton s = SharedBvhData.motion("cmu/05_20.bvh").skeleton();
         // spine = root → chest, starting with the OFFSET of LowerBack below the root Hips
         assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "spine=1.2")), Set.of("LowerBack"));
     }
@@ -113,7 +113,7 @@ class EditReachTest {
 
     @Test
     void aLegsEditLeavesEveryArmAndTorsoDirectionTheTransfers() {
-        Motion m = SharedFiles.read("cmu/05_20.bvh").frames(0, 150);
+        Motion m = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 150);
         Skeleton s = m.skeleton();
         // the bones a held joint turns: those whose parent is not at or below a thigh joint
         boolean[] legs = atOrBelow(s, Set.of("LeftUpLeg", "RightUpLeg"));
@@ -132,7 +132,7 @@ class EditReachTest {
 
     @Test
     void aShouldersEditMovesNoLegAndNoTorsoVertex() {
-        Motion m = SharedFiles.read("cmu/13_26_gzcommon.bvh").frames(0, 150);
+        Motion m = SharedBvhData.motion("cmu/13_26_gzcommon.bvh").frames(0, 150);
         Skeleton s = m.skeleton();
         boolean[] arms = atOrBelow(s, Set.of("LeftShoulder", "RightShoulder"));
         DgpRun reach = run(m, DgpSettings.defaults().withEditReach(true), RootTranslation.COPY, "shoulders=0.7");
@@ -152,7 +152,7 @@ class EditReachTest {
 
     @Test
     void aUniformScaleHoldsEveryJointAtTheTransfer() {
-        Motion m = SharedFiles.read("cmu/05_20.bvh").frames(0, 100);
+        Motion m = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 100);
         DgpRun run = run(m, DgpSettings.defaults(), RootTranslation.SCALE, "all=0.9");
         double[] a = run.transfer().values();
         double[] b = run.output().values();
@@ -171,12 +171,12 @@ class EditReachTest {
      */
     @Test
     void aClipAboveTheTransferIsFlooredAtItAndAClipBelowIsLeft() {
-        Motion m = SharedFiles.read("other/misc/alpttex19_result_virtual_joints.bvh");
+        Motion m = SharedBvhData.motion("other/misc/alpttex19_result_virtual_joints.bvh");
         RunSummary off = run(m, DgpSettings.defaults().withClipFloor(false), RootTranslation.COPY, "arms=1.2").summary();
         assertTrue(off.residual() > off.transferResidual(), off.toString());
         RunSummary on = run(m, DgpSettings.defaults(), RootTranslation.COPY, "arms=1.2").summary();
         assertTrue(on.residual() <= on.transferResidual(), on.toString());
-        Motion below = SharedFiles.read("cmu/05_20.bvh").frames(0, 200);
+        Motion below = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 200);
         DgpRun a = run(below, DgpSettings.defaults(), RootTranslation.COPY, "shoulders=0.7");
         DgpRun b = run(below, DgpSettings.defaults().withClipFloor(false), RootTranslation.COPY, "shoulders=0.7");
         assertTrue(a.summary().residual() < a.summary().transferResidual());

@@ -2,15 +2,14 @@ package org.retarget.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.analysis.ContactOptions;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
@@ -44,8 +43,7 @@ class PaperExperimentsTest {
         "cmu/13_26_gzcommon.bvh, 0.7, 1", "cmu/13_26_gzcommon.bvh, 1.3, 1", "cmu/13_26_gzcommon.bvh, 0.5, 5",
         "cmu/05_20.bvh, 0.7, 1", "cmu/05_20.bvh, 1.3, 1", "cmu/05_20.bvh, 0.5, 5"})
     void residualBelowTransferAndNoJitter(String file, double factor, int steps) {
-        Path p = Path.of("../shared/data/bvh").resolve(file);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "shared test data not found: " + p.toAbsolutePath());
+        Path p = SharedBvhData.file(file);
         Motion m = BvhReader.read(p).motion().frames(0, 400);
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(
                 new MorphologySpec("LeftShoulder", factor), new MorphologySpec("RightShoulder", factor)));

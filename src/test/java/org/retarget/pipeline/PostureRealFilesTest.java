@@ -7,7 +7,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import org.retarget.represent.SharedFiles;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
@@ -30,14 +30,14 @@ class PostureRealFilesTest {
     @ValueSource(strings = {"other/lo-th/avatarlab_walk_daz6ch.bvh", "other/makehuman/mh_walk1.bvh",
         "other/accad/accad_Male1_C03_Run.bvh", "cmu/01_02_25frames.bvh", "other/misc/walk-cycle.bvh"})
     void shortClipsLegsEditResidualAtMostTransfers(String file) {
-        Motion m = SharedFiles.read(file);
+        Motion m = SharedBvhData.motion(file);
         RunSummary s = legs(m, DgpSettings.defaults()).summary();
         assertTrue(s.residual() <= s.transferResidual(), s.toString());
     }
 
     @Test
     void aShortWalkKeepsItsTorsoOnALegsEdit() {
-        Motion m = SharedFiles.read("other/lo-th/avatarlab_walk_daz6ch.bvh");
+        Motion m = SharedBvhData.motion("other/lo-th/avatarlab_walk_daz6ch.bvh");
         DgpRun run = legs(m, DgpSettings.defaults());
         double transfer = torsoDegrees(m, run.transfer());
         double dgp = torsoDegrees(m, run.output());
@@ -54,7 +54,7 @@ class PostureRealFilesTest {
 
     @Test
     void aLongerCmuWalkKeepsItsTorsoAndResidual() {
-        Motion m = SharedFiles.read("cmu/12_01.bvh").frames(0, 240);
+        Motion m = SharedBvhData.motion("cmu/12_01.bvh").frames(0, 240);
         DgpRun run = legs(m, DgpSettings.defaults());
         assertTrue(torsoDegrees(m, run.output()) < 3, "pelvis→neck " + torsoDegrees(m, run.output()));
         assertTrue(run.summary().residual() < run.summary().transferResidual(), run.summary().toString());
@@ -65,7 +65,7 @@ class PostureRealFilesTest {
         // around frames 992–1005 of this clip the correction's rotation turns fast and the smoothed
         // poses fit no frame (residual 0.12–0.22 against the transfer's 0.015): without the floor of
         // TransferFloor the clip's residual is 0.0217 against the transfer's 0.0141
-        Motion m = SharedFiles.read("other/misc/woosubwon_Coda03_center_root.bvh");
+        Motion m = SharedBvhData.motion("other/misc/woosubwon_Coda03_center_root.bvh");
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=1.3")));
         DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1))
                 .run(m, morphology, i -> { });

@@ -6,10 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertSame;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Skeleton;
-import org.retarget.represent.SharedFiles;
 
 class PostureTermsTest {
     private static final List<Channel> ROT = List.of(Channel.Z_ROTATION, Channel.X_ROTATION, Channel.Y_ROTATION);
@@ -44,7 +44,7 @@ class PostureTermsTest {
 
     @Test
     void withTheEditsReachTheArmsWeighTheirWeightTheRestTenTimesIt() {
-        Skeleton s = SharedFiles.read("cmu/05_20.bvh").skeleton();
+        Skeleton s = SharedBvhData.motion("cmu/05_20.bvh").skeleton();
         int[] all = new int[s.vertexCount()];
         for (int v = 0; v < all.length; v++) {
             all[v] = v;

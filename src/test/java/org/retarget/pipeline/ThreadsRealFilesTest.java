@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
@@ -14,10 +13,9 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.Executors;
 import java.util.concurrent.TimeUnit;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
-import org.retarget.represent.SharedFiles;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.Morphology;
@@ -48,7 +46,7 @@ class ThreadsRealFilesTest {
     void aLongCmuClipIsTheSameOnOneAndTwoThreads() {
         // 1,500 frames: 23 blocks handed to the helper and a part block, the positions the floor
         // takes kept for 1,024 frames (the solve waits for the helper before overwriting them)
-        Motion clip = SharedFiles.read("cmu/13_26_gzcommon.bvh").frames(0, 1500);
+        Motion clip = SharedBvhData.motion("cmu/13_26_gzcommon.bvh").frames(0, 1500);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
         sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults().withSteps(2),
@@ -59,7 +57,7 @@ class ThreadsRealFilesTest {
     void aHelperFarBehindTheSolveGivesTheSameOutput() throws InterruptedException {
         // every block handed to the helper starts 30 ms late: the solve runs ahead until it must wait
         // before overwriting the positions kept for 1,024 frames, the previous frame's included
-        Motion clip = SharedFiles.read("cmu/13_26_gzcommon.bvh").frames(0, 1400);
+        Motion clip = SharedBvhData.motion("cmu/13_26_gzcommon.bvh").frames(0, 1400);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
         DgpRun one = dgp.withThreads(1).run(clip, shorter, i -> { });
@@ -85,7 +83,7 @@ class ThreadsRealFilesTest {
 
     @Test
     void whatTheHelperFailsWithReachesTheCaller() {
-        Motion clip = SharedFiles.read("cmu/05_20.bvh").frames(0, 200);
+        Motion clip = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 200);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         DistanceRetargeting dgp = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
         Executor refusing = task -> {
@@ -98,9 +96,8 @@ class ThreadsRealFilesTest {
 
     @Test
     void aRunAcrossRigsIsTheSameOnOneAndTwoThreads() {
-        Motion clip = SharedFiles.read("cmu/05_20.bvh").frames(0, 300);
-        Path rig = SharedFiles.DATA.resolve("other/lafan1/bvhio_file1_lafan1.bvh");
-        Assumptions.assumeTrue(Files.isRegularFile(rig), "shared test data not found: " + rig.toAbsolutePath());
+        Motion clip = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 300);
+        Path rig = SharedBvhData.file("other/lafan1/bvhio_file1_lafan1.bvh");
         Correspondence map = Correspondence.automatic(clip.skeleton(), BvhReader.readSkeleton(rig));
         sameOnOneAndTwoThreads(clip, Morphology.onto(map), DgpSettings.defaults(),
                 AngleTransfer.of(RootTranslation.COPY, 1).acrossRigs(RootTranslation.SCALE, 1));
@@ -109,7 +106,7 @@ class ThreadsRealFilesTest {
     @Test
     void theSmoothingChangesTheOutputItHandsBack() {
         // the helper's rows are the ones returned: without smoothing the same run differs
-        Motion clip = SharedFiles.read("cmu/05_20.bvh").frames(0, 200);
+        Motion clip = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 200);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1);
         double[] smoothed = DistanceRetargeting.of(DgpSettings.defaults(), transfer).withThreads(2)
@@ -124,7 +121,7 @@ class ThreadsRealFilesTest {
         // one stage and a guided last stage feed RunFigures from TransferFloor: the same figures,
         // bit for bit, as RunFigures' own pass over the output (which computes its own positions;
         // 1,300 frames: beyond the 1,024 frames of positions StageOutput keeps)
-        Motion clip = SharedFiles.read("cmu/13_26_gzcommon.bvh").frames(0, 1300);
+        Motion clip = SharedBvhData.motion("cmu/13_26_gzcommon.bvh").frames(0, 1300);
         Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         for (DgpSettings settings : List.of(DgpSettings.defaults(), DgpSettings.defaults().withSteps(2))) {
             DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1))

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Skeleton;
 
@@ -12,7 +13,7 @@ class DegreesOfFreedomTest {
 
     @Test
     void cmuCountsAreThePapers() {
-        Skeleton s = SharedFiles.read("cmu/01_02_25frames.bvh").skeleton();
+        Skeleton s = SharedBvhData.motion("cmu/01_02_25frames.bvh").skeleton();
         DegreesOfFreedom literal = DegreesOfFreedom.of(s, AncestorRule.LITERAL);
         assertEquals(31, literal.joints());
         assertEquals(96, literal.x());

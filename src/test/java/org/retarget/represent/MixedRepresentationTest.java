@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 
@@ -25,7 +26,7 @@ class MixedRepresentationTest {
     void positionsSurviveTheMixedRepresentationOnEveryRealFile() {
         List<String> notDefined = new ArrayList<>();
         int tested = 0;
-        for (Path p : SharedFiles.under("cmu", "other")) {
+        for (Path p : SharedBvhData.files("cmu", "other")) {
             Motion m = BvhReader.read(p).motion();
             MixedRepresentation r = MixedRepresentation.of(m, AncestorRule.SKIP_ZERO_LENGTH);
             java.util.Optional<String> problem = BoneLengths.of(m).problemOutside(r.chains());
@@ -53,7 +54,7 @@ class MixedRepresentationTest {
 
     @Test
     void anglesAreInTheirRangesAndRIsTheRootChainOnCmu() {
-        Motion m = SharedFiles.read("cmu/01_02_25frames.bvh");
+        Motion m = SharedBvhData.motion("cmu/01_02_25frames.bvh");
         MixedRepresentation r = MixedRepresentation.of(m, AncestorRule.SKIP_ZERO_LENGTH);
         var s = m.skeleton();
         for (int t = 0; t < r.frameCount(); t++) {
@@ -84,7 +85,7 @@ class MixedRepresentationTest {
 
     @Test
     void theLiteralReadingLeavesCoincidentAncestorsOnCmu() {
-        Motion m = SharedFiles.read("cmu/01_02_25frames.bvh");
+        Motion m = SharedBvhData.motion("cmu/01_02_25frames.bvh");
         AncestorChains literal = AncestorChains.of(m.skeleton(), AncestorRule.LITERAL);
         int leg = m.skeleton().indexOf("LeftLeg");
         assertFalse(literal.inR(leg));
@@ -102,7 +103,7 @@ class MixedRepresentationTest {
     void straightElbowsOfTheTPoseStillRoundTrip() {
         // frame 0 of 01_01 is a T-pose: LeftArm, LeftForeArm and LeftHand are exactly collinear, so
         // the thumb's torsion needs the fallback reference point
-        Motion m = SharedFiles.read("cmu/01_01.bvh").frames(0, 3);
+        Motion m = SharedBvhData.motion("cmu/01_01.bvh").frames(0, 3);
         MixedRepresentation r = MixedRepresentation.of(m, AncestorRule.SKIP_ZERO_LENGTH);
         int hand = m.skeleton().indexOf("LeftHand");
         assertEquals(180.0, Math.toDegrees(r.zeta(0, hand)), 1e-9);

@@ -9,6 +9,7 @@ import java.io.StringReader;
 import java.io.StringWriter;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 
@@ -19,7 +20,7 @@ class RepresentationCsvTest {
     void theCsvAloneRebuildsThePositions() throws IOException {
         for (String file : List.of("cmu/01_02_25frames.bvh", "cmu/variants/131_01_max.bvh",
                 "other/lo-th/avatarlab_walk_daz6ch.bvh", "other/sfu/eunhoj_roll_sfu_style.bvh")) {
-            Motion m = SharedFiles.read(file);
+            Motion m = SharedBvhData.motion(file);
             MixedRepresentation rep = MixedRepresentation.of(m, AncestorRule.SKIP_ZERO_LENGTH);
             StringWriter csv = new StringWriter();
             long rows = RepresentationCsv.withDecimals(9).write(rep, true, csv);
@@ -39,7 +40,7 @@ class RepresentationCsvTest {
 
     @Test
     void aRowOfTheWrongKindNamesTheLine() {
-        Motion m = SharedFiles.read("cmu/01_02_25frames.bvh");
+        Motion m = SharedBvhData.motion("cmu/01_02_25frames.bvh");
         String csv = RepresentationCsv.HEADER + "\n0,Hips,vector-torsion,1,2,\n";
         IOException e = assertThrows(IOException.class, () -> RepresentationCsv.read(m.skeleton(),
                 AncestorRule.SKIP_ZERO_LENGTH, new StringReader(csv), "x.csv"));

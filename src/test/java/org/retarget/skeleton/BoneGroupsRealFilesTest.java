@@ -4,20 +4,17 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 
 /** Which bone groups resolve on every real file under cmu/ and other/; the humanoid ones must. */
 class BoneGroupsRealFilesTest {
-    static final Path DATA = Path.of("../shared/data/bvh");
 
     /** Not humanoid, or not a whole body: their groups are reported, not required. */
     static final Set<String> NOT_WHOLE_HUMANOIDS = Set.of(
@@ -36,16 +33,8 @@ class BoneGroupsRealFilesTest {
             "other/cmu_asfnames/animdrawings_cmu_new2_mawashigeri.bvh", Set.of("head"),
             "other/cmu_asfnames/animdrawings_cmu_new2_motorcycle.bvh", Set.of("head"));
 
-    static List<Path> files() throws IOException {
-        Assumptions.assumeTrue(Files.isDirectory(DATA),
-                "skipped: the shared test data " + DATA.toAbsolutePath().normalize() + " is absent");
-        List<Path> files = new ArrayList<>();
-        for (String top : new String[] {"cmu", "other"}) {
-            try (Stream<Path> s = Files.walk(DATA.resolve(top))) {
-                s.filter(p -> p.toString().endsWith(".bvh")).sorted().forEach(files::add);
-            }
-        }
-        return files;
+    static List<Path> files() {
+        return SharedBvhData.files("cmu", "other");
     }
 
     @Test
@@ -53,7 +42,7 @@ class BoneGroupsRealFilesTest {
         List<String> failures = new ArrayList<>();
         StringBuilder report = new StringBuilder();
         for (Path file : files()) {
-            String rel = DATA.relativize(file).toString().replace('\\', '/');
+            String rel = SharedBvhData.relative(file);
             Skeleton s = BvhReader.read(file).motion().skeleton();
             BoneGroups g = BoneGroups.of(s);
             report.append(String.format("%-75s arms %d legs %d  %s%n", rel, g.armCount(), g.legCount(),
@@ -77,8 +66,7 @@ class BoneGroupsRealFilesTest {
 
     @Test
     void cmuShouldersAreExactlyTheArmOffsets() throws IOException {
-        Path file = DATA.resolve("cmu/01_01.bvh");
-        Assumptions.assumeTrue(Files.exists(file), "skipped: " + file + " is absent");
+        Path file = SharedBvhData.file("cmu/01_01.bvh");
         Skeleton s = BvhReader.read(file).motion().skeleton();
         BoneGroups g = BoneGroups.of(s);
         assertEquals(List.of(s.indexOf("LeftArm"), s.indexOf("RightArm")), g.bones("shoulders"));
@@ -107,7 +95,7 @@ class BoneGroupsRealFilesTest {
                 "other/mocopi/mcp_persor_jump.bvh", List.of("l_up_arm", "r_up_arm"));
         files();
         for (Map.Entry<String, List<String>> e : expected.entrySet()) {
-            Skeleton s = BvhReader.read(DATA.resolve(e.getKey())).motion().skeleton();
+            Skeleton s = SharedBvhData.motion(e.getKey()).skeleton();
             List<String> names = new ArrayList<>();
             for (int b : BoneGroups.of(s).bones("shoulders")) {
                 names.add(s.name(b));
@@ -120,7 +108,7 @@ class BoneGroupsRealFilesTest {
     @Test
     void mixamoNamespaceResolvesLikeThePlainNames() throws IOException {
         files();
-        Skeleton plain = BvhReader.read(DATA.resolve("other/rokoko/animdrawings_rokoko_jesse_dance.bvh")).motion()
+        Skeleton plain = SharedBvhData.motion("other/rokoko/animdrawings_rokoko_jesse_dance.bvh")
                 .skeleton();
         Skeleton.Builder b = Skeleton.builder();
         for (int v = 0; v < plain.vertexCount(); v++) {

@@ -8,20 +8,18 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 
 /** The automatic correspondence from a CMU clip onto the shared files' other rigs, and map files. */
 class CorrespondenceRealFilesTest {
-    private static final Path DATA = Path.of("../shared/data/bvh");
 
     static Skeleton read(String file) {
-        Path p = DATA.resolve(file);
-        Assumptions.assumeTrue(Files.isRegularFile(p), "skipped: shared test data absent (" + p + ")");
+        Path p = SharedBvhData.file(file);
         return BvhReader.readSkeleton(p);
     }
 
@@ -124,8 +122,7 @@ class CorrespondenceRealFilesTest {
     /** CMU's rig under Unreal mannequin and Mixamo names (the shared data has no such files). */
     @Test
     void unrealMannequinAndMixamoNamesFindTheirLandmarks() throws java.io.IOException {
-        Path p = DATA.resolve("cmu/05_20.bvh");
-        Assumptions.assumeTrue(Files.isRegularFile(p), "skipped: shared test data absent (" + p + ")");
+        Path p = SharedBvhData.file("cmu/05_20.bvh");
         String text = Files.readString(p);
         String hierarchy = text.substring(0, text.indexOf("MOTION"));
         String[][] unreal = {{"Hips", "pelvis"}, {"LeftUpLeg", "thigh_l"}, {"RightUpLeg", "thigh_r"}, {"LeftLeg", "calf_l"},

@@ -5,27 +5,20 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.retarget.analysis.ContactOptions;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.Motion;
 
 /** Every real file of cmu/ and other/ renders: a figure is drawn inside its panel. */
 class RenderRealFilesTest {
-    static final Path DATA = Path.of("../shared/data/bvh");
 
     @Test
     void everyRealFileRendersItsMiddleFrame() throws IOException {
-        Assumptions.assumeTrue(Files.isDirectory(DATA), "shared test data absent: " + DATA.toAbsolutePath());
-        List<Path> files;
-        try (Stream<Path> walk = Stream.concat(Files.walk(DATA.resolve("cmu")), Files.walk(DATA.resolve("other")))) {
-            files = walk.filter(p -> p.toString().endsWith(".bvh")).sorted().toList();
-        }
+        List<Path> files = SharedBvhData.files("cmu", "other");
         assertTrue(files.size() > 80, files.size() + " files");
         for (Path f : files) {
             Motion m = BvhReader.read(f).motion();

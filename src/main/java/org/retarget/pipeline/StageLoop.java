@@ -132,6 +132,8 @@ final class StageLoop {
             start.predict(guideRow, previousGuideRow, theta0);
             terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
         }
+        // the floor's terms of frame t > 0 are those from frames t − 1 and t, which a cut's restart does not build
+        FrameInstance floorTerms = restart && t > 0 ? null : terms;
         if (feet != null) {
             terms = feet.addTo(terms, t, basePositions);
         }
@@ -153,7 +155,7 @@ final class StageLoop {
             System.arraycopy(targetFk.compute(row).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
-        rows.solved(t, x, basePositions);
+        rows.solved(t, x, basePositions, floorTerms);
         double[] swap = previousX;
         previousX = x;
         x = swap;

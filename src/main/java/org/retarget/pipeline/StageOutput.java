@@ -5,6 +5,7 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
 import org.retarget.dgp.DynDgp;
+import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
@@ -46,6 +47,8 @@ final class StageOutput {
     private final int slots;
     private final double[][] sourcePositions;
     private final double[][] transferPositions;
+    /** The frame's intra-frame terms as the solve built them (null: the floor rebuilds them); cleared once floored. */
+    private final FrameInstance[] slotTerms;
     /** The frame whose positions each slot holds (a check that the helper reads what it should). */
     private final int[] slotFrame;
     private CompletableFuture<Void> pending = CompletableFuture.completedFuture(null);
@@ -81,6 +84,7 @@ final class StageOutput {
         this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;
         this.sourcePositions = new double[slots][3 * source.skeleton().vertexCount()];
         this.transferPositions = new double[slots][3 * target.vertexCount()];
+        this.slotTerms = new FrameInstance[slots];
         this.slotFrame = new int[slots];
         this.base = base;
         this.dgp = dgp;
@@ -104,9 +108,11 @@ final class StageOutput {
 
     /**
      * Frame {@code t}'s row is final (t = 0, 1, … in order); {@code source} are the source's
-     * positions at t in the target's world, {@code transfer} the transfer's (copied).
+     * positions at t in the target's world, {@code transfer} the transfer's (copied); {@code terms}
+     * the frame's instance from the source's positions at t − 1 and t (at t = 0 from t's alone),
+     * or null (see {@link TransferFloor#floor}).
      */
-    void solved(int t, double[] source, double[] transfer) {
+    void solved(int t, double[] source, double[] transfer, FrameInstance terms) {
         if (smoothing == null) {
             return;
         }
@@ -116,6 +122,7 @@ final class StageOutput {
             awaitFloored(t - slots + 1);
         }
         slotFrame[t % slots] = t;
+        slotTerms[t % slots] = terms;
         System.arraycopy(source, 0, sourcePositions[t % slots], 0, source.length);
         System.arraycopy(transfer, 0, transferPositions[t % slots], 0, transfer.length);
         if (helper == null) {
@@ -154,7 +161,9 @@ final class StageOutput {
                             + " were overwritten before frame " + f + " was floored");
                 }
                 floor.floor(f, out, solved, sourcePositions[previous % slots], sourcePositions[f % slots],
-                        transferPositions[f % slots]);
+                        transferPositions[f % slots], slotTerms[f % slots]);
+                // what the solve writes into this slot next waits for frame f + 1's floor
+                slotTerms[f % slots] = null;
             }
         }
     }

@@ -1,6 +1,7 @@
 package org.retarget.pipeline;
 
 import org.retarget.dgp.DynDgp;
+import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Skeleton;
 
@@ -29,6 +30,8 @@ final class TransferFloor {
     private double[] previous;
     private double[] x;
     private double[] z;
+    /** The frame's intra-frame terms as the solve built them; null: {@link DynDgp#pairSums} rebuilds them. */
+    private FrameInstance terms;
     private int next;
     /** Whether the last {@link #error} was at the row the frame keeps. */
     private boolean atFinalRow;
@@ -54,10 +57,13 @@ final class TransferFloor {
      * Applies the floor in place to frame {@code t} of {@code smoothed} (t = 0, 1, … in order),
      * given the frames as solved ({@code solved}, rows of the same size), the source's positions at
      * t − 1 and t ({@code previousSource}, {@code source}; in the target's world; at t = 0 the same)
-     * and the transfer's at t; whether it moved.
+     * and the transfer's at t; whether it moved. {@code terms} (null: none) are the frame's
+     * intra-frame terms from {@link DynDgp#nextFrame}(previousSource, source, …) (or
+     * {@link DynDgp#firstFrame}(source) at t = 0): their targets and priorities are then not
+     * rebuilt, and the transfer's sums are taken once for the frame.
      */
     boolean floor(int t, double[] smoothed, double[] solved, double[] previousSource, double[] source,
-            double[] transferPositions) {
+            double[] transferPositions, FrameInstance terms) {
         if (t != next) {
             throw new IllegalStateException("frame " + t + " out of order, expected " + next);
         }
@@ -65,6 +71,12 @@ final class TransferFloor {
         this.previous = previousSource;
         this.x = source;
         this.z = transferPositions;
+        this.terms = terms;
+        if (terms != null) {
+            // the same sums as pairSums gives, in the same order: bit for bit
+            sums[0] = DynDgp.weightedTargetSquares(terms);
+            sums[2] = DynDgp.weightedSquaredErrors(terms, transferPositions);
+        }
         boolean moved = floorFrame(t, smoothed, solved);
         if (figures != null) {
             if (!atFinalRow) {
@@ -114,7 +126,12 @@ final class TransferFloor {
         for (int c = 0; c < channels; c++) {
             row[c] = a[c] + s * (b[c] - a[c]);
         }
-        dgp.pairSums(previous, x, outFk.compute(row).positions(), z, sums);
+        double[] y = outFk.compute(row).positions();
+        if (terms != null) {
+            sums[1] = DynDgp.weightedSquaredErrors(terms, y);
+        } else {
+            dgp.pairSums(previous, x, y, z, sums);
+        }
         return sums[1];
     }
 }

@@ -32,7 +32,9 @@ import org.retarget.solve.StopReason;
  * <li>the spectral step λ of the previous solve starts the next one when
  *     {@link DgpSettings#carrySpectralStep()} (a restart starts from SPG2's own λ0);</li>
  * <li>with {@link DgpSettings#transferCheck()} a frame t &gt; 0 starts from the transfer's angles
- *     when σ_t is lower there than at θ0 (two evaluations, counted).</li>
+ *     when σ_t is lower there than at θ0 (two evaluations, counted);</li>
+ * <li>the terms no free variable moves are summed once per frame, at the transfer's positions
+ *     ({@link MovingTerms}); the stress evaluates the others.</li>
  * </ul>
  * Its buffers are reused from frame to frame.
  */
@@ -50,6 +52,11 @@ final class FrameSolver {
     private final boolean transferCheck;
     private final boolean carrySpectralStep;
     private final Stress stress;
+    /** The stress of the whole frame, for the preconditioner when {@link #moving} leaves terms out. */
+    private final Stress wholeStress;
+    private final MovingTerms moving;
+    /** The value of the terms {@link #moving} left out of {@link #stress} this frame. */
+    private double constantStress;
     private final SpgSolver solver;
     private final Objective objective = this::objective;
     private final int[] columns;
@@ -80,6 +87,8 @@ final class FrameSolver {
         this.columns = stress.variableColumns();
         int n = columns.length;
         this.pinned = pinnedVariables(target, columns, instanceVertices, heldJoints);
+        this.moving = MovingTerms.of(target, columns, pinned);
+        this.wholeStress = settings.precondition() ? new Stress(target) : null;
         this.mu = acrossRigs ? PROXIMAL * target.height() * target.height() : 0;
         this.scale = settings.precondition() ? new double[n] : null;
         this.proximalCentre = new double[n];
@@ -120,10 +129,14 @@ final class FrameSolver {
 
     /**
      * Solves frame {@code t} with {@code terms} from {@code theta0} (after {@link #prepare});
-     * {@code transferRow} holds the channel values of the non-variables (position channels).
+     * {@code transferRow} holds the channel values of the non-variables (position channels),
+     * {@code transferPositions} the transfer's positions of the frame (three per target vertex).
      */
-    Solution solve(int t, FrameInstance terms, double[] transferRow, double[] theta0, boolean restart) {
-        stress.setFrame(terms, transferRow);
+    Solution solve(int t, FrameInstance terms, double[] transferRow, double[] transferPositions, double[] theta0,
+            boolean restart) {
+        FrameInstance moved = moving.of(terms, transferPositions);
+        constantStress = moving.constant();
+        stress.setFrame(moved, transferRow);
         double den = DynDgp.weightedTargetSquares(terms);
         frameScale = den > 0 ? den : 1;
         int extraEvaluations = 0;
@@ -146,7 +159,13 @@ final class FrameSolver {
             extraEvaluations = 2;
         }
         if (scale != null && (restart || t % PRECONDITIONER_PERIOD == 0)) {
-            preconditioner(stress, theta0, 2 * mu, scale);
+            // the terms left out move no free variable, but they weigh in max H
+            Stress whole = stress;
+            if (moved != terms) {
+                whole = wholeStress;
+                whole.setFrame(terms, transferRow);
+            }
+            preconditioner(whole, theta0, 2 * mu, scale);
         }
         SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
                 carrySpectralStep ? lambda : OptionalDouble.empty(), scale);
@@ -158,9 +177,9 @@ final class FrameSolver {
                 r.stopReason());
     }
 
-    /** (σ_t(θ) + μ‖θ − θ_transfer‖²) / Σπδ², with its gradient. */
+    /** (σ_t(θ) + μ‖θ − θ_transfer‖²) / Σπδ², with its gradient (exact for the free variables). */
     private double objective(double[] theta, double[] gradient) {
-        double f = stress.valueAndGradient(theta, gradient);
+        double f = stress.valueAndGradient(theta, gradient) + constantStress;
         if (mu != 0) {
             for (int j = 0; j < theta.length; j++) {
                 double d = Angles.wrap(theta[j] - proximalCentre[j]);

@@ -146,7 +146,7 @@ final class StageLoop {
             log.repeated(t, log.stress(t - 1));
             write(start.previous());
         } else {
-            FrameSolver.Solution s = solver.solve(t, terms, transferRow, theta0, restart);
+            FrameSolver.Solution s = solver.solve(t, terms, transferRow, basePositions, theta0, restart);
             log.solved(t, s.stress(), s.iterations(), s.evaluations(), s.stopReason());
             double[] theta = s.theta();
             nextToTransfer(theta);

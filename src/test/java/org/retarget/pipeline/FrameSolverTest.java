@@ -50,7 +50,8 @@ class FrameSolverTest {
         theta0[3] = -0.2;
         theta0[6] = 0.1;
         solver.prepare(straight, theta0);
-        FrameSolver.Solution r = solver.solve(0, terms, straight, theta0, true);
+        FrameSolver.Solution r = solver.solve(0, terms, straight, new ForwardKinematics(s).compute(straight).positions(), theta0,
+                true);
         assertTrue(r.iterations() > 0 && r.evaluations() > r.iterations() / 2, r.toString());
         assertTrue(r.stress() < 1e-12, r.toString());
         double[] row = straight.clone();

@@ -1,0 +1,166 @@
+package org.retarget.pipeline;
+
+import org.retarget.dgp.FrameInstance;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The terms of a frame that the solve's free variables can change, and the constant value of the
+ * others (not in the paper; the same σ_t, summed in two parts). A vertex is <em>moved</em> when it
+ * lies strictly below a joint with a free variable; every other vertex stays where the held angles
+ * put it, the transfer's position. A pair of two unmoved vertices, or an anchor on one, is then
+ * constant in θ: it adds its value at the transfer's positions to σ_t and nothing to the gradient
+ * of a free variable (its forces act on no vertex below a free joint). With the edit's reach
+ * ({@link EditReach}) a shoulder edit of a CMU skeleton leaves 219 of its 685 pairs so, a leg edit
+ * 360; without held joints only the roots are unmoved and every term is kept.
+ *
+ * <p>The kept pairs keep their order, so the free variables' gradient is the same bit for bit; σ_t
+ * differs by rounding (the constant part is summed on its own). Holds the kept pairs' vertex arrays
+ * (shared by every frame, as {@link org.retarget.dgp.DynDgp}'s are, so that the stress cuts them
+ * into segments once); not thread-safe.
+ */
+final class MovingTerms {
+    private final boolean[] moved;
+    /** The pair arrays the kept pairs were chosen from, and the kept pairs' indices and vertices. */
+    private int[] fromA;
+    private int[] fromB;
+    private int[] kept;
+    private int[] keptA;
+    private int[] keptB;
+    private double constant;
+
+    private MovingTerms(boolean[] moved) {
+        this.moved = moved;
+    }
+
+    /**
+     * The split for variables {@code columns} of {@code target} (ascending channel columns), of which
+     * those {@code pinned} stay fixed.
+     */
+    static MovingTerms of(Skeleton target, int[] columns, boolean[] pinned) {
+        int n = target.vertexCount();
+        boolean[] freeJoint = new boolean[n];
+        int v = 0;
+        for (int j = 0; j < columns.length; j++) {
+            while (target.channelStart(v) + target.channelCount(v) <= columns[j]) {
+                v++;
+            }
+            freeJoint[v] |= !pinned[j];
+        }
+        boolean[] moved = new boolean[n];
+        // parents come before their children in a BVH tree
+        for (int u = 0; u < n; u++) {
+            int p = target.parent(u);
+            moved[u] = p >= 0 && (moved[p] || freeJoint[p]);
+        }
+        return new MovingTerms(moved);
+    }
+
+    /**
+     * The terms of {@code terms} with a moved vertex, in their order ({@code terms} itself when every
+     * term has one); the others' value at {@code transferPositions} (three per target vertex) is then
+     * {@link #constant()}.
+     */
+    FrameInstance of(FrameInstance terms, double[] transferPositions) {
+        if (terms.pairA() != fromA || terms.pairB() != fromB) {
+            choosePairs(terms.pairA(), terms.pairB());
+        }
+        int[] vertex = terms.anchorVertex();
+        int anchors = 0;
+        for (int u : vertex) {
+            anchors += moved[u] ? 1 : 0;
+        }
+        if (kept.length == terms.pairCount() && anchors == vertex.length) {
+            constant = 0;
+            return terms;
+        }
+        double c = constantPairs(terms, transferPositions);
+        int[] av = new int[anchors];
+        double[] ap = new double[3 * anchors];
+        double[] ad = new double[anchors];
+        double[] aw = new double[anchors];
+        double[] position = terms.anchorPosition();
+        double[] distance = terms.anchorTarget();
+        double[] weight = terms.anchorPriority();
+        int k = 0;
+        for (int i = 0; i < vertex.length; i++) {
+            if (moved[vertex[i]]) {
+                av[k] = vertex[i];
+                System.arraycopy(position, 3 * i, ap, 3 * k, 3);
+                ad[k] = distance[i];
+                aw[k] = weight[i];
+                k++;
+            } else {
+                c += anchorValue(transferPositions, vertex[i], position, 3 * i, distance[i], weight[i]);
+            }
+        }
+        constant = c;
+        return new FrameInstance(keptA, keptB, gather(terms.pairTarget()), gather(terms.pairPriority()), av, ap, ad,
+                aw);
+    }
+
+    /** The value of the terms the last {@link #of(FrameInstance, double[])} left out. */
+    double constant() {
+        return constant;
+    }
+
+    /** Σ π (‖x_a − x_b‖ − δ)² over the pairs of two unmoved vertices, at {@code x}. */
+    private double constantPairs(FrameInstance terms, double[] x) {
+        int[] a = terms.pairA();
+        int[] b = terms.pairB();
+        double[] target = terms.pairTarget();
+        double[] priority = terms.pairPriority();
+        double sum = 0;
+        for (int e = 0; e < a.length; e++) {
+            if (!moved[a[e]] && !moved[b[e]]) {
+                double dx = x[3 * a[e]] - x[3 * b[e]];
+                double dy = x[3 * a[e] + 1] - x[3 * b[e] + 1];
+                double dz = x[3 * a[e] + 2] - x[3 * b[e] + 2];
+                double r = Math.sqrt(dx * dx + dy * dy + dz * dz) - target[e];
+                sum += priority[e] * r * r;
+            }
+        }
+        return sum;
+    }
+
+    /** w (‖x_u − y‖ − d)² of the anchor on vertex u toward y = {@code y[at…at+3)}. */
+    private static double anchorValue(double[] x, int u, double[] y, int at, double d, double w) {
+        double rx = x[3 * u] - y[at];
+        double ry = x[3 * u + 1] - y[at + 1];
+        double rz = x[3 * u + 2] - y[at + 2];
+        double d2 = rx * rx + ry * ry + rz * rz;
+        if (d == 0) {
+            return w * d2;
+        }
+        double r = Math.sqrt(d2) - d;
+        return w * r * r;
+    }
+
+    private void choosePairs(int[] a, int[] b) {
+        int count = 0;
+        for (int e = 0; e < a.length; e++) {
+            count += moved[a[e]] || moved[b[e]] ? 1 : 0;
+        }
+        kept = new int[count];
+        keptA = new int[count];
+        keptB = new int[count];
+        int k = 0;
+        for (int e = 0; e < a.length; e++) {
+            if (moved[a[e]] || moved[b[e]]) {
+                kept[k] = e;
+                keptA[k] = a[e];
+                keptB[k] = b[e];
+                k++;
+            }
+        }
+        fromA = a;
+        fromB = b;
+    }
+
+    private double[] gather(double[] values) {
+        double[] out = new double[kept.length];
+        for (int k = 0; k < kept.length; k++) {
+            out[k] = values[kept[k]];
+        }
+        return out;
+    }
+}

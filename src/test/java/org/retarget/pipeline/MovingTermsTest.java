@@ -10,7 +10,7 @@ import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.dgp.InterFrame;
 import org.retarget.dgp.Stress;
-import org.retarget.represent.SharedFiles;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
 import org.retarget.skeleton.MorphologySpec;
@@ -27,7 +27,7 @@ class MovingTermsTest {
      */
     @Test
     void keptTermsPlusTheConstantAreTheWholeStressAndTheFreeGradientIsUnchanged() {
-        Motion source = SharedFiles.read("cmu/05_20.bvh");
+        Motion source = SharedBvhData.motion("cmu/05_20.bvh");
         Skeleton s = source.skeleton();
         Skeleton target = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("legs=0.8"))).target();
         DynDgp dgp = DynDgp.of(s, target, 0.1 * s.height(), InterFrame.POSITION).withAnchorWeight(40);
@@ -73,7 +73,7 @@ class MovingTermsTest {
     /** Without held joints every term is kept: the instance itself, constant 0. */
     @Test
     void withoutHeldJointsEveryTermIsKept() {
-        Motion source = SharedFiles.read("cmu/05_20.bvh");
+        Motion source = SharedBvhData.motion("cmu/05_20.bvh");
         Skeleton s = source.skeleton();
         Skeleton target = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("legs=0.8"))).target();
         DynDgp dgp = DynDgp.of(s, target, 0.1 * s.height(), InterFrame.POSITION);

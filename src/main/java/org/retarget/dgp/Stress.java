@@ -1,6 +1,7 @@
 package org.retarget.dgp;
 
 import org.retarget.skeleton.Channel;
+import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Skeleton;
 
 /**
@@ -32,6 +33,15 @@ import org.retarget.skeleton.Skeleton;
  * pairs) on per-coordinate arrays, summing the force on a in registers (cost per evaluation:
  * {@code scripts/bench Stress}, docs/dgp.md). An instance holds preallocated buffers and is not
  * thread-safe.
+ *
+ * <p><b>World-held vertices</b> (not in the paper; {@link #Stress(Skeleton, boolean[])}): such a
+ * vertex w keeps, whatever θ, the world rotation Rg_w that the {@code baseRow} of {@link #setFrame}
+ * gives it by forward kinematics (not Rg_p·R_w); its position is x_p + Rg_p·t_w as for any vertex.
+ * Its own channels then move nothing (their axes w_wk are 0, so is their gradient), and when an
+ * ancestor turns, w's subtree only translates with x_w: its every point moves as x_w does, so what
+ * w passes up as moment is x_w × (F_w + f_w), all its subtree's force acting at x_w, instead of
+ * T_w + x_w × f_w. The gradient stays exact; in {@link #kinematicDiagonal} the term ends at or below
+ * w likewise count at x_w for the joints above it.
  */
 public final class Stress {
     private final int vertexCount;
@@ -68,6 +78,14 @@ public final class Stress {
     private final double[] lineMoments;
     /** Per vertex, the same of all the term ends strictly below it. */
     private final double[] subtreeLineMoments;
+    /** Per vertex, whether it keeps the world rotation the base row gives it (class comment). */
+    private final boolean[] worldHeld;
+    /** Whether any vertex is world-held: only then does {@link #setFrame} run the base row's kinematics. */
+    private final boolean anyWorldHeld;
+    /** The world rotation of each world-held vertex, column-major as {@link #rotations}; null when none. */
+    private final double[] heldRotations;
+    /** The base row's kinematics, for {@link #heldRotations}; null when none. */
+    private final ForwardKinematics baseKinematics;
 
     private int[] pairA = new int[0];
     private int[] pairB = new int[0];
@@ -90,6 +108,14 @@ public final class Stress {
     private int segmentCount;
 
     public Stress(Skeleton target) {
+        this(target, null);
+    }
+
+    /**
+     * @param worldHeld per vertex of {@code target}, whether it keeps the world rotation of the base
+     *     row (class comment); null: none
+     */
+    public Stress(Skeleton target, boolean[] worldHeld) {
         this.vertexCount = target.vertexCount();
         this.channelCount = target.channelCount();
         this.parent = new int[vertexCount];
@@ -147,6 +173,18 @@ public final class Stress {
         this.subtreeMoment = new double[3 * vertexCount];
         this.lineMoments = new double[21 * vertexCount];
         this.subtreeLineMoments = new double[21 * vertexCount];
+        if (worldHeld != null && worldHeld.length != vertexCount) {
+            throw new IllegalArgumentException("worldHeld has " + worldHeld.length + " entries, the skeleton "
+                    + vertexCount + " vertices");
+        }
+        this.worldHeld = worldHeld == null ? new boolean[vertexCount] : worldHeld.clone();
+        boolean any = false;
+        for (boolean h : this.worldHeld) {
+            any |= h;
+        }
+        this.anyWorldHeld = any;
+        this.heldRotations = any ? new double[9 * vertexCount] : null;
+        this.baseKinematics = any ? new ForwardKinematics(target) : null;
     }
 
     /** Number of variables (rotation channels). */
@@ -177,7 +215,8 @@ public final class Stress {
 
     /**
      * Sets the terms of the frame and the non-variable channels. {@code baseRow} is a full frame
-     * row; only its position channels are read (now; the array is not kept). The arrays of
+     * row; only its position channels are read, and, when a vertex is world-held, the world
+     * rotations its angles give those vertices (now; the array is not kept). The arrays of
      * {@code terms} are kept, not copied, and must not change afterwards (FrameInstance's contract):
      * the cut of the pairs into segments is recomputed only when {@code pairA} or {@code pairB} is
      * another array than in the previous call, so frames that share them (as {@link DynDgp}'s do)
@@ -204,6 +243,19 @@ public final class Stress {
         System.arraycopy(offsets, 0, translation, 0, offsets.length);
         for (int q = 0; q < positionColumn.length; q++) {
             translation[positionTarget[q]] = baseRow[positionColumn[q]];
+        }
+        if (anyWorldHeld) {
+            // row-major in ForwardKinematics, column-major here
+            double[] g = baseKinematics.compute(baseRow).rotations();
+            for (int v = 0; v < vertexCount; v++) {
+                if (worldHeld[v]) {
+                    for (int r = 0; r < 3; r++) {
+                        for (int c = 0; c < 3; c++) {
+                            heldRotations[9 * v + 3 * c + r] = g[9 * v + 3 * r + c];
+                        }
+                    }
+                }
+            }
         }
         if (terms.pairA() != pairA || terms.pairB() != pairB) {
             segment(terms.pairA(), terms.pairB());
@@ -345,7 +397,8 @@ public final class Stress {
 
     /**
      * Post-order pass: F and T of each subtree, without the vertex's own force (whose moment about
-     * the vertex is zero), then ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j).
+     * the vertex is zero), then ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j); a world-held vertex's T is
+     * x_j × F_j (its subtree only translates), so its own gradient is 0.
      */
     private void backPropagate(double[] gradient) {
         final double[] x = positions;
@@ -368,6 +421,11 @@ public final class Stress {
             double tx = sm[i];
             double ty = sm[i + 1];
             double tz = sm[i + 2];
+            if (worldHeld[v]) {
+                tx = py * fz - pz * fy;
+                ty = pz * fx - px * fz;
+                tz = px * fy - py * fx;
+            }
             int first = variableStart[v];
             int end = variableStart[v + 1];
             if (first < end) {
@@ -469,7 +527,23 @@ public final class Stress {
             px[v] = wx;
             py[v] = wy;
             pz[v] = wz;
-            for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
+            int k = variableStart[v];
+            int end = variableStart[v + 1];
+            if (worldHeld[v]) {
+                int h = 9 * v;
+                m00 = heldRotations[h];
+                m10 = heldRotations[h + 1];
+                m20 = heldRotations[h + 2];
+                m01 = heldRotations[h + 3];
+                m11 = heldRotations[h + 4];
+                m21 = heldRotations[h + 5];
+                m02 = heldRotations[h + 6];
+                m12 = heldRotations[h + 7];
+                m22 = heldRotations[h + 8];
+                java.util.Arrays.fill(w, 3 * k, 3 * end, 0);
+                k = end;
+            }
+            for (; k < end; k++) {
                 double c = cs[k];
                 double s = sn[k];
                 int j = 3 * k;
@@ -593,14 +667,16 @@ public final class Stress {
         final double[] w = axes;
         for (int v = vertexCount - 1; v >= 0; v--) {
             int p = parent[v];
-            if (p >= 0) {
+            double jx = x[3 * v] - ox;
+            double jy = x[3 * v + 1] - oy;
+            double jz = x[3 * v + 2] - oz;
+            if (p >= 0 && worldHeld[v]) {
+                addAtPoint(below, 21 * p, own, below, 21 * v, jx, jy, jz);
+            } else if (p >= 0) {
                 for (int q = 0; q < 21; q++) {
                     below[21 * p + q] += own[21 * v + q] + below[21 * v + q];
                 }
             }
-            double jx = x[3 * v] - ox;
-            double jy = x[3 * v + 1] - oy;
-            double jz = x[3 * v + 2] - oz;
             for (int k = variableStart[v]; k < variableStart[v + 1]; k++) {
                 double wx = w[3 * k];
                 double wy = w[3 * k + 1];
@@ -632,6 +708,43 @@ public final class Stress {
                     moments[21 * b + q] += product;
                 }
                 q++;
+            }
+        }
+    }
+
+    /**
+     * Adds to {@code to[at…]} the line moments of the ends summed in {@code own[from…]} +
+     * {@code below[from…]} as if every end were at the point m (they translate with it): with S =
+     * Σ weight u u' (the lower-right 3 × 3 block) and C = [m]× (C u = m × u), the 6 × 6 [C S C', C S; S C', S].
+     */
+    private static void addAtPoint(double[] to, int at, double[] own, double[] below, int from, double mx,
+            double my, double mz) {
+        double[][] sum = new double[6][6];
+        int q = 0;
+        for (int i = 0; i < 6; i++) {
+            for (int j = i; j < 6; j++) {
+                sum[i][j] = own[from + q] + below[from + q];
+                sum[j][i] = sum[i][j];
+                q++;
+            }
+        }
+        double[][] c = {{0, -mz, my}, {mz, 0, -mx}, {-my, mx, 0}};
+        // B = [C; I], the moments B S B'
+        double[][] b = new double[6][3];
+        for (int i = 0; i < 3; i++) {
+            b[i] = c[i];
+            b[3 + i][i] = 1;
+        }
+        q = at;
+        for (int i = 0; i < 6; i++) {
+            for (int j = i; j < 6; j++) {
+                double m = 0;
+                for (int r = 0; r < 3; r++) {
+                    for (int s = 0; s < 3; s++) {
+                        m += b[i][r] * sum[3 + r][3 + s] * b[j][s];
+                    }
+                }
+                to[q++] += m;
             }
         }
     }

@@ -125,11 +125,15 @@ class StressTest {
     }
 
     private static void checkGradient(Skeleton target, double[] row, long seed) {
+        checkGradient(target, row, seed, null);
+    }
+
+    private static void checkGradient(Skeleton target, double[] row, long seed, boolean[] worldHeld) {
         Random random = new Random(seed);
         ForwardKinematics fk = new ForwardKinematics(target).compute(row);
         double scale = Math.max(target.height(), 1e-3);
         FrameInstance terms = randomTerms(target.vertexCount(), fk.positions().clone(), 200, 12, scale, random);
-        Stress stress = new Stress(target);
+        Stress stress = new Stress(target, worldHeld);
         stress.setFrame(terms, row);
         double[] theta = stress.variablesOf(row, new double[stress.variableCount()]);
         for (int k = 0; k < theta.length; k++) {
@@ -157,6 +161,96 @@ class StressTest {
     }
 
     /**
+     * Joints of {@code s} that have rotation channels, every {@code every}-th of them from
+     * {@code first}: world-held vertices for the tests, nested ones included.
+     */
+    private static boolean[] someJoints(Skeleton s, int first, int every) {
+        boolean[] held = new boolean[s.vertexCount()];
+        int seen = 0;
+        for (int v = 1; v < s.vertexCount(); v++) {
+            boolean rotates = false;
+            for (int k = 0; k < s.channelCount(v); k++) {
+                rotates |= s.channel(v, k).isRotation();
+            }
+            if (rotates && seen++ % every == first) {
+                held[v] = true;
+            }
+        }
+        return held;
+    }
+
+    /**
+     * World-held vertices (class comment of {@link Stress}): the gradient matches central
+     * differences with a vertex's world rotation held and its subtree translated, on real skeletons
+     * and in every rotation order.
+     */
+    @ParameterizedTest
+    @MethodSource("realFiles")
+    void gradientWithWorldHeldVerticesMatchesCentralDifferences(String file) {
+        Motion motion = read(file);
+        Skeleton s = motion.skeleton();
+        for (int frame : new int[] {0, motion.frameCount() / 2}) {
+            checkGradient(s, motion.frame(frame), 31 + frame, someJoints(s, 1, 4));
+            checkGradient(s, motion.frame(frame), 37 + frame, someJoints(s, 0, 2));
+        }
+        Random random = new Random(8);
+        for (String order : List.of("XYZ", "ZYX", "YZX")) {
+            Skeleton chain = chain(order, 6, random);
+            double[] row = new double[chain.channelCount()];
+            for (int i = 0; i < row.length; i++) {
+                row[i] = random.nextGaussian();
+            }
+            checkGradient(chain, row, 3, someJoints(chain, 1, 2));
+        }
+    }
+
+    /**
+     * What holding a world rotation means: the world-held vertex's rotation is the base row's
+     * whatever θ, so its subtree's bone directions stay the base row's while the joints above
+     * turn, and its own channels move nothing.
+     */
+    @Test
+    void aWorldHeldVertexKeepsTheBaseRowsWorldRotation() {
+        Motion motion = read("cmu/01_01.bvh");
+        Skeleton s = motion.skeleton();
+        int held = s.indexOf("LeftShoulder");
+        boolean[] worldHeld = new boolean[s.vertexCount()];
+        worldHeld[held] = true;
+        double[] row = motion.frame(30);
+        Stress stress = new Stress(s, worldHeld);
+        stress.setFrame(randomTerms(s.vertexCount(), new double[3 * s.vertexCount()], 3, 1, 1, new Random(1)), row);
+        double[] theta = stress.variablesOf(row, new double[stress.variableCount()]);
+        Random random = new Random(4);
+        for (int k = 0; k < theta.length; k++) {
+            theta[k] += 0.4 * random.nextGaussian();
+        }
+        double[] g = new double[theta.length];
+        stress.valueAndGradient(theta, g);
+        double[] x = stress.positions().clone();
+        double[] base = new ForwardKinematics(s).compute(row).positions();
+        double[] turned = new ForwardKinematics(s).compute(stress.writeVariables(theta, row.clone())).positions();
+        // the bone below the held joint (LeftShoulder → LeftArm) keeps the base row's world direction
+        int child = s.indexOf("LeftArm");
+        for (int c = 0; c < 3; c++) {
+            assertEquals(base[3 * child + c] - base[3 * held + c], x[3 * child + c] - x[3 * held + c], 1e-9 * s.height());
+        }
+        // the held joint's own position is where its parent's turn puts it, as without holding
+        for (int c = 0; c < 3; c++) {
+            assertEquals(turned[3 * held + c], x[3 * held + c], 1e-9 * s.height());
+        }
+        assertTrue(Math.abs(turned[3 * child] - x[3 * child]) > 1e-3 * s.height(), "holding changed nothing");
+        int first = 0;
+        for (int v = 0; v < held; v++) {
+            for (int k = 0; k < s.channelCount(v); k++) {
+                first += s.channel(v, k).isRotation() ? 1 : 0;
+            }
+        }
+        for (int k = first; k < first + 3; k++) {
+            assertEquals(0, g[k], 0.0, "the held joint's own channel " + k);
+        }
+    }
+
+    /**
      * The kinematic diagonal against its definition: Σ 2π (∂d/∂θ_k)² over every term end, each
      * derivative from central differences of the term's distance with that end moved and its
      * partner held where it was (an anchor with target 0: 2w ‖∂x_u/∂θ_k‖²), on a real skeleton
@@ -165,6 +259,13 @@ class StressTest {
     @ParameterizedTest
     @MethodSource("realFiles")
     void kinematicDiagonalMatchesCentralDifferencesOfEachEndAlone(String file) {
+        Skeleton target = read(file).skeleton();
+        checkKinematicDiagonal(file, null);
+        // and with world-held vertices, whose subtrees translate with them
+        checkKinematicDiagonal(file, someJoints(target, 1, 3));
+    }
+
+    private static void checkKinematicDiagonal(String file, boolean[] worldHeld) {
         Motion motion = read(file);
         Skeleton target = motion.skeleton();
         double[] row = motion.frame(motion.frameCount() / 2);
@@ -172,7 +273,7 @@ class StressTest {
         ForwardKinematics fk = new ForwardKinematics(target).compute(row);
         FrameInstance terms = randomTerms(target.vertexCount(), fk.positions().clone(), 150, 12,
                 Math.max(target.height(), 1e-3), random);
-        Stress stress = new Stress(target);
+        Stress stress = new Stress(target, worldHeld);
         stress.setFrame(terms, row);
         double[] theta = stress.variablesOf(row, new double[stress.variableCount()]);
         double[] diagonal = stress.kinematicDiagonal(theta, new double[theta.length]);

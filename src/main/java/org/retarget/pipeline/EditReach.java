@@ -1,6 +1,9 @@
 package org.retarget.pipeline;
 
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.List;
+import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.Skeleton;
 
 /**
@@ -15,6 +18,18 @@ import org.retarget.skeleton.Skeleton;
  * joints below it (the root's orientation and the other limbs off it stay). Every other joint keeps
  * the transfer's rotation: its world direction, and that of every bone it carries, stays the
  * source's exactly. A uniform scale (or no edit) frees nothing: the output is the transfer.
+ *
+ * <p><b>World-held limbs.</b> An edit in the trunk frees the limbs hanging off it (a spine edit on
+ * CMU frees LowerBack and below: the arms and the neck), though none of their bones changed; a held
+ * <em>local</em> rotation cannot keep their world directions when the trunk above them turns. So
+ * the top joint of each limb ({@link BodyMap}: an arm's clavicle, else its upper arm; the first neck
+ * joint, else the head; a leg's thigh) that the edit frees while no bone strictly below it is edited
+ * is <em>world-held</em> ({@link #worldHeldJoints}): it keeps the transfer's world rotation (on one
+ * tree the source's), and every joint below it keeps the transfer's local rotation, so the whole
+ * limb keeps the source's world directions and only translates with its top's position. A limb edit
+ * (shoulders, arms, legs) edits a bone below its own top, or frees nothing above it: it world-holds
+ * nothing, and its freed limb stays free. A top without three distinct rotation axes (whose every
+ * local rotation has no Euler triple) is not world-held; neither is one below another.
  */
 final class EditReach {
     /** Two offsets closer than this, relatively, are the same. */
@@ -28,6 +43,63 @@ final class EditReach {
      * transfer's rotation under this edit.
      */
     static boolean[] heldJoints(Skeleton source, Skeleton target) {
+        boolean[] held = locallyHeld(source, target);
+        boolean[] world = worldHeldJoints(source, target);
+        int n = target.vertexCount();
+        boolean[] below = new boolean[n];
+        for (int v = 0; v < n; v++) {
+            int p = target.parent(v);
+            below[v] = p >= 0 && (world[p] || below[p]);
+            held[v] |= world[v] || below[v];
+        }
+        return held;
+    }
+
+    /**
+     * The world-held joints of this edit (class comment): each keeps the transfer's world rotation;
+     * they and every joint below them are among {@link #heldJoints}.
+     */
+    static boolean[] worldHeldJoints(Skeleton source, Skeleton target) {
+        int n = target.vertexCount();
+        boolean[] held = locallyHeld(source, target);
+        double s = uniformScale(source, target);
+        // whether some bone strictly below v is edited; children come after their parents
+        boolean[] editedBelow = new boolean[n];
+        for (int v = n - 1; v >= 0; v--) {
+            int p = target.parent(v);
+            if (p >= 0 && (editedBelow[v] || edited(source, target, v, s))) {
+                editedBelow[p] = true;
+            }
+        }
+        boolean[] world = new boolean[n];
+        for (int top : limbTops(BodyMap.of(target))) {
+            boolean nested = false;
+            for (int a = target.parent(top); a >= 0; a = target.parent(a)) {
+                nested |= world[a];
+            }
+            world[top] = !held[top] && !editedBelow[top] && !nested && target.parent(top) >= 0
+                    && DeviationSmoothing.order(target, top) != null;
+        }
+        return world;
+    }
+
+    /** The top joint of each limb: each arm's clavicle (else upper arm), the first neck joint (else the head), each thigh. */
+    private static List<Integer> limbTops(BodyMap body) {
+        List<Integer> tops = new ArrayList<>();
+        for (BodyMap.Arm arm : body.arms()) {
+            tops.add(arm.clavicle() >= 0 ? arm.clavicle() : arm.upperArm());
+        }
+        tops.add(body.neck().isEmpty() ? body.head() : body.neck().get(0));
+        for (BodyMap.Leg leg : body.legs()) {
+            tops.add(leg.thigh());
+        }
+        tops.removeIf(v -> v < 0);
+        tops.sort(null);
+        return tops;
+    }
+
+    /** Whether each joint keeps the transfer's local rotation by the edit's reach alone (no world-held limbs). */
+    private static boolean[] locallyHeld(Skeleton source, Skeleton target) {
         int n = target.vertexCount();
         double s = uniformScale(source, target);
         boolean[] free = new boolean[n];

@@ -77,12 +77,14 @@ final class FrameSolver {
      * @param instanceVertices the target vertices of the instance ({@link DynDgp#targetVertices()})
      * @param acrossRigs whether the proximal term is on
      * @param heldJoints per target joint, whether it keeps the transfer's rotation; null: none
+     * @param worldHeldJoints per target joint, whether it keeps the transfer's world rotation
+     *     ({@link Stress}'s world-held vertices; among {@code heldJoints}); null: none
      */
     FrameSolver(DgpSettings settings, SpgOptions spg, Skeleton target, int[] instanceVertices, boolean acrossRigs,
-            boolean[] heldJoints) {
+            boolean[] heldJoints, boolean[] worldHeldJoints) {
         this.transferCheck = settings.transferCheck();
         this.carrySpectralStep = settings.carrySpectralStep();
-        this.stress = new Stress(target);
+        this.stress = new Stress(target, worldHeldJoints);
         this.solver = new SpgSolver(spg);
         this.columns = stress.variableColumns();
         int n = columns.length;

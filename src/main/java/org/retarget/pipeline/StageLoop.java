@@ -37,6 +37,8 @@ final class StageLoop {
     private final FrameLog log;
 
     private final FrameSolver solver;
+    /** The angles of the joints that keep the transfer's world rotation ({@link EditReach}); null: none. */
+    private final WorldHeldAngles worldHeldAngles;
     private final WarmStartPredictor start;
     private final FootTerms feet;
     private final PostureTerms posture;
@@ -81,8 +83,11 @@ final class StageLoop {
         this.guide = guide;
         this.log = log;
         boolean acrossRigs = !map.isIdentity();
-        boolean[] held = !acrossRigs && settings.editReach() ? EditReach.heldJoints(source.skeleton(), target) : null;
-        this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held);
+        boolean reach = !acrossRigs && settings.editReach();
+        boolean[] held = reach ? EditReach.heldJoints(source.skeleton(), target) : null;
+        boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target) : null;
+        this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held, worldHeld);
+        this.worldHeldAngles = reach ? WorldHeldAngles.of(target, worldHeld) : null;
         this.columns = solver.columns();
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
         double footWeight = settings.footWeight(dgp.anchorWeight());
@@ -150,8 +155,12 @@ final class StageLoop {
             log.solved(t, s.stress(), s.iterations(), s.evaluations(), s.stopReason());
             double[] theta = s.theta();
             nextToTransfer(theta);
-            start.solved(theta, guideRow, restart);
             write(theta);
+            if (worldHeldAngles != null) {
+                worldHeldAngles.write(row, transferRow);
+                read(theta);
+            }
+            start.solved(theta, guideRow, restart);
             System.arraycopy(targetFk.compute(row).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
@@ -182,6 +191,12 @@ final class StageLoop {
     private void write(double[] theta) {
         for (int j = 0; j < columns.length; j++) {
             row[columns[j]] = theta[j];
+        }
+    }
+
+    private void read(double[] theta) {
+        for (int j = 0; j < columns.length; j++) {
+            theta[j] = row[columns[j]];
         }
     }
 

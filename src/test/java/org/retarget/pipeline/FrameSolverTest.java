@@ -43,7 +43,7 @@ class FrameSolverTest {
         FrameInstance terms = new FrameInstance(pa, pb, target, priority, new int[0], new double[0], new double[0],
                 new double[0]);
         FrameSolver solver = new FrameSolver(DgpSettings.defaults(), DgpSettings.defaults().spg()
-                .withStepDecreaseTolerance(0).withProjectedGradientTolerance(1e-12), s, new int[] {0, 1, 2, 3}, false, null);
+                .withStepDecreaseTolerance(0).withProjectedGradientTolerance(1e-12), s, new int[] {0, 1, 2, 3}, false, null, null);
         // start bent elsewhere (a straight chain is a saddle: zero gradient)
         double[] straight = new double[s.channelCount()];
         double[] theta0 = new double[solver.columns().length];
@@ -72,7 +72,7 @@ class FrameSolverTest {
         boolean[] pinned = FrameSolver.pinnedVariables(s, columns, new int[] {0, 1}, null);
         assertArrayEquals(new boolean[] {false, false, false, true, true, true, true, true, true}, pinned);
         FrameSolver solver = new FrameSolver(DgpSettings.defaults(), DgpSettings.defaults().spg(), s, new int[] {0, 1},
-                false, null);
+                false, null, null);
         double[] transfer = new double[s.channelCount()];
         transfer[6] = 0.4;
         double[] theta0 = new double[columns.length];

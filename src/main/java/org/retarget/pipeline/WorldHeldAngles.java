@@ -1,0 +1,69 @@
+package org.retarget.pipeline;
+
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The channel angles of the world-held joints ({@link EditReach}) in a solved row: joint j keeps the
+ * transfer's world rotation Rg̃_j, so its local rotation is R_j = Rg_p⁻¹ · Rg̃_j with Rg_p its
+ * parent's world rotation in the solved row, written as the Tait–Bryan triple in j's channel order
+ * ({@link DeviationSmoothing#taitBryanAngles}) nearest the transfer's angles (no 2π jumps). Every
+ * stage downstream (smoothing, floor, writer) then works on channel rows as for any joint. No
+ * world-held joint lies below another ({@link EditReach#worldHeldJoints}), so one pass of forward
+ * kinematics over the solved row gives every parent's rotation. Holds buffers; not thread-safe.
+ */
+final class WorldHeldAngles {
+    private final int[] joints;
+    private final int[] parents;
+    private final int[][] columns;
+    private final int[][] axes;
+    private final ForwardKinematics solvedKinematics;
+    private final ForwardKinematics transferKinematics;
+    private final double[] local = new double[9];
+    private final double[] reference = new double[3];
+
+    private WorldHeldAngles(Skeleton target, int[] joints) {
+        this.joints = joints;
+        this.parents = new int[joints.length];
+        this.columns = new int[joints.length][];
+        this.axes = new int[joints.length][3];
+        for (int i = 0; i < joints.length; i++) {
+            int j = joints[i];
+            parents[i] = target.parent(j);
+            columns[i] = DeviationSmoothing.rotationColumns(target, j);
+            String order = DeviationSmoothing.order(target, j).name();
+            for (int k = 0; k < 3; k++) {
+                axes[i][k] = order.charAt(k) - 'X';
+            }
+        }
+        this.solvedKinematics = new ForwardKinematics(target);
+        this.transferKinematics = new ForwardKinematics(target);
+    }
+
+    /** For the joints {@code worldHeld} marks (each with a parent and three distinct rotation axes); null when none. */
+    static WorldHeldAngles of(Skeleton target, boolean[] worldHeld) {
+        int[] joints = java.util.stream.IntStream.range(0, worldHeld.length).filter(v -> worldHeld[v]).toArray();
+        return joints.length == 0 ? null : new WorldHeldAngles(target, joints);
+    }
+
+    /**
+     * Writes into {@code row} (a solved channel row) each world-held joint's angles that give it the
+     * world rotation it has in {@code transferRow}; the other channels are left.
+     */
+    void write(double[] row, double[] transferRow) {
+        double[] held = transferKinematics.compute(transferRow).rotations();
+        double[] solved = solvedKinematics.compute(row).rotations();
+        for (int i = 0; i < joints.length; i++) {
+            PoseTransfer.multiplyTransposedLeft(solved, 9 * parents[i], held, 9 * joints[i], local, 0);
+            double[] angles = DeviationSmoothing.taitBryanAngles(PoseTransfer.quaternion(local), axes[i]);
+            int[] c = columns[i];
+            for (int k = 0; k < 3; k++) {
+                reference[k] = transferRow[c[k]];
+            }
+            double[] nearest = DeviationSmoothing.nearestTriple(angles, reference);
+            for (int k = 0; k < 3; k++) {
+                row[c[k]] = nearest[k];
+            }
+        }
+    }
+}

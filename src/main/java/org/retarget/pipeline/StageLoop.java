@@ -103,7 +103,7 @@ final class StageLoop {
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
-                settings.clipFloor() && !acrossRigs, turn);
+                settings.clipFloor() && !acrossRigs, turn, worldHeld);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];

@@ -40,6 +40,8 @@ final class StageOutput {
     private final double[] turn;
     private final boolean clipFloor;
     private final RunFigures figures;
+    /** The world-held joints' angles, written again after the smoothing (null: none). */
+    private final WorldHeldAngles worldHeldAngles;
     private boolean clipFloored;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
@@ -68,9 +70,11 @@ final class StageOutput {
      *     {@link TransferFloor}); nothing is fed without smoothing
      * @param clipFloor whether a clip above the transfer's residual is floored at it ({@link ClipFloor})
      * @param turn the rotation of the source's positions into the target's world, for the clip floor (null: none)
+     * @param worldHeld the joints that keep the transfer's world rotation ({@link EditReach}; null: none):
+     *     their angles are derived again from the smoothed rows
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
-            Executor helper, RunFigures figures, boolean clipFloor, double[] turn) {
+            Executor helper, RunFigures figures, boolean clipFloor, double[] turn, boolean[] worldHeld) {
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -91,6 +95,7 @@ final class StageOutput {
         this.turn = turn;
         this.clipFloor = clipFloor;
         this.figures = smooth ? figures : null;
+        this.worldHeldAngles = smooth && worldHeld != null ? WorldHeldAngles.of(target, worldHeld) : null;
     }
 
     /**
@@ -159,6 +164,9 @@ final class StageOutput {
                 if (slotFrame[previous % slots] != previous) {
                     throw new IllegalStateException("the positions of frame " + previous
                             + " were overwritten before frame " + f + " was floored");
+                }
+                if (worldHeldAngles != null) {
+                    worldHeldAngles.write(out, f, base);
                 }
                 floor.floor(f, out, solved, sourcePositions[previous % slots], sourcePositions[f % slots],
                         transferPositions[f % slots], slotTerms[f % slots]);

@@ -1,14 +1,18 @@
 package org.retarget.pipeline;
 
 import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /**
  * The channel angles of the world-held joints ({@link EditReach}) in a solved row: joint j keeps the
  * transfer's world rotation Rg̃_j, so its local rotation is R_j = Rg_p⁻¹ · Rg̃_j with Rg_p its
  * parent's world rotation in the solved row, written as the Tait–Bryan triple in j's channel order
- * ({@link DeviationSmoothing#taitBryanAngles}) nearest the transfer's angles (no 2π jumps). Every
- * stage downstream (smoothing, floor, writer) then works on channel rows as for any joint. No
+ * ({@link DeviationSmoothing#taitBryanAngles}) nearest the transfer's angles (no 2π jumps). Written
+ * after the solve and again after the smoothing (which blends each joint's deviation on its own, and
+ * so would turn a held limb with its trunk's smoothed correction: by 0.10° mean on
+ * {@code meta_fair/animdrawings_fair1_dab} under spine 1.2); the floors and the writer then work
+ * on channel rows as for any joint. No
  * world-held joint lies below another ({@link EditReach#worldHeldJoints}), so one pass of forward
  * kinematics over the solved row gives every parent's rotation. Holds buffers; not thread-safe.
  */
@@ -21,6 +25,8 @@ final class WorldHeldAngles {
     private final ForwardKinematics transferKinematics;
     private final double[] local = new double[9];
     private final double[] reference = new double[3];
+    private final double[] row;
+    private final double[] transferRow;
 
     private WorldHeldAngles(Skeleton target, int[] joints) {
         this.joints = joints;
@@ -38,12 +44,22 @@ final class WorldHeldAngles {
         }
         this.solvedKinematics = new ForwardKinematics(target);
         this.transferKinematics = new ForwardKinematics(target);
+        this.row = new double[target.channelCount()];
+        this.transferRow = new double[row.length];
     }
 
     /** For the joints {@code worldHeld} marks (each with a parent and three distinct rotation axes); null when none. */
     static WorldHeldAngles of(Skeleton target, boolean[] worldHeld) {
         int[] joints = java.util.stream.IntStream.range(0, worldHeld.length).filter(v -> worldHeld[v]).toArray();
         return joints.length == 0 ? null : new WorldHeldAngles(target, joints);
+    }
+
+    /** {@link #write(double[], double[])} on frame {@code t} of {@code rows} (frame rows one after another). */
+    void write(double[] rows, int t, Motion transfer) {
+        int at = t * row.length;
+        System.arraycopy(rows, at, row, 0, row.length);
+        write(row, transfer.copyFrame(t, transferRow));
+        System.arraycopy(row, 0, rows, at, row.length);
     }
 
     /**

@@ -83,7 +83,8 @@ final class StageOutput {
         boolean smooth = smoothingFrames > 0;
         this.out = smooth ? new double[solved.length] : solved;
         this.smoothing = smooth ? new DeviationSmoothing.Trailing(base, smoothingFrames, segment, solved, out) : null;
-        this.floor = smooth ? new TransferFloor(target, dgp, figures) : null;
+        this.worldHeldAngles = smooth && worldHeld != null ? WorldHeldAngles.of(target, worldHeld) : null;
+        this.floor = smooth ? new TransferFloor(target, dgp, figures, worldHeldAngles, base) : null;
         this.helper = smooth ? helper : null;
         this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;
         this.sourcePositions = new double[slots][3 * source.skeleton().vertexCount()];
@@ -95,7 +96,6 @@ final class StageOutput {
         this.turn = turn;
         this.clipFloor = clipFloor;
         this.figures = smooth ? figures : null;
-        this.worldHeldAngles = smooth && worldHeld != null ? WorldHeldAngles.of(target, worldHeld) : null;
     }
 
     /**

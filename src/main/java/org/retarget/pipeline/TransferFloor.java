@@ -3,6 +3,7 @@ package org.retarget.pipeline;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /**
@@ -13,7 +14,9 @@ import org.retarget.skeleton.Skeleton;
  * than the angle transfer's frame while the frame as solved has not, it is moved, angle by angle, the
  * least fraction toward the solved frame that brings its error to at most the transfer's (bisection).
  * Frames whose solve is above the transfer's are left as smoothed: moving them to the transfer's pose
- * would be a jump. Measurements: docs/quality.md.
+ * would be a jump. The world-held joints ({@link EditReach}) are not interpolated: at every row tried
+ * their angles are derived again from the transfer's world rotations ({@link WorldHeldAngles}).
+ * Measurements: docs/quality.md.
  */
 final class TransferFloor {
     /** Halvings of the search from the smoothed frame toward the solved one (to 1/256 of the way). */
@@ -27,6 +30,10 @@ final class TransferFloor {
     private final double[] to;
     private final double[] row;
     private final double[] sums = new double[3];
+    /** The world-held joints' angles (null: none), from the transfer's rows. */
+    private final WorldHeldAngles worldHeld;
+    private final Motion transfer;
+    private final double[] transferRow;
     private double[] previous;
     private double[] x;
     private double[] z;
@@ -41,9 +48,13 @@ final class TransferFloor {
      * {@code figures} (null: none) is fed each frame's sums and positions at the row the floor
      * leaves, so that a run whose last stage is floored needs no second pass for its figures
      * ({@link RunFigures}: {@code dgp} must then be the one-stage instance and the transfer the
-     * run's baseline).
+     * run's baseline). {@code worldHeld} (null: none) derives the world-held joints' angles of every
+     * row tried from {@code transfer}'s.
      */
-    TransferFloor(Skeleton target, DynDgp dgp, RunFigures figures) {
+    TransferFloor(Skeleton target, DynDgp dgp, RunFigures figures, WorldHeldAngles worldHeld, Motion transfer) {
+        this.worldHeld = worldHeld;
+        this.transfer = transfer;
+        this.transferRow = new double[target.channelCount()];
         this.dgp = dgp;
         this.figures = figures;
         this.channels = target.channelCount();
@@ -94,6 +105,9 @@ final class TransferFloor {
      */
     private boolean floorFrame(int t, double[] smoothed, double[] solved) {
         System.arraycopy(smoothed, t * channels, from, 0, channels);
+        if (worldHeld != null) {
+            transfer.copyFrame(t, transferRow);
+        }
         double limit = error(from, from, 0);
         double transferError = sums[2];
         atFinalRow = true;
@@ -125,6 +139,9 @@ final class TransferFloor {
     private double error(double[] a, double[] b, double s) {
         for (int c = 0; c < channels; c++) {
             row[c] = a[c] + s * (b[c] - a[c]);
+        }
+        if (worldHeld != null && s != 0 && s != 1) {
+            worldHeld.write(row, transferRow);
         }
         double[] y = outFk.compute(row).positions();
         if (terms != null) {

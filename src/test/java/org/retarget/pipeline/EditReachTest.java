@@ -60,8 +60,69 @@ class EditReachTest {
     @Test
     void aSpineEditHangingOffTheRootKeepsTheRootsOrientationAndTheLegs() {
         Skeleton s = SharedBvhData.motion("cmu/05_20.bvh").skeleton();
-        // spine = root → chest, starting with the OFFSET of LowerBack below the root Hips
-        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "spine=1.2")), Set.of("LowerBack"));
+        // spine = root → chest, starting with the OFFSET of LowerBack below the root Hips: the reach
+        // frees LowerBack and below, but the arms and the neck are world-held, so only the spine turns
+        boolean[] held = EditReach.heldJoints(s, edited(s, "spine=1.2"));
+        Set<String> spine = Set.of("LowerBack", "Spine", "Spine1");
+        for (int v = 0; v < s.vertexCount(); v++) {
+            assertEquals(!spine.contains(s.name(v)), held[v], s.name(v) + " (" + v + ")");
+        }
+    }
+
+    private static Set<String> worldHeld(Skeleton s, String... specs) {
+        boolean[] world = EditReach.worldHeldJoints(s, edited(s, specs));
+        Set<String> names = new java.util.TreeSet<>();
+        for (int v = 0; v < world.length; v++) {
+            if (world[v]) {
+                names.add(s.name(v));
+            }
+        }
+        return names;
+    }
+
+    /**
+     * A trunk edit world-holds the top of each limb it frees without editing it; a limb edit none:
+     * its freed limb stays free.
+     */
+    @Test
+    void onlyATrunkEditWorldHoldsTheLimbsItFreesButDoesNotEdit() {
+        Skeleton s = SharedBvhData.motion("cmu/05_20.bvh").skeleton();
+        assertEquals(Set.of("LeftShoulder", "Neck", "RightShoulder"), worldHeld(s, "spine=1.2"));
+        // neck = chest → head; CMU's first neck bone (Spine1 → Neck) has length 0, so the edit
+        // frees Neck and below, not the chest: nothing is world-held
+        assertEquals(Set.of(), worldHeld(s, "neck=1.2"));
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "neck=1.2")), Set.of("Neck"));
+        for (String[] edit : new String[][] {{"shoulders=0.7"}, {"shoulders=1.3"}, {"arms=1.2"}, {"legs=0.8"},
+                {"all=0.9", "shoulders=0.7"}, {"all=0.9"}, {"hands=1.2"}}) {
+            assertEquals(Set.of(), worldHeld(s, edit), String.join(" ", edit));
+        }
+    }
+
+    /**
+     * The whole pipeline on a real clip, spine 1.2: every arm and head bone keeps the source's world
+     * direction (the output as written: after the smoothing and the floors), while the spine is
+     * solved and the residual is below the transfer's.
+     */
+    @Test
+    void aSpineEditKeepsEveryArmAndHeadBoneTheSourcesWorldDirection() {
+        Motion m = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 300);
+        Skeleton s = m.skeleton();
+        boolean[] limbs = atOrBelow(s, Set.of("LeftShoulder", "RightShoulder", "Neck"));
+        boolean[] bones = new boolean[s.vertexCount()];
+        boolean[] spine = new boolean[s.vertexCount()];
+        for (int v = 0; v < s.vertexCount(); v++) {
+            int p = s.parent(v);
+            bones[v] = p >= 0 && limbs[p];
+            spine[v] = p >= 0 && Set.of("LowerBack", "Spine", "Spine1").contains(s.name(p));
+        }
+        DgpRun run = run(m, DgpSettings.defaults(), RootTranslation.COPY, "spine=1.2");
+        double limbError = largestDirectionDifference(m, run.output(), bones);
+        assertTrue(limbError <= 1e-9, "an arm or head bone turned by " + limbError);
+        assertTrue(largestDirectionDifference(m, run.output(), spine) > 1e-3, "the spine was solved");
+        assertTrue(run.summary().residual() < run.summary().transferResidual(), run.summary().toString());
+        // without world-holding (every joint free) the arms turn
+        DgpRun free = run(m, DgpSettings.defaults().withEditReach(false), RootTranslation.COPY, "spine=1.2");
+        assertTrue(largestDirectionDifference(m, free.output(), bones) > 1e-3);
     }
 
     private static DgpRun run(Motion m, DgpSettings settings, RootTranslation root, String spec) {

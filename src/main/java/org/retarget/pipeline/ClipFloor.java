@@ -21,7 +21,9 @@ import org.retarget.skeleton.Motion;
  * So no frame ends above the transfer's error (to the rounding of a full move, whose rotations come
  * back through Euler angles), and the clip's residual is at most the transfer's. A
  * clip already at most the transfer's is left as it is: frames above the transfer within a clip below
- * it stay, as moving them would jump where the clip needs no floor (docs/quality.md).
+ * it stay, as moving them would jump where the clip needs no floor (docs/quality.md). The
+ * world-held joints ({@link EditReach}) are not moved along their own geodesic: at every fraction
+ * their angles are derived again from the transfer's world rotations ({@link WorldHeldAngles}).
  */
 final class ClipFloor {
     /** The half-width, in frames, of the envelope of the fractions. */
@@ -43,8 +45,11 @@ final class ClipFloor {
     private double[] x;
     private double[] z;
     private double transferError;
+    /** Null: no world-held joint. */
+    private final WorldHeldAngles worldHeld;
 
-    private ClipFloor(Motion transfer, DynDgp dgp) {
+    private ClipFloor(Motion transfer, DynDgp dgp, WorldHeldAngles worldHeld) {
+        this.worldHeld = worldHeld;
         this.transfer = transfer;
         this.dgp = dgp;
         this.channels = transfer.skeleton().channelCount();
@@ -59,10 +64,11 @@ final class ClipFloor {
     /**
      * Applies the floor in place to {@code out} (rows of the target) against {@code transfer}, with
      * the source and the stage's instance {@code dgp}; {@code turn} turns the source positions into
-     * the target's world (null: none). Returns how many frames moved (0 when the clip is at most the
-     * transfer's).
+     * the target's world (null: none); {@code worldHeld} derives the world-held joints' angles (null:
+     * none). Returns how many frames moved (0 when the clip is at most the transfer's).
      */
-    static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn) {
+    static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
+            WorldHeldAngles worldHeld) {
         int frames = source.frameCount();
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         double[] sourceRow = new double[source.skeleton().channelCount()];
@@ -71,7 +77,7 @@ final class ClipFloor {
             sourcePositions[t] = sourceFk.compute(source.copyFrame(t, sourceRow)).positions().clone();
             PoseTransfer.turn(turn, sourcePositions[t]);
         }
-        ClipFloor floor = new ClipFloor(transfer, dgp);
+        ClipFloor floor = new ClipFloor(transfer, dgp, worldHeld);
         double[] transferRows = transfer.values();
         double clipError = 0;
         double clipTransferError = 0;
@@ -147,6 +153,9 @@ final class ClipFloor {
             System.arraycopy(from, 0, moved, 0, channels);
         } else {
             DeviationSmoothing.scaleDeviation(transfer.skeleton(), from, to, 1 - a, moved);
+            if (worldHeld != null) {
+                worldHeld.write(moved, transferRow);
+            }
         }
         dgp.pairSums(previous, x, outFk.compute(moved).positions(), z, sums);
         transferError = sums[2];

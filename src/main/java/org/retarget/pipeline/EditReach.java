@@ -78,6 +78,7 @@ final class EditReach {
                 nested |= world[a];
             }
             world[top] = !held[top] && !editedBelow[top] && !nested && target.parent(top) >= 0
+                    && DeviationSmoothing.rotationColumns(target, top).length == 3
                     && DeviationSmoothing.order(target, top) != null;
         }
         return world;

@@ -186,7 +186,7 @@ final class StageOutput {
         await(pending);
         // the figures fed by the floor already say whether the clip is above the transfer
         if (clipFloor && (figures == null || figures.residual() > figures.transferResidual())) {
-            clipFloored = ClipFloor.apply(out, base, source, dgp, turn) > 0;
+            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

@@ -527,23 +527,13 @@ public final class Stress {
             px[v] = wx;
             py[v] = wy;
             pz[v] = wz;
-            int k = variableStart[v];
-            int end = variableStart[v + 1];
             if (worldHeld[v]) {
-                int h = 9 * v;
-                m00 = heldRotations[h];
-                m10 = heldRotations[h + 1];
-                m20 = heldRotations[h + 2];
-                m01 = heldRotations[h + 3];
-                m11 = heldRotations[h + 4];
-                m21 = heldRotations[h + 5];
-                m02 = heldRotations[h + 6];
-                m12 = heldRotations[h + 7];
-                m22 = heldRotations[h + 8];
-                java.util.Arrays.fill(w, 3 * k, 3 * end, 0);
-                k = end;
+                // its own channels move nothing: axes 0, and the base row's world rotation
+                java.util.Arrays.fill(w, 3 * variableStart[v], 3 * variableStart[v + 1], 0);
+                System.arraycopy(heldRotations, 9 * v, rot, 9 * v, 9);
+                continue;
             }
-            for (; k < end; k++) {
+            for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
                 double c = cs[k];
                 double s = sn[k];
                 int j = 3 * k;

@@ -36,7 +36,8 @@ import org.retarget.solve.SpgOptions;
  *     paper's instance; on one tree only (across rigs the proximal term of {@link FrameSolver} holds
  *     the transfer's angles)
  * @param editReach whether, on one tree, the joints the edit does not reach ({@link EditReach}) keep the
- *     transfer's rotations; off: every rotation is a variable, the paper's instance
+ *     transfer's rotations (on a trunk edit, the untouched limbs off the trunk its world rotations);
+ *     off: every rotation is a variable, the paper's instance
  * @param clipFloor whether, on one tree, a clip whose intra-frame error summed over its frames is
  *     above the angle transfer's has its frames above the transfer's moved toward it
  *     ({@link ClipFloor}; not in the paper); on the last stage when it solves the one-stage instance

@@ -28,6 +28,7 @@ import org.retarget.solve.SpgOptions;
  * <li>the planted feet, {@link FootTerms} over {@link PlantedFeet} (weight
  *     {@link DgpSettings#footWeight()}; not in the paper);</li>
  * <li>on one tree, the joints the edit reaches, {@link EditReach}: the others keep the transfer's
+ *     rotations, and on a trunk edit the limbs hanging off the trunk keep the transfer's world
  *     rotations ({@link DgpSettings#editReach()}; not in the paper);</li>
  * <li>the smoothing of each stage's output, {@link DeviationSmoothing}: what the solver changed
  *     relative to the transfer, over σ = {@link DgpSettings#smoothingFrames()} frames (0: the

@@ -107,11 +107,12 @@ public final class PlantedFeet {
         // only the foot vertices' positions are kept: 3k numbers per frame, not 3n
         double[] x = new double[frames * 3 * k];
         ForwardKinematics fk = new ForwardKinematics(s);
+        int[] path = ForwardKinematics.pathsTo(s, feet);
         double[] row = new double[s.channelCount()];
         double[] minUp = new double[k];
         Arrays.fill(minUp, Double.POSITIVE_INFINITY);
         for (int t = 0; t < frames; t++) {
-            double[] p = fk.compute(source.copyFrame(t, row)).positions();
+            double[] p = fk.compute(source.copyFrame(t, row), path).positions();
             for (int i = 0; i < k; i++) {
                 System.arraycopy(p, 3 * feet[i], x, 3 * (t * k + i), 3);
                 minUp[i] = Math.min(minUp[i], p[3 * feet[i] + up]);

@@ -126,7 +126,9 @@ final class StageLoop {
         guide.copyFrame(t, guideRow);
         System.arraycopy(sourceFk.compute(sourceRow).positions(), 0, x, 0, x.length);
         PoseTransfer.turn(turn, x);
-        System.arraycopy(targetFk.compute(transferRow).positions(), 0, basePositions, 0, basePositions.length);
+        // on one tree the transfer's rotations are the source's: its positions then need no trigonometry
+        System.arraycopy(targetFk.computeWithRotationsOf(transferRow, sourceFk, sourceRow).positions(), 0, basePositions, 0,
+                basePositions.length);
         boolean restart = t == 0 || (segment != null && segment[t] != segment[t - 1]);
         FrameInstance terms;
         if (restart) {
@@ -161,7 +163,10 @@ final class StageLoop {
                 read(theta);
             }
             start.solved(theta, guideRow, restart);
-            System.arraycopy(targetFk.compute(row).positions(), 0, solvedPrevious, 0, solvedPrevious.length);
+            // targetFk holds the transfer's frame, which row differs from only in the free variables
+            // and the world-held joints' angles
+            System.arraycopy(targetFk.computeChanged(row, transferRow).positions(), 0, solvedPrevious, 0,
+                    solvedPrevious.length);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
         rows.solved(t, x, basePositions, floorTerms);

@@ -26,6 +26,8 @@ public final class ForwardKinematics {
     private final byte[] kinds;
     /** The local rotation of the vertex being computed. */
     private final double[] local = new double[9];
+    /** Per vertex, whether {@link #computeChanged} recomputes it. */
+    private final boolean[] changed;
 
     public ForwardKinematics(Skeleton skeleton) {
         this.skeleton = skeleton;
@@ -37,6 +39,7 @@ public final class ForwardKinematics {
         this.counts = new int[n];
         this.offsets = skeleton.offsets();
         this.kinds = new byte[skeleton.channelCount()];
+        this.changed = new boolean[n];
         for (int v = 0; v < n; v++) {
             parents[v] = skeleton.parent(v);
             starts[v] = skeleton.channelStart(v);
@@ -64,6 +67,112 @@ public final class ForwardKinematics {
             vertex(v, row);
         }
         return this;
+    }
+
+    /**
+     * {@link #compute} of the vertices {@code path} only, in that order (each after its parent, as
+     * {@link #pathsTo} lists them); the others keep what the last call left.
+     */
+    public ForwardKinematics compute(double[] row, int[] path) {
+        for (int v : path) {
+            vertex(v, row);
+        }
+        return this;
+    }
+
+    /**
+     * {@link #compute}(row) when this object holds the result for {@code previousRow}: only the
+     * vertices whose channels differ from it (bit for bit), and those below them, are recomputed;
+     * the result is the same bit for bit.
+     */
+    public ForwardKinematics computeChanged(double[] row, double[] previousRow) {
+        boolean[] redo = changed;
+        for (int v = 0; v < n; v++) {
+            int p = parents[v];
+            redo[v] = (p >= 0 && redo[p]) || channelsDiffer(v, row, previousRow);
+            if (redo[v]) {
+                vertex(v, row);
+            }
+        }
+        return this;
+    }
+
+    /**
+     * {@link #compute}(row) taking the world rotations from {@code other}, which holds the result
+     * for {@code otherRow} on a skeleton of the same tree and channels (other offsets), when every
+     * rotation channel of {@code row} equals {@code otherRow}'s bit for bit (the rotations depend on
+     * nothing else); else {@link #compute}(row). The same result bit for bit, without the
+     * trigonometry.
+     */
+    public ForwardKinematics computeWithRotationsOf(double[] row, ForwardKinematics other, double[] otherRow) {
+        if (other.n != n || !java.util.Arrays.equals(other.kinds, kinds) || !java.util.Arrays.equals(other.parents, parents)
+                || !rotationsEqual(row, otherRow)) {
+            return compute(row);
+        }
+        System.arraycopy(other.rotations, 0, rotations, 0, rotations.length);
+        for (int v = 0; v < n; v++) {
+            position(v, row);
+        }
+        return this;
+    }
+
+    /** The vertices on the paths from the roots to {@code vertices}, ascending (parents first in a BVH tree). */
+    public static int[] pathsTo(Skeleton skeleton, int... vertices) {
+        boolean[] on = new boolean[skeleton.vertexCount()];
+        for (int v : vertices) {
+            for (int u = v; u >= 0 && !on[u]; u = skeleton.parent(u)) {
+                on[u] = true;
+            }
+        }
+        return java.util.stream.IntStream.range(0, on.length).filter(u -> on[u]).toArray();
+    }
+
+    private boolean channelsDiffer(int v, double[] row, double[] previousRow) {
+        for (int c = starts[v], end = starts[v] + counts[v]; c < end; c++) {
+            if (Double.doubleToRawLongBits(row[c]) != Double.doubleToRawLongBits(previousRow[c])) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private boolean rotationsEqual(double[] row, double[] otherRow) {
+        for (int c = 0; c < kinds.length; c++) {
+            if (kinds[c] >= 3 && Double.doubleToRawLongBits(row[c]) != Double.doubleToRawLongBits(otherRow[c])) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** x_v of {@code row} from its parent's position and world rotation, Rg_v already in place: {@link #vertex}'s. */
+    private void position(int v, double[] row) {
+        final double[] x = positions;
+        final double[] g = rotations;
+        int p = parents[v];
+        double tx = offsets[3 * v];
+        double ty = offsets[3 * v + 1];
+        double tz = offsets[3 * v + 2];
+        for (int c = starts[v], end = starts[v] + counts[v]; c < end; c++) {
+            int kind = kinds[c];
+            if (kind == 0) {
+                tx = row[c];
+            } else if (kind == 1) {
+                ty = row[c];
+            } else if (kind == 2) {
+                tz = row[c];
+            }
+        }
+        if (p < 0) {
+            x[3 * v] = tx;
+            x[3 * v + 1] = ty;
+            x[3 * v + 2] = tz;
+        } else {
+            int q = 9 * p;
+            x[3 * v] = x[3 * p] + g[q] * tx + g[q + 1] * ty + g[q + 2] * tz;
+            x[3 * v + 1] = x[3 * p + 1] + g[q + 3] * tx + g[q + 4] * ty + g[q + 5] * tz;
+            x[3 * v + 2] = x[3 * p + 2] + g[q + 6] * tx + g[q + 7] * ty + g[q + 8] * tz;
+        }
     }
 
     /** x_v and Rg_v of {@code row}, from its parent's (computed before it). */

@@ -96,6 +96,11 @@ public final class Stress {
     private double[] anchorTarget = new double[0];
     private double[] anchorPriority = new double[0];
     private boolean frameSet;
+    /** The θ of the last forward kinematics, and whether its results still hold (setFrame clears it). */
+    private final double[] lastTheta;
+    private boolean kinematicsValid;
+    /** Per vertex, whether the last forward kinematics recomputed it. */
+    private final boolean[] recomputed;
     /**
      * The pairs cut into segments of equal a and consecutive b: segment s holds pairs
      * e = segmentPair[s] … + segmentLength[s] − 1 with a = segmentA[s] and b = segmentB[s] + (e − segmentPair[s]).
@@ -118,6 +123,7 @@ public final class Stress {
     public Stress(Skeleton target, boolean[] worldHeld) {
         this.vertexCount = target.vertexCount();
         this.channelCount = target.channelCount();
+        this.recomputed = new boolean[vertexCount];
         this.parent = new int[vertexCount];
         this.offsets = target.offsets();
         this.variableStart = new int[vertexCount + 1];
@@ -134,6 +140,7 @@ public final class Stress {
             }
         }
         this.variableColumn = new int[rotationCount];
+        this.lastTheta = new double[rotationCount];
         this.variableAxis = new int[rotationCount];
         this.positionColumn = new int[positionCount];
         this.positionTarget = new int[positionCount];
@@ -269,6 +276,7 @@ public final class Stress {
         anchorTarget = terms.anchorTarget();
         anchorPriority = terms.anchorPriority();
         frameSet = true;
+        kinematicsValid = false;
     }
 
     private void segment(int[] a, int[] b) {
@@ -472,8 +480,16 @@ public final class Stress {
         final double[] cs = cosines;
         final double[] sn = sines;
         trigonometry.compute(theta, theta.length, cs, sn);
+        // a vertex whose variables, and those above it, are those of the last call keeps its results
+        // (the same arithmetic on the same numbers): within a frame only the free variables change
+        final boolean all = !kinematicsValid;
         for (int v = 0; v < vertexCount; v++) {
             int p = parent[v];
+            boolean redo = all || (p >= 0 && recomputed[p]) || variablesChanged(v, theta);
+            recomputed[v] = redo;
+            if (!redo) {
+                continue;
+            }
             double m00;
             double m10;
             double m20;
@@ -593,6 +609,18 @@ public final class Stress {
             rot[r + 7] = m12;
             rot[r + 8] = m22;
         }
+        System.arraycopy(theta, 0, lastTheta, 0, theta.length);
+        kinematicsValid = true;
+    }
+
+    /** Whether a variable of vertex {@code v} differs, bit for bit, from the last forward kinematics'. */
+    private boolean variablesChanged(int v, double[] theta) {
+        for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
+            if (Double.doubleToRawLongBits(theta[k]) != Double.doubleToRawLongBits(lastTheta[k])) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**

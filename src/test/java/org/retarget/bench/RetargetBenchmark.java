@@ -83,6 +83,10 @@ public final class RetargetBenchmark {
             theta[j] = row[columns[j]];
         }
         double[] gradient = new double[theta.length];
+        double[] nearby = theta.clone();
+        for (int j = 0; j < nearby.length; j++) {
+            nearby[j] += 1e-9;
+        }
 
         ThreadMXBean threads = ManagementFactory.getThreadMXBean();
         long[] cpu = new long[4];
@@ -113,8 +117,9 @@ public final class RetargetBenchmark {
                     long c = threads.getCurrentThreadCpuTime();
                     double sum = 0;
                     for (int t = 0; t < frames; t++) {
-                        theta[t % theta.length] += 1e-9;
-                        sum += stress.valueAndGradient(theta, gradient);
+                        // every variable changes, so that each evaluation is a full one (Stress keeps
+                        // the kinematics of vertices whose angles did not change)
+                        sum += stress.valueAndGradient(t % 2 == 0 ? theta : nearby, gradient);
                     }
                     cpu[2] += threads.getCurrentThreadCpuTime() - c;
                     return (long) sum;

@@ -116,6 +116,15 @@ public final class StressBenchmark {
             sourcePositions[t] = x;
             transferPositions[t] = transfer;
         }
+        // every second evaluation at angles that all differ: Stress keeps the kinematics of vertices whose
+        // angles did not change (as the pinned ones within a frame), and an evaluation here is a full one
+        double[][] nearby = new double[frames][];
+        for (int t = 0; t < frames; t++) {
+            nearby[t] = thetas[t].clone();
+            for (int j = 0; j < nearby[t].length; j++) {
+                nearby[t][j] += 1e-9;
+            }
+        }
         int pairs = terms[frames - 1].pairCount();
         int anchors = terms[frames - 1].anchorCount();
         int variables = stress.variableCount();
@@ -148,7 +157,7 @@ public final class StressBenchmark {
                     double sum = 0;
                     for (int t = 0; t < frameCount; t++) {
                         for (int e = 0; e < evalCount; e++) {
-                            sum += kinematicsOnly.valueAndGradient(thetas[t], gradient) + gradient[0];
+                            sum += kinematicsOnly.valueAndGradient(e % 2 == 0 ? thetas[t] : nearby[t], gradient) + gradient[0];
                         }
                     }
                     return (long) sum;
@@ -158,7 +167,7 @@ public final class StressBenchmark {
                     for (int t = 0; t < frameCount; t++) {
                         baseline.setFrame(terms[t], rows[t]);
                         for (int e = 0; e < evalCount; e++) {
-                            sum += baseline.valueAndGradient(thetas[t], gradient);
+                            sum += baseline.valueAndGradient(e % 2 == 0 ? thetas[t] : nearby[t], gradient);
                         }
                     }
                     return (long) sum;
@@ -168,7 +177,7 @@ public final class StressBenchmark {
                     for (int t = 0; t < frameCount; t++) {
                         stress.setFrame(terms[t], rows[t]);
                         for (int e = 0; e < evalCount; e++) {
-                            sum += stress.valueAndGradient(thetas[t], gradient);
+                            sum += stress.valueAndGradient(e % 2 == 0 ? thetas[t] : nearby[t], gradient);
                         }
                     }
                     return (long) sum;
@@ -266,8 +275,9 @@ public final class StressBenchmark {
                         stress.setFrame(terms[t], rows[t]);
                     }
                     for (int e = 0; e < evalCount; e++) {
-                        sink += k == 0 ? baseline.valueAndGradient(thetas[t], gradient)
-                                : k == 1 ? stress.valueAndGradient(thetas[t], gradient)
+                        double[] at = e % 2 == 0 ? thetas[t] : nearby[t];
+                        sink += k == 0 ? baseline.valueAndGradient(at, gradient)
+                                : k == 1 ? stress.valueAndGradient(at, gradient)
                                 : pairFloor(terms[t], positions[t]);
                     }
                 }

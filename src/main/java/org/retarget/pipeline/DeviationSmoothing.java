@@ -297,7 +297,12 @@ public final class DeviationSmoothing {
             }
             eulerQuaternion(baseAngles, 0, FIRST_THREE, axes[j], q);
             System.arraycopy(q, 0, quaternions, 4 * j, 4);
-            eulerQuaternion(solved, t * channels, columns, axes[j], solvedQuaternion);
+            if (sameAngles(solved, t * channels, columns, baseAngles)) {
+                // a joint the solve held: the same quaternion, bit for bit, without the trigonometry
+                System.arraycopy(q, 0, solvedQuaternion, 0, 4);
+            } else {
+                eulerQuaternion(solved, t * channels, columns, axes[j], solvedQuaternion);
+            }
             // d = conj(q) · solved
             q[1] = -q[1];
             q[2] = -q[2];
@@ -314,6 +319,16 @@ public final class DeviationSmoothing {
             r[3 * j] = scale * x;
             r[3 * j + 1] = scale * y;
             r[3 * j + 2] = scale * z;
+        }
+
+        /** Whether {@code values[row + columns[k]]} is {@code angles[k]} bit for bit, k = 0, 1, 2. */
+        private static boolean sameAngles(double[] values, int row, int[] columns, double[] angles) {
+            for (int k = 0; k < 3; k++) {
+                if (Double.doubleToRawLongBits(values[row + columns[k]]) != Double.doubleToRawLongBits(angles[k])) {
+                    return false;
+                }
+            }
+            return true;
         }
 
         /**

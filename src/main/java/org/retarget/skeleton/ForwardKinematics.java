@@ -145,7 +145,7 @@ public final class ForwardKinematics {
         return true;
     }
 
-    /** x_v of {@code row} from its parent's position and world rotation, Rg_v already in place: {@link #vertex}'s. */
+    /** x_v of {@code row} from its parent's position and world rotation (x_v = x_p + Rg_p · t_v). */
     private void position(int v, double[] row) {
         final double[] x = positions;
         final double[] g = rotations;
@@ -177,29 +177,14 @@ public final class ForwardKinematics {
 
     /** x_v and Rg_v of {@code row}, from its parent's (computed before it). */
     private void vertex(int v, double[] row) {
-        final double[] x = positions;
+        position(v, row);
         final double[] g = rotations;
         int p = parents[v];
-        double tx = offsets[3 * v];
-        double ty = offsets[3 * v + 1];
-        double tz = offsets[3 * v + 2];
-        int start = starts[v];
-        int end = start + counts[v];
-        for (int c = start; c < end; c++) {
-            int kind = kinds[c];
-            if (kind == 0) {
-                tx = row[c];
-            } else if (kind == 1) {
-                ty = row[c];
-            } else if (kind == 2) {
-                tz = row[c];
-            }
-        }
         double[] m = local;
         m[0] = 1; m[1] = 0; m[2] = 0;
         m[3] = 0; m[4] = 1; m[5] = 0;
         m[6] = 0; m[7] = 0; m[8] = 1;
-        for (int c = start; c < end; c++) {
+        for (int c = starts[v], end = starts[v] + counts[v]; c < end; c++) {
             int kind = kinds[c];
             if (kind >= 3) {
                 rotateRight(m, 0, kind - 3, row[c]);
@@ -207,15 +192,9 @@ public final class ForwardKinematics {
         }
         int r = 9 * v;
         if (p < 0) {
-            x[3 * v] = tx;
-            x[3 * v + 1] = ty;
-            x[3 * v + 2] = tz;
             System.arraycopy(m, 0, g, r, 9);
         } else {
             int q = 9 * p;
-            x[3 * v] = x[3 * p] + g[q] * tx + g[q + 1] * ty + g[q + 2] * tz;
-            x[3 * v + 1] = x[3 * p + 1] + g[q + 3] * tx + g[q + 4] * ty + g[q + 5] * tz;
-            x[3 * v + 2] = x[3 * p + 2] + g[q + 6] * tx + g[q + 7] * ty + g[q + 8] * tz;
             for (int i = 0; i < 9; i += 3) {
                 double a0 = g[q + i];
                 double a1 = g[q + i + 1];

@@ -90,7 +90,7 @@ final class FrameSolver {
         int n = columns.length;
         this.pinned = pinnedVariables(target, columns, instanceVertices, heldJoints);
         this.moving = MovingTerms.of(target, columns, pinned);
-        this.wholeStress = settings.precondition() ? new Stress(target) : null;
+        this.wholeStress = settings.precondition() ? new Stress(target, worldHeldJoints) : null;
         this.mu = acrossRigs ? PROXIMAL * target.height() * target.height() : 0;
         this.scale = settings.precondition() ? new double[n] : null;
         this.proximalCentre = new double[n];

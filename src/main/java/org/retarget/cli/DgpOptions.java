@@ -40,7 +40,7 @@ public final class DgpOptions {
         Map<String, List<String>> g = new LinkedHashMap<>();
         g.put("The paper's method", List.of("--paper", "--chained-steps"));
         g.put("Terms of the instance", List.of("--delta", "--interaction-horizon", "--inter-frame", "--anchor-weight",
-                "--keep-feet", "--foot-weight", "--posture-weight", "--edit-reach"));
+                "--keep-feet", "--foot-weight", "--posture-weight", "--contact-weight", "--edit-reach"));
         g.put("Start of each frame", List.of("--warm-start", "--transfer-check"));
         g.put("Solver and stop rule", List.of("--tolerance", "--gradient-tolerance", "--max-iterations",
                 "--max-evaluations", "--nonmonotone", "--memory", "--precondition", "--fresh-spectral-step"));
@@ -135,6 +135,10 @@ public final class DgpOptions {
             description = "Hold the transfer's posture: N x balanced (10 N off the arms with the edit's reach; 0: off). Default: " + DgpSettings.DEFAULT_POSTURE_WEIGHT + ". e.g. --posture-weight 0")
     Double postureWeight;
 
+    @Option(hidden = true, names = "--contact-weight", paramLabel = "K",
+            description = "Keep the source's hand-hand and hand-head distances where it has them close: those pairs weigh 1 + K times (0: off). Default: " + DgpSettings.DEFAULT_CONTACT_WEIGHT + ". e.g. --contact-weight 0")
+    Double contactWeight;
+
     @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "Move only the joints the --scale edit reaches (default).")
     boolean editReach;
@@ -198,6 +202,9 @@ public final class DgpOptions {
         }
         if (postureWeight != null) {
             s = s.withPostureWeight(Arguments.between("--posture-weight", postureWeight, 0, MAX_WEIGHT));
+        }
+        if (contactWeight != null) {
+            s = s.withContactWeight(Arguments.between("--contact-weight", contactWeight, 0, MAX_WEIGHT));
         }
         s = s.withEditReach(editReach);
         Arguments.positive("--contact-threshold", contactThreshold);

@@ -49,4 +49,13 @@ public record FrameInstance(
         }
         return new FrameInstance(pairA, pairB, pairTarget, pairPriority, v, position, distance, w);
     }
+
+    /** These terms with the intra-frame targets and priorities {@code target} and {@code priority} (same pairs; not copied). */
+    public FrameInstance withPairs(double[] target, double[] priority) {
+        if (target.length != pairA.length || priority.length != pairA.length) {
+            throw new IllegalArgumentException("expected " + pairA.length + " targets and priorities");
+        }
+        return new FrameInstance(pairA, pairB, target, priority, anchorVertex, anchorPosition, anchorTarget,
+                anchorPriority);
+    }
 }

@@ -112,14 +112,19 @@ final class ClipFloor {
 
     /** The maximum of {@code alpha} over ±{@value #WINDOW} frames, blurred by a Gaussian of σ = {@value #WINDOW}/2. */
     static double[] blurredMaximum(double[] alpha) {
+        return blurredMaximum(alpha, WINDOW);
+    }
+
+    /** The maximum of {@code alpha} over ±{@code window} frames, blurred by a Gaussian of σ = window/2. */
+    static double[] blurredMaximum(double[] alpha, int window) {
         int frames = alpha.length;
         double[] envelope = new double[frames];
         for (int t = 0; t < frames; t++) {
-            for (int s = Math.max(0, t - WINDOW); s <= Math.min(frames - 1, t + WINDOW); s++) {
+            for (int s = Math.max(0, t - window); s <= Math.min(frames - 1, t + window); s++) {
                 envelope[t] = Math.max(envelope[t], alpha[s]);
             }
         }
-        double sigma = WINDOW / 2.0;
+        double sigma = window / 2.0;
         int radius = (int) Math.ceil(3 * sigma);
         double[] blurred = new double[frames];
         for (int t = 0; t < frames; t++) {

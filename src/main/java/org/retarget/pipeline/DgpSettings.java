@@ -42,11 +42,14 @@ import org.retarget.solve.SpgOptions;
  *     above the angle transfer's has its frames above the transfer's moved toward it
  *     ({@link ClipFloor}; not in the paper); on the last stage when it solves the one-stage instance
  *     (one stage, or guided stages), not on a chain, whose last stage has another instance
+ * @param contactWeight the weight K of the {@link ContactTerms}: pairs from one hand to the other or to
+ *     the head that the source has close weigh π (1 + K c) and keep the source's distance; 0: off,
+ *     the paper's instance; on one tree only
  */
 public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
         SpgOptions spg, AnchorWeight anchorWeight, OptionalDouble footWeight, double smoothingFrames, boolean precondition,
-        StageChain stageChain, double postureWeight, boolean editReach, boolean clipFloor) {
+        StageChain stageChain, double postureWeight, boolean editReach, boolean clipFloor, double contactWeight) {
 
     /**
      * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
@@ -76,6 +79,12 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * heavier ones pull the hands toward the transfer's (measurements: docs/quality.md).
      */
     public static final double DEFAULT_POSTURE_WEIGHT = 0.1;
+    /**
+     * Default weight K of the contact pairs: a pair from one hand to the other or to the head that
+     * the source has within Δ weighs (1 + K) π and keeps the source's distance ({@link ContactTerms};
+     * measurements: docs/quality.md).
+     */
+    public static final double DEFAULT_CONTACT_WEIGHT = 300;
     /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */
     public static final double DEFAULT_SMOOTHING_FRAMES = 1;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
@@ -107,6 +116,9 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
         if (!(postureWeight >= 0) || Double.isInfinite(postureWeight)) {
             throw new IllegalArgumentException("posture weight must be >= 0, was " + postureWeight);
         }
+        if (!(contactWeight >= 0) || Double.isInfinite(contactWeight)) {
+            throw new IllegalArgumentException("contact weight must be >= 0, was " + contactWeight);
+        }
         if (!(interactionHorizonFrames > 0)) {
             throw new IllegalArgumentException("interaction horizon must be > 0 frames, was "
                     + interactionHorizonFrames);
@@ -127,14 +139,15 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),
                 DEFAULT_ANCHOR_WEIGHT, OptionalDouble.empty(), DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED,
-                DEFAULT_POSTURE_WEIGHT, true, true);
+                DEFAULT_POSTURE_WEIGHT, true, true, DEFAULT_CONTACT_WEIGHT);
     }
 
     /**
      * These settings with the paper's literal choices wherever the defaults depart from them: the
      * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
      * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check, no
-     * preconditioning, chained stages, no posture terms, every joint free, no clip floor. Δ, the
+     * preconditioning, chained stages, no posture terms, every joint free, no clip floor, no contact
+     * pairs. Δ, the
      * stop rule, the limits and the number of stages are kept (the paper gives no stop rule; an
      * absolute tolerance is never met on this stress, METHOD.md §3).
      */
@@ -142,7 +155,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
         return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
                 .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false)
                 .withPrecondition(false).withStageChain(StageChain.CHAINED).withPostureWeight(0).withEditReach(false)
-                .withClipFloor(false);
+                .withClipFloor(false).withContactWeight(0);
     }
 
     /** Δ in file units for a source skeleton of this height. */
@@ -153,54 +166,54 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, check, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, weight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     /** The inter-frame weight {@code weight} > 0. */
@@ -221,7 +234,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     private DgpSettings withFootWeight(OptionalDouble weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     /** The planted-feet anchors' weight where the inter-frame terms weigh {@code anchorWeight}. */
@@ -233,40 +246,47 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withSmoothingFrames(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                frames, precondition, stageChain, postureWeight, editReach, clipFloor);
+                frames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, on, stageChain, postureWeight, editReach, clipFloor);
+                smoothingFrames, on, stageChain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     public DgpSettings withStageChain(StageChain chain) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, chain, postureWeight, editReach, clipFloor);
+                smoothingFrames, precondition, chain, postureWeight, editReach, clipFloor, contactWeight);
     }
 
     /** {@code multiple} ≥ 0 of the balanced weight for the {@link PostureTerms}; 0 switches them off. */
     public DgpSettings withPostureWeight(double multiple) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, multiple, editReach, clipFloor);
+                smoothingFrames, precondition, stageChain, multiple, editReach, clipFloor, contactWeight);
     }
 
     /** Whether the joints the edit does not reach keep the transfer's rotations (see {@link #editReach()}). */
     public DgpSettings withEditReach(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, on, clipFloor);
+                smoothingFrames, precondition, stageChain, postureWeight, on, clipFloor, contactWeight);
+    }
+
+    /** The contact pairs' weight K ≥ 0 (see {@link #contactWeight()}); 0 switches them off. */
+    public DgpSettings withContactWeight(double k) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, k);
     }
 
     /** Whether a clip whose residual is above the transfer's is floored at it (see {@link #clipFloor()}). */
     public DgpSettings withClipFloor(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, on);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, on, contactWeight);
     }
 }

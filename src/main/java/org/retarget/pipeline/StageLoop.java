@@ -18,8 +18,9 @@ import org.retarget.solve.SpgOptions;
  * {@link FrameSolver}: the spectral step).
  *
  * <p>Frame t: the instance from the source's positions ({@link DynDgp#firstFrame} at a restart, else
- * {@link DynDgp#nextFrame} tied to the solved frame t − 1) plus the planted feet ({@link FootTerms}) and,
- * on one tree, the posture terms ({@link PostureTerms});
+ * {@link DynDgp#nextFrame} tied to the solved frame t − 1), on one tree with its contact pairs
+ * weighted up ({@link ContactTerms}), plus the planted feet ({@link FootTerms}) and, on one tree, the
+ * posture terms ({@link PostureTerms});
  * the start θ0 from the guide's angles at a restart, else the {@link WarmStartPredictor}'s; then
  * {@link FrameSolver}. A restart is frame 0 and, across rigs, the first frame after a cut
  * ({@link DeviationSmoothing#segments}: the T-pose first frame of many CMU files, a jump between
@@ -42,6 +43,7 @@ final class StageLoop {
     private final WarmStartPredictor start;
     private final FootTerms feet;
     private final PostureTerms posture;
+    private final ContactTerms contacts;
     private final int[] columns;
     private final int[] segment;
     private final double[] turn;
@@ -97,6 +99,9 @@ final class StageLoop {
         this.posture = postureWeight > 0
                 ? PostureTerms.of(target, dgp.targetVertices(), postureWeight, held != null ? PostureTerms.TRUNK_FACTOR : 1)
                 : null;
+        // on one tree only (the pairs' source vertices are the target's)
+        this.contacts = !acrossRigs && settings.contactWeight() > 0
+                ? ContactTerms.of(dgp, target, settings.contactWeight(), source) : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
         this.segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
         this.sourceFk = new ForwardKinematics(source.skeleton());
@@ -140,7 +145,11 @@ final class StageLoop {
             terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
         }
         // the floor's terms of frame t > 0 are those from frames t − 1 and t, which a cut's restart does not build
+        // (the paper's pairs: the floor keeps the residual at most the transfer's on the paper's instance)
         FrameInstance floorTerms = restart && t > 0 ? null : terms;
+        if (contacts != null) {
+            terms = contacts.applyTo(terms, t);
+        }
         if (feet != null) {
             terms = feet.addTo(terms, t, basePositions);
         }

@@ -29,11 +29,12 @@ import org.retarget.skeleton.Skeleton;
 
 /**
  * dgp against angle transfer over the shared files and the morphology edits of issue 15:
- * {@code scripts/bench EditSweep [--subset] [--frames N] [--edits a,b] [--variant NAME] [--tsv FILE]}.
+ * {@code scripts/bench EditSweep [--subset] [--contacts] [--frames N] [--edits a,b] [--variant NAME] [--tsv FILE]}.
  *
  * <p>Every shared file the tool reads (and {@code testdata/demo_contact.bvh}), every edit that
  * resolves on it: shoulders 0.7, shoulders 1.3, arms 1.2, legs 0.8 with the root translation scaled,
- * spine 1.2, all 0.9 then shoulders 0.7. {@code --subset}: 22 files from 15 sources; {@code --frames
+ * spine 1.2, all 0.9 then shoulders 0.7. {@code --subset}: 22 files from 15 sources; {@code --contacts}:
+ * only the files whose source has a pair of the contact measure within 10 % of its height; {@code --frames
  * N}: each clip's first N frames (default: all). {@code --variant}: settings of
  * {@link JitterBenchmark#variant}. Per file and edit, for the output of dgp and of the transfer:
  * <ul>
@@ -141,6 +142,7 @@ public final class EditSweepBenchmark {
     public static void main(String[] args) throws IOException {
         int frames = Integer.MAX_VALUE;
         boolean subset = false;
+        boolean contactsOnly = false;
         DgpSettings settings = DgpSettings.defaults();
         List<Edit> edits = EDITS;
         Path tsv = null;
@@ -149,6 +151,7 @@ public final class EditSweepBenchmark {
             switch (args[i]) {
                 case "--frames" -> frames = Integer.parseInt(args[++i]);
                 case "--subset" -> subset = true;
+                case "--contacts" -> contactsOnly = true;
                 case "--only" -> only = args[++i];
                 case "--variant" -> settings = JitterBenchmark.variant(args[++i]);
                 case "--tsv" -> tsv = Path.of(args[++i]);
@@ -182,6 +185,9 @@ public final class EditSweepBenchmark {
                 m = m.frames(0, frames);
             }
             String name = p.startsWith(DgpCases.DATA) ? DgpCases.DATA.relativize(p).toString() : p.toString();
+            if (contactsOnly && !Measurer.hasContacts(m)) {
+                continue;
+            }
             for (Edit edit : edits) {
                 Morphology morph;
                 try {
@@ -307,6 +313,30 @@ public final class EditSweepBenchmark {
             BodyMap body = BodyMap.of(skeleton);
             this.pelvis = body.pelvis();
             this.neck = body.neck().isEmpty() ? body.head() : body.neck().get(0);
+            this.closePairs = closePairs(body);
+            this.untouched = untouchedBones(body, morphology);
+            this.feet = PlantedFeet.of(source, 1);
+        }
+
+        /** Whether the source has one of the contact measure's pairs within 10 % of its height on some frame. */
+        static boolean hasContacts(Motion source) {
+            Skeleton s = source.skeleton();
+            int[][] pairs = closePairs(BodyMap.of(s));
+            ForwardKinematics fk = new ForwardKinematics(s);
+            double[] row = new double[s.channelCount()];
+            for (int f = 0; f < source.frameCount(); f++) {
+                double[] x = fk.compute(source.copyFrame(f, row)).positions();
+                for (int[] p : pairs) {
+                    if (ForwardKinematics.distance(x, p[0], p[1]) < CLOSE * s.height()) {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        }
+
+        /** The wrists' pair and each fingertip (else wrist) with the head top (else head). */
+        static int[][] closePairs(BodyMap body) {
             List<int[]> pairs = new ArrayList<>();
             List<BodyMap.Arm> arms = body.arms();
             if (arms.size() == 2 && arms.get(0).hand() >= 0 && arms.get(1).hand() >= 0) {
@@ -321,9 +351,7 @@ public final class EditSweepBenchmark {
                     pairs.add(new int[] {a, h});
                 }
             }
-            this.closePairs = pairs.toArray(new int[0][]);
-            this.untouched = untouchedBones(body, morphology);
-            this.feet = PlantedFeet.of(source, 1);
+            return pairs.toArray(new int[0][]);
         }
 
         /** The bones of the limbs (arms, legs, torso) none of whose bones the morphology changes. */

@@ -169,6 +169,20 @@ class DgpOptionsTest {
         assertEquals(StageChain.CHAINED, s.stageChain());
         assertEquals(0.0, s.postureWeight(), "the paper's instance has no posture terms");
         assertFalse(s.editReach(), "the paper's instance moves every joint");
+        assertEquals(0.0, s.contactWeight(), "the paper's instance has no contact weights");
+    }
+
+    @Test
+    void contactWeightOption() {
+        DgpOptions o = new DgpOptions();
+        new CommandLine(o).parseArgs();
+        assertEquals(DgpSettings.DEFAULT_CONTACT_WEIGHT, o.settings().contactWeight());
+        DgpOptions off = new DgpOptions();
+        new CommandLine(off).parseArgs("--contact-weight", "0");
+        assertEquals(0.0, off.settings().contactWeight());
+        DgpOptions negative = new DgpOptions();
+        new CommandLine(negative).parseArgs("--contact-weight", "-1");
+        assertThrows(RuntimeException.class, negative::settings);
     }
 
     @Test

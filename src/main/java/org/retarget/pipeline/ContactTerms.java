@@ -1,0 +1,206 @@
+package org.retarget.pipeline;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.retarget.dgp.DynDgp;
+import org.retarget.dgp.FrameInstance;
+import org.retarget.skeleton.BodyMap;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The contact pairs of a stage ({@link DgpSettings#contactWeight()}; not in the paper): the pairs of
+ * the instance between a vertex of one hand (the wrist and below) and a vertex of the other hand or of
+ * the head (the head joint and below), weighted up and asked to keep the source's own distance where
+ * the source has them close:
+ * <pre>  π' = π (1 + K c_t),   δ' = (r + (1 − r) c_t) d,</pre>
+ * d the source's distance at frame t, r = τ̂/τ the pair's path ratio (δ = r d the paper's target),
+ * K the weight, and c_t the pair's closeness over time: c(d) = 1 at d ≤ Δ, falling as a cubic
+ * smoothstep to 0 at d ≥ {@value #FAR} Δ, then the maximum of c over ±W frames blurred by a Gaussian
+ * of σ = W/2 ({@link ClipFloor#blurredMaximum(double[], int)}), W = {@value #WINDOW_SECONDS} s in
+ * frames. The pairs' target and weight thus rise before the source's hands meet and fall after they
+ * part, as smoothly as the source moves. Hands that touch, or a hand at the face, stay so on longer
+ * or shorter arms, where the paper's δ asks for the distance scaled by the path through both
+ * shoulders (docs/quality.md, "Contacts").
+ *
+ * <p>c_t needs the source's frames up to t + W + 3σ: they are read ahead, a ring of 2(W + 3σ) + 1
+ * frames of c per pair, so memory does not grow with the clip. Frames come in order 0, 1, 2, ….
+ */
+final class ContactTerms {
+    /** c(d) is 0 from this multiple of Δ on. */
+    static final double FAR = 1.5;
+    /** The half-width W of c's envelope over time, in seconds. */
+    static final double WINDOW_SECONDS = 0.2;
+
+    private final DynDgp dgp;
+    private final double gain;
+    private final double near;
+    private final double far;
+    /** The instance's contact pairs and their source vertices. */
+    private final int[] pairs;
+    private final int[] sourceA;
+    private final int[] sourceB;
+    private final Motion source;
+    private final ForwardKinematics fk;
+    private final double[] row;
+    private final int window;
+    private final int radius;
+    private final double[] gauss;
+    /** c(d) of frame f at [f mod ring][pair]; its maximum over ±window at [f mod ring][pair] of {@link #maxima}. */
+    private final double[][] closeness;
+    private final double[][] maxima;
+    private int read = -1;
+    private int maximised = -1;
+    private int next;
+
+    private ContactTerms(DynDgp dgp, Skeleton target, double gain, Motion source) {
+        this.dgp = dgp;
+        this.gain = gain;
+        this.near = dgp.delta();
+        this.far = FAR * dgp.delta();
+        this.source = source;
+        this.fk = new ForwardKinematics(source.skeleton());
+        this.row = new double[source.skeleton().channelCount()];
+        FrameInstance first = dgp.firstFrame(fk.compute(source.copyFrame(0, row)).positions().clone());
+        this.pairs = contactPairs(parts(target), first.pairA(), first.pairB());
+        this.sourceA = new int[pairs.length];
+        this.sourceB = new int[pairs.length];
+        for (int i = 0; i < pairs.length; i++) {
+            // one tree: target vertex v is source vertex v
+            sourceA[i] = first.pairA()[pairs[i]];
+            sourceB[i] = first.pairB()[pairs[i]];
+        }
+        this.window = (int) Math.round(WINDOW_SECONDS / source.frameTimeSeconds());
+        double sigma = window / 2.0;
+        this.radius = window == 0 ? 0 : (int) Math.ceil(3 * sigma);
+        this.gauss = new double[2 * radius + 1];
+        for (int s = -radius; s <= radius; s++) {
+            gauss[s + radius] = radius == 0 ? 1 : Math.exp(-0.5 * s * s / (sigma * sigma));
+        }
+        int ring = 2 * (window + radius) + 1;
+        this.closeness = new double[ring][pairs.length];
+        this.maxima = new double[ring][pairs.length];
+    }
+
+    /**
+     * The contact pairs of {@code dgp} (an instance on one tree, from {@code source}'s skeleton to
+     * {@code target}) with weight {@code gain} = K &gt; 0.
+     */
+    static ContactTerms of(DynDgp dgp, Skeleton target, double gain, Motion source) {
+        if (!(gain > 0)) {
+            throw new IllegalArgumentException("contact weight must be > 0, was " + gain);
+        }
+        return new ContactTerms(dgp, target, gain, source);
+    }
+
+    /** Per vertex: 1 + i on hand i (the wrist and below), −1 on the head (the head joint and below), 0 elsewhere. */
+    static int[] parts(Skeleton target) {
+        BodyMap body = BodyMap.of(target);
+        int n = target.vertexCount();
+        int[] part = new int[n];
+        List<BodyMap.Arm> arms = body.arms();
+        for (int i = 0; i < arms.size(); i++) {
+            if (arms.get(i).hand() >= 0) {
+                part[arms.get(i).hand()] = 1 + i;
+            }
+        }
+        if (body.head() >= 0) {
+            part[body.head()] = -1;
+        }
+        // parents come before their children in a BVH tree
+        for (int v = 0; v < n; v++) {
+            int p = target.parent(v);
+            if (part[v] == 0 && p >= 0) {
+                part[v] = part[p];
+            }
+        }
+        return part;
+    }
+
+    /** The pairs (a[e], b[e]) from one hand to the other or to the head. */
+    static int[] contactPairs(int[] part, int[] a, int[] b) {
+        List<Integer> kept = new ArrayList<>();
+        for (int e = 0; e < a.length; e++) {
+            int pa = part[a[e]];
+            int pb = part[b[e]];
+            if (pa != pb && pa != 0 && pb != 0 && (pa > 0 || pb > 0)) {
+                kept.add(e);
+            }
+        }
+        return kept.stream().mapToInt(Integer::intValue).toArray();
+    }
+
+    /** The instance's pairs that are contact pairs (a copy). */
+    int[] pairs() {
+        return pairs.clone();
+    }
+
+    /** c(d): 1 at d ≤ Δ, 0 at d ≥ {@value #FAR} Δ, a cubic smoothstep between. */
+    double closeness(double d) {
+        if (d <= near) {
+            return 1;
+        }
+        if (d >= far) {
+            return 0;
+        }
+        double s = (far - d) / (far - near);
+        return s * s * (3 - 2 * s);
+    }
+
+    /**
+     * {@code terms}, the instance of frame {@code t} (t = 0, 1, … in order), with the contact pairs'
+     * priorities and targets as the class comment says; {@code terms} itself when it has none.
+     */
+    FrameInstance applyTo(FrameInstance terms, int t) {
+        if (t != next) {
+            throw new IllegalStateException("frame " + t + " out of order, expected " + next);
+        }
+        next++;
+        if (pairs.length == 0) {
+            return terms;
+        }
+        int frames = source.frameCount();
+        int last = frames - 1;
+        while (read < Math.min(last, t + window + radius)) {
+            read++;
+            double[] x = fk.compute(source.copyFrame(read, row)).positions();
+            double[] c = closeness[read % closeness.length];
+            for (int i = 0; i < pairs.length; i++) {
+                c[i] = closeness(ForwardKinematics.distance(x, sourceA[i], sourceB[i]));
+            }
+        }
+        while (maximised < Math.min(last, t + radius)) {
+            maximised++;
+            double[] m = maxima[maximised % maxima.length];
+            Arrays.fill(m, 0);
+            for (int s = Math.max(0, maximised - window); s <= Math.min(last, maximised + window); s++) {
+                double[] c = closeness[s % closeness.length];
+                for (int i = 0; i < pairs.length; i++) {
+                    m[i] = Math.max(m[i], c[i]);
+                }
+            }
+        }
+        double[] target = terms.pairTarget().clone();
+        double[] priority = terms.pairPriority().clone();
+        for (int i = 0; i < pairs.length; i++) {
+            double sum = 0;
+            double weight = 0;
+            for (int s = Math.max(0, t - radius); s <= Math.min(last, t + radius); s++) {
+                double w = gauss[s - t + radius];
+                sum += w * maxima[s % maxima.length][i];
+                weight += w;
+            }
+            double c = sum / weight;
+            if (c > 0) {
+                int e = pairs[i];
+                double r = dgp.pathRatio(e);
+                double d = r > 0 ? target[e] / r : 0;
+                priority[e] *= 1 + gain * c;
+                target[e] = (r + (1 - r) * c) * d;
+            }
+        }
+        return terms.withPairs(target, priority);
+    }
+}

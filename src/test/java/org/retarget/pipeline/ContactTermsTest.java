@@ -1,0 +1,157 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.BvhReader;
+import org.retarget.dgp.DynDgp;
+import org.retarget.dgp.FrameInstance;
+import org.retarget.dgp.InterFrame;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+class ContactTermsTest {
+    private static Motion demo() {
+        return BvhReader.read(Path.of("testdata/demo_contact.bvh")).motion();
+    }
+
+    private static Skeleton longerArms(Motion m) {
+        return Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2"))).target();
+    }
+
+    @Test
+    void thePairsRunFromOneHandToTheOtherOrToTheHead() {
+        Motion m = demo();
+        Skeleton s = m.skeleton();
+        DynDgp dgp = DynDgp.of(s, longerArms(m), 0.1 * s.height(), InterFrame.POSITION);
+        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), 300, m);
+        FrameInstance terms = dgp.firstFrame(ForwardKinematics.positionsOfAllFrames(m.frames(0, 1)));
+        int[] part = ContactTerms.parts(s);
+        int[] pairs = contacts.pairs();
+        assertTrue(pairs.length > 10, "hand-hand and hand-head pairs: " + pairs.length);
+        for (int e : pairs) {
+            int a = part[terms.pairA()[e]];
+            int b = part[terms.pairB()[e]];
+            assertTrue(a != b && a != 0 && b != 0, s.name(terms.pairA()[e]) + " - " + s.name(terms.pairB()[e]));
+            assertTrue(s.parent(terms.pairA()[e]) != terms.pairB()[e] && s.parent(terms.pairB()[e]) != terms.pairA()[e],
+                    "no bone");
+        }
+    }
+
+    /**
+     * Frame by frame, each contact pair's weight and target are those of c_t = the blurred maximum of
+     * c(d) over the whole clip (read ahead through the ring), every other pair is the paper's.
+     */
+    @Test
+    void eachFrameHasTheBlurredMaximumOfTheClipsCloseness() {
+        Motion m = demo();
+        Skeleton s = m.skeleton();
+        double delta = 0.1 * s.height();
+        DynDgp dgp = DynDgp.of(s, longerArms(m), delta, InterFrame.POSITION);
+        double gain = 300;
+        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), gain, m);
+        int[] pairs = contacts.pairs();
+        int frames = m.frameCount();
+        int window = (int) Math.round(ContactTerms.WINDOW_SECONDS / m.frameTimeSeconds());
+        assertEquals(24, window, "0.2 s at 120 fps");
+        double[] x = ForwardKinematics.positionsOfAllFrames(m);
+        int stride = 3 * s.vertexCount();
+        FrameInstance first = dgp.firstFrame(java.util.Arrays.copyOf(x, stride));
+        double[][] expected = new double[pairs.length][];
+        for (int i = 0; i < pairs.length; i++) {
+            double[] c = new double[frames];
+            for (int t = 0; t < frames; t++) {
+                double[] pose = java.util.Arrays.copyOfRange(x, t * stride, (t + 1) * stride);
+                c[t] = contacts.closeness(ForwardKinematics.distance(pose, first.pairA()[pairs[i]], first.pairB()[pairs[i]]));
+            }
+            expected[i] = ClipFloor.blurredMaximum(c, window);
+        }
+        int boosted = 0;
+        for (int t = 0; t < frames; t++) {
+            double[] pose = java.util.Arrays.copyOfRange(x, t * stride, (t + 1) * stride);
+            FrameInstance terms = dgp.firstFrame(pose);
+            FrameInstance with = contacts.applyTo(terms, t);
+            assertSame(terms.pairA(), with.pairA());
+            int k = 0;
+            for (int e = 0; e < terms.pairCount(); e++) {
+                boolean contact = k < pairs.length && pairs[k] == e;
+                double c = contact ? expected[k++][t] : 0;
+                double r = dgp.pathRatio(e);
+                double d = terms.pairTarget()[e] / r;
+                assertEquals(terms.pairPriority()[e] * (1 + gain * c), with.pairPriority()[e], 1e-9, "frame " + t);
+                assertEquals((r + (1 - r) * c) * d, with.pairTarget()[e], 1e-9 * s.height(), "frame " + t);
+                boosted += c > 0.5 ? 1 : 0;
+            }
+        }
+        assertTrue(boosted > 1000, "the demo's hands meet: " + boosted + " pair-frames with c > 1/2");
+        assertThrows(IllegalStateException.class, () -> contacts.applyTo(dgp.firstFrame(java.util.Arrays.copyOf(x, stride)), 3));
+    }
+
+    @Test
+    void closenessIsOneWithinDeltaAndZeroFromOneAndAHalfDelta() {
+        Motion m = demo();
+        Skeleton s = m.skeleton();
+        DynDgp dgp = DynDgp.of(s, longerArms(m), 10, InterFrame.POSITION);
+        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), 1, m);
+        assertEquals(1, contacts.closeness(0));
+        assertEquals(1, contacts.closeness(10));
+        assertEquals(0.5, contacts.closeness(12.5), 1e-12);
+        assertEquals(0, contacts.closeness(15));
+        assertEquals(0, contacts.closeness(100));
+        assertThrows(IllegalArgumentException.class, () -> ContactTerms.of(dgp, dgp.target(), 0, m));
+    }
+
+    /** End to end on the demo clip with longer arms: the hands' distances stay nearer the source's. */
+    @Test
+    void longerArmsKeepTheDemosContacts() {
+        Motion m = demo();
+        Morphology morph = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
+        AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1);
+        DgpRun with = DistanceRetargeting.of(DgpSettings.defaults(), transfer).run(m, morph, i -> { });
+        DgpRun without = DistanceRetargeting.of(DgpSettings.defaults().withContactWeight(0), transfer).run(m, morph,
+                i -> { });
+        double kept = handError(m, with.output());
+        double before = handError(m, without.output());
+        double transferred = handError(m, with.transfer());
+        // measured: 0.05 % of height with, 1.9 % without, 2.8 % for the transfer
+        assertTrue(kept < 0.25 * before && kept < 0.1 * transferred, kept + " " + before + " " + transferred);
+        assertTrue(with.summary().residual() < with.summary().transferResidual(), with.summary().toString());
+    }
+
+    /** Mean |d − d_source| over the frames the source has its wrists within 10 % of its height, in % of height. */
+    private static double handError(Motion source, Motion output) {
+        Skeleton s = source.skeleton();
+        int left = s.indexOf("LeftHand");
+        int right = s.indexOf("RightHand");
+        double[] x = ForwardKinematics.positionsOfAllFrames(source);
+        double[] y = ForwardKinematics.positionsOfAllFrames(output);
+        int stride = 3 * s.vertexCount();
+        double sum = 0;
+        int count = 0;
+        for (int t = 0; t < source.frameCount(); t++) {
+            double ds = distance(x, t * stride, left, right);
+            if (ds < 0.1 * s.height()) {
+                sum += Math.abs(distance(y, t * stride, left, right) - ds);
+                count++;
+            }
+        }
+        return 100 * sum / count / s.height();
+    }
+
+    private static double distance(double[] x, int at, int a, int b) {
+        double sum = 0;
+        for (int c = 0; c < 3; c++) {
+            double d = x[at + 3 * a + c] - x[at + 3 * b + c];
+            sum += d * d;
+        }
+        return Math.sqrt(sum);
+    }
+}

@@ -221,9 +221,10 @@ public final class DistanceRetargeting {
         // figures as it floors (no second pass); else RunFigures' pass after the stages
         RunFigures measured = settings.smoothingFrames() > 0 && (k == 1 || guided)
                 ? RunFigures.accumulating(map, log) : null;
-        // the edit's reach and the clip's floor are the one-tree method's: across rigs no stage has
-        // them; the clip's floor is the last stage's, when that stage solves the one-stage instance
-        DgpSettings lastStage = acrossRigs ? settings.withEditReach(false).withClipFloor(false)
+        // the edit's reach, the clip's floor and the contact pairs are the one-tree method's: across
+        // rigs no stage has them; the clip's floor is the last stage's, when that stage solves the
+        // one-stage instance
+        DgpSettings lastStage = acrossRigs ? settings.withEditReach(false).withClipFloor(false).withContactWeight(0)
                 : k == 1 || guided ? settings : settings.withClipFloor(false);
         boolean clipFloored = false;
         for (int i = 1; i <= k; i++) {

@@ -266,8 +266,10 @@ class DistanceRetargetingTest {
     /**
      * The paper's experiments on the demo clip (in the repository), default settings: clavicles 0.7,
      * 1.3, and 0.5 in 5 steps keep the mean acceleration within 1.25× the source's (issue 3's bound),
-     * the residual below half the transfer's and the hand and head contacts within a quarter of the
-     * transfer's error; the paper's weight 1 without smoothing jitters (about 3× on 0.7).
+     * the residual below 0.65 × the transfer's (the contact pairs ask for the source's distance, not
+     * the paper's τ̂/τ · d: measured 0.60× at clavicles 0.7, 0.46× without them) and the hand and head
+     * contacts within a quarter of the transfer's error; the paper's weight 1 without smoothing
+     * jitters (about 3× on 0.7).
      */
     @Test
     void defaultsKeepTheDemoClipSmoothAndItsContacts() {
@@ -278,15 +280,16 @@ class DistanceRetargetingTest {
             RunSummary s = run.summary();
             String label = "clavicles " + c[0] + " in " + (int) c[1] + " steps: " + s;
             assertTrue(s.accelerationRatio() <= 1.25, label);
-            assertTrue(s.residual() < 0.5 * s.transferResidual(), label);
+            assertTrue(s.residual() < 0.65 * s.transferResidual(), label);
             List<ContactKept> contacts = RunReport.contacts(m, run, ContactOptions.defaults());
             assertTrue(contacts.size() > 10, label);
             assertTrue(RunReport.meanContactError(contacts, false) < 0.25 * RunReport.meanContactError(contacts, true),
                     label);
         }
         Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.7));
+        // (without the contact pairs, whose weight damps the hands: 1.41× with them)
         RunSummary paper = dgp(DgpSettings.defaults().withAnchorWeight(1).withSmoothingFrames(0)
-                .withFootWeight(1), COPY).run(m, onto(m, target), i -> { }).summary();
+                .withFootWeight(1).withContactWeight(0), COPY).run(m, onto(m, target), i -> { }).summary();
         assertTrue(paper.accelerationRatio() > 2, paper.toString());
         RunSummary balanced = dgp(DgpSettings.defaults().withAnchorWeight(AnchorWeight.balanced(1)), COPY)
                 .run(m.frames(0, 50), onto(m, target), i -> { }).summary();

@@ -15,9 +15,10 @@ import org.retarget.skeleton.Skeleton;
  * the instance between a vertex of one hand (the wrist and below) and a vertex of the other hand or of
  * the head (the head joint and below), weighted up and asked to keep the source's own distance where
  * the source has them close:
- * <pre>  π' = π (1 + K c_t),   δ' = (r + (1 − r) c_t) d,</pre>
+ * <pre>  π' = π (1 + K g c_t),   δ' = (r + (1 − r) c_t) d,</pre>
  * d the source's distance at frame t, r = τ̂/τ the pair's path ratio (δ = r d the paper's target),
- * K the weight, and c_t the pair's closeness over time: c(d) = 1 at d ≤ Δ, falling as a cubic
+ * K the weight, g = min(1, {@value #FULL_PAIRS}/n) for the n pairs between the pair's two parts (hands
+ * with every finger joint have hundreds: each gains less), and c_t the pair's closeness over time: c(d) = 1 at d ≤ Δ, falling as a cubic
  * smoothstep to 0 at d ≥ {@value #FAR} Δ, then the maximum of c over ±W frames blurred by a Gaussian
  * of σ = W/2 ({@link ClipFloor#blurredMaximum(double[], int)}), W = {@value #WINDOW_SECONDS} s in
  * frames. The pairs' target and weight thus rise before the source's hands meet and fall after they
@@ -31,15 +32,24 @@ import org.retarget.skeleton.Skeleton;
 final class ContactTerms {
     /** c(d) is 0 from this multiple of Δ on. */
     static final double FAR = 1.5;
+    /**
+     * The most pairs between two parts whose every pair gains the full weight K: a part pair with n
+     * pairs gains K min(1, {@value #FULL_PAIRS}/n) per pair, at most what two hands of six vertices (a
+     * CMU hand) gain.
+     */
+    static final int FULL_PAIRS = 36;
     /** The half-width W of c's envelope over time, in seconds. */
     static final double WINDOW_SECONDS = 0.2;
+    /** W in frames at most (a clip at more than 5,000 frames per second). */
+    private static final int MAX_WINDOW = 1000;
 
     private final DynDgp dgp;
     private final double gain;
     private final double near;
     private final double far;
-    /** The instance's contact pairs and their source vertices. */
+    /** The instance's contact pairs, their source vertices and their share g of the weight. */
     private final int[] pairs;
+    private final double[] share;
     private final int[] sourceA;
     private final int[] sourceB;
     private final Motion source;
@@ -63,16 +73,27 @@ final class ContactTerms {
         this.source = source;
         this.fk = new ForwardKinematics(source.skeleton());
         this.row = new double[source.skeleton().channelCount()];
-        FrameInstance first = dgp.firstFrame(fk.compute(source.copyFrame(0, row)).positions().clone());
-        this.pairs = contactPairs(parts(target), first.pairA(), first.pairB());
+        // the pairs' vertices are the same on every frame (no frame: no pairs)
+        FrameInstance first = dgp.firstFrame(source.frameCount() == 0 ? new double[3 * source.skeleton().vertexCount()]
+                : fk.compute(source.copyFrame(0, row)).positions().clone());
+        int[] part = parts(target);
+        this.pairs = source.frameCount() == 0 ? new int[0] : contactPairs(part, first.pairA(), first.pairB());
         this.sourceA = new int[pairs.length];
         this.sourceB = new int[pairs.length];
+        this.share = new double[pairs.length];
+        java.util.Map<Long, Integer> count = new java.util.HashMap<>();
+        for (int e : pairs) {
+            count.merge(partPair(part, first.pairA()[e], first.pairB()[e]), 1, Integer::sum);
+        }
         for (int i = 0; i < pairs.length; i++) {
+            share[i] = Math.min(1, FULL_PAIRS / (double) count.get(partPair(part, first.pairA()[pairs[i]],
+                    first.pairB()[pairs[i]])));
             // one tree: target vertex v is source vertex v
             sourceA[i] = first.pairA()[pairs[i]];
             sourceB[i] = first.pairB()[pairs[i]];
         }
-        this.window = (int) Math.round(WINDOW_SECONDS / source.frameTimeSeconds());
+        double frameTime = source.frameTimeSeconds();
+        this.window = frameTime > 0 ? (int) Math.min(MAX_WINDOW, Math.round(WINDOW_SECONDS / frameTime)) : 0;
         double sigma = window / 2.0;
         this.radius = window == 0 ? 0 : (int) Math.ceil(3 * sigma);
         this.gauss = new double[2 * radius + 1];
@@ -130,6 +151,18 @@ final class ContactTerms {
             }
         }
         return kept.stream().mapToInt(Integer::intValue).toArray();
+    }
+
+    /** The unordered pair of parts of vertices u and v, as one key. */
+    private static long partPair(int[] part, int u, int v) {
+        int a = Math.min(part[u], part[v]);
+        int b = Math.max(part[u], part[v]);
+        return ((long) a << 32) ^ (b & 0xffffffffL);
+    }
+
+    /** The share g of pair i of {@link #pairs()}. */
+    double share(int i) {
+        return share[i];
     }
 
     /** The instance's pairs that are contact pairs (a copy). */
@@ -197,7 +230,7 @@ final class ContactTerms {
                 int e = pairs[i];
                 double r = dgp.pathRatio(e);
                 double d = r > 0 ? target[e] / r : 0;
-                priority[e] *= 1 + gain * c;
+                priority[e] *= 1 + gain * share[i] * c;
                 target[e] = (r + (1 - r) * c) * d;
             }
         }

@@ -83,15 +83,19 @@ class ContactTermsTest {
             int k = 0;
             for (int e = 0; e < terms.pairCount(); e++) {
                 boolean contact = k < pairs.length && pairs[k] == e;
+                double g = contact ? contacts.share(k) : 0;
                 double c = contact ? expected[k++][t] : 0;
                 double r = dgp.pathRatio(e);
                 double d = terms.pairTarget()[e] / r;
-                assertEquals(terms.pairPriority()[e] * (1 + gain * c), with.pairPriority()[e], 1e-9, "frame " + t);
+                assertEquals(terms.pairPriority()[e] * (1 + gain * g * c), with.pairPriority()[e], 1e-9, "frame " + t);
                 assertEquals((r + (1 - r) * c) * d, with.pairTarget()[e], 1e-9 * s.height(), "frame " + t);
                 boosted += c > 0.5 ? 1 : 0;
             }
         }
         assertTrue(boosted > 1000, "the demo's hands meet: " + boosted + " pair-frames with c > 1/2");
+        for (int i = 0; i < pairs.length; i++) {
+            assertEquals(1, contacts.share(i), "a CMU hand has six vertices: 36 pairs between the hands");
+        }
         assertThrows(IllegalStateException.class, () -> contacts.applyTo(dgp.firstFrame(java.util.Arrays.copyOf(x, stride)), 3));
     }
 

@@ -65,7 +65,7 @@ final class ContactTerms {
     private int maximised = -1;
     private int next;
 
-    private ContactTerms(DynDgp dgp, Skeleton target, double gain, Motion source) {
+    private ContactTerms(DynDgp dgp, Skeleton target, double gain, Motion source, boolean[] held) {
         this.dgp = dgp;
         this.gain = gain;
         this.near = dgp.delta();
@@ -77,7 +77,8 @@ final class ContactTerms {
         FrameInstance first = dgp.firstFrame(source.frameCount() == 0 ? new double[3 * source.skeleton().vertexCount()]
                 : fk.compute(source.copyFrame(0, row)).positions().clone());
         int[] part = parts(target);
-        this.pairs = source.frameCount() == 0 ? new int[0] : contactPairs(part, first.pairA(), first.pairB());
+        this.pairs = source.frameCount() == 0 ? new int[0]
+                : contactPairs(part, moved(target, held), first.pairA(), first.pairB());
         this.sourceA = new int[pairs.length];
         this.sourceB = new int[pairs.length];
         this.share = new double[pairs.length];
@@ -107,13 +108,26 @@ final class ContactTerms {
 
     /**
      * The contact pairs of {@code dgp} (an instance on one tree, from {@code source}'s skeleton to
-     * {@code target}) with weight {@code gain} = K &gt; 0.
+     * {@code target}) with weight {@code gain} = K &gt; 0; {@code held} (null: none) the joints that
+     * keep the transfer's rotation ({@link EditReach}): a pair none of whose vertices lies below a
+     * free joint is left as it is (the solve cannot change it).
      */
-    static ContactTerms of(DynDgp dgp, Skeleton target, double gain, Motion source) {
+    static ContactTerms of(DynDgp dgp, Skeleton target, double gain, Motion source, boolean[] held) {
         if (!(gain > 0)) {
             throw new IllegalArgumentException("contact weight must be > 0, was " + gain);
         }
-        return new ContactTerms(dgp, target, gain, source);
+        return new ContactTerms(dgp, target, gain, source, held);
+    }
+
+    /** Per vertex, whether it lies below a joint not {@code held} (null: every non-root vertex). */
+    private static boolean[] moved(Skeleton target, boolean[] held) {
+        boolean[] moved = new boolean[target.vertexCount()];
+        // parents come before their children in a BVH tree
+        for (int v = 0; v < moved.length; v++) {
+            int p = target.parent(v);
+            moved[v] = p >= 0 && (moved[p] || held == null || !held[p]);
+        }
+        return moved;
     }
 
     /** Per vertex: 1 + i on hand i (the wrist and below), −1 on the head (the head joint and below), 0 elsewhere. */
@@ -140,13 +154,13 @@ final class ContactTerms {
         return part;
     }
 
-    /** The pairs (a[e], b[e]) from one hand to the other or to the head. */
-    static int[] contactPairs(int[] part, int[] a, int[] b) {
+    /** The pairs (a[e], b[e]) from one hand to the other or to the head with a {@code moved} vertex. */
+    static int[] contactPairs(int[] part, boolean[] moved, int[] a, int[] b) {
         List<Integer> kept = new ArrayList<>();
         for (int e = 0; e < a.length; e++) {
             int pa = part[a[e]];
             int pb = part[b[e]];
-            if (pa != pb && pa != 0 && pb != 0 && (pa > 0 || pb > 0)) {
+            if (pa != pb && pa != 0 && pb != 0 && (pa > 0 || pb > 0) && (moved[a[e]] || moved[b[e]])) {
                 kept.add(e);
             }
         }

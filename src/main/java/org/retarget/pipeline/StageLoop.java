@@ -101,7 +101,7 @@ final class StageLoop {
                 : null;
         // on one tree only (the pairs' source vertices are the target's)
         this.contacts = !acrossRigs && settings.contactWeight() > 0
-                ? ContactTerms.of(dgp, target, settings.contactWeight(), source) : null;
+                ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
         this.segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
         this.sourceFk = new ForwardKinematics(source.skeleton());

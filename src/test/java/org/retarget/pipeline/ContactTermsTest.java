@@ -32,7 +32,7 @@ class ContactTermsTest {
         Motion m = demo();
         Skeleton s = m.skeleton();
         DynDgp dgp = DynDgp.of(s, longerArms(m), 0.1 * s.height(), InterFrame.POSITION);
-        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), 300, m);
+        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), 300, m, null);
         FrameInstance terms = dgp.firstFrame(ForwardKinematics.positionsOfAllFrames(m.frames(0, 1)));
         int[] part = ContactTerms.parts(s);
         int[] pairs = contacts.pairs();
@@ -57,7 +57,7 @@ class ContactTermsTest {
         double delta = 0.1 * s.height();
         DynDgp dgp = DynDgp.of(s, longerArms(m), delta, InterFrame.POSITION);
         double gain = 300;
-        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), gain, m);
+        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), gain, m, null);
         int[] pairs = contacts.pairs();
         int frames = m.frameCount();
         int window = (int) Math.round(ContactTerms.WINDOW_SECONDS / m.frameTimeSeconds());
@@ -104,13 +104,26 @@ class ContactTermsTest {
         Motion m = demo();
         Skeleton s = m.skeleton();
         DynDgp dgp = DynDgp.of(s, longerArms(m), 10, InterFrame.POSITION);
-        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), 1, m);
+        ContactTerms contacts = ContactTerms.of(dgp, dgp.target(), 1, m, null);
         assertEquals(1, contacts.closeness(0));
         assertEquals(1, contacts.closeness(10));
         assertEquals(0.5, contacts.closeness(12.5), 1e-12);
         assertEquals(0, contacts.closeness(15));
         assertEquals(0, contacts.closeness(100));
-        assertThrows(IllegalArgumentException.class, () -> ContactTerms.of(dgp, dgp.target(), 0, m));
+        assertThrows(IllegalArgumentException.class, () -> ContactTerms.of(dgp, dgp.target(), 0, m, null));
+    }
+
+    /** A legs edit holds the arms and the head: no contact pair is left for the solve to change. */
+    @Test
+    void heldHandsHaveNoPairs() {
+        Motion m = demo();
+        Skeleton s = m.skeleton();
+        Skeleton legs = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("legs=0.8"))).target();
+        DynDgp dgp = DynDgp.of(s, legs, 0.1 * s.height(), InterFrame.POSITION);
+        assertEquals(0, ContactTerms.of(dgp, legs, 300, m, EditReach.heldJoints(s, legs)).pairs().length);
+        assertTrue(ContactTerms.of(dgp, legs, 300, m, null).pairs().length > 10);
+        FrameInstance terms = dgp.firstFrame(ForwardKinematics.positionsOfAllFrames(m.frames(0, 1)));
+        assertSame(terms, ContactTerms.of(dgp, legs, 300, m, EditReach.heldJoints(s, legs)).applyTo(terms, 0));
     }
 
     /** End to end on the demo clip with longer arms: the hands' distances stay nearer the source's. */

@@ -49,7 +49,7 @@ public final class DgpOptions {
     }
 
     @Option(hidden = true, names = "--paper",
-            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps, no posture terms.")
+            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps, no posture or contact terms.")
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
@@ -66,7 +66,7 @@ public final class DgpOptions {
 
     @Option(hidden = true, names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",
             converter = InterFrameConverter.class,
-            description = "position (default: 0 to the moved previous position), distance (the paper's, scaled) or distance-unscaled. e.g. --inter-frame distance")
+            description = "position (default: 0 to the moved previous one), distance (the paper's, scaled) or distance-unscaled.")
     InterFrame interFrame;
 
     @Option(hidden = true, names = "--warm-start", paramLabel = "MODE", defaultValue = "extrapolated",
@@ -80,7 +80,7 @@ public final class DgpOptions {
     NonMonotoneRule rule;
 
     @Option(hidden = true, names = "--memory", paramLabel = "M", defaultValue = "10",
-            description = "SPG memory M, the window of the gll line search. Default: ${DEFAULT-VALUE}. e.g. --memory 5")
+            description = "The gll line search's window. Default: ${DEFAULT-VALUE}. e.g. --memory 5")
     int memory;
 
     @Option(hidden = true, names = "--tolerance", paramLabel = "REL",
@@ -136,7 +136,7 @@ public final class DgpOptions {
     Double postureWeight;
 
     @Option(hidden = true, names = "--contact-weight", paramLabel = "K",
-            description = "Keep the source's hand-hand and hand-head distances where it has them close: those pairs weigh 1 + K times (0: off). Default: " + DgpSettings.DEFAULT_CONTACT_WEIGHT + ". e.g. --contact-weight 0")
+            description = "Hands touching each other or the head keep the source's distance: weight K (0: off). Default: " + (int) DgpSettings.DEFAULT_CONTACT_WEIGHT + ". e.g. --contact-weight 0")
     Double contactWeight;
 
     @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",

@@ -66,7 +66,7 @@ public final class DgpOptions {
 
     @Option(hidden = true, names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",
             converter = InterFrameConverter.class,
-            description = "position (default: 0 to the moved previous one), distance (the paper's, scaled) or distance-unscaled.")
+            description = "position (default), distance (the paper's, scaled) or distance-unscaled. e.g. --inter-frame distance")
     InterFrame interFrame;
 
     @Option(hidden = true, names = "--warm-start", paramLabel = "MODE", defaultValue = "extrapolated",

@@ -59,6 +59,15 @@ final class FrameSolver {
     private double constantStress;
     private final SpgSolver solver;
     private final Objective objective = this::objective;
+    private final Objective freeObjective = this::freeObjective;
+    /** The variables not pinned: SPG runs over these (a pinned one's step is 0, its sums' terms ±0). */
+    private final int[] free;
+    private final double[] fullTheta;
+    private final double[] fullGradient;
+    private final double[] freeStart;
+    private final double[] freeLower;
+    private final double[] freeUpper;
+    private final double[] freeScale;
     private final int[] columns;
     private final boolean[] pinned;
     private final double mu;
@@ -98,6 +107,13 @@ final class FrameSolver {
         this.upper = new double[n];
         this.transferTheta = new double[n];
         this.scratchGradient = new double[n];
+        this.free = java.util.stream.IntStream.range(0, n).filter(j -> !pinned[j]).toArray();
+        this.fullTheta = new double[n];
+        this.fullGradient = new double[n];
+        this.freeStart = new double[free.length];
+        this.freeLower = new double[free.length];
+        this.freeUpper = new double[free.length];
+        this.freeScale = scale != null ? new double[free.length] : null;
     }
 
     /** The channel column of each variable, ascending. */
@@ -169,14 +185,50 @@ final class FrameSolver {
             }
             preconditioner(whole, theta0, 2 * mu, scale);
         }
-        SpgResult r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0,
-                carrySpectralStep ? lambda : OptionalDouble.empty(), scale);
+        OptionalDouble startStep = carrySpectralStep ? lambda : OptionalDouble.empty();
+        SpgResult r;
+        double[] theta;
+        if (free.length == columns.length) {
+            r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0, startStep, scale);
+            theta = r.x();
+        } else {
+            // the same iterations over the free variables alone, bit for bit: a pinned variable's step
+            // is 0 (its box is a point), so it adds ±0 to every sum of SPG's
+            for (int i = 0; i < free.length; i++) {
+                int j = free[i];
+                freeStart[i] = theta0[j];
+                freeLower[i] = lower[j];
+                freeUpper[i] = upper[j];
+                if (scale != null) {
+                    freeScale[i] = scale[j];
+                }
+            }
+            System.arraycopy(theta0, 0, fullTheta, 0, fullTheta.length);
+            r = solver.minimize(freeObjective, BoxProjection.of(freeLower, freeUpper), freeStart, startStep, freeScale);
+            theta = theta0.clone();
+            double[] x = r.x();
+            for (int i = 0; i < free.length; i++) {
+                theta[free[i]] = x[i];
+            }
+        }
         if (carrySpectralStep) {
             lambda = OptionalDouble.of(r.lastSpectralStep());
         }
         // the reported stress is the frame's own, not divided by Σπδ²
-        return new Solution(r.x(), r.value() * frameScale, r.iterations(), r.evaluations() + extraEvaluations,
+        return new Solution(theta, r.value() * frameScale, r.iterations(), r.evaluations() + extraEvaluations,
                 r.stopReason());
+    }
+
+    /** {@link #objective} of the free variables, the pinned ones at the frame's start. */
+    private double freeObjective(double[] x, double[] gradient) {
+        for (int i = 0; i < free.length; i++) {
+            fullTheta[free[i]] = x[i];
+        }
+        double f = objective(fullTheta, fullGradient);
+        for (int i = 0; i < free.length; i++) {
+            gradient[i] = fullGradient[free[i]];
+        }
+        return f;
     }
 
     /** (σ_t(θ) + μ‖θ − θ_transfer‖²) / Σπδ², with its gradient (exact for the free variables). */

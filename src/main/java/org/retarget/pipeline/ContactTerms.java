@@ -54,6 +54,8 @@ final class ContactTerms {
     private final int[] sourceB;
     private final Motion source;
     private final ForwardKinematics fk;
+    /** The vertices from the roots to the pairs' ends: all the closeness needs of a frame's kinematics. */
+    private final int[] path;
     private final double[] row;
     private final int window;
     private final int radius;
@@ -93,6 +95,9 @@ final class ContactTerms {
             sourceA[i] = first.pairA()[pairs[i]];
             sourceB[i] = first.pairB()[pairs[i]];
         }
+        int[] ends = java.util.stream.IntStream.concat(Arrays.stream(sourceA), Arrays.stream(sourceB))
+                .toArray();
+        this.path = ForwardKinematics.pathsTo(source.skeleton(), ends);
         double frameTime = source.frameTimeSeconds();
         this.window = frameTime > 0 ? (int) Math.min(MAX_WINDOW, Math.round(WINDOW_SECONDS / frameTime)) : 0;
         double sigma = window / 2.0;
@@ -212,7 +217,7 @@ final class ContactTerms {
         int last = frames - 1;
         while (read < Math.min(last, t + window + radius)) {
             read++;
-            double[] x = fk.compute(source.copyFrame(read, row)).positions();
+            double[] x = fk.compute(source.copyFrame(read, row), path).positions();
             double[] c = closeness[read % closeness.length];
             for (int i = 0; i < pairs.length; i++) {
                 c[i] = closeness(ForwardKinematics.distance(x, sourceA[i], sourceB[i]));

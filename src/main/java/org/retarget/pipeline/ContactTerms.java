@@ -63,6 +63,9 @@ final class ContactTerms {
     /** c(d) of frame f at [f mod ring][pair]; its maximum over ±window at [f mod ring][pair] of {@link #maxima}. */
     private final double[][] closeness;
     private final double[][] maxima;
+    /** Per frame of the rings, whether some pair's closeness (or maximum) there is above 0. */
+    private final boolean[] anyClose;
+    private final boolean[] anyMaximum;
     private int read = -1;
     private int maximised = -1;
     private int next;
@@ -109,6 +112,8 @@ final class ContactTerms {
         int ring = 2 * (window + radius) + 1;
         this.closeness = new double[ring][pairs.length];
         this.maxima = new double[ring][pairs.length];
+        this.anyClose = new boolean[ring];
+        this.anyMaximum = new boolean[ring];
     }
 
     /**
@@ -219,20 +224,35 @@ final class ContactTerms {
             read++;
             double[] x = fk.compute(source.copyFrame(read, row), path).positions();
             double[] c = closeness[read % closeness.length];
+            boolean any = false;
             for (int i = 0; i < pairs.length; i++) {
                 c[i] = closeness(ForwardKinematics.distance(x, sourceA[i], sourceB[i]));
+                any |= c[i] > 0;
             }
+            anyClose[read % anyClose.length] = any;
         }
         while (maximised < Math.min(last, t + radius)) {
             maximised++;
             double[] m = maxima[maximised % maxima.length];
             Arrays.fill(m, 0);
-            for (int s = Math.max(0, maximised - window); s <= Math.min(last, maximised + window); s++) {
-                double[] c = closeness[s % closeness.length];
-                for (int i = 0; i < pairs.length; i++) {
-                    m[i] = Math.max(m[i], c[i]);
+            int from = Math.max(0, maximised - window);
+            int to = Math.min(last, maximised + window);
+            // frames where no pair is close leave every maximum at 0
+            boolean any = false;
+            for (int s = from; s <= to; s++) {
+                if (anyClose[s % anyClose.length]) {
+                    any = true;
+                    double[] c = closeness[s % closeness.length];
+                    for (int i = 0; i < pairs.length; i++) {
+                        m[i] = Math.max(m[i], c[i]);
+                    }
                 }
             }
+            anyMaximum[maximised % anyMaximum.length] = any;
+        }
+        if (!anyMaximumWithin(Math.max(0, t - radius), Math.min(last, t + radius))) {
+            // every blurred maximum is 0: the instance as it is
+            return terms;
         }
         double[] target = terms.pairTarget().clone();
         double[] priority = terms.pairPriority().clone();
@@ -254,5 +274,14 @@ final class ContactTerms {
             }
         }
         return terms.withPairs(target, priority);
+    }
+
+    private boolean anyMaximumWithin(int from, int to) {
+        for (int s = from; s <= to; s++) {
+            if (anyMaximum[s % anyMaximum.length]) {
+                return true;
+            }
+        }
+        return false;
     }
 }

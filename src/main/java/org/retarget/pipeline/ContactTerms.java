@@ -2,7 +2,9 @@ package org.retarget.pipeline;
 
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.BodyMap;
@@ -17,14 +19,15 @@ import org.retarget.skeleton.Skeleton;
  * the source has them close:
  * <pre>  π' = π (1 + K g c_t),   δ' = (r + (1 − r) c_t) d,</pre>
  * d the source's distance at frame t, r = τ̂/τ the pair's path ratio (δ = r d the paper's target),
- * K the weight, g = min(1, {@value #FULL_PAIRS}/n) for the n pairs between the pair's two parts (hands
- * with every finger joint have hundreds: each gains less), and c_t the pair's closeness over time: c(d) = 1 at d ≤ Δ, falling as a cubic
- * smoothstep to 0 at d ≥ {@value #FAR} Δ, then the maximum of c over ±W frames blurred by a Gaussian
- * of σ = W/2 ({@link ClipFloor#blurredMaximum(double[], int)}), W = {@value #WINDOW_SECONDS} s in
- * frames. The pairs' target and weight thus rise before the source's hands meet and fall after they
- * part, as smoothly as the source moves. Hands that touch, or a hand at the face, stay so on longer
- * or shorter arms, where the paper's δ asks for the distance scaled by the path through both
- * shoulders (docs/quality.md, "Contacts").
+ * K the weight, g = min(1, {@value #FULL_PAIRS}/n) for the n pairs between the pair's two parts
+ * (hands with every finger joint have hundreds: each gains less), and c_t the pair's closeness over
+ * time: c(d) = 1 at d ≤ Δ, falling as a cubic smoothstep to 0 at d ≥ {@value #FAR} Δ, then the
+ * maximum of c over ±W frames blurred by a Gaussian of σ = W/2
+ * ({@link ClipFloor#blurredMaximum(double[], int)}), W = {@value #WINDOW_SECONDS} s in frames. The
+ * pairs' target and weight thus rise before the source's hands meet and fall after they part, as
+ * smoothly as the source moves. Hands that touch, or a hand at the face, stay so on longer or
+ * shorter arms, where the paper's δ asks for the distance scaled by the path through both shoulders
+ * (docs/quality.md, "The contact pairs").
  *
  * <p>c_t needs the source's frames up to t + W + 3σ: they are read ahead, a ring of 2(W + 3σ) + 1
  * frames of c per pair, so memory does not grow with the clip. Frames come in order 0, 1, 2, ….
@@ -87,7 +90,7 @@ final class ContactTerms {
         this.sourceA = new int[pairs.length];
         this.sourceB = new int[pairs.length];
         this.share = new double[pairs.length];
-        java.util.Map<Long, Integer> count = new java.util.HashMap<>();
+        Map<Long, Integer> count = new HashMap<>();
         for (int e : pairs) {
             count.merge(partPair(part, first.pairA()[e], first.pairB()[e]), 1, Integer::sum);
         }

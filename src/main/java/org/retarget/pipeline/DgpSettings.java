@@ -130,7 +130,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * transfer check, one stage (guided when more), step-decrease stop 3e-4, preconditioned,
      * inter-frame weight 3.5 × balanced, planted feet kept with the same weight, the correction
      * smoothed over σ = 1 frame, and on one tree posture terms of 0.1 × balanced, only the joints the
-     * edit reaches free and the clip floor at the transfer.
+     * edit reaches free, the clip floor at the transfer and the contact pairs of weight 300.
      */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, OptionalDouble.empty(), Double.POSITIVE_INFINITY, InterFrame.POSITION,
@@ -147,9 +147,8 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
      * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check, no
      * preconditioning, chained stages, no posture terms, every joint free, no clip floor, no contact
-     * pairs. Δ, the
-     * stop rule, the limits and the number of stages are kept (the paper gives no stop rule; an
-     * absolute tolerance is never met on this stress, METHOD.md §3).
+     * pairs. Δ, the stop rule, the limits and the number of stages are kept (the paper gives no stop
+     * rule; an absolute tolerance is never met on this stress, METHOD.md §3).
      */
     public DgpSettings paperLiteral() {
         return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)

@@ -84,7 +84,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * the source has within Δ weighs (1 + K) π and keeps the source's distance ({@link ContactTerms};
      * measurements: docs/quality.md).
      */
-    public static final double DEFAULT_CONTACT_WEIGHT = 300;
+    public static final double DEFAULT_CONTACT_WEIGHT = 100;
     /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */
     public static final double DEFAULT_SMOOTHING_FRAMES = 1;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
@@ -130,7 +130,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * transfer check, one stage (guided when more), step-decrease stop 3e-4, preconditioned,
      * inter-frame weight 3.5 × balanced, planted feet kept with the same weight, the correction
      * smoothed over σ = 1 frame, and on one tree posture terms of 0.1 × balanced, only the joints the
-     * edit reaches free, the clip floor at the transfer and the contact pairs of weight 300.
+     * edit reaches free, the clip floor at the transfer and the contact pairs of weight 100.
      */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, OptionalDouble.empty(), Double.POSITIVE_INFINITY, InterFrame.POSITION,

@@ -138,7 +138,7 @@ class ContactTermsTest {
         double kept = handError(m, with.output());
         double before = handError(m, without.output());
         double transferred = handError(m, with.transfer());
-        // measured: 0.05 % of height with, 1.9 % without, 2.8 % for the transfer
+        // measured: 0.04 % of height with, 0.58 % without, 2.36 % for the transfer
         assertTrue(kept < 0.25 * before && kept < 0.1 * transferred, kept + " " + before + " " + transferred);
         assertTrue(with.summary().residual() < with.summary().transferResidual(), with.summary().toString());
     }

@@ -267,7 +267,7 @@ class DistanceRetargetingTest {
      * The paper's experiments on the demo clip (in the repository), default settings: clavicles 0.7,
      * 1.3, and 0.5 in 5 steps keep the mean acceleration within 1.25× the source's (issue 3's bound),
      * the residual below 0.65 × the transfer's (the contact pairs ask for the source's distance, not
-     * the paper's τ̂/τ · d: measured 0.60× at clavicles 0.7, 0.46× without them) and the hand and head
+     * the paper's τ̂/τ · d: measured 0.57× at clavicles 0.7, 0.46× without them) and the hand and head
      * contacts within a quarter of the transfer's error; the paper's weight 1 without smoothing
      * jitters (about 3× on 0.7).
      */
@@ -287,7 +287,7 @@ class DistanceRetargetingTest {
                     label);
         }
         Skeleton target = m.skeleton().withOffsets(PlantedFeetTest.shoulders(m.skeleton(), 0.7));
-        // (without the contact pairs, whose weight damps the hands: 1.41× with them)
+        // (without the contact pairs, whose weight also damps the hands)
         RunSummary paper = dgp(DgpSettings.defaults().withAnchorWeight(1).withSmoothingFrames(0)
                 .withFootWeight(1).withContactWeight(0), COPY).run(m, onto(m, target), i -> { }).summary();
         assertTrue(paper.accelerationRatio() > 2, paper.toString());

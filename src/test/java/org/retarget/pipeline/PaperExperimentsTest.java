@@ -35,7 +35,7 @@ class PaperExperimentsTest {
         assertTrue(dgp < 0.005 * height, "dgp contact error " + dgp);
         assertTrue(dgp < transfer / 5, "dgp " + dgp + " vs transfer " + transfer);
         RunSummary s = run.summary();
-        // the contact pairs ask for the source's distance, not the paper's τ̂/τ · d: 0.60 × the
+        // the contact pairs ask for the source's distance, not the paper's τ̂/τ · d: 0.57 × the
         // transfer's residual (0.46 × without them)
         assertTrue(s.residual() < 0.65 * s.transferResidual(), s.toString());
     }

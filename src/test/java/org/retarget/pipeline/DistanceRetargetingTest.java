@@ -266,10 +266,10 @@ class DistanceRetargetingTest {
     /**
      * The paper's experiments on the demo clip (in the repository), default settings: clavicles 0.7,
      * 1.3, and 0.5 in 5 steps keep the mean acceleration within 1.25× the source's (issue 3's bound),
-     * the residual below 0.65 × the transfer's (the contact pairs ask for the source's distance, not
-     * the paper's τ̂/τ · d: measured 0.57× at clavicles 0.7, 0.46× without them) and the hand and head
-     * contacts within a quarter of the transfer's error; the paper's weight 1 without smoothing
-     * jitters (about 3× on 0.7).
+     * the hand and head contacts within a quarter of the transfer's error and the residual below
+     * 0.65 × the transfer's; without the contact pairs (the paper's τ̂/τ · d at the contacts, which the
+     * residual measures against) below half of it. The paper's weight 1 without smoothing jitters
+     * (about 3× on 0.7).
      */
     @Test
     void defaultsKeepTheDemoClipSmoothAndItsContacts() {
@@ -281,6 +281,9 @@ class DistanceRetargetingTest {
             String label = "clavicles " + c[0] + " in " + (int) c[1] + " steps: " + s;
             assertTrue(s.accelerationRatio() <= 1.25, label);
             assertTrue(s.residual() < 0.65 * s.transferResidual(), label);
+            RunSummary withoutPairs = dgp(DgpSettings.defaults().withSteps((int) c[1]).withContactWeight(0), COPY)
+                    .run(m, onto(m, target), i -> { }).summary();
+            assertTrue(withoutPairs.residual() < 0.5 * withoutPairs.transferResidual(), label + "; " + withoutPairs);
             List<ContactKept> contacts = RunReport.contacts(m, run, ContactOptions.defaults());
             assertTrue(contacts.size() > 10, label);
             assertTrue(RunReport.meanContactError(contacts, false) < 0.25 * RunReport.meanContactError(contacts, true),

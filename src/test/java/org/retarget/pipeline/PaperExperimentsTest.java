@@ -34,10 +34,19 @@ class PaperExperimentsTest {
         double transfer = RunReport.meanContactError(contacts, true);
         assertTrue(dgp < 0.005 * height, "dgp contact error " + dgp);
         assertTrue(dgp < transfer / 5, "dgp " + dgp + " vs transfer " + transfer);
+        // with the paper's targets at the contacts (no contact pairs) the residual is below half the
+        // transfer's; the contact pairs ask for the source's distances instead, which the residual
+        // (measured against the paper's τ̂/τ · d) counts as error: they trade some of it for contacts
+        DgpRun paperTargets = DistanceRetargeting.of(DgpSettings.defaults().withContactWeight(0),
+                AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
+        RunSummary withoutPairs = paperTargets.summary();
+        assertTrue(withoutPairs.residual() < 0.5 * withoutPairs.transferResidual(), withoutPairs.toString());
         RunSummary s = run.summary();
-        // the contact pairs ask for the source's distance, not the paper's τ̂/τ · d: 0.57 × the
-        // transfer's residual (0.46 × without them)
         assertTrue(s.residual() < 0.65 * s.transferResidual(), s.toString());
+        double dgpWithoutPairs = RunReport.meanContactError(RunReport.contacts(m, paperTargets, ContactOptions.defaults()),
+                false);
+        assertTrue(dgp < 0.25 * dgpWithoutPairs, "contact error " + dgp + " with the pairs, " + dgpWithoutPairs
+                + " without");
     }
 
     @ParameterizedTest(name = "{0} shoulders {1} steps {2}")

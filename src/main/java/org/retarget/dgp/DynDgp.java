@@ -491,9 +491,15 @@ public final class DynDgp {
         double[] targets = new double[m];
         double[] priorities = new double[m];
         for (int e = 0; e < m; e++) {
-            double d = ForwardKinematics.distance(x, sourceA[e], sourceB[e]);
+            int u = 3 * sourceA[e];
+            int v = 3 * sourceB[e];
+            // ForwardKinematics.distance's arithmetic, r kept for the priority
+            double rx = x[u] - x[v];
+            double ry = x[u + 1] - x[v + 1];
+            double rz = x[u + 2] - x[v + 2];
+            double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
             targets[e] = ratio[e] * d;
-            priorities[e] = priority(e, d, xPrevious, x);
+            priorities[e] = priority(e, d, rx, ry, rz, xPrevious, u, v);
         }
         return new FrameInstance(pairA, pairB, targets, priorities, av, ap, ad, aw);
     }
@@ -504,15 +510,17 @@ public final class DynDgp {
      * frame) is below Δ, else the path priority.
      */
     private double priority(int e, double d, double[] xPrevious, double[] x) {
+        int u = 3 * sourceA[e];
+        int v = 3 * sourceB[e];
+        return priority(e, d, x[u] - x[v], x[u + 1] - x[v + 1], x[u + 2] - x[v + 2], xPrevious, u, v);
+    }
+
+    /** {@link #priority(int, double, double[], double[])} given r = x_a − x_b and a's and b's offsets u, v in the arrays. */
+    private double priority(int e, double d, double rx, double ry, double rz, double[] xPrevious, int u, int v) {
         if (bone[e] || d < delta) {
             // bones; and I ≤ d < Δ
             return 1.0;
         }
-        int u = 3 * sourceA[e];
-        int v = 3 * sourceB[e];
-        double rx = x[u] - x[v];
-        double ry = x[u + 1] - x[v + 1];
-        double rz = x[u + 2] - x[v + 2];
         double wx = rx - (xPrevious[u] - xPrevious[v]);
         double wy = ry - (xPrevious[u + 1] - xPrevious[v + 1]);
         double wz = rz - (xPrevious[u + 2] - xPrevious[v + 2]);

@@ -43,7 +43,7 @@ import org.retarget.solve.SpgOptions;
  *     ({@link ClipFloor}; not in the paper); on the last stage when it solves the one-stage instance
  *     (one stage, or guided stages), not on a chain, whose last stage has another instance
  * @param contactWeight the weight K of the {@link ContactTerms}: pairs from one hand to the other or to
- *     the head that the source has close weigh π (1 + K c) and keep the source's distance; 0: off,
+ *     the head that the source has close weigh π (1 + K g c) and keep the source's distance; 0: off,
  *     the paper's instance; on one tree only
  */
 public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
@@ -81,7 +81,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public static final double DEFAULT_POSTURE_WEIGHT = 0.1;
     /**
      * Default weight K of the contact pairs: a pair from one hand to the other or to the head that
-     * the source has within Δ weighs (1 + K) π and keeps the source's distance ({@link ContactTerms};
+     * the source has within Δ weighs π (1 + K g), g ≤ 1 the pair's share of its part pair, and keeps the source's distance ({@link ContactTerms};
      * measurements: docs/quality.md).
      */
     public static final double DEFAULT_CONTACT_WEIGHT = 100;

@@ -9,9 +9,8 @@ import org.retarget.skeleton.Skeleton;
  * lies strictly below a joint with a free variable; every other vertex stays where the held angles
  * put it, the transfer's position. A pair of two unmoved vertices, or an anchor on one, is then
  * constant in θ: it adds its value at the transfer's positions to σ_t and nothing to the gradient
- * of a free variable (its forces act on no vertex below a free joint). With the edit's reach
- * ({@link EditReach}) a shoulder edit of a CMU skeleton leaves 219 of its 685 pairs so, a leg edit
- * 360; without held joints only the roots are unmoved and every term is kept.
+ * of a free variable (its forces act on no vertex below a free joint). Without held joints only the
+ * roots are unmoved (what is left constant: the terms on a root alone).
  *
  * <p>The kept pairs keep their order, so the free variables' gradient is the same bit for bit; σ_t
  * differs by rounding (the constant part is summed on its own). Holds the kept pairs' vertex arrays

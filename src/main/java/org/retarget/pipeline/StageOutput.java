@@ -71,7 +71,7 @@ final class StageOutput {
      * @param clipFloor whether a clip above the transfer's residual is floored at it ({@link ClipFloor})
      * @param turn the rotation of the source's positions into the target's world, for the clip floor (null: none)
      * @param worldHeld the joints that keep the transfer's world rotation ({@link EditReach}; null: none):
-     *     their angles are derived again from the smoothed rows
+     *     their angles are derived again from the smoothed rows and at every row the floors try
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
             Executor helper, RunFigures figures, boolean clipFloor, double[] turn, boolean[] worldHeld) {
@@ -83,7 +83,7 @@ final class StageOutput {
         boolean smooth = smoothingFrames > 0;
         this.out = smooth ? new double[solved.length] : solved;
         this.smoothing = smooth ? new DeviationSmoothing.Trailing(base, smoothingFrames, segment, solved, out) : null;
-        this.worldHeldAngles = smooth && worldHeld != null ? WorldHeldAngles.of(target, worldHeld) : null;
+        this.worldHeldAngles = worldHeld != null ? WorldHeldAngles.of(target, worldHeld) : null;
         this.floor = smooth ? new TransferFloor(target, dgp, figures, worldHeldAngles, base) : null;
         this.helper = smooth ? helper : null;
         this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;

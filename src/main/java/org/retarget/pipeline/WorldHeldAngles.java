@@ -9,12 +9,11 @@ import org.retarget.skeleton.Skeleton;
  * transfer's world rotation Rg̃_j, so its local rotation is R_j = Rg_p⁻¹ · Rg̃_j with Rg_p its
  * parent's world rotation in the solved row, written as the Tait–Bryan triple in j's channel order
  * ({@link DeviationSmoothing#taitBryanAngles}) nearest the transfer's angles (no 2π jumps). Written
- * after the solve and again after the smoothing (which blends each joint's deviation on its own, and
- * so would turn a held limb with its trunk's smoothed correction: by 0.10° mean on
- * {@code meta_fair/animdrawings_fair1_dab} under spine 1.2); the floors and the writer then work
- * on channel rows as for any joint. No
- * world-held joint lies below another ({@link EditReach#worldHeldJoints}), so one pass of forward
- * kinematics over the solved row gives every parent's rotation. Holds buffers; not thread-safe.
+ * after the solve, again after the smoothing (which blends each joint's deviation on its own, and
+ * so would turn a held limb with its trunk's smoothed correction) and at every row the floors
+ * try; the writer then works on channel rows as for any joint. No world-held joint lies below
+ * another ({@link EditReach#worldHeldJoints}), so one pass of forward kinematics over the solved row
+ * gives every parent's rotation. Holds buffers; not thread-safe.
  */
 final class WorldHeldAngles {
     private final int[] joints;

@@ -106,7 +106,7 @@ public final class ForwardKinematics {
      */
     public ForwardKinematics computeWithRotationsOf(double[] row, ForwardKinematics other, double[] otherRow) {
         if (other.n != n || !java.util.Arrays.equals(other.kinds, kinds) || !java.util.Arrays.equals(other.parents, parents)
-                || !rotationsEqual(row, otherRow)) {
+                || !java.util.Arrays.equals(other.counts, counts) || !rotationsEqual(row, otherRow)) {
             return compute(row);
         }
         System.arraycopy(other.rotations, 0, rotations, 0, rotations.length);

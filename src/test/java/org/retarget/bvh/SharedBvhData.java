@@ -55,15 +55,21 @@ public final class SharedBvhData {
         return Files.isDirectory(ROOT) ? files(folders).stream() : Stream.of(ROOT);
     }
 
-    /** One file of the shared data, e.g. {@code file("edge/tiny/x.bvh")}; skips the test if it is absent. */
+    /**
+     * One file (or folder) of the shared data, e.g. {@code file("edge/tiny/x.bvh")}: skips the test
+     * when the shared data is absent, fails it when the data is there without that file.
+     */
     public static Path file(String relative) {
         assumePresent();
         Path p = ROOT.resolve(relative);
-        assumeTrue(Files.exists(p), "shared BVH file not found: " + p.toAbsolutePath());
+        if (!Files.exists(p)) {
+            throw new AssertionError("shared BVH file not found: " + p.toAbsolutePath()
+                    + " (the shared data is there without it)");
+        }
         return p;
     }
 
-    /** The motion of one file of the shared data, e.g. {@code motion("cmu/05_20.bvh")}; skips the test if absent. */
+    /** The motion of one file of the shared data ({@link #file}), e.g. {@code motion("cmu/05_20.bvh")}. */
     public static Motion motion(String relative) {
         return BvhReader.read(file(relative)).motion();
     }

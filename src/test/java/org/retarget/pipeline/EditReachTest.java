@@ -125,6 +125,29 @@ class EditReachTest {
         assertTrue(largestDirectionDifference(m, free.output(), bones) > 1e-3);
     }
 
+    /**
+     * The same without smoothing, on a clip the clip floor moves toward the transfer (its solved
+     * residual is above the transfer's): the floor derives the world-held joints' angles at every
+     * fraction it tries, so the limbs keep the source's directions there too.
+     */
+    @Test
+    void withoutSmoothingTheClipFloorKeepsTheWorldHeldLimbs() {
+        Motion m = SharedBvhData.motion("other/brekel/brekel_kinect2_body1.bvh");
+        Skeleton s = m.skeleton();
+        boolean[] limbs = atOrBelow(s, worldHeld(s, "spine=1.2"));
+        boolean[] bones = new boolean[s.vertexCount()];
+        for (int v = 0; v < s.vertexCount(); v++) {
+            bones[v] = s.parent(v) >= 0 && limbs[s.parent(v)];
+        }
+        DgpSettings unsmoothed = DgpSettings.defaults().withSmoothingFrames(0);
+        DgpRun run = run(m, unsmoothed, RootTranslation.COPY, "spine=1.2");
+        DgpRun unfloored = run(m, unsmoothed.withClipFloor(false), RootTranslation.COPY, "spine=1.2");
+        assertTrue(unfloored.summary().residual() > unfloored.summary().transferResidual(),
+                "the clip floor has something to do: " + unfloored.summary());
+        double limbError = largestDirectionDifference(m, run.output(), bones);
+        assertTrue(limbError <= 1e-9, "an arm or head bone turned by " + limbError);
+    }
+
     private static DgpRun run(Motion m, DgpSettings settings, RootTranslation root, String spec) {
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse(spec)));
         return DistanceRetargeting.of(settings, AngleTransfer.of(root, 1)).run(m, morphology, i -> { });

@@ -291,15 +291,25 @@ final class FrameSolver {
 
     /** Per variable (rotation channel in {@code columns}), whether its joint is one of {@code joints}. */
     private static boolean[] ofJoints(Skeleton target, int[] columns, boolean[] joints) {
+        int[] joint = jointsOf(target, columns);
         boolean[] of = new boolean[columns.length];
+        for (int j = 0; j < columns.length; j++) {
+            of[j] = joints[joint[j]];
+        }
+        return of;
+    }
+
+    /** The joint of each channel column of {@code columns} (ascending). */
+    static int[] jointsOf(Skeleton target, int[] columns) {
+        int[] joint = new int[columns.length];
         int v = 0;
         for (int j = 0; j < columns.length; j++) {
             while (target.channelStart(v) + target.channelCount(v) <= columns[j]) {
                 v++;
             }
-            of[j] = joints[v];
+            joint[j] = v;
         }
-        return of;
+        return joint;
     }
 
 }

@@ -38,12 +38,9 @@ final class MovingTerms {
     static MovingTerms of(Skeleton target, int[] columns, boolean[] pinned) {
         int n = target.vertexCount();
         boolean[] freeJoint = new boolean[n];
-        int v = 0;
+        int[] joint = FrameSolver.jointsOf(target, columns);
         for (int j = 0; j < columns.length; j++) {
-            while (target.channelStart(v) + target.channelCount(v) <= columns[j]) {
-                v++;
-            }
-            freeJoint[v] |= !pinned[j];
+            freeJoint[joint[j]] |= !pinned[j];
         }
         boolean[] moved = new boolean[n];
         // parents come before their children in a BVH tree

@@ -27,12 +27,27 @@ class MovingTermsTest {
      */
     @Test
     void keptTermsPlusTheConstantAreTheWholeStressAndTheFreeGradientIsUnchanged() {
+        keptTermsPlusConstantAreTheWholeStress("legs=0.8", true);
+    }
+
+    /**
+     * The same on a trunk edit, whose arms and head are world-held ({@link EditReach#worldHeldJoints}):
+     * they translate with the spine, so their terms are kept (moved), while the legs' are constant.
+     */
+    @Test
+    void aTrunkEditsWorldHeldLimbsAreMovedTerms() {
+        keptTermsPlusConstantAreTheWholeStress("spine=1.2", false);
+    }
+
+    private static void keptTermsPlusConstantAreTheWholeStress(String edit, boolean limbEdit) {
         Motion source = SharedBvhData.motion("cmu/05_20.bvh");
         Skeleton s = source.skeleton();
-        Skeleton target = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("legs=0.8"))).target();
+        Skeleton target = Morphology.identity(s).scaled(List.of(MorphologySpec.parse(edit))).target();
         DynDgp dgp = DynDgp.of(s, target, 0.1 * s.height(), InterFrame.POSITION).withAnchorWeight(40);
-        Stress whole = new Stress(target);
-        Stress kept = new Stress(target);
+        boolean[] worldHeld = EditReach.worldHeldJoints(s, target);
+        assertEquals(limbEdit, !anyOf(worldHeld), edit + ": a limb edit world-holds nothing, a trunk edit the limbs it frees");
+        Stress whole = new Stress(target, worldHeld);
+        Stress kept = new Stress(target, worldHeld);
         int[] columns = whole.variableColumns();
         boolean[] pinned = FrameSolver.pinnedVariables(target, columns, dgp.targetVertices(),
                 EditReach.heldJoints(s, target));
@@ -59,7 +74,9 @@ class MovingTermsTest {
             kept.setFrame(moved, row);
             double value = whole.valueAndGradient(theta, g);
             double split = kept.valueAndGradient(theta, gKept) + moving.constant();
-            assertTrue(moving.constant() > 0, "the edited hip bones make the held terms' value " + moving.constant());
+            if (limbEdit) {
+                assertTrue(moving.constant() > 0, "the edited hip bones make the held terms' value " + moving.constant());
+            }
             assertEquals(value, split, 1e-12 * value, "frame " + t);
             for (int j = 0; j < columns.length; j++) {
                 if (!pinned[j]) {
@@ -68,6 +85,15 @@ class MovingTermsTest {
             }
             previous = x;
         }
+    }
+
+    private static boolean anyOf(boolean[] flags) {
+        for (boolean f : flags) {
+            if (f) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Without held joints every term is kept: the instance itself, constant 0. */

@@ -53,6 +53,26 @@ class ThreadsRealFilesTest {
                 AngleTransfer.of(RootTranslation.COPY, 1));
     }
 
+    /**
+     * A trunk edit (world-held arms and head, their angles derived again behind the solve) and the
+     * contact pairs (active on the demo's touching hands: the output differs without them) give
+     * the same output on one and two threads.
+     */
+    @Test
+    void worldHeldLimbsAndContactPairsAreTheSameOnOneAndTwoThreads() {
+        Motion clip = SharedBvhData.motion("cmu/05_20.bvh").frames(0, 400);
+        Morphology longerSpine = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("spine=1.2")));
+        sameOnOneAndTwoThreads(clip, longerSpine, DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        Motion demo = BvhReader.read(Path.of("testdata/demo_contact.bvh")).motion();
+        Morphology longer = Morphology.identity(demo.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
+        sameOnOneAndTwoThreads(demo, longer, DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        DistanceRetargeting with = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1));
+        DistanceRetargeting without = DistanceRetargeting.of(DgpSettings.defaults().withContactWeight(0),
+                AngleTransfer.of(RootTranslation.COPY, 1));
+        assertFalse(Arrays.equals(with.run(demo, longer, i -> { }).output().values(),
+                without.run(demo, longer, i -> { }).output().values()), "the contact pairs are active on the demo");
+    }
+
     @Test
     void aHelperFarBehindTheSolveGivesTheSameOutput() throws InterruptedException {
         // every block handed to the helper starts 30 ms late: the solve runs ahead until it must wait

@@ -40,6 +40,38 @@ class ScriptsTest {
         return Path.of("scripts", name).toAbsolutePath().toString();
     }
 
+    /**
+     * The JVM command line {@code scripts/retarget} runs for {@code args} (from {@code sh -x}'s trace),
+     * with a stand-in jar so that nothing needs building.
+     */
+    private String launched(Map<String, String> env, String... args) throws Exception {
+        Path build = Files.createDirectories(Path.of("target", "launcher-test"));
+        Files.write(build.resolve("retarget-0.jar"), new byte[0]);
+        List<String> command = new ArrayList<>(List.of("sh", "-x", script("retarget")));
+        command.addAll(List.of(args));
+        Map<String, String> all = new java.util.HashMap<>(env);
+        all.put("BUILD_DIR", "target/launcher-test");
+        Run r = run(all, Path.of("").toAbsolutePath(), command.toArray(String[]::new));
+        return r.err().lines().filter(l -> l.startsWith("+ exec java")).findFirst().orElseThrow(() ->
+                new AssertionError("no exec line in " + r.err()));
+    }
+
+    @Test
+    void theLauncherRunsOneShortClipOnC1AndABatchOrALongClipOnBothTiers() throws Exception {
+        String c1 = "-XX:TieredStopAtLevel=1";
+        Path demo = Path.of("testdata/demo_contact.bvh").toAbsolutePath();
+        assertTrue(launched(Map.of(), demo.toString(), "-o", dir.resolve("o.bvh").toString()).contains(c1));
+        Path longClip = dir.resolve("long.bvh");
+        Files.writeString(longClip, "HIERARCHY\nROOT Hips\n{\n}\nMOTION\nFrames: 20000\r\nFrame Time: 0.01\n");
+        assertFalse(launched(Map.of(), longClip.toString(), "-o", dir.resolve("o.bvh").toString()).contains(c1));
+        assertFalse(launched(Map.of(), demo.toString(), "-d", dir.toString()).contains(c1));
+        assertFalse(launched(Map.of(), demo.toString(), "--output-dir=" + dir).contains(c1));
+        assertFalse(launched(Map.of(), dir.toString(), "-o", "x").contains(c1), "a folder among the inputs");
+        // JAVA_OPTS comes after the launcher's choice, so it can restore both tiers
+        String restored = launched(Map.of("JAVA_OPTS", "-XX:TieredStopAtLevel=4"), demo.toString(), "-o", "x");
+        assertTrue(restored.indexOf(c1) < restored.indexOf("-XX:TieredStopAtLevel=4") && restored.contains(c1), restored);
+    }
+
     @Test
     void fetchCmuRefusesBadFoldersAndIdsWithOneLine() throws Exception {
         Map<String, String> env = Map.of("CMU_BVH_BASE", dir.resolve("mirror").toUri().toString());

@@ -52,7 +52,27 @@ class ContactTermsTest {
      */
     @Test
     void eachFrameHasTheBlurredMaximumOfTheClipsCloseness() {
+        int window = eachFrameHasTheBlurredMaximumOfTheClipsCloseness(demo(), 1000);
+        assertEquals(24, window, "0.2 s at 120 fps");
+    }
+
+    /** At 2 frames per second the window is 0 frames: c_t is c(d) of frame t itself. */
+    @Test
+    void aClipAtTwoFramesPerSecondHasTheClosenessOfEachFrame() {
         Motion m = demo();
+        int every = 60;
+        int frames = (m.frameCount() + every - 1) / every;
+        int channels = m.skeleton().channelCount();
+        double[] values = new double[frames * channels];
+        for (int f = 0; f < frames; f++) {
+            System.arraycopy(m.frame(f * every), 0, values, f * channels, channels);
+        }
+        Motion slow = Motion.ofOwned(m.skeleton(), every * m.frameTimeSeconds(), frames, values);
+        assertEquals(0, eachFrameHasTheBlurredMaximumOfTheClipsCloseness(slow, 10));
+    }
+
+    /** The check of the test above on {@code m}; returns the window W in frames. */
+    private static int eachFrameHasTheBlurredMaximumOfTheClipsCloseness(Motion m, int minBoosted) {
         Skeleton s = m.skeleton();
         double delta = 0.1 * s.height();
         DynDgp dgp = DynDgp.of(s, longerArms(m), delta, InterFrame.POSITION);
@@ -61,7 +81,6 @@ class ContactTermsTest {
         int[] pairs = contacts.pairs();
         int frames = m.frameCount();
         int window = (int) Math.round(ContactTerms.WINDOW_SECONDS / m.frameTimeSeconds());
-        assertEquals(24, window, "0.2 s at 120 fps");
         double[] x = ForwardKinematics.positionsOfAllFrames(m);
         int stride = 3 * s.vertexCount();
         FrameInstance first = dgp.firstFrame(java.util.Arrays.copyOf(x, stride));
@@ -72,7 +91,7 @@ class ContactTermsTest {
                 double[] pose = java.util.Arrays.copyOfRange(x, t * stride, (t + 1) * stride);
                 c[t] = contacts.closeness(ForwardKinematics.distance(pose, first.pairA()[pairs[i]], first.pairB()[pairs[i]]));
             }
-            expected[i] = ClipFloor.blurredMaximum(c, window);
+            expected[i] = window == 0 ? c : ClipFloor.blurredMaximum(c, window);
         }
         int boosted = 0;
         for (int t = 0; t < frames; t++) {
@@ -92,11 +111,12 @@ class ContactTermsTest {
                 boosted += c > 0.5 ? 1 : 0;
             }
         }
-        assertTrue(boosted > 1000, "the demo's hands meet: " + boosted + " pair-frames with c > 1/2");
+        assertTrue(boosted > minBoosted, "the demo's hands meet: " + boosted + " pair-frames with c > 1/2");
         for (int i = 0; i < pairs.length; i++) {
             assertEquals(1, contacts.share(i), "a CMU hand has six vertices: 36 pairs between the hands");
         }
         assertThrows(IllegalStateException.class, () -> contacts.applyTo(dgp.firstFrame(java.util.Arrays.copyOf(x, stride)), 3));
+        return window;
     }
 
     @Test

@@ -2,6 +2,7 @@ package org.retarget.pipeline;
 
 import java.util.Arrays;
 import java.util.OptionalDouble;
+import java.util.stream.IntStream;
 
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
@@ -58,7 +59,6 @@ final class FrameSolver {
     /** The value of the terms {@link #moving} left out of {@link #stress} this frame. */
     private double constantStress;
     private final SpgSolver solver;
-    private final Objective objective = this::objective;
     private final Objective freeObjective = this::freeObjective;
     /** The variables not pinned: SPG runs over these (a pinned one's step is 0, its sums' terms ±0). */
     private final int[] free;
@@ -107,7 +107,7 @@ final class FrameSolver {
         this.upper = new double[n];
         this.transferTheta = new double[n];
         this.scratchGradient = new double[n];
-        this.free = java.util.stream.IntStream.range(0, n).filter(j -> !pinned[j]).toArray();
+        this.free = IntStream.range(0, n).filter(j -> !pinned[j]).toArray();
         this.fullTheta = new double[n];
         this.fullGradient = new double[n];
         this.freeStart = new double[free.length];
@@ -185,31 +185,24 @@ final class FrameSolver {
             }
             preconditioner(whole, theta0, 2 * mu, scale);
         }
-        OptionalDouble startStep = carrySpectralStep ? lambda : OptionalDouble.empty();
-        SpgResult r;
-        double[] theta;
-        if (free.length == columns.length) {
-            r = solver.minimize(objective, BoxProjection.of(lower, upper), theta0, startStep, scale);
-            theta = r.x();
-        } else {
-            // the same iterations over the free variables alone, bit for bit: a pinned variable's step
-            // is 0 (its box is a point), so it adds ±0 to every sum of SPG's
-            for (int i = 0; i < free.length; i++) {
-                int j = free[i];
-                freeStart[i] = theta0[j];
-                freeLower[i] = lower[j];
-                freeUpper[i] = upper[j];
-                if (scale != null) {
-                    freeScale[i] = scale[j];
-                }
+        // SPG over the free variables alone: the same iterations as over all of them, bit for bit (a
+        // pinned variable's step is 0, its box being a point, so it adds ±0 to every sum of SPG's)
+        for (int i = 0; i < free.length; i++) {
+            int j = free[i];
+            freeStart[i] = theta0[j];
+            freeLower[i] = lower[j];
+            freeUpper[i] = upper[j];
+            if (scale != null) {
+                freeScale[i] = scale[j];
             }
-            System.arraycopy(theta0, 0, fullTheta, 0, fullTheta.length);
-            r = solver.minimize(freeObjective, BoxProjection.of(freeLower, freeUpper), freeStart, startStep, freeScale);
-            theta = theta0.clone();
-            double[] x = r.x();
-            for (int i = 0; i < free.length; i++) {
-                theta[free[i]] = x[i];
-            }
+        }
+        System.arraycopy(theta0, 0, fullTheta, 0, fullTheta.length);
+        SpgResult r = solver.minimize(freeObjective, BoxProjection.of(freeLower, freeUpper), freeStart,
+                carrySpectralStep ? lambda : OptionalDouble.empty(), freeScale);
+        double[] theta = theta0.clone();
+        double[] x = r.x();
+        for (int i = 0; i < free.length; i++) {
+            theta[free[i]] = x[i];
         }
         if (carrySpectralStep) {
             lambda = OptionalDouble.of(r.lastSpectralStep());

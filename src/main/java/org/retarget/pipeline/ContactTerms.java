@@ -134,13 +134,11 @@ final class ContactTerms {
 
     /** Per vertex, whether it lies below a joint not {@code held} (null: every non-root vertex). */
     private static boolean[] moved(Skeleton target, boolean[] held) {
-        boolean[] moved = new boolean[target.vertexCount()];
-        // parents come before their children in a BVH tree
-        for (int v = 0; v < moved.length; v++) {
-            int p = target.parent(v);
-            moved[v] = p >= 0 && (moved[p] || held == null || !held[p]);
+        boolean[] free = new boolean[target.vertexCount()];
+        for (int v = 0; v < free.length; v++) {
+            free[v] = held == null || !held[v];
         }
-        return moved;
+        return MovingTerms.below(target, free);
     }
 
     /** Per vertex: 1 + i on hand i (the wrist and below), −1 on the head (the head joint and below), 0 elsewhere. */

@@ -42,13 +42,18 @@ final class MovingTerms {
         for (int j = 0; j < columns.length; j++) {
             freeJoint[joint[j]] |= !pinned[j];
         }
-        boolean[] moved = new boolean[n];
+        return new MovingTerms(below(target, freeJoint));
+    }
+
+    /** Per vertex of {@code target}, whether it lies strictly below a joint {@code freeJoint} marks. */
+    static boolean[] below(Skeleton target, boolean[] freeJoint) {
+        boolean[] moved = new boolean[target.vertexCount()];
         // parents come before their children in a BVH tree
-        for (int u = 0; u < n; u++) {
+        for (int u = 0; u < moved.length; u++) {
             int p = target.parent(u);
             moved[u] = p >= 0 && (moved[p] || freeJoint[p]);
         }
-        return new MovingTerms(moved);
+        return moved;
     }
 
     /**

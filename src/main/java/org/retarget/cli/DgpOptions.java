@@ -22,7 +22,9 @@ import org.retarget.solve.NonMonotoneRule;
 import org.retarget.solve.SpgOptions;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 /**
  * The options that only {@code --method dgp} uses (the distance-based method: solver, stop rule,
@@ -33,6 +35,14 @@ import picocli.CommandLine.Option;
  */
 @Command
 public final class DgpOptions {
+    /** The command this is mixed into (null when parsed on its own). */
+    @Spec(Spec.Target.MIXEE)
+    CommandSpec mixee;
+
+    /** These options' own spec (when parsed on their own). */
+    @Spec
+    CommandSpec self;
+
     /** The headings of {@code retarget help dgp} and the options under each, in order. */
     static final Map<String, List<String>> HELP_GROUPS = helpGroups();
 
@@ -49,7 +59,7 @@ public final class DgpOptions {
     }
 
     @Option(hidden = true, names = "--paper",
-            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps, no posture or contact terms.")
+            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps, no posture or contact terms, no edit reach. An option given with it changes that choice, e.g. --paper --smooth 2.")
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
@@ -159,11 +169,15 @@ public final class DgpOptions {
     static final double MIN_WEIGHT = 1e-6;
     static final double MAX_WEIGHT = 1e6;
 
-    /** The settings these options describe. */
+    /**
+     * The settings these options describe. {@code --paper} starts from the paper's literal choices
+     * ({@link DgpSettings#paperLiteral()}); an option given with it changes that one choice, e.g.
+     * {@code --paper --smooth 2} is the paper's method with smoothing.
+     */
     DgpSettings settings() {
         Arguments.between("--steps", steps, 1, MAX_STEPS);
         Arguments.between("--memory", memory, 1, MAX_MEMORY);
-        DgpSettings d = DgpSettings.defaults();
+        DgpSettings d = paper ? DgpSettings.defaults().paperLiteral() : DgpSettings.defaults();
         SpgOptions spg = d.spg().withRule(rule).withMemory(memory);
         if (tolerance != null) {
             nonNegative("--tolerance", tolerance);
@@ -179,9 +193,25 @@ public final class DgpOptions {
         if (maxEvaluations != null) {
             spg = spg.withMaxEvaluations(Arguments.atLeast("--max-evaluations", maxEvaluations, 1));
         }
-        DgpSettings s = d.withSpg(spg).withSteps(steps).withInterFrame(interFrame).withWarmStart(warmStart)
-                .withCarrySpectralStep(!freshSpectralStep).withTransferCheck(transferCheck)
-                .withStageChain(chainedSteps ? StageChain.CHAINED : StageChain.GUIDED).withPrecondition(precondition);
+        DgpSettings s = d.withSpg(spg).withSteps(steps);
+        if (chosen("--inter-frame")) {
+            s = s.withInterFrame(interFrame);
+        }
+        if (chosen("--warm-start")) {
+            s = s.withWarmStart(warmStart);
+        }
+        if (chosen("--fresh-spectral-step")) {
+            s = s.withCarrySpectralStep(!freshSpectralStep);
+        }
+        if (chosen("--transfer-check")) {
+            s = s.withTransferCheck(transferCheck);
+        }
+        if (chosen("--chained-steps")) {
+            s = s.withStageChain(chainedSteps ? StageChain.CHAINED : StageChain.GUIDED);
+        }
+        if (chosen("--precondition")) {
+            s = s.withPrecondition(precondition);
+        }
         if (delta != null) {
             nonNegative("--delta", delta);
             s = s.withDeltaUnits(delta);
@@ -189,10 +219,15 @@ public final class DgpOptions {
         if (interactionHorizon != null) {
             s = s.withInteractionHorizon(Arguments.positive("--interaction-horizon", interactionHorizon));
         }
-        s = s.withAnchorWeight(anchorWeight(anchorWeight));
+        if (chosen("--anchor-weight")) {
+            s = s.withAnchorWeight(anchorWeight(anchorWeight));
+        }
         if (smooth != null) {
             nonNegative("--smooth", smooth);
             s = s.withSmoothingFrames(smooth);
+        }
+        if (paper && keepFeet && given("--keep-feet")) {
+            s = s.withFootWeightOfTheInterFrameTerms();
         }
         if (footWeight != null) {
             s = s.withFootWeight(Arguments.between("--foot-weight", footWeight, 0, MAX_WEIGHT));
@@ -206,9 +241,23 @@ public final class DgpOptions {
         if (contactWeight != null) {
             s = s.withContactWeight(Arguments.between("--contact-weight", contactWeight, 0, MAX_WEIGHT));
         }
-        s = s.withEditReach(editReach);
+        if (chosen("--edit-reach")) {
+            s = s.withEditReach(editReach);
+        }
         Arguments.positive("--contact-threshold", contactThreshold);
-        return paper ? s.paperLiteral() : s;
+        return s;
+    }
+
+    /** Whether the option's value (given or its default) applies: always, unless {@code --paper} chose it and the option was not given. */
+    private boolean chosen(String option) {
+        return !paper || given(option);
+    }
+
+    /** Whether the option (or its {@code --no-} form) was on the command line. */
+    private boolean given(String option) {
+        CommandSpec spec = mixee != null ? mixee : self;
+        CommandLine line = spec.commandLine();
+        return line != null && line.getParseResult() != null && line.getParseResult().hasMatchedOption(option);
     }
 
     /** The value of {@code --anchor-weight}: a number > 0, {@code Nx} (N × balanced) or {@code balanced}. */

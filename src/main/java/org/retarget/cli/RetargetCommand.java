@@ -20,6 +20,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import java.util.concurrent.atomic.AtomicBoolean;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhFormatException;
 import org.retarget.bvh.BvhWriter;
@@ -150,6 +151,7 @@ public final class RetargetCommand implements Callable<Integer> {
     boolean terminal;
 
     private Skeleton otherSkeleton;
+    private final AtomicBoolean warnedUnusedAcrossRigs = new AtomicBoolean();
 
     @Override
     public Integer call() throws IOException {
@@ -304,6 +306,7 @@ public final class RetargetCommand implements Callable<Integer> {
             } else {
                 Correspondence map = correspondence(skeleton, other, mapFile, "--target-skeleton " + targetSkeleton,
                         true, quietOption.quiet ? null : spec.commandLine().getErr());
+                warnIfUnusedAcrossRigs();
                 try {
                     m = Morphology.onto(map);
                 } catch (MorphologyException e) {
@@ -323,6 +326,24 @@ public final class RetargetCommand implements Callable<Integer> {
             }
         }
         return m;
+    }
+
+    /**
+     * Unless quiet, once per run: a warning that {@code --contact-weight} and {@code --posture-weight}
+     * do nothing onto another rig (dgp has no contact pairs or posture terms there).
+     */
+    void warnIfUnusedAcrossRigs() {
+        List<String> unused = method == Method.DGP ? dgpOptionsGiven().stream()
+                .filter(o -> o.equals("--contact-weight") || o.equals("--posture-weight")).toList() : List.of();
+        if (!unused.isEmpty() && !quietOption.quiet && !warnedUnusedAcrossRigs.getAndSet(true)) {
+            PrintWriter err = spec.commandLine().getErr();
+            synchronized (err) {
+                err.println("retarget: warning: " + String.join(" and ", unused) + " do" + (unused.size() == 1 ? "es" : "")
+                        + " nothing onto another rig (--target-skeleton " + targetSkeleton
+                        + "): dgp has no contact pairs or posture terms across rigs");
+                err.flush();
+            }
+        }
     }
 
     /** The skeleton of {@code --target-skeleton}, read once. */

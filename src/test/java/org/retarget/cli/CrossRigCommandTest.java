@@ -102,6 +102,35 @@ class CrossRigCommandTest {
     }
 
     @Test
+    void contactAndPostureWeightsOntoAnotherRigAreWarnedOnceAsDoingNothing() throws IOException {
+        Path character = rig("other/rokoko/animdrawings_rokoko_jesse_dance.bvh");
+        Path clip = SharedBvhData.file("cmu/01_02_25frames.bvh");
+        CommandRun run = CommandRun.of(clip.toString(), "--target-skeleton", character.toString(), "--contact-weight",
+                "50", "--posture-weight", "2", "-o", dir.resolve("one.bvh").toString());
+        assertEquals(0, run.exitCode(), run.err());
+        String warning = "retarget: warning: --contact-weight and --posture-weight do nothing onto another rig"
+                + " (--target-skeleton " + character + "): dgp has no contact pairs or posture terms across rigs\n";
+        assertTrue(run.err().startsWith(warning), run.err());
+
+        Path lib = dir.resolve("lib");
+        Files.createDirectories(lib);
+        Files.copy(clip, lib.resolve("a.bvh"));
+        Files.copy(clip, lib.resolve("b.bvh"));
+        CommandRun batch = CommandRun.of(lib.toString(), "-d", dir.resolve("out").toString(), "--target-skeleton",
+                character.toString(), "--contact-weight", "50", "--jobs", "2");
+        assertEquals(0, batch.exitCode(), batch.err());
+        assertEquals(1, batch.err().split("do(es)? nothing onto another rig", -1).length - 1, batch.err());
+
+        CommandRun sameRig = CommandRun.of(clip.toString(), "--target-skeleton", clip.toString(), "--scale",
+                "arms=1.2", "--contact-weight", "50", "-q", "-o", dir.resolve("same.bvh").toString());
+        assertEquals(0, sameRig.exitCode(), sameRig.err());
+        assertEquals("", sameRig.err());
+        CommandRun quiet = CommandRun.of(clip.toString(), "--target-skeleton", character.toString(), "--contact-weight",
+                "50", "-q", "-o", dir.resolve("quiet.bvh").toString());
+        assertEquals("", quiet.err());
+    }
+
+    @Test
     void aRigWithTheClipsNamesButOtherChannelOrdersKeepsItsChannels() throws IOException {
         String demo = Files.readString(CLIP);
         String reordered = demo.replace("Zrotation Yrotation Xrotation", "Xrotation Zrotation Yrotation");

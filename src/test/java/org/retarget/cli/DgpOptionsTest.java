@@ -154,7 +154,7 @@ class DgpOptionsTest {
     @Test
     void paperSelectsTheLiteralChoicesAndKeepsTheRest() {
         DgpOptions o = new DgpOptions();
-        new CommandLine(o).parseArgs("--paper", "--steps", "5", "--tolerance", "1e-3", "--smooth", "2");
+        new CommandLine(o).parseArgs("--paper", "--steps", "5", "--tolerance", "1e-3");
         DgpSettings s = o.settings();
         assertEquals(InterFrame.DISTANCE_UNSCALED, s.interFrame());
         assertEquals(WarmStart.PLAIN, s.warmStart());
@@ -170,6 +170,41 @@ class DgpOptionsTest {
         assertEquals(0.0, s.postureWeight(), "the paper's instance has no posture terms");
         assertFalse(s.editReach(), "the paper's instance moves every joint");
         assertEquals(0.0, s.contactWeight(), "the paper's instance has no contact weights");
+        assertFalse(s.clipFloor());
+        assertEquals(DgpSettings.defaults().paperLiteral().withSteps(5).withSpg(s.spg()), s,
+                "nothing but the given options departs from the paper's choices");
+    }
+
+    @Test
+    void anOptionGivenWithPaperChangesThatOneChoice() {
+        DgpSettings paper = parsed("--paper");
+        assertEquals(paper.withSmoothingFrames(2), parsed("--paper", "--smooth", "2"));
+        assertEquals(paper.withEditReach(true), parsed("--paper", "--edit-reach"));
+        assertEquals(paper.withPrecondition(true), parsed("--paper", "--precondition"));
+        assertEquals(paper.withInterFrame(InterFrame.POSITION), parsed("--paper", "--inter-frame", "position"));
+        assertEquals(paper.withWarmStart(WarmStart.EXTRAPOLATED), parsed("--paper", "--warm-start", "extrapolated"));
+        assertEquals(paper.withAnchorWeight(AnchorWeight.balanced(3.5)), parsed("--paper", "--anchor-weight", "3.5x"));
+        assertEquals(paper.withStageChain(StageChain.CHAINED), parsed("--paper", "--chained-steps"));
+        assertEquals(paper.withContactWeight(100), parsed("--paper", "--contact-weight", "100"));
+        assertEquals(paper.withFootWeightOfTheInterFrameTerms(), parsed("--paper", "--keep-feet"));
+        assertEquals(paper, parsed("--paper", "--no-keep-feet"));
+        assertEquals(paper.withFootWeight(3), parsed("--paper", "--foot-weight", "3"));
+    }
+
+    @Test
+    void anOptionGivenWithPaperWorksMixedIntoTheCommand() {
+        RetargetCommand c = new RetargetCommand();
+        new CommandLine(c).parseArgs("in.bvh", "-o", "x.bvh", "--paper", "--smooth", "2", "--no-precondition");
+        assertEquals(DgpSettings.defaults().paperLiteral().withSmoothingFrames(2), c.dgpOptions.settings());
+        RetargetCommand plain = new RetargetCommand();
+        new CommandLine(plain).parseArgs("in.bvh", "-o", "x.bvh", "--paper");
+        assertEquals(DgpSettings.defaults().paperLiteral(), plain.dgpOptions.settings());
+    }
+
+    private static DgpSettings parsed(String... args) {
+        DgpOptions o = new DgpOptions();
+        new CommandLine(o).parseArgs(args);
+        return o.settings();
     }
 
     @Test
@@ -193,9 +228,7 @@ class DgpOptionsTest {
         DgpOptions off = new DgpOptions();
         new CommandLine(off).parseArgs("--no-edit-reach");
         assertFalse(off.settings().editReach());
-        DgpOptions paper = new DgpOptions();
-        new CommandLine(paper).parseArgs("--paper", "--edit-reach");
-        assertFalse(paper.settings().editReach());
+        assertFalse(parsed("--paper").editReach());
     }
 
     @Test

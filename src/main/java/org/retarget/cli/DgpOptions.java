@@ -59,7 +59,7 @@ public final class DgpOptions {
     }
 
     @Option(hidden = true, names = "--paper",
-            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, no feet, no smoothing, no preconditioning, chained steps, no posture or contact terms, no edit reach. An option given with it changes that choice, e.g. --paper --smooth 2.")
+            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, chained steps, none of our terms or smoothing. Options given with it override its choices.")
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",

@@ -45,6 +45,8 @@ final class ClipFloor {
     private double[] x;
     private double[] z;
     private double transferError;
+    /** The frame {@link #frame} set. */
+    private int frame;
     /** Null: no world-held joint. */
     private final WorldHeldAngles worldHeld;
 
@@ -117,6 +119,14 @@ final class ClipFloor {
 
     /** The maximum of {@code alpha} over ±{@code window} frames, blurred by a Gaussian of σ = window/2. */
     static double[] blurredMaximum(double[] alpha, int window) {
+        return blurredMaximum(alpha, window, window / 2.0);
+    }
+
+    /**
+     * The maximum of {@code alpha} over ±{@code window} frames, blurred by a Gaussian of σ =
+     * {@code sigma} over ±⌈3σ⌉ frames.
+     */
+    static double[] blurredMaximum(double[] alpha, int window, double sigma) {
         int frames = alpha.length;
         double[] envelope = new double[frames];
         for (int t = 0; t < frames; t++) {
@@ -124,14 +134,13 @@ final class ClipFloor {
                 envelope[t] = Math.max(envelope[t], alpha[s]);
             }
         }
-        double sigma = window / 2.0;
         int radius = (int) Math.ceil(3 * sigma);
         double[] blurred = new double[frames];
         for (int t = 0; t < frames; t++) {
             double sum = 0;
             double weight = 0;
             for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
-                double w = Math.exp(-0.5 * (s - t) * (s - t) / (sigma * sigma));
+                double w = sigma > 0 ? Math.exp(-0.5 * (s - t) * (s - t) / (sigma * sigma)) : 1;
                 sum += w * envelope[s];
                 weight += w;
             }
@@ -142,6 +151,7 @@ final class ClipFloor {
 
     /** Frame t of {@code out} and of the transfer for {@link #errorAt}. */
     private void frame(int t, double[] previousSource, double[] source, double[] out, double[] transferRows) {
+        frame = t;
         previous = previousSource;
         x = source;
         z = transferFk.compute(transfer.copyFrame(t, transferRow)).positions();
@@ -159,7 +169,7 @@ final class ClipFloor {
         } else {
             DeviationSmoothing.scaleDeviation(transfer.skeleton(), from, to, 1 - a, moved);
             if (worldHeld != null) {
-                worldHeld.write(moved, transferRow);
+                worldHeld.write(moved, transferRow, frame, a);
             }
         }
         dgp.pairSums(previous, x, outFk.compute(moved).positions(), z, sums);

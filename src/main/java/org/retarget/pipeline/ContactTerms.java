@@ -197,13 +197,19 @@ final class ContactTerms {
 
     /** c(d): 1 at d ≤ Δ, 0 at d ≥ {@value #FAR} Δ, a cubic smoothstep between. */
     double closeness(double d) {
-        if (d <= near) {
+        return closeness(d, near);
+    }
+
+    /** c(d) of Δ = {@code delta}: 1 at d ≤ Δ, 0 at d ≥ {@value #FAR} Δ, a cubic smoothstep between. */
+    static double closeness(double d, double delta) {
+        double far = FAR * delta;
+        if (d <= delta) {
             return 1;
         }
         if (d >= far) {
             return 0;
         }
-        double s = (far - d) / (far - near);
+        double s = (far - d) / (far - delta);
         return s * s * (3 - 2 * s);
     }
 

@@ -519,7 +519,7 @@ public final class DeviationSmoothing {
     }
 
     /** out = a[from..from+3] · b, Hamilton product (w, x, y, z). */
-    private static void multiply(double[] a, int from, double[] b, double[] out) {
+    static void multiply(double[] a, int from, double[] b, double[] out) {
         double aw = a[from];
         double ax = a[from + 1];
         double ay = a[from + 2];

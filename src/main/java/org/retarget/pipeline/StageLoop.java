@@ -89,7 +89,10 @@ final class StageLoop {
         boolean[] held = reach ? EditReach.heldJoints(source.skeleton(), target) : null;
         boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target) : null;
         this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held, worldHeld);
-        this.worldHeldAngles = reach ? WorldHeldAngles.of(target, worldHeld) : null;
+        // where the transfer keeps the contacts (a trunk edit), the chest keeps them too
+        ContactHold hold = reach && settings.contactWeight() > 0
+                ? ContactHold.of(source, target, held, worldHeld, dgp.delta()) : null;
+        this.worldHeldAngles = reach ? WorldHeldAngles.of(target, worldHeld, hold) : null;
         this.columns = solver.columns();
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
         double footWeight = settings.footWeight(dgp.anchorWeight());
@@ -108,7 +111,7 @@ final class StageLoop {
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
-                settings.clipFloor() && !acrossRigs, turn, worldHeld);
+                settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];
@@ -168,7 +171,7 @@ final class StageLoop {
             nextToTransfer(theta);
             write(theta);
             if (worldHeldAngles != null) {
-                worldHeldAngles.write(row, transferRow);
+                worldHeldAngles.writeTops(row, transferRow);
                 read(theta);
             }
             start.solved(theta, guideRow, restart);
@@ -176,6 +179,10 @@ final class StageLoop {
             // and the world-held joints' angles
             System.arraycopy(targetFk.computeChanged(row, transferRow).positions(), 0, solvedPrevious, 0,
                     solvedPrevious.length);
+        }
+        if (worldHeldAngles != null) {
+            // the chest held near contacts: in the output only, the next frame's solve starts from the row as solved
+            worldHeldAngles.solved(row, transferRow, t);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
         rows.solved(t, x, basePositions, floorTerms);

@@ -70,11 +70,12 @@ final class StageOutput {
      *     {@link TransferFloor}); nothing is fed without smoothing
      * @param clipFloor whether a clip above the transfer's residual is floored at it ({@link ClipFloor})
      * @param turn the rotation of the source's positions into the target's world, for the clip floor (null: none)
-     * @param worldHeld the joints that keep the transfer's world rotation ({@link EditReach}; null: none):
-     *     their angles are derived again from the smoothed rows and at every row the floors try
+     * @param worldHeld the angles of the joints that keep the transfer's world rotation ({@link EditReach}) and of
+     *     the chest held near contacts ({@link ContactHold}; null: none): derived again from the smoothed rows and
+     *     at every row the floors try (its own instance: it holds buffers)
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
-            Executor helper, RunFigures figures, boolean clipFloor, double[] turn, boolean[] worldHeld) {
+            Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld) {
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -83,7 +84,7 @@ final class StageOutput {
         boolean smooth = smoothingFrames > 0;
         this.out = smooth ? new double[solved.length] : solved;
         this.smoothing = smooth ? new DeviationSmoothing.Trailing(base, smoothingFrames, segment, solved, out) : null;
-        this.worldHeldAngles = worldHeld != null ? WorldHeldAngles.of(target, worldHeld) : null;
+        this.worldHeldAngles = worldHeld;
         this.floor = smooth ? new TransferFloor(target, dgp, figures, worldHeldAngles, base) : null;
         this.helper = smooth ? helper : null;
         this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;

@@ -40,6 +40,8 @@ final class TransferFloor {
     /** The frame's intra-frame terms as the solve built them; null: {@link DynDgp#pairSums} rebuilds them. */
     private FrameInstance terms;
     private int next;
+    /** The frame being floored. */
+    private int frame;
     /** Whether the last {@link #error} was at the row the frame keeps. */
     private boolean atFinalRow;
 
@@ -79,6 +81,7 @@ final class TransferFloor {
             throw new IllegalStateException("frame " + t + " out of order, expected " + next);
         }
         next++;
+        this.frame = t;
         this.previous = previousSource;
         this.x = source;
         this.z = transferPositions;
@@ -141,7 +144,7 @@ final class TransferFloor {
             row[c] = a[c] + s * (b[c] - a[c]);
         }
         if (worldHeld != null && s != 0 && s != 1) {
-            worldHeld.write(row, transferRow);
+            worldHeld.write(row, transferRow, frame, 0);
         }
         double[] y = outFk.compute(row).positions();
         if (terms != null) {

@@ -26,9 +26,12 @@ final class WorldHeldAngles {
     private final double[] reference = new double[3];
     private final double[] row;
     private final double[] transferRow;
+    /** The chest held near contacts (null: none), derived before the world-held joints. */
+    private final ContactHold hold;
 
-    private WorldHeldAngles(Skeleton target, int[] joints) {
+    private WorldHeldAngles(Skeleton target, int[] joints, ContactHold hold) {
         this.joints = joints;
+        this.hold = hold;
         this.parents = new int[joints.length];
         this.columns = new int[joints.length][];
         this.axes = new int[joints.length][3];
@@ -47,25 +50,52 @@ final class WorldHeldAngles {
         this.transferRow = new double[row.length];
     }
 
-    /** For the joints {@code worldHeld} marks (each with a parent and three distinct rotation axes); null when none. */
-    static WorldHeldAngles of(Skeleton target, boolean[] worldHeld) {
+    /**
+     * For the joints {@code worldHeld} marks (each with a parent and three distinct rotation axes)
+     * and the chest {@code hold} (null: none); null when no joint is world-held.
+     */
+    static WorldHeldAngles of(Skeleton target, boolean[] worldHeld, ContactHold hold) {
         int[] joints = java.util.stream.IntStream.range(0, worldHeld.length).filter(v -> worldHeld[v]).toArray();
-        return joints.length == 0 ? null : new WorldHeldAngles(target, joints);
+        return joints.length == 0 ? null : new WorldHeldAngles(target, joints, hold);
     }
 
-    /** {@link #write(double[], double[])} on frame {@code t} of {@code rows} (frame rows one after another). */
+    /** {@link #write(double[], double[], int, double)} on frame {@code t} of {@code rows} (frame rows one after another). */
     void write(double[] rows, int t, Motion transfer) {
         int at = t * row.length;
         System.arraycopy(rows, at, row, 0, row.length);
-        write(row, transfer.copyFrame(t, transferRow));
+        write(row, transfer.copyFrame(t, transferRow), t, 0);
         System.arraycopy(row, 0, rows, at, row.length);
     }
 
     /**
-     * Writes into {@code row} (a solved channel row) each world-held joint's angles that give it the
-     * world rotation it has in {@code transferRow}; the other channels are left.
+     * Frame {@code t}'s row as solved: the chest hold's targets taken from it ({@link ContactHold#solved}),
+     * then {@link #write(double[], double[], int, double)}.
      */
-    void write(double[] row, double[] transferRow) {
+    void solved(double[] row, double[] transferRow, int t) {
+        if (hold != null) {
+            hold.solved(row, transferRow, t, solvedKinematics, transferKinematics);
+        }
+        writeHeld(row, transferRow);
+    }
+
+    /**
+     * Writes into {@code row} (frame {@code t}'s channel row) the chest hold's angles, moved the
+     * fraction {@code towardTransfer} on to the transfer's ({@link ContactHold#write}), then each
+     * world-held joint's angles that give it the world rotation it has in {@code transferRow}; the
+     * other channels are left.
+     */
+    void write(double[] row, double[] transferRow, int t, double towardTransfer) {
+        if (hold != null) {
+            hold.write(row, transferRow, t, towardTransfer, solvedKinematics, transferKinematics);
+        }
+        writeHeld(row, transferRow);
+    }
+
+    void writeTops(double[] row, double[] transferRow) {
+        writeHeld(row, transferRow);
+    }
+
+    private void writeHeld(double[] row, double[] transferRow) {
         double[] held = transferKinematics.compute(transferRow).rotations();
         double[] solved = solvedKinematics.compute(row).rotations();
         for (int i = 0; i < joints.length; i++) {

@@ -67,10 +67,13 @@ final class ClipFloor {
      * Applies the floor in place to {@code out} (rows of the target) against {@code transfer}, with
      * the source and the stage's instance {@code dgp}; {@code turn} turns the source positions into
      * the target's world (null: none); {@code worldHeld} derives the world-held joints' angles (null:
-     * none). Returns how many frames moved (0 when the clip is at most the transfer's).
+     * none); {@code contact} the clip's contact fractions h_t ({@link ContactHold#frames}; null:
+     * none), whose frames move by a_t (1 − h_t (1 − λ)) for the least λ that floors the clip, where
+     * that keeps the contacts better than λ = 1 (class comment).
+     * Returns how many frames moved (0 when the clip is at most the transfer's).
      */
     static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
-            WorldHeldAngles worldHeld) {
+            WorldHeldAngles worldHeld, ContactHold.ContactFrames contact) {
         int frames = source.frameCount();
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         double[] sourceRow = new double[source.skeleton().channelCount()];
@@ -84,9 +87,11 @@ final class ClipFloor {
         double clipError = 0;
         double clipTransferError = 0;
         double[] alpha = new double[frames];
+        double[] error = new double[frames];
         for (int t = 0; t < frames; t++) {
             floor.frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
             double e = floor.errorAt(0);
+            error[t] = e;
             clipError += e;
             clipTransferError += floor.transferError;
             alpha[t] = e <= floor.transferError ? 0 : floor.boundary(0, 1, false);
@@ -95,7 +100,8 @@ final class ClipFloor {
             return 0;
         }
         double[] envelope = blurredMaximum(alpha);
-        int count = 0;
+        double[] move = new double[frames];
+        boolean eased = false;
         for (int t = 0; t < frames; t++) {
             double a = Math.min(1, Math.max(alpha[t], envelope[t]));
             if (a <= 0) {
@@ -105,11 +111,84 @@ final class ClipFloor {
             if (a > alpha[t] && floor.errorAt(a) > floor.transferError) {
                 a = floor.boundary(alpha[t], a, true);
             }
+            move[t] = a;
+            error[t] = floor.errorAt(a);
+            eased |= contact != null && contact.fraction()[t] > 0;
+        }
+        double lambda = 1;
+        double[] h = eased ? contact.fraction() : null;
+        if (eased) {
+            // the least λ whose clip is at most the transfer's: frames without contact fully moved first
+            double lo = 0;
+            if (floor.clipError(0, move, h, error, sourcePositions, out, transferRows) <= clipTransferError) {
+                lambda = 0;
+            } else {
+                for (int k = 0; k < HALVINGS; k++) {
+                    double mid = 0.5 * (lo + lambda);
+                    if (floor.clipError(mid, move, h, error, sourcePositions, out, transferRows)
+                            <= clipTransferError) {
+                        lambda = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+            }
+        }
+        if (lambda < 1 && floor.contactError(lambda, move, contact, sourcePositions, out, transferRows)
+                >= floor.contactError(1, move, contact, sourcePositions, out, transferRows)) {
+            // the frames near contact keep their contacts better moved all the way
+            lambda = 1;
+        }
+        int count = 0;
+        for (int t = 0; t < frames; t++) {
+            double a = h != null ? eased(move[t], h[t], lambda) : move[t];
+            if (a <= 0) {
+                continue;
+            }
+            floor.frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
             floor.errorAt(a);
             System.arraycopy(floor.moved, 0, out, t * floor.channels, floor.channels);
             count++;
         }
         return count;
+    }
+
+    /** a (1 − h (1 − λ)): the fraction of a frame with contact fraction h at λ. */
+    private static double eased(double a, double h, double lambda) {
+        return a * (1 - h * (1 - lambda));
+    }
+
+    /** Σ_t h_t E_t of the frames near contact moved by a_t (1 − h_t (1 − λ)), E_t their {@link ContactHold.ContactFrames#error}. */
+    private double contactError(double lambda, double[] move, ContactHold.ContactFrames contact, double[][] sourcePositions,
+            double[] out, double[] transferRows) {
+        double[] h = contact.fraction();
+        double sum = 0;
+        for (int t = 0; t < move.length; t++) {
+            if (h[t] > 0) {
+                frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
+                errorAt(eased(move[t], h[t], lambda));
+                sum += h[t] * contact.error(x, outFk.positions());
+            }
+        }
+        return sum;
+    }
+
+    /**
+     * The clip's error with every frame t moved by a_t (1 − h_t (1 − λ)); {@code error} holds each
+     * frame's error at a_t (a frame with h_t = 0 is not moved again).
+     */
+    private double clipError(double lambda, double[] move, double[] contact, double[] error, double[][] sourcePositions,
+            double[] out, double[] transferRows) {
+        double sum = 0;
+        for (int t = 0; t < move.length; t++) {
+            if (move[t] <= 0 || contact[t] <= 0) {
+                sum += error[t];
+                continue;
+            }
+            frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
+            sum += errorAt(eased(move[t], contact[t], lambda));
+        }
+        return sum;
     }
 
     /** The maximum of {@code alpha} over ±{@value #WINDOW} frames, blurred by a Gaussian of σ = {@value #WINDOW}/2. */

@@ -67,19 +67,16 @@ final class ContactHold {
     }
 
     /**
-     * The hold of {@code source} (one tree) retargeted onto {@code target} with the joints
-     * {@code held} and {@code worldHeld} ({@link EditReach}), Δ = {@code delta}; null where it does
-     * not apply: fewer than two contact parts, a part with no world-held joint above it, an edited
-     * bone between the tops' common ancestor and the tops, no free chest joint, a chest joint
-     * without three distinct rotation axes, or no frame with a pair closer than 1.5 Δ.
+     * The hold of a clip on {@code source}'s skeleton retargeted onto {@code target} (one tree) with
+     * the joints {@code held} and {@code worldHeld} ({@link EditReach}) and the clip's contact
+     * fractions {@code contact} ({@link #frames}; null: no frame near); null where it does not
+     * apply: no fractions, fewer than two contact parts, a part with no world-held joint above it, an
+     * edited bone between the tops' common ancestor and the tops, no free chest joint, or a chest
+     * joint without three distinct rotation axes.
      */
-    static ContactHold of(Motion source, Skeleton target, boolean[] held, boolean[] worldHeld, double delta) {
-        int[] joints = chestJoints(source.skeleton(), target, held, worldHeld);
-        if (joints == null) {
-            return null;
-        }
-        double[] fraction = fractions(source, ContactTerms.parts(target), delta);
-        return fraction == null ? null : new ContactHold(target, joints, fraction);
+    static ContactHold of(Skeleton source, Skeleton target, boolean[] held, boolean[] worldHeld, ContactFrames contact) {
+        int[] joints = contact == null ? null : chestJoints(source, target, held, worldHeld);
+        return joints == null ? null : new ContactHold(target, joints, contact.fraction());
     }
 
     /** The free joints from the contact parts' tops' common ancestor up to the tops (parent first), or null. */
@@ -150,8 +147,30 @@ final class ContactHold {
         return false;
     }
 
-    /** h_t of every frame (class comment), or null when no frame has a pair closer than 1.5 Δ. */
-    static double[] fractions(Motion source, int[] part, double delta) {
+    /**
+     * The contact fractions of a clip: h_t per frame (class comment), the pairs between two contact
+     * parts and Δ.
+     */
+    record ContactFrames(double[] fraction, int[][] pairs, double delta) {
+        /** Σ c(d) |d' − d| over the pairs, d their distance in {@code source}, d' in {@code out} (positions). */
+        double error(double[] source, double[] out) {
+            double sum = 0;
+            for (int[] p : pairs) {
+                double d = ForwardKinematics.distance(source, p[0], p[1]);
+                double c = ContactTerms.closeness(d, delta);
+                if (c > 0) {
+                    sum += c * Math.abs(ForwardKinematics.distance(out, p[0], p[1]) - d);
+                }
+            }
+            return sum;
+        }
+    }
+
+    /**
+     * The contact fractions of {@code source} for the contact parts {@code part}
+     * ({@link ContactTerms#parts}), or null when no frame has a pair closer than 1.5 Δ.
+     */
+    static ContactFrames frames(Motion source, int[] part, double delta) {
         Skeleton s = source.skeleton();
         List<int[]> pairs = new ArrayList<>();
         for (int a = 0; a < part.length; a++) {
@@ -182,7 +201,7 @@ final class ContactHold {
         int window = frameTime > 0 ? (int) Math.min(1000, Math.round(ContactTerms.WINDOW_SECONDS / frameTime)) : 0;
         double sigma = window / 2.0;
         int radius = (int) Math.ceil(3 * sigma);
-        return ClipFloor.blurredMaximum(close, radius, sigma);
+        return new ContactFrames(ClipFloor.blurredMaximum(close, radius, sigma), pairs.toArray(new int[0][]), delta);
     }
 
     /** h_t. */

@@ -89,9 +89,11 @@ final class StageLoop {
         boolean[] held = reach ? EditReach.heldJoints(source.skeleton(), target) : null;
         boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target) : null;
         this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held, worldHeld);
-        // where the transfer keeps the contacts (a trunk edit), the chest keeps them too
-        ContactHold hold = reach && settings.contactWeight() > 0
-                ? ContactHold.of(source, target, held, worldHeld, dgp.delta()) : null;
+        // h_t of the source's hands: where the transfer keeps the contacts (a trunk edit) the chest
+        // keeps them too; the clip floor moves the frames without contact first
+        ContactHold.ContactFrames contact = reach && settings.contactWeight() > 0
+                ? ContactHold.frames(source, ContactTerms.parts(target), dgp.delta()) : null;
+        ContactHold hold = contact != null ? ContactHold.of(source.skeleton(), target, held, worldHeld, contact) : null;
         this.worldHeldAngles = reach ? WorldHeldAngles.of(target, worldHeld, hold) : null;
         this.columns = solver.columns();
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
@@ -111,7 +113,8 @@ final class StageLoop {
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
-                settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null);
+                settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
+                contact);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];

@@ -43,6 +43,8 @@ final class StageOutput {
     /** The world-held joints' angles, written again after the smoothing (null: none). */
     private final WorldHeldAngles worldHeldAngles;
     private boolean clipFloored;
+    /** h_t per frame for the clip floor (null: none). */
+    private final ContactHold.ContactFrames contact;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
     /** Frame t's source and transfer positions are at t mod slots. */
@@ -73,9 +75,13 @@ final class StageOutput {
      * @param worldHeld the angles of the joints that keep the transfer's world rotation ({@link EditReach}) and of
      *     the chest held near contacts ({@link ContactHold}; null: none): derived again from the smoothed rows and
      *     at every row the floors try (its own instance: it holds buffers)
+     * @param contact the clip's contact fraction h_t per frame for the clip floor ({@link ContactHold#frames};
+     *     null: none)
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
-            Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld) {
+            Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld,
+            ContactHold.ContactFrames contact) {
+        this.contact = contact;
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -187,7 +193,7 @@ final class StageOutput {
         await(pending);
         // the figures fed by the floor already say whether the clip is above the transfer
         if (clipFloor && (figures == null || figures.residual() > figures.transferResidual())) {
-            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles) > 0;
+            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles, contact) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

@@ -53,8 +53,9 @@ class ContactHoldTest {
         Skeleton s = m.skeleton();
         double delta = 0.1 * s.height();
         int[] part = ContactTerms.parts(s);
-        double[] h = ContactHold.fractions(m, part, delta);
-        assertNotNull(h);
+        ContactHold.ContactFrames frames = ContactHold.frames(m, part, delta);
+        assertNotNull(frames);
+        double[] h = frames.fraction();
         ForwardKinematics fk = new ForwardKinematics(s);
         double[] nearest = new double[m.frameCount()];
         for (int t = 0; t < m.frameCount(); t++) {

@@ -19,7 +19,13 @@ import org.retarget.skeleton.Motion;
  *     error is not monotone along the way), by the largest fraction between α_t and a_t that is not.</li>
  * </ul>
  * So no frame ends above the transfer's error (to the rounding of a full move, whose rotations come
- * back through Euler angles), and the clip's residual is at most the transfer's. A
+ * back through Euler angles), and the clip's residual is at most the transfer's. Near the source's
+ * hand contacts (the contact fraction h_t of {@link ContactHold#frames}, with the contact pairs)
+ * frame t moves by a_t (1 − h_t (1 − λ)) instead, λ ∈ [0, 1] the least (bisection) whose clip is at
+ * most the transfer's: the frames without contact move all the way first, those where the hands
+ * touch only as far as the clip's residual needs (λ = 1 is the move above). A λ &lt; 1 is kept only
+ * where the contact pairs end closer to the source's distances than at λ = 1
+ * ({@link ContactHold.ContactFrames#error}, weighted by h_t). A
  * clip already at most the transfer's is left as it is: frames above the transfer within a clip below
  * it stay, as moving them would jump where the clip needs no floor (docs/quality.md). The
  * world-held joints ({@link EditReach}) are not moved along their own geodesic: at every fraction

@@ -140,4 +140,64 @@ class ContactHoldTest {
         assertTrue(worst < 1e-9 * height, "wrists off by " + worst / height + " of the height");
         assertTrue(worstWithout > 1e-4 * height, "without the hold " + worstWithout / height);
     }
+
+    /**
+     * The clip floor moves the frames without contact first ({@link ClipFloor}): on a 30 fps clip
+     * whose shoulders 0.7 solve is above the transfer's residual, the floored clip is at most the
+     * transfer's and keeps the hands' distances closer to the source's than the floor that moves
+     * every frame all the way (λ = 1, no contact fractions): measured 0.75 against 1.39 % of the
+     * height on the wrists and the fingertips at the head (transfer 1.54 %).
+     */
+    @Test
+    void theClipFloorMovesTheFramesWithoutContactFirst() {
+        Motion m = SharedBvhData.motion("other/misc/alpttex19_result_virtual_joints.bvh");
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        DgpSettings settings = DgpSettings.defaults();
+        DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
+        DgpRun unfloored = DistanceRetargeting.of(settings.withClipFloor(false), AngleTransfer.of(RootTranslation.COPY, 1))
+                .run(m, morphology, i -> { });
+        assertTrue(unfloored.summary().residual() > unfloored.summary().transferResidual(), unfloored.summary().toString());
+        assertTrue(run.summary().residual() <= run.summary().transferResidual(), run.summary().toString());
+        Skeleton s = m.skeleton();
+        org.retarget.dgp.DynDgp dgp = org.retarget.dgp.DynDgp.of(s, morphology.target(), settings.delta(s.height()),
+                settings.interFrame(), settings.interactionHorizonFrames());
+        dgp = dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
+        double[] everyFrame = unfloored.output().values();
+        assertTrue(ClipFloor.apply(everyFrame, run.transfer(), m, dgp, null, null, null) > 0);
+        Motion allTheWay = Motion.ofOwned(morphology.target(), m.frameTimeSeconds(), m.frameCount(), everyFrame);
+        double eased = contactError(m, run.output());
+        double full = contactError(m, allTheWay);
+        double transfer = contactError(m, run.transfer());
+        assertTrue(eased < 0.7 * full && full < transfer, "contacts " + eased + " against " + full + " moved all the way,"
+                + " transfer " + transfer);
+    }
+
+    /** Mean |d' − d| / height of the wrists and of each fingertip with the head top, over the frames the source has them within 0.1 × height. */
+    private static double contactError(Motion source, Motion out) {
+        BodyMap body = BodyMap.of(source.skeleton());
+        List<BodyMap.Arm> arms = body.arms();
+        List<int[]> pairs = new java.util.ArrayList<>();
+        pairs.add(new int[] {arms.get(0).hand(), arms.get(1).hand()});
+        for (BodyMap.Arm arm : arms) {
+            pairs.add(new int[] {arm.handTip() >= 0 ? arm.handTip() : arm.hand(), body.headTop() >= 0 ? body.headTop() : body.head()});
+        }
+        double height = source.skeleton().height();
+        ForwardKinematics sf = new ForwardKinematics(source.skeleton());
+        ForwardKinematics of = new ForwardKinematics(out.skeleton());
+        double sum = 0;
+        int count = 0;
+        for (int t = 0; t < source.frameCount(); t++) {
+            double[] x = sf.compute(source.frame(t)).positions();
+            double[] y = of.compute(out.frame(t)).positions();
+            for (int[] p : pairs) {
+                double d = ForwardKinematics.distance(x, p[0], p[1]);
+                if (d < 0.1 * height) {
+                    sum += Math.abs(ForwardKinematics.distance(y, p[0], p[1]) - d);
+                    count++;
+                }
+            }
+        }
+        assertTrue(count > 0, "frames with contacts");
+        return sum / count / height;
+    }
 }

@@ -490,52 +490,58 @@ public final class DynDgp {
         int m = pairA.length;
         double[] targets = new double[m];
         double[] priorities = new double[m];
-        for (int e = 0; e < m; e++) {
-            int u = 3 * sourceA[e];
-            int v = 3 * sourceB[e];
+        pairTerms(xPrevious, x, targets, priorities);
+        return new FrameInstance(pairA, pairB, targets, priorities, av, ap, ad, aw);
+    }
+
+    /**
+     * δ and π of every intra-frame pair at source positions {@code x} ({@code xPrevious} at t − 1):
+     * π = 1 for bones and for pairs whose interaction distance I = min over s ∈ [0, horizon] of
+     * ‖r + s·w‖ (r = x_a − x_b, w its change since the previous frame) is below Δ, else the path
+     * priority. One loop with nothing called in it (C1, which runs a one-clip CLI run, inlines
+     * little).
+     */
+    private void pairTerms(double[] xPrevious, double[] x, double[] targets, double[] priorities) {
+        final int[] sa = sourceA;
+        final int[] sb = sourceB;
+        final double[] scale = ratio;
+        final boolean[] isBone = bone;
+        final double[] path = basePriority;
+        final double within = delta;
+        final double horizon = horizonFrames;
+        final double deltaSquared = within * within;
+        for (int e = 0, m = sa.length; e < m; e++) {
+            int u = 3 * sa[e];
+            int v = 3 * sb[e];
             // ForwardKinematics.distance's arithmetic, r kept for the priority
             double rx = x[u] - x[v];
             double ry = x[u + 1] - x[v + 1];
             double rz = x[u + 2] - x[v + 2];
             double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            targets[e] = ratio[e] * d;
-            priorities[e] = priority(e, d, rx, ry, rz, xPrevious, u, v);
+            targets[e] = scale[e] * d;
+            double pi;
+            if (isBone[e] || d < within) {
+                // bones; and I ≤ d < Δ
+                pi = 1.0;
+            } else {
+                double wx = rx - (xPrevious[u] - xPrevious[v]);
+                double wy = ry - (xPrevious[u + 1] - xPrevious[v + 1]);
+                double wz = rz - (xPrevious[u + 2] - xPrevious[v + 2]);
+                double rw = rx * wx + ry * wy + rz * wz;
+                if (rw >= 0) {
+                    // not approaching: s* = 0, I = d ≥ Δ
+                    pi = path[e];
+                } else {
+                    // I² = ‖r + s*·w‖² = ‖r‖² + 2 s* ⟨r, w⟩ + s*² ‖w‖², compared with Δ² (same test as
+                    // interactionDistance(...) < Δ, without the square roots)
+                    double ww = wx * wx + wy * wy + wz * wz;
+                    double sStar = Math.min(horizon, -rw / ww);
+                    double interactionSquared = (rx * rx + ry * ry + rz * rz) + sStar * (2 * rw + sStar * ww);
+                    pi = interactionSquared < deltaSquared ? 1.0 : path[e];
+                }
+            }
+            priorities[e] = pi;
         }
-        return new FrameInstance(pairA, pairB, targets, priorities, av, ap, ad, aw);
-    }
-
-    /**
-     * π of pair e at source distance d: 1 for bones and for pairs whose interaction distance
-     * I = min over s ∈ [0, horizon] of ‖r + s·w‖ (r = x_a − x_b, w its change since the previous
-     * frame) is below Δ, else the path priority.
-     */
-    private double priority(int e, double d, double[] xPrevious, double[] x) {
-        int u = 3 * sourceA[e];
-        int v = 3 * sourceB[e];
-        return priority(e, d, x[u] - x[v], x[u + 1] - x[v + 1], x[u + 2] - x[v + 2], xPrevious, u, v);
-    }
-
-    /** {@link #priority(int, double, double[], double[])} given r = x_a − x_b and a's and b's offsets u, v in the arrays. */
-    private double priority(int e, double d, double rx, double ry, double rz, double[] xPrevious, int u, int v) {
-        if (bone[e] || d < delta) {
-            // bones; and I ≤ d < Δ
-            return 1.0;
-        }
-        double wx = rx - (xPrevious[u] - xPrevious[v]);
-        double wy = ry - (xPrevious[u + 1] - xPrevious[v + 1]);
-        double wz = rz - (xPrevious[u + 2] - xPrevious[v + 2]);
-        double rw = rx * wx + ry * wy + rz * wz;
-        if (rw >= 0) {
-            // not approaching: s* = 0, I = d ≥ Δ
-            return basePriority[e];
-        }
-        // I² = ‖r + s*·w‖² = ‖r‖² + 2 s* ⟨r, w⟩ + s*² ‖w‖², compared with Δ² (same test as
-        // interactionDistance(...) < Δ, without the square roots)
-        double ww = wx * wx + wy * wy + wz * wz;
-        double sStar = Math.min(horizonFrames, -rw / ww);
-        double deltaSquared = delta * delta;
-        double interactionSquared = (rx * rx + ry * ry + rz * rz) + sStar * (2 * rw + sStar * ww);
-        return interactionSquared < deltaSquared ? 1.0 : basePriority[e];
     }
 
     /**
@@ -545,13 +551,16 @@ public final class DynDgp {
      * {@link #weightedSquaredErrors} give on {@link #nextFrame}'s terms, in the same order of summation.
      */
     public void pairSums(double[] xPrevious, double[] x, double[] y, double[] z, double[] out) {
+        int m = pairA.length;
+        double[] targets = new double[m];
+        double[] priorities = new double[m];
+        pairTerms(xPrevious, x, targets, priorities);
         double den = 0;
         double numY = 0;
         double numZ = 0;
-        for (int e = 0; e < pairA.length; e++) {
-            double d = ForwardKinematics.distance(x, sourceA[e], sourceB[e]);
-            double target = ratio[e] * d;
-            double pi = priority(e, d, xPrevious, x);
+        for (int e = 0; e < m; e++) {
+            double target = targets[e];
+            double pi = priorities[e];
             den += pi * target * target;
             double ry = ForwardKinematics.distance(y, pairA[e], pairB[e]) - target;
             numY += pi * ry * ry;

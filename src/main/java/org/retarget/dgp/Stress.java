@@ -101,6 +101,15 @@ public final class Stress {
     private boolean kinematicsValid;
     /** Per vertex, whether the last forward kinematics recomputed it. */
     private final boolean[] recomputed;
+    /** Per variable, its vertex. */
+    private final int[] variableVertex;
+    /** Per vertex, whether a variable of it differs from the last forward kinematics' (bit for bit). */
+    private final boolean[] changed;
+    /** The variables that differ from the last call's, their angles, cosines and sines (scratch). */
+    private final int[] changedVariable;
+    private final double[] changedAngle;
+    private final double[] changedCosine;
+    private final double[] changedSine;
     /**
      * The pairs cut into segments of equal a and consecutive b: segment s holds pairs
      * e = segmentPair[s] … + segmentLength[s] − 1 with a = segmentA[s] and b = segmentB[s] + (e − segmentPair[s]).
@@ -141,6 +150,12 @@ public final class Stress {
         }
         this.variableColumn = new int[rotationCount];
         this.lastTheta = new double[rotationCount];
+        this.variableVertex = new int[rotationCount];
+        this.changed = new boolean[vertexCount];
+        this.changedVariable = new int[rotationCount];
+        this.changedAngle = new double[rotationCount];
+        this.changedCosine = new double[rotationCount];
+        this.changedSine = new double[rotationCount];
         this.variableAxis = new int[rotationCount];
         this.positionColumn = new int[positionCount];
         this.positionTarget = new int[positionCount];
@@ -154,6 +169,7 @@ public final class Stress {
                 if (c.isRotation()) {
                     variableColumn[r] = start + k;
                     variableAxis[r] = c.axis();
+                    variableVertex[r] = v;
                     r++;
                 } else {
                     positionColumn[q] = start + k;
@@ -234,8 +250,13 @@ public final class Stress {
             throw new IllegalArgumentException("baseRow has " + baseRow.length + " values, the skeleton "
                     + channelCount + " channels");
         }
-        checkVertices(terms.pairA(), "pairA");
-        checkVertices(terms.pairB(), "pairB");
+        // pair arrays shared with the previous frame were checked then (and must not have changed)
+        if (terms.pairA() != pairA) {
+            checkVertices(terms.pairA(), "pairA");
+        }
+        if (terms.pairB() != pairB) {
+            checkVertices(terms.pairB(), "pairB");
+        }
         checkVertices(terms.anchorVertex(), "anchorVertex");
         int pairs = terms.pairCount();
         int anchors = terms.anchorCount();
@@ -479,13 +500,18 @@ public final class Stress {
         final int[] axis = variableAxis;
         final double[] cs = cosines;
         final double[] sn = sines;
-        trigonometry.compute(theta, theta.length, cs, sn);
         // a vertex whose variables, and those above it, are those of the last call keeps its results
         // (the same arithmetic on the same numbers): within a frame only the free variables change
         final boolean all = !kinematicsValid;
+        final boolean[] own = changed;
+        if (all) {
+            trigonometry.compute(theta, theta.length, cs, sn);
+        } else {
+            changedTrigonometry(theta);
+        }
         for (int v = 0; v < vertexCount; v++) {
             int p = parent[v];
-            boolean redo = all || (p >= 0 && recomputed[p]) || variablesChanged(v, theta);
+            boolean redo = all || (p >= 0 && recomputed[p]) || own[v];
             recomputed[v] = redo;
             if (!redo) {
                 continue;
@@ -613,14 +639,37 @@ public final class Stress {
         kinematicsValid = true;
     }
 
-    /** Whether a variable of vertex {@code v} differs, bit for bit, from the last forward kinematics'. */
-    private boolean variablesChanged(int v, double[] theta) {
-        for (int k = variableStart[v], end = variableStart[v + 1]; k < end; k++) {
-            if (Double.doubleToRawLongBits(theta[k]) != Double.doubleToRawLongBits(lastTheta[k])) {
-                return true;
+    /**
+     * Marks the vertices of the variables that differ, bit for bit, from the last forward
+     * kinematics' in {@link #changed}, and computes the cosines and sines of those variables only
+     * (the others' are the last call's: the same angles).
+     */
+    private void changedTrigonometry(double[] theta) {
+        final double[] last = lastTheta;
+        final boolean[] own = changed;
+        final int[] vertexOf = variableVertex;
+        final int[] index = changedVariable;
+        final double[] angle = changedAngle;
+        java.util.Arrays.fill(own, false);
+        int count = 0;
+        for (int k = 0; k < theta.length; k++) {
+            double a = theta[k];
+            if (Double.doubleToRawLongBits(a) != Double.doubleToRawLongBits(last[k])) {
+                own[vertexOf[k]] = true;
+                index[count] = k;
+                angle[count] = a;
+                count++;
             }
         }
-        return false;
+        final double[] c = changedCosine;
+        final double[] s = changedSine;
+        trigonometry.compute(angle, count, c, s);
+        final double[] cs = cosines;
+        final double[] sn = sines;
+        for (int i = 0; i < count; i++) {
+            cs[index[i]] = c[i];
+            sn[index[i]] = s[i];
+        }
     }
 
     /**

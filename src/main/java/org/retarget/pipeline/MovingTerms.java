@@ -23,6 +23,8 @@ final class MovingTerms {
     private int[] fromA;
     private int[] fromB;
     private int[] kept;
+    /** The other pairs' indices, ascending. */
+    private int[] unmovedPairs;
     private int[] keptA;
     private int[] keptB;
     private double constant;
@@ -106,19 +108,21 @@ final class MovingTerms {
 
     /** Σ π (‖x_a − x_b‖ − δ)² over the pairs of two unmoved vertices, at {@code x}. */
     private double constantPairs(FrameInstance terms, double[] x) {
-        int[] a = terms.pairA();
-        int[] b = terms.pairB();
-        double[] target = terms.pairTarget();
-        double[] priority = terms.pairPriority();
+        final int[] a = terms.pairA();
+        final int[] b = terms.pairB();
+        final double[] target = terms.pairTarget();
+        final double[] priority = terms.pairPriority();
+        final int[] constant = unmovedPairs;
         double sum = 0;
-        for (int e = 0; e < a.length; e++) {
-            if (!moved[a[e]] && !moved[b[e]]) {
-                double dx = x[3 * a[e]] - x[3 * b[e]];
-                double dy = x[3 * a[e] + 1] - x[3 * b[e] + 1];
-                double dz = x[3 * a[e] + 2] - x[3 * b[e] + 2];
-                double r = Math.sqrt(dx * dx + dy * dy + dz * dz) - target[e];
-                sum += priority[e] * r * r;
-            }
+        for (int i = 0; i < constant.length; i++) {
+            int e = constant[i];
+            int u = 3 * a[e];
+            int v = 3 * b[e];
+            double dx = x[u] - x[v];
+            double dy = x[u + 1] - x[v + 1];
+            double dz = x[u + 2] - x[v + 2];
+            double r = Math.sqrt(dx * dx + dy * dy + dz * dz) - target[e];
+            sum += priority[e] * r * r;
         }
         return sum;
     }
@@ -144,13 +148,17 @@ final class MovingTerms {
         kept = new int[count];
         keptA = new int[count];
         keptB = new int[count];
+        unmovedPairs = new int[a.length - count];
         int k = 0;
+        int c = 0;
         for (int e = 0; e < a.length; e++) {
             if (moved[a[e]] || moved[b[e]]) {
                 kept[k] = e;
                 keptA[k] = a[e];
                 keptB[k] = b[e];
                 k++;
+            } else {
+                unmovedPairs[c++] = e;
             }
         }
         fromA = a;

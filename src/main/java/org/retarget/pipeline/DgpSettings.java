@@ -43,7 +43,9 @@ import org.retarget.solve.SpgOptions;
  *     ({@link ClipFloor}; not in the paper); on the last stage when it solves the one-stage instance
  *     (one stage, or guided stages), not on a chain, whose last stage has another instance
  * @param contactWeight the weight K of the {@link ContactTerms}: pairs from one hand to the other or to
- *     the head that the source has close weigh π (1 + K g c) and keep the source's distance; 0: off,
+ *     the head that the source has close weigh π (1 + K g c) and keep the source's distance; with
+ *     them, on a trunk edit the chest keeps the transfer's world rotation near contacts
+ *     ({@link ContactHold}) and the clip floor moves the frames without contact first; 0: off,
  *     the paper's instance; on one tree only
  */
 public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,

@@ -121,33 +121,12 @@ final class ClipFloor {
             error[t] = floor.errorAt(a);
             eased |= contact != null && contact.fraction()[t] > 0;
         }
-        double lambda = 1;
+        double[] lambda = eased ? floor.easing(move, contact, error, clipTransferError, sourcePositions, out, transferRows)
+                : null;
         double[] h = eased ? contact.fraction() : null;
-        if (eased) {
-            // the least λ whose clip is at most the transfer's: frames without contact fully moved first
-            double lo = 0;
-            if (floor.clipError(0, move, h, error, sourcePositions, out, transferRows) <= clipTransferError) {
-                lambda = 0;
-            } else {
-                for (int k = 0; k < HALVINGS; k++) {
-                    double mid = 0.5 * (lo + lambda);
-                    if (floor.clipError(mid, move, h, error, sourcePositions, out, transferRows)
-                            <= clipTransferError) {
-                        lambda = mid;
-                    } else {
-                        lo = mid;
-                    }
-                }
-            }
-        }
-        if (lambda < 1 && floor.contactError(lambda, move, contact, sourcePositions, out, transferRows)
-                >= floor.contactError(1, move, contact, sourcePositions, out, transferRows)) {
-            // the frames near contact keep their contacts better moved all the way
-            lambda = 1;
-        }
         int count = 0;
         for (int t = 0; t < frames; t++) {
-            double a = h != null ? eased(move[t], h[t], lambda) : move[t];
+            double a = lambda != null ? eased(move[t], h[t], lambda[t]) : move[t];
             if (a <= 0) {
                 continue;
             }
@@ -159,42 +138,156 @@ final class ClipFloor {
         return count;
     }
 
-    /** a (1 − h (1 − λ)): the fraction of a frame with contact fraction h at λ. */
-    private static double eased(double a, double h, double lambda) {
-        return a * (1 - h * (1 - lambda));
-    }
-
-    /** Σ_t h_t E_t of the frames near contact moved by a_t (1 − h_t (1 − λ)), E_t their {@link ContactHold.ContactFrames#error}. */
-    private double contactError(double lambda, double[] move, ContactHold.ContactFrames contact, double[][] sourcePositions,
-            double[] out, double[] transferRows) {
-        double[] h = contact.fraction();
-        double sum = 0;
-        for (int t = 0; t < move.length; t++) {
-            if (h[t] > 0) {
-                frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
-                errorAt(eased(move[t], h[t], lambda));
-                sum += h[t] * contact.error(x, outFk.positions());
+    /**
+     * λ_t per frame (class comment): of λ = 1 everywhere, the least uniform λ that floors the clip and
+     * the per-frame choice ({@link #perFrame}), the one whose clip is at most the transfer's
+     * ({@code budget}) with the contact pairs closest to the source's; null for λ = 1 everywhere.
+     */
+    private double[] easing(double[] move, ContactHold.ContactFrames contact, double[] error, double budget,
+            double[][] sourcePositions, double[] out, double[] transferRows) {
+        int frames = move.length;
+        double[] best = null;
+        double[] sums = totals(uniform(frames, 1), move, contact, error, sourcePositions, out, transferRows);
+        double bestContact = sums[1];
+        // the least uniform λ: frames without contact fully moved first
+        double lo = 0;
+        double hi = 1;
+        if (totals(uniform(frames, 0), move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
+            hi = 0;
+        } else {
+            for (int k = 0; k < HALVINGS; k++) {
+                double mid = 0.5 * (lo + hi);
+                if (totals(uniform(frames, mid), move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
             }
         }
-        return sum;
+        double[] candidate = uniform(frames, hi);
+        sums = totals(candidate, move, contact, error, sourcePositions, out, transferRows);
+        if (sums[0] <= budget && sums[1] < bestContact) {
+            best = candidate;
+            bestContact = sums[1];
+        }
+        candidate = perFrame(move, contact, error, budget, sourcePositions, out, transferRows);
+        if (candidate != null) {
+            sums = totals(candidate, move, contact, error, sourcePositions, out, transferRows);
+            if (sums[0] <= budget && sums[1] < bestContact) {
+                best = candidate;
+            }
+        }
+        return best;
+    }
+
+    /** Grid of λ tried per frame by {@link #perFrame}. */
+    private static final int GRID = 4;
+
+    /**
+     * The per-frame choice: on a grid of λ (0, ¼, …, 1) each frame near contact takes the λ that
+     * minimises h_t E_t(λ) + μ e_t(λ) (E_t the contact pairs' error, e_t the frame's error), the choice
+     * blurred over time by a Gaussian of σ = {@value #WINDOW}/2 frames, and μ the least (bisection on
+     * a log scale) whose blurred choice floors the clip; null where none found does.
+     */
+    private double[] perFrame(double[] move, ContactHold.ContactFrames contact, double[] error, double budget,
+            double[][] sourcePositions, double[] out, double[] transferRows) {
+        int frames = move.length;
+        double[] h = contact.fraction();
+        double[][] e = new double[frames][];
+        double[][] c = new double[frames][];
+        double residualRange = 0;
+        double contactRange = 0;
+        for (int t = 0; t < frames; t++) {
+            if (move[t] <= 0 || h[t] <= 0) {
+                continue;
+            }
+            e[t] = new double[GRID + 1];
+            c[t] = new double[GRID + 1];
+            frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
+            for (int j = 0; j <= GRID; j++) {
+                e[t][j] = errorAt(eased(move[t], h[t], j / (double) GRID));
+                c[t][j] = h[t] * contact.error(x, outFk.positions());
+            }
+            residualRange += Math.abs(e[t][0] - e[t][GRID]);
+            contactRange += Math.abs(c[t][0] - c[t][GRID]);
+        }
+        if (!(residualRange > 0) || !(contactRange > 0)) {
+            return null;
+        }
+        double scale = contactRange / residualRange;
+        double[] feasible = null;
+        // μ = scale · 2^k: from the contacts' side (k low) to the residual's (k high)
+        double lo = -24;
+        double hi = 24;
+        double[] top = choice(scale * Math.pow(2, hi), e, c);
+        if (totals(top, move, contact, error, sourcePositions, out, transferRows)[0] > budget) {
+            return null;
+        }
+        feasible = top;
+        for (int k = 0; k < 2 * HALVINGS; k++) {
+            double mid = 0.5 * (lo + hi);
+            double[] lambda = choice(scale * Math.pow(2, mid), e, c);
+            if (totals(lambda, move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
+                hi = mid;
+                feasible = lambda;
+            } else {
+                lo = mid;
+            }
+        }
+        return feasible;
+    }
+
+    /** Per frame the grid λ minimising c + μ e (1 where a frame has no grid), blurred over time. */
+    private static double[] choice(double mu, double[][] e, double[][] c) {
+        int frames = e.length;
+        double[] lambda = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            if (e[t] == null) {
+                lambda[t] = 1;
+                continue;
+            }
+            int best = GRID;
+            for (int j = 0; j < GRID; j++) {
+                if (c[t][j] + mu * e[t][j] < c[t][best] + mu * e[t][best]) {
+                    best = j;
+                }
+            }
+            lambda[t] = best / (double) GRID;
+        }
+        return blurredMaximum(lambda, 0, WINDOW / 2.0);
+    }
+
+    private static double[] uniform(int frames, double lambda) {
+        double[] l = new double[frames];
+        java.util.Arrays.fill(l, lambda);
+        return l;
     }
 
     /**
-     * The clip's error with every frame t moved by a_t (1 − h_t (1 − λ)); {@code error} holds each
-     * frame's error at a_t (a frame with h_t = 0 is not moved again).
+     * The clip's error and its contact pairs' Σ_t h_t E_t with every frame t moved by
+     * a_t (1 − h_t (1 − λ_t)); {@code error} holds each frame's error at a_t (a frame with h_t = 0 is
+     * not moved again).
      */
-    private double clipError(double lambda, double[] move, double[] contact, double[] error, double[][] sourcePositions,
-            double[] out, double[] transferRows) {
-        double sum = 0;
+    private double[] totals(double[] lambda, double[] move, ContactHold.ContactFrames contact, double[] error,
+            double[][] sourcePositions, double[] out, double[] transferRows) {
+        double[] h = contact.fraction();
+        double clip = 0;
+        double contacts = 0;
         for (int t = 0; t < move.length; t++) {
-            if (move[t] <= 0 || contact[t] <= 0) {
-                sum += error[t];
+            if (h[t] <= 0) {
+                clip += error[t];
                 continue;
             }
             frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
-            sum += errorAt(eased(move[t], contact[t], lambda));
+            clip += errorAt(eased(move[t], h[t], lambda[t]));
+            contacts += h[t] * contact.error(x, outFk.positions());
         }
-        return sum;
+        return new double[] {clip, contacts};
+    }
+
+    /** a (1 − h (1 − λ)): the fraction of a frame with contact fraction h at λ. */
+    private static double eased(double a, double h, double lambda) {
+        return a * (1 - h * (1 - lambda));
     }
 
     /** The maximum of {@code alpha} over ±{@value #WINDOW} frames, blurred by a Gaussian of σ = {@value #WINDOW}/2. */

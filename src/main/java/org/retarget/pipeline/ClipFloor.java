@@ -234,6 +234,24 @@ final class ClipFloor {
                 lo = mid;
             }
         }
+        // the blur leaves slack: each λ_t lowered by the largest common factor that still floors the clip
+        double keep = 1;
+        double drop = 0;
+        for (int k = 0; k < HALVINGS; k++) {
+            double mid = 0.5 * (keep + drop);
+            double[] lowered = feasible.clone();
+            for (int t = 0; t < frames; t++) {
+                lowered[t] *= mid;
+            }
+            if (totals(lowered, move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
+                keep = mid;
+            } else {
+                drop = mid;
+            }
+        }
+        for (int t = 0; t < frames; t++) {
+            feasible[t] *= keep;
+        }
         return feasible;
     }
 

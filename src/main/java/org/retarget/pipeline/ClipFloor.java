@@ -21,11 +21,12 @@ import org.retarget.skeleton.Motion;
  * So no frame ends above the transfer's error (to the rounding of a full move, whose rotations come
  * back through Euler angles), and the clip's residual is at most the transfer's. Near the source's
  * hand contacts (the contact fraction h_t of {@link ContactHold#frames}, with the contact pairs)
- * frame t moves by a_t (1 − h_t (1 − λ)) instead, λ ∈ [0, 1] the least (bisection) whose clip is at
- * most the transfer's: the frames without contact move all the way first, those where the hands
- * touch only as far as the clip's residual needs (λ = 1 is the move above). A λ &lt; 1 is kept only
- * where the contact pairs end closer to the source's distances than at λ = 1
- * ({@link ContactHold.ContactFrames#error}, weighted by h_t). A
+ * frame t moves by a_t (1 − h_t (1 − λ_t)) instead, so the frames without contact move all the way
+ * and those where the hands touch only as far as the clip's residual needs (λ_t = 1 is the move
+ * above). Of three choices of λ_t whose clip is at most the transfer's, the one whose contact pairs
+ * end closest to the source's distances (Σ_t h_t E_t, E_t = {@link ContactHold.ContactFrames#error})
+ * is kept: λ_t = 1; the least uniform λ (bisection); and the per-frame choice of {@link #perFrame},
+ * which trades each frame's contact error against its residual by one multiplier μ. A
  * clip already at most the transfer's is left as it is: frames above the transfer within a clip below
  * it stay, as moving them would jump where the clip needs no floor (docs/quality.md). The
  * world-held joints ({@link EditReach}) are not moved along their own geodesic: at every fraction
@@ -187,7 +188,8 @@ final class ClipFloor {
      * The per-frame choice: on a grid of λ (0, ¼, …, 1) each frame near contact takes the λ that
      * minimises h_t E_t(λ) + μ e_t(λ) (E_t the contact pairs' error, e_t the frame's error), the choice
      * blurred over time by a Gaussian of σ = {@value #WINDOW}/2 frames, and μ the least (bisection on
-     * a log scale) whose blurred choice floors the clip; null where none found does.
+     * a log scale) whose blurred choice floors the clip; then every λ_t scaled by the least common
+     * factor that still floors it (the blur leaves slack). Null where no μ tried floors the clip.
      */
     private double[] perFrame(double[] move, ContactHold.ContactFrames contact, double[] error, double budget,
             double[][] sourcePositions, double[] out, double[] transferRows) {
@@ -215,7 +217,6 @@ final class ClipFloor {
             return null;
         }
         double scale = contactRange / residualRange;
-        double[] feasible = null;
         // μ = scale · 2^k: from the contacts' side (k low) to the residual's (k high)
         double lo = -24;
         double hi = 24;
@@ -223,7 +224,7 @@ final class ClipFloor {
         if (totals(top, move, contact, error, sourcePositions, out, transferRows)[0] > budget) {
             return null;
         }
-        feasible = top;
+        double[] feasible = top;
         for (int k = 0; k < 2 * HALVINGS; k++) {
             double mid = 0.5 * (lo + hi);
             double[] lambda = choice(scale * Math.pow(2, mid), e, c);
@@ -234,7 +235,7 @@ final class ClipFloor {
                 lo = mid;
             }
         }
-        // the blur leaves slack: each λ_t lowered by the largest common factor that still floors the clip
+        // the blur leaves slack: every λ_t scaled by the least common factor that still floors the clip
         double keep = 1;
         double drop = 0;
         for (int k = 0; k < HALVINGS; k++) {

@@ -145,7 +145,7 @@ class ContactHoldTest {
      * The clip floor moves the frames without contact first ({@link ClipFloor}): on a 30 fps clip
      * whose shoulders 0.7 solve is above the transfer's residual, the floored clip is at most the
      * transfer's and keeps the hands' distances closer to the source's than the floor that moves
-     * every frame all the way (λ = 1, no contact fractions): measured 0.75 against 1.39 % of the
+     * every frame all the way (λ = 1, no contact fractions): measured 0.44 against 1.39 % of the
      * height on the wrists and the fingertips at the head (transfer 1.54 %).
      */
     @Test
@@ -170,6 +170,28 @@ class ContactHoldTest {
         double transfer = contactError(m, run.transfer());
         assertTrue(eased < 0.7 * full && full < transfer, "contacts " + eased + " against " + full + " moved all the way,"
                 + " transfer " + transfer);
+    }
+
+    /**
+     * The per-frame easing: on a quadruped whose front paws are near its head on every frame, all
+     * 0.9 then shoulders 0.7 solves above the transfer's residual; floored, the clip is at most the
+     * transfer's and the paws keep within ¼ of the transfer's contact error (measured 0.16; with a
+     * uniform λ 0.33, moved all the way 0.53).
+     */
+    @Test
+    void aClipNearContactOnEveryFrameIsFlooredFrameByFrame() {
+        Motion m = SharedBvhData.motion("other/quadruped_dog/rubtsov_mann_dog_D1_010_KAN01_002.bvh");
+        Morphology morphology = Morphology.identity(m.skeleton())
+                .scaled(List.of(MorphologySpec.parse("all=0.9"), MorphologySpec.parse("shoulders=0.7")));
+        DgpSettings settings = DgpSettings.defaults();
+        DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
+        DgpRun unfloored = DistanceRetargeting.of(settings.withClipFloor(false), AngleTransfer.of(RootTranslation.COPY, 1))
+                .run(m, morphology, i -> { });
+        assertTrue(unfloored.summary().residual() > unfloored.summary().transferResidual(), unfloored.summary().toString());
+        assertTrue(run.summary().residual() <= run.summary().transferResidual(), run.summary().toString());
+        double dgp = contactError(m, run.output());
+        double transfer = contactError(m, run.transfer());
+        assertTrue(dgp < 0.25 * transfer, "contacts " + dgp + " against the transfer's " + transfer);
     }
 
     /** Mean |d' − d| / height of the wrists and of each fingertip with the head top, over the frames the source has them within 0.1 × height. */

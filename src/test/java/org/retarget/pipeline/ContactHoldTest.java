@@ -153,11 +153,9 @@ class ContactHoldTest {
         Motion m = SharedBvhData.motion("other/misc/alpttex19_result_virtual_joints.bvh");
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         DgpSettings settings = DgpSettings.defaults();
-        DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
-        DgpRun unfloored = DistanceRetargeting.of(settings.withClipFloor(false), AngleTransfer.of(RootTranslation.COPY, 1))
-                .run(m, morphology, i -> { });
-        assertTrue(unfloored.summary().residual() > unfloored.summary().transferResidual(), unfloored.summary().toString());
-        assertTrue(run.summary().residual() <= run.summary().transferResidual(), run.summary().toString());
+        DgpRun[] runs = flooredAndNot(m, morphology);
+        DgpRun run = runs[0];
+        DgpRun unfloored = runs[1];
         Skeleton s = m.skeleton();
         org.retarget.dgp.DynDgp dgp = org.retarget.dgp.DynDgp.of(s, morphology.target(), settings.delta(s.height()),
                 settings.interFrame(), settings.interactionHorizonFrames());
@@ -183,15 +181,25 @@ class ContactHoldTest {
         Motion m = SharedBvhData.motion("other/quadruped_dog/rubtsov_mann_dog_D1_010_KAN01_002.bvh");
         Morphology morphology = Morphology.identity(m.skeleton())
                 .scaled(List.of(MorphologySpec.parse("all=0.9"), MorphologySpec.parse("shoulders=0.7")));
+        DgpRun run = flooredAndNot(m, morphology)[0];
+        double dgp = contactError(m, run.output());
+        double transfer = contactError(m, run.transfer());
+        assertTrue(dgp < 0.25 * transfer, "contacts " + dgp + " against the transfer's " + transfer);
+    }
+
+    /**
+     * The defaults' run of {@code m} onto {@code morphology} and the same without the clip floor;
+     * checks that the floor has something to do (the unfloored residual above the transfer's) and
+     * that the floored clip is at most the transfer's.
+     */
+    private static DgpRun[] flooredAndNot(Motion m, Morphology morphology) {
         DgpSettings settings = DgpSettings.defaults();
         DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
         DgpRun unfloored = DistanceRetargeting.of(settings.withClipFloor(false), AngleTransfer.of(RootTranslation.COPY, 1))
                 .run(m, morphology, i -> { });
         assertTrue(unfloored.summary().residual() > unfloored.summary().transferResidual(), unfloored.summary().toString());
         assertTrue(run.summary().residual() <= run.summary().transferResidual(), run.summary().toString());
-        double dgp = contactError(m, run.output());
-        double transfer = contactError(m, run.transfer());
-        assertTrue(dgp < 0.25 * transfer, "contacts " + dgp + " against the transfer's " + transfer);
+        return new DgpRun[] {run, unfloored};
     }
 
     /** Mean |d' − d| / height of the wrists and of each fingertip with the head top, over the frames the source has them within 0.1 × height. */

@@ -57,10 +57,16 @@ class ScriptsTest {
     }
 
     @Test
-    void theLauncherRunsOneShortClipOnC1AndABatchOrALongClipOnBothTiers() throws Exception {
+    void theLauncherRunsOneShortClipOnC1WithEarlyCompilesAndABatchOrALongClipOnBothTiers() throws Exception {
         String c1 = "-XX:TieredStopAtLevel=1";
+        String early = "-XX:CompileCommand=CompileThresholdScaling,org.retarget.*::*,0.1";
         Path demo = Path.of("testdata/demo_contact.bvh").toAbsolutePath();
-        assertTrue(launched(Map.of(), demo.toString(), "-o", dir.resolve("o.bvh").toString()).contains(c1));
+        String oneClip = launched(Map.of(), demo.toString(), "-o", dir.resolve("o.bvh").toString());
+        assertTrue(oneClip.contains(c1), oneClip);
+        // our methods' thresholds at a tenth, the JVM told not to print the command
+        assertTrue(oneClip.indexOf("-XX:CompileCommand=quiet") >= 0
+                && oneClip.indexOf("-XX:CompileCommand=quiet") < oneClip.indexOf(early), oneClip);
+        assertFalse(launched(Map.of(), demo.toString(), "-d", dir.toString()).contains("CompileCommand"));
         Path longClip = dir.resolve("long.bvh");
         Files.writeString(longClip, "HIERARCHY\nROOT Hips\n{\n}\nMOTION\nFrames: 20000\r\nFrame Time: 0.01\n");
         assertFalse(launched(Map.of(), longClip.toString(), "-o", dir.resolve("o.bvh").toString()).contains(c1));
@@ -70,6 +76,7 @@ class ScriptsTest {
         // JAVA_OPTS comes after the launcher's choice, so it can restore both tiers
         String restored = launched(Map.of("JAVA_OPTS", "-XX:TieredStopAtLevel=4"), demo.toString(), "-o", "x");
         assertTrue(restored.indexOf(c1) < restored.indexOf("-XX:TieredStopAtLevel=4") && restored.contains(c1), restored);
+        assertFalse(restored.contains("CompileCommand"), "the usual thresholds with the tiers JAVA_OPTS sets: " + restored);
     }
 
     @Test

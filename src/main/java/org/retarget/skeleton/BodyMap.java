@@ -135,9 +135,14 @@ public final class BodyMap {
         }
     }
 
-    /** The landmarks of {@code skeleton}. */
+    /** The landmarks of {@code skeleton} (made once per skeleton: the stages of a run all ask). */
     public static BodyMap of(Skeleton skeleton) {
-        return new BodyMap(skeleton);
+        BodyMap map = skeleton.bodyMap;
+        if (map == null) {
+            map = new BodyMap(skeleton);
+            skeleton.bodyMap = map;
+        }
+        return map;
     }
 
     public Skeleton skeleton() {

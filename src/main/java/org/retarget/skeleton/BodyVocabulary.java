@@ -24,6 +24,9 @@ import java.util.regex.Pattern;
  */
 final class BodyVocabulary {
     static final BodyVocabulary TABLE = load();
+    private static final Pattern NON_ALPHANUMERIC = Pattern.compile("[^A-Za-z0-9]+");
+    private static final Pattern CAMEL_HUMP = Pattern.compile("(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])");
+    private static final Pattern LEADING_ZEROS = Pattern.compile("0+[0-9]+");
 
     final Set<String> drop = new HashSet<>();
     final Set<String> left = new HashSet<>();
@@ -44,15 +47,23 @@ final class BodyVocabulary {
     static List<String> rawTokens(String name) {
         String s = name.substring(name.lastIndexOf(':') + 1);
         List<String> tokens = new ArrayList<>();
-        for (String part : s.split("[^A-Za-z0-9]+")) {
-            for (String t : part.split("(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")) {
+        for (String part : NON_ALPHANUMERIC.split(s)) {
+            for (String t : CAMEL_HUMP.split(part)) {
                 String lower = t.toLowerCase(Locale.ROOT);
                 if (!lower.isEmpty()) {
-                    tokens.add(lower.matches("0+[0-9]+") ? lower.replaceFirst("^0+", "") : lower);
+                    tokens.add(LEADING_ZEROS.matcher(lower).matches() ? withoutLeadingZeros(lower) : lower);
                 }
             }
         }
         return tokens;
+    }
+
+    private static String withoutLeadingZeros(String digits) {
+        int i = 0;
+        while (i < digits.length() && digits.charAt(i) == '0') {
+            i++;
+        }
+        return digits.substring(i);
     }
 
     /** {@link #rawTokens} without side, prefix and namespace tokens. */

@@ -26,6 +26,8 @@ public final class Skeleton {
     private final int channelCount;
     private final int[][] children;
     private final TreeDistances tree;
+    /** {@link BodyMap#of}'s result, made on first use (a function of this immutable skeleton). */
+    volatile BodyMap bodyMap;
 
     private Skeleton(String[] names, int[] parents, double[] offsets, boolean[] endSite,
             Channel[][] channels) {

@@ -498,8 +498,8 @@ public final class DynDgp {
      * δ and π of every intra-frame pair at source positions {@code x} ({@code xPrevious} at t − 1):
      * π = 1 for bones and for pairs whose interaction distance I = min over s ∈ [0, horizon] of
      * ‖r + s·w‖ (r = x_a − x_b, w its change since the previous frame) is below Δ, else the path
-     * priority. One loop with nothing called in it (C1, which runs a one-clip CLI run, inlines
-     * little).
+     * priority. One loop, the priority written out in it (C1, which runs a one-clip CLI run, does not
+     * inline a method of its size).
      */
     private void pairTerms(double[] xPrevious, double[] x, double[] targets, double[] priorities) {
         final int[] sa = sourceA;

@@ -27,8 +27,8 @@ import org.retarget.skeleton.Skeleton;
  * T_j = Σ x_m × f_m over the subtree of j, and for rotation channel k of joint j, with world axis
  * w_jk = Rg_p·R_c1⋯R_c(k−1)·e_axis(k),
  * <pre>  ∂σ/∂θ_jk = w_jk · (T_j − x_j × F_j).</pre>
- * Forward kinematics is fused into the evaluation (one cos and one sin per variable, all computed
- * first by {@link SineCosine}; rotations kept column-major); the pair loop runs over segments of
+ * Forward kinematics is fused into the evaluation (one cos and one sin per variable that changed
+ * since the last evaluation, computed first by {@link SineCosine}; rotations kept column-major); the pair loop runs over segments of
  * one a and consecutive b (all pairs of a tree in DynDgp's order make ~50 segments for CMU's 685
  * pairs) on per-coordinate arrays, summing the force on a in registers (cost per evaluation:
  * {@code scripts/bench Stress}, docs/dgp.md). An instance holds preallocated buffers and is not

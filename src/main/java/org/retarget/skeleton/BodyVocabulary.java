@@ -24,9 +24,6 @@ import java.util.regex.Pattern;
  */
 final class BodyVocabulary {
     static final BodyVocabulary TABLE = load();
-    private static final Pattern NON_ALPHANUMERIC = Pattern.compile("[^A-Za-z0-9]+");
-    private static final Pattern CAMEL_HUMP = Pattern.compile("(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])");
-    private static final Pattern LEADING_ZEROS = Pattern.compile("0+[0-9]+");
 
     final Set<String> drop = new HashSet<>();
     final Set<String> left = new HashSet<>();
@@ -47,23 +44,68 @@ final class BodyVocabulary {
     static List<String> rawTokens(String name) {
         String s = name.substring(name.lastIndexOf(':') + 1);
         List<String> tokens = new ArrayList<>();
-        for (String part : NON_ALPHANUMERIC.split(s)) {
-            for (String t : CAMEL_HUMP.split(part)) {
-                String lower = t.toLowerCase(Locale.ROOT);
-                if (!lower.isEmpty()) {
-                    tokens.add(LEADING_ZEROS.matcher(lower).matches() ? withoutLeadingZeros(lower) : lower);
+        int from = -1;
+        for (int i = 0; i < s.length(); i++) {
+            if (!isAlphanumeric(s.charAt(i))) {
+                if (from >= 0) {
+                    tokens.add(token(s, from, i));
+                    from = -1;
                 }
+            } else if (from < 0) {
+                from = i;
+            } else if (humpBefore(s, i)) {
+                tokens.add(token(s, from, i));
+                from = i;
             }
+        }
+        if (from >= 0) {
+            tokens.add(token(s, from, s.length()));
         }
         return tokens;
     }
 
-    private static String withoutLeadingZeros(String digits) {
-        int i = 0;
-        while (i < digits.length() && digits.charAt(i) == '0') {
-            i++;
+    private static boolean isAlphanumeric(char c) {
+        return c >= 'a' && c <= 'z' || c >= 'A' && c <= 'Z' || c >= '0' && c <= '9';
+    }
+
+    private static boolean isUpper(char c) {
+        return c >= 'A' && c <= 'Z';
+    }
+
+    /**
+     * A camelCase hump between {@code s[i-1]} and {@code s[i]}, both alphanumeric: a lower-case
+     * letter or digit before a capital ({@code foreArm}), or a capital before a capital that starts
+     * a word ({@code HTMLParser → HTML Parser}).
+     */
+    private static boolean humpBefore(String s, int i) {
+        char before = s.charAt(i - 1);
+        char c = s.charAt(i);
+        if (!isUpper(c)) {
+            return false;
         }
-        return digits.substring(i);
+        if (!isUpper(before)) {
+            return true;
+        }
+        return i + 1 < s.length() && s.charAt(i + 1) >= 'a' && s.charAt(i + 1) <= 'z';
+    }
+
+    /** {@code s[from, to)} lower-cased, without the leading zeros of an all-digit token that has them. */
+    private static String token(String s, int from, int to) {
+        String t = s.substring(from, to).toLowerCase(Locale.ROOT);
+        if (t.length() < 2 || t.charAt(0) != '0') {
+            return t;
+        }
+        int zeros = 0;
+        for (int i = 0; i < t.length(); i++) {
+            char c = t.charAt(i);
+            if (c < '0' || c > '9') {
+                return t;
+            }
+            if (c == '0' && zeros == i) {
+                zeros++;
+            }
+        }
+        return t.substring(zeros);
     }
 
     /** {@link #rawTokens} without side, prefix and namespace tokens. */

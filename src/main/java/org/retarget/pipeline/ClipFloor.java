@@ -1,5 +1,6 @@
 package org.retarget.pipeline;
 
+import java.util.function.Supplier;
 import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
@@ -74,13 +75,13 @@ final class ClipFloor {
      * Applies the floor in place to {@code out} (rows of the target) against {@code transfer}, with
      * the source and the stage's instance {@code dgp}; {@code turn} turns the source positions into
      * the target's world (null: none); {@code worldHeld} derives the world-held joints' angles (null:
-     * none); {@code contact} the clip's contact fractions h_t ({@link ContactHold#frames}; null:
-     * none), whose frames move by a_t (1 − h_t (1 − λ)) for the least λ that floors the clip, where
+     * none); {@code contactFrames} gives the clip's contact fractions h_t ({@link ContactHold#frames};
+     * null: none; asked for only when the clip is above the transfer's), whose frames move by a_t (1 − h_t (1 − λ)) for the least λ that floors the clip, where
      * that keeps the contacts better than λ = 1 (class comment).
      * Returns how many frames moved (0 when the clip is at most the transfer's).
      */
     static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
-            WorldHeldAngles worldHeld, ContactHold.ContactFrames contact) {
+            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames) {
         int frames = source.frameCount();
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         double[] sourceRow = new double[source.skeleton().channelCount()];
@@ -106,6 +107,7 @@ final class ClipFloor {
         if (clipError <= clipTransferError) {
             return 0;
         }
+        ContactHold.ContactFrames contact = contactFrames != null ? contactFrames.get() : null;
         double[] envelope = blurredMaximum(alpha);
         double[] move = new double[frames];
         boolean eased = false;

@@ -2,6 +2,7 @@ package org.retarget.pipeline;
 
 import java.util.Arrays;
 import java.util.concurrent.Executor;
+import java.util.function.Supplier;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.Correspondence;
@@ -90,9 +91,13 @@ final class StageLoop {
         boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target) : null;
         this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held, worldHeld);
         // h_t of the source's hands: where the transfer keeps the contacts (a trunk edit) the chest
-        // keeps them too; the clip floor moves the frames without contact first
-        ContactHold.ContactFrames contact = reach && settings.contactWeight() > 0
-                ? ContactHold.frames(source, ContactTerms.parts(target), dgp.delta()) : null;
+        // keeps them too; the clip floor moves the frames without contact first (it asks for h_t only
+        // when it floors the clip)
+        boolean contactsOn = reach && settings.contactWeight() > 0;
+        Supplier<ContactHold.ContactFrames> contactFrames = contactsOn
+                ? () -> ContactHold.frames(source, ContactTerms.parts(target), dgp.delta()) : null;
+        ContactHold.ContactFrames contact = contactsOn
+                && ContactHold.chestJoints(source.skeleton(), target, held, worldHeld) != null ? contactFrames.get() : null;
         ContactHold hold = contact != null ? ContactHold.of(source.skeleton(), target, held, worldHeld, contact) : null;
         this.worldHeldAngles = reach ? WorldHeldAngles.of(target, worldHeld, hold) : null;
         this.columns = solver.columns();
@@ -114,7 +119,7 @@ final class StageLoop {
         this.channels = target.channelCount();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
-                contact);
+                contact != null ? () -> contact : contactFrames);
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];

@@ -4,6 +4,7 @@ import java.util.ArrayDeque;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
+import java.util.function.Supplier;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.Motion;
@@ -44,7 +45,7 @@ final class StageOutput {
     private final WorldHeldAngles worldHeldAngles;
     private boolean clipFloored;
     /** h_t per frame for the clip floor (null: none). */
-    private final ContactHold.ContactFrames contact;
+    private final Supplier<ContactHold.ContactFrames> contact;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
     /** Frame t's source and transfer positions are at t mod slots. */
@@ -76,11 +77,11 @@ final class StageOutput {
      *     the chest held near contacts ({@link ContactHold}; null: none): derived again from the smoothed rows and
      *     at every row the floors try (its own instance: it holds buffers)
      * @param contact the clip's contact fraction h_t per frame for the clip floor ({@link ContactHold#frames};
-     *     null: none)
+     *     null: none), asked for only when the floor moves the clip
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
             Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld,
-            ContactHold.ContactFrames contact) {
+            Supplier<ContactHold.ContactFrames> contact) {
         this.contact = contact;
         this.target = target;
         this.source = source;

@@ -24,12 +24,13 @@ import org.retarget.skeleton.Skeleton;
  * blur, so h_t = 1 exactly wherever some pair is within Δ: there the chest is the transfer's, and
  * the hands' and the head's distances are the transfer's (the source's) to rounding, whatever the
  * free joints below the chest do. Elsewhere the hold fades in and out over about 0.6 s. The targets
- * are taken once, from the solved row ({@link #solved}); every later row of the frame (after the
- * smoothing, in the floors) gets the same targets ({@link #write}), the clip floor's moved toward
- * the transfer's by its own fraction. A frame with h_t = 0 is left as it is.
+ * are taken once ({@link #solved}), from the smoothed row (R_j the smoothed chest's: the rows are
+ * smoothed unheld) or, without smoothing, from the solved row; every later row of the frame (in the
+ * floors) gets the same targets ({@link #write}), the clip floor's moved toward the transfer's by
+ * its own fraction. A frame with h_t = 0 is left as it is.
  *
- * <p>The fractions and the targets are per frame (4 numbers per chest joint per frame). The solve
- * thread writes frame t's targets before the frame is handed to the smoothing's thread.
+ * <p>The fractions and the targets are per frame (4 numbers per chest joint per frame), written by
+ * the thread that smooths (or, without smoothing, solves) the frame, before the clip floor reads them.
  */
 final class ContactHold {
     private final int[] joints;
@@ -210,7 +211,7 @@ final class ContactHold {
     }
 
     /**
-     * Frame {@code t}'s row as solved ({@code row}, changed in place) and the transfer's: takes the
+     * Frame {@code t}'s final row before the floors ({@code row}, changed in place: smoothed, or as solved) and the transfer's: takes the
      * frame's targets from the row and writes them ({@link #write}).
      */
     void solved(double[] row, double[] transferRow, int t, ForwardKinematics rowKinematics,
@@ -252,8 +253,7 @@ final class ContactHold {
             return;
         }
         if (h < 1 && targets[t] == null) {
-            // a frame that repeats the previous one was not solved: its targets from its first row
-            targets[t] = targets(row, transferRow, h, rowKinematics, transferKinematics);
+            throw new IllegalStateException("frame " + t + "'s chest targets were not taken");
         }
         double[] solved = rowKinematics.compute(row).rotations();
         double[] held = transferKinematics.compute(transferRow).rotations();

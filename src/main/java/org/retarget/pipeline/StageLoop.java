@@ -41,6 +41,8 @@ final class StageLoop {
     private final FrameSolver solver;
     /** The angles of the joints that keep the transfer's world rotation ({@link EditReach}); null: none. */
     private final WorldHeldAngles worldHeldAngles;
+    /** Whether the rows are smoothed ({@link StageOutput}), which then holds the chest. */
+    private final boolean smoothed;
     private final WarmStartPredictor start;
     private final FootTerms feet;
     private final PostureTerms posture;
@@ -117,6 +119,7 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
+        this.smoothed = settings.smoothingFrames() > 0;
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
                 contact != null ? () -> contact : contactFrames);
@@ -188,8 +191,9 @@ final class StageLoop {
             System.arraycopy(targetFk.computeChanged(row, transferRow).positions(), 0, solvedPrevious, 0,
                     solvedPrevious.length);
         }
-        if (worldHeldAngles != null) {
-            // the chest held near contacts: in the output only, the next frame's solve starts from the row as solved
+        if (worldHeldAngles != null && !smoothed) {
+            // the chest held near contacts: in the output only, the next frame's solve starts from the
+            // row as solved (with the smoothing, the smoothed row is held: StageOutput)
             worldHeldAngles.solved(row, transferRow, t);
         }
         System.arraycopy(row, 0, out, t * channels, channels);

@@ -174,7 +174,7 @@ final class StageOutput {
                             + " were overwritten before frame " + f + " was floored");
                 }
                 if (worldHeldAngles != null) {
-                    worldHeldAngles.write(out, f, base);
+                    worldHeldAngles.smoothed(out, f, base);
                 }
                 floor.floor(f, out, solved, sourcePositions[previous % slots], sourcePositions[f % slots],
                         transferPositions[f % slots], slotTerms[f % slots]);

@@ -30,6 +30,8 @@ final class TransferFloor {
     private final double[] to;
     private final double[] row;
     private final double[] sums = new double[3];
+    /** {@link DynDgp#pairSums}' buffers, made when first needed (a frame without the solve's terms). */
+    private DynDgp.PairBuffers pairBuffers;
     /** The world-held joints' angles (null: none), from the transfer's rows. */
     private final WorldHeldAngles worldHeld;
     private final Motion transfer;
@@ -143,14 +145,18 @@ final class TransferFloor {
         for (int c = 0; c < channels; c++) {
             row[c] = a[c] + s * (b[c] - a[c]);
         }
-        if (worldHeld != null && s != 0 && s != 1) {
+        // the solved row (s = 1) has its world-held joints' angles, not the chest held from the smoothed row
+        if (worldHeld != null && s != 0 && (s != 1 || worldHeld.holdsChest())) {
             worldHeld.write(row, transferRow, frame, 0);
         }
         double[] y = outFk.compute(row).positions();
         if (terms != null) {
             sums[1] = DynDgp.weightedSquaredErrors(terms, y);
         } else {
-            dgp.pairSums(previous, x, y, z, sums);
+            if (pairBuffers == null) {
+                pairBuffers = dgp.pairBuffers();
+            }
+            dgp.pairSums(previous, x, y, z, sums, pairBuffers);
         }
         return sums[1];
     }

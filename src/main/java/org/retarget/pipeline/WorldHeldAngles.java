@@ -59,11 +59,20 @@ final class WorldHeldAngles {
         return joints.length == 0 ? null : new WorldHeldAngles(target, joints, hold);
     }
 
-    /** {@link #write(double[], double[], int, double)} on frame {@code t} of {@code rows} (frame rows one after another). */
-    void write(double[] rows, int t, Motion transfer) {
+    /** Whether it holds the chest near contacts ({@link ContactHold}). */
+    boolean holdsChest() {
+        return hold != null;
+    }
+
+    /**
+     * Frame {@code t} of {@code rows} (frame rows one after another) after the smoothing: the chest
+     * hold's targets taken from it ({@link #solved}: the rows as solved are not held when they are
+     * smoothed), so that the hold blends the smoothed chest toward the transfer's once.
+     */
+    void smoothed(double[] rows, int t, Motion transfer) {
         int at = t * row.length;
         System.arraycopy(rows, at, row, 0, row.length);
-        write(row, transfer.copyFrame(t, transferRow), t, 0);
+        solved(row, transfer.copyFrame(t, transferRow), t);
         System.arraycopy(row, 0, rows, at, row.length);
     }
 

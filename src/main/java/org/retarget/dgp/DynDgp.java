@@ -551,9 +551,14 @@ public final class DynDgp {
      * {@link #weightedSquaredErrors} give on {@link #nextFrame}'s terms, in the same order of summation.
      */
     public void pairSums(double[] xPrevious, double[] x, double[] y, double[] z, double[] out) {
+        pairSums(xPrevious, x, y, z, out, pairBuffers());
+    }
+
+    /** {@link #pairSums(double[], double[], double[], double[], double[])} in the caller's {@code buffers} ({@link #pairBuffers}). */
+    public void pairSums(double[] xPrevious, double[] x, double[] y, double[] z, double[] out, PairBuffers buffers) {
         int m = pairA.length;
-        double[] targets = new double[m];
-        double[] priorities = new double[m];
+        double[] targets = buffers.targets();
+        double[] priorities = buffers.priorities();
         pairTerms(xPrevious, x, targets, priorities);
         double den = 0;
         double numY = 0;
@@ -570,6 +575,15 @@ public final class DynDgp {
         out[0] = den;
         out[1] = numY;
         out[2] = numZ;
+    }
+
+    /** Room for one frame's δ and π of every intra-frame pair: a caller's own, for {@link #pairSums}. */
+    public record PairBuffers(double[] targets, double[] priorities) {
+    }
+
+    /** New {@link PairBuffers} for this instance's pairs. */
+    public PairBuffers pairBuffers() {
+        return new PairBuffers(new double[pairA.length], new double[pairA.length]);
     }
 
     /**

@@ -49,6 +49,7 @@ final class ClipFloor {
     private final double[] to;
     private final double[] moved;
     private final double[] sums = new double[3];
+    private final DynDgp.PairBuffers pairBuffers;
     private double[] previous;
     private double[] x;
     private double[] z;
@@ -62,6 +63,7 @@ final class ClipFloor {
         this.worldHeld = worldHeld;
         this.transfer = transfer;
         this.dgp = dgp;
+        this.pairBuffers = dgp.pairBuffers();
         this.channels = transfer.skeleton().channelCount();
         this.outFk = new ForwardKinematics(transfer.skeleton());
         this.transferFk = new ForwardKinematics(transfer.skeleton());
@@ -371,7 +373,7 @@ final class ClipFloor {
                 worldHeld.write(moved, transferRow, frame, a);
             }
         }
-        dgp.pairSums(previous, x, outFk.compute(moved).positions(), z, sums);
+        dgp.pairSums(previous, x, outFk.compute(moved).positions(), z, sums, pairBuffers);
         transferError = sums[2];
         return sums[1];
     }

@@ -63,13 +63,14 @@ final class RunFigures {
         double[] sourceRow = new double[source.skeleton().channelCount()];
         double[] row = new double[target.channelCount()];
         double[] sums = new double[3];
+        DynDgp.PairBuffers buffers = dgp.pairBuffers();
         for (int t = 0; t < source.frameCount(); t++) {
             System.arraycopy(sourceFk.compute(source.copyFrame(t, sourceRow)).positions(), 0, s, 0, sourceSize);
             PoseTransfer.turn(turn, s);
             System.arraycopy(outFk.compute(output.copyFrame(t, row)).positions(), 0, o, 0, size);
             System.arraycopy(baseFk.compute(transfer.copyFrame(t, row)).positions(), 0, b, 0, size);
             // the terms' sums without the terms (the figures need no inter-frame terms)
-            dgp.pairSums(t == 0 ? s : previousS, s, o, b, sums);
+            dgp.pairSums(t == 0 ? s : previousS, s, o, b, sums, buffers);
             figures.add(t, sums[0], sums[1], sums[2], s, o, b);
             double[] swap = previousS;
             previousS = s;

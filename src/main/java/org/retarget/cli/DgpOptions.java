@@ -59,7 +59,7 @@ public final class DgpOptions {
     }
 
     @Option(hidden = true, names = "--paper",
-            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, chained steps, none of our terms or smoothing. Options given with it override its choices.")
+            description = "The paper's literal method: unscaled inter-frame distance, plain warm start, weight 1, chained steps, none of our terms or floors. Options given with it override.")
     boolean paper;
 
     @Option(names = "--steps", paramLabel = "K", defaultValue = "1",
@@ -113,7 +113,7 @@ public final class DgpOptions {
             description = "Scale each angle's step by its kinematic weight (default; not in the paper). Off below --tolerance 1e-4.")
     boolean precondition;
 
-    @Option(hidden = true, names = "--chained-steps",
+    @Option(hidden = true, names = "--chained-steps", negatable = true,
             description = "With --steps: build each stage from the previous one's output and solve it fully, as the paper (K times one stage's cost).")
     boolean chainedSteps;
 

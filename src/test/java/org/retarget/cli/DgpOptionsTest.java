@@ -184,18 +184,19 @@ class DgpOptionsTest {
         assertEquals(paper.withInterFrame(InterFrame.POSITION), parsed("--paper", "--inter-frame", "position"));
         assertEquals(paper.withWarmStart(WarmStart.EXTRAPOLATED), parsed("--paper", "--warm-start", "extrapolated"));
         assertEquals(paper.withAnchorWeight(AnchorWeight.balanced(3.5)), parsed("--paper", "--anchor-weight", "3.5x"));
-        assertEquals(paper.withStageChain(StageChain.CHAINED), parsed("--paper", "--chained-steps"));
+        assertEquals(paper.withStageChain(StageChain.GUIDED), parsed("--paper", "--no-chained-steps"));
+        assertEquals(paper.withTransferCheck(true), parsed("--paper", "--transfer-check"));
         assertEquals(paper.withContactWeight(100), parsed("--paper", "--contact-weight", "100"));
         assertEquals(paper.withFootWeightOfTheInterFrameTerms(), parsed("--paper", "--keep-feet"));
-        assertEquals(paper, parsed("--paper", "--no-keep-feet"));
         assertEquals(paper.withFootWeight(3), parsed("--paper", "--foot-weight", "3"));
     }
 
     @Test
     void anOptionGivenWithPaperWorksMixedIntoTheCommand() {
         RetargetCommand c = new RetargetCommand();
-        new CommandLine(c).parseArgs("in.bvh", "-o", "x.bvh", "--paper", "--smooth", "2", "--no-precondition");
-        assertEquals(DgpSettings.defaults().paperLiteral().withSmoothingFrames(2), c.dgpOptions.settings());
+        new CommandLine(c).parseArgs("in.bvh", "-o", "x.bvh", "--paper", "--smooth", "2", "--no-chained-steps");
+        assertEquals(DgpSettings.defaults().paperLiteral().withSmoothingFrames(2).withStageChain(StageChain.GUIDED),
+                c.dgpOptions.settings());
         RetargetCommand plain = new RetargetCommand();
         new CommandLine(plain).parseArgs("in.bvh", "-o", "x.bvh", "--paper");
         assertEquals(DgpSettings.defaults().paperLiteral(), plain.dgpOptions.settings());

@@ -19,13 +19,18 @@ import org.retarget.skeleton.Skeleton;
  * the solve has finished, and the solve reads the output only after {@link #output()} has waited for
  * the helper. The floor takes the source's and the transfer's positions the solve computed (kept
  * for the last {@value #MIN_SLOTS} frames or more; the solve waits for the helper rather than overwrite
- * positions it has not used).
+ * positions it has not used), and the solve's intra-frame terms of those frames while they fit
+ * {@value #TERMS_BUDGET_BYTES} bytes (a rig with millions of pairs: the floor sums them again).
  */
 final class StageOutput {
     /** Frames handed to the helper at once. */
     static final int BLOCK = 64;
     /** Frames of positions kept at least (fewer only in shorter clips). */
     static final int MIN_SLOTS = 1024;
+    /** The most the kept frames' intra-frame terms (δ and π, 16 bytes a pair) may take. */
+    static final long TERMS_BUDGET_BYTES = 128L << 20;
+    /** Whether the slots keep the solve's terms ({@link #TERMS_BUDGET_BYTES}). */
+    private final boolean keepTerms;
 
     private final Skeleton target;
     private final Motion source;
@@ -98,6 +103,7 @@ final class StageOutput {
         this.sourcePositions = new double[slots][3 * source.skeleton().vertexCount()];
         this.transferPositions = new double[slots][3 * target.vertexCount()];
         this.slotTerms = new FrameInstance[slots];
+        this.keepTerms = 16L * dgp.pairCount() * slots <= TERMS_BUDGET_BYTES;
         this.slotFrame = new int[slots];
         this.base = base;
         this.dgp = dgp;
@@ -135,7 +141,7 @@ final class StageOutput {
             awaitFloored(t - slots + 1);
         }
         slotFrame[t % slots] = t;
-        slotTerms[t % slots] = terms;
+        slotTerms[t % slots] = keepTerms ? terms : null;
         System.arraycopy(source, 0, sourcePositions[t % slots], 0, source.length);
         System.arraycopy(transfer, 0, transferPositions[t % slots], 0, transfer.length);
         if (helper == null) {

@@ -77,6 +77,11 @@ class ScriptsTest {
         String restored = launched(Map.of("JAVA_OPTS", "-XX:TieredStopAtLevel=4"), demo.toString(), "-o", "x");
         assertTrue(restored.indexOf(c1) < restored.indexOf("-XX:TieredStopAtLevel=4") && restored.contains(c1), restored);
         assertFalse(restored.contains("CompileCommand"), "the usual thresholds with the tiers JAVA_OPTS sets: " + restored);
+        // C2's inlining of compiled methods bounded on every run, before JAVA_OPTS (which may change it)
+        String inline = "-XX:InlineSmallCode=1000";
+        String batch = launched(Map.of("JAVA_OPTS", "-XX:InlineSmallCode=2500"), demo.toString(), "-d", dir.toString());
+        assertTrue(batch.contains(inline) && batch.indexOf(inline) < batch.indexOf("-XX:InlineSmallCode=2500"), batch);
+        assertTrue(oneClip.contains(inline), oneClip);
     }
 
     @Test

@@ -270,8 +270,10 @@ final class ContactHold {
             double[] parent = parentIndex[i] >= 0 ? world[parentIndex[i]] : rotation(solved, parents[i]);
             DeviationSmoothing.multiply(new double[] {parent[0], -parent[1], -parent[2], -parent[3]}, 0, q, local);
             double[] angles = DeviationSmoothing.taitBryanAngles(local, axes[i]);
+            // the transfer's triple as the reference: its branch at h = 1, and no flip where the row's
+            // own angles are near gimbal lock
             for (int k = 0; k < 3; k++) {
-                reference[k] = row[columns[i][k]];
+                reference[k] = transferRow[columns[i][k]];
             }
             double[] nearest = DeviationSmoothing.nearestTriple(angles, reference);
             for (int k = 0; k < 3; k++) {

@@ -139,6 +139,27 @@ class ContactHoldTest {
         assertTrue(close > 10, close + " frames with the wrists within Δ");
         assertTrue(worst < 1e-9 * height, "wrists off by " + worst / height + " of the height");
         assertTrue(worstWithout > 1e-4 * height, "without the hold " + worstWithout / height);
+        // the held chest's angles stay on the transfer's branch: no rotation channel flips by 180° for a frame
+        assertTrue(channelJumps(run.output()) <= channelJumps(run.transfer()),
+                channelJumps(run.output()) + " jumps above 90° against the transfer's " + channelJumps(run.transfer()));
+    }
+
+    /** How many times a rotation channel changes by more than 90° (the values are radians) from one frame to the next. */
+    private static int channelJumps(Motion m) {
+        Skeleton s = m.skeleton();
+        double[] v = m.values();
+        int channels = s.channelCount();
+        int jumps = 0;
+        for (int j = 0; j < s.vertexCount(); j++) {
+            for (int c : DeviationSmoothing.rotationColumns(s, j)) {
+                for (int t = 1; t < m.frameCount(); t++) {
+                    if (Math.abs(v[t * channels + c] - v[(t - 1) * channels + c]) > Math.PI / 2) {
+                        jumps++;
+                    }
+                }
+            }
+        }
+        return jumps;
     }
 
     /**

@@ -119,10 +119,10 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
-        this.smoothed = settings.smoothingFrames() > 0;
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
                 contact != null ? () -> contact : contactFrames);
+        this.smoothed = rows.smooths();
         this.out = rows.rows();
         this.theta0 = new double[columns.length];
         this.row = new double[channels];

@@ -120,6 +120,11 @@ final class StageOutput {
         return clipFloored;
     }
 
+    /** Whether the rows are smoothed (else the output is the rows as solved). */
+    boolean smooths() {
+        return smoothing != null;
+    }
+
     /** The rows as solved: frame t's row is written there before {@link #solved}(t). */
     double[] rows() {
         return solved;

@@ -176,7 +176,7 @@ final class ContactHold {
         List<int[]> pairs = new ArrayList<>();
         for (int a = 0; a < part.length; a++) {
             for (int b = a + 1; b < part.length; b++) {
-                if (part[a] != part[b] && part[a] != 0 && part[b] != 0 && (part[a] > 0 || part[b] > 0)) {
+                if (ContactTerms.betweenParts(part[a], part[b])) {
                     pairs.add(new int[] {a, b});
                 }
             }
@@ -198,8 +198,7 @@ final class ContactHold {
         if (!any) {
             return null;
         }
-        double frameTime = source.frameTimeSeconds();
-        int window = frameTime > 0 ? (int) Math.min(1000, Math.round(ContactTerms.WINDOW_SECONDS / frameTime)) : 0;
+        int window = ContactTerms.windowFrames(source.frameTimeSeconds());
         double sigma = window / 2.0;
         int radius = (int) Math.ceil(3 * sigma);
         return new ContactFrames(ClipFloor.blurredMaximum(close, radius, sigma), pairs.toArray(new int[0][]), delta);

@@ -104,10 +104,9 @@ final class ContactTerms {
         int[] ends = java.util.stream.IntStream.concat(Arrays.stream(sourceA), Arrays.stream(sourceB))
                 .toArray();
         this.path = ForwardKinematics.pathsTo(source.skeleton(), ends);
-        double frameTime = source.frameTimeSeconds();
-        this.window = frameTime > 0 ? (int) Math.min(MAX_WINDOW, Math.round(WINDOW_SECONDS / frameTime)) : 0;
+        this.window = windowFrames(source.frameTimeSeconds());
         double sigma = window / 2.0;
-        this.radius = window == 0 ? 0 : (int) Math.ceil(3 * sigma);
+        this.radius = (int) Math.ceil(3 * sigma);
         this.gauss = new double[2 * radius + 1];
         for (int s = -radius; s <= radius; s++) {
             gauss[s + radius] = radius == 0 ? 1 : Math.exp(-0.5 * s * s / (sigma * sigma));
@@ -165,13 +164,21 @@ final class ContactTerms {
         return part;
     }
 
+    /** W in frames at the frame time {@code frameTime} (0 for a frame time of 0). */
+    static int windowFrames(double frameTime) {
+        return frameTime > 0 ? (int) Math.min(MAX_WINDOW, Math.round(WINDOW_SECONDS / frameTime)) : 0;
+    }
+
+    /** Whether vertices of the parts {@code pa} and {@code pb} ({@link #parts}) are one hand and the other hand or the head. */
+    static boolean betweenParts(int pa, int pb) {
+        return pa != pb && pa != 0 && pb != 0 && (pa > 0 || pb > 0);
+    }
+
     /** The pairs (a[e], b[e]) from one hand to the other or to the head with a {@code moved} vertex. */
     static int[] contactPairs(int[] part, boolean[] moved, int[] a, int[] b) {
         List<Integer> kept = new ArrayList<>();
         for (int e = 0; e < a.length; e++) {
-            int pa = part[a[e]];
-            int pb = part[b[e]];
-            if (pa != pb && pa != 0 && pb != 0 && (pa > 0 || pb > 0) && (moved[a[e]] || moved[b[e]])) {
+            if (betweenParts(part[a[e]], part[b[e]]) && (moved[a[e]] || moved[b[e]])) {
                 kept.add(e);
             }
         }

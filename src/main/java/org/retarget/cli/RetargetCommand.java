@@ -306,7 +306,6 @@ public final class RetargetCommand implements Callable<Integer> {
             } else {
                 Correspondence map = correspondence(skeleton, other, mapFile, "--target-skeleton " + targetSkeleton,
                         true, quietOption.quiet ? null : spec.commandLine().getErr());
-                warnIfUnusedAcrossRigs();
                 try {
                     m = Morphology.onto(map);
                 } catch (MorphologyException e) {
@@ -316,6 +315,7 @@ public final class RetargetCommand implements Callable<Integer> {
                     throw new UserError(ExitCode.USAGE, "--target-skeleton " + targetSkeleton + ": " + e.getMessage()
                             + fix, e);
                 }
+                warnIfUnusedAcrossRigs();
             }
         }
         for (MorphologySpec s : specs) {

@@ -68,7 +68,7 @@ public final class DgpRetargeter implements Retargeter {
                 ? RunReport.contacts(source, run, contactOptions) : List.of();
         if (summary != null) {
             RunReport.printSummary(summary, run, contacts, RunReport.episodes(source, run, contactOptions), height,
-                    CONTACT_ROWS);
+                    CONTACT_ROWS, contactOptions);
         }
         if (report != null) {
             try {

@@ -116,10 +116,10 @@ public final class RunReport {
     /**
      * The stderr summary: the run's figures, the mean contact error over all contact pairs
      * ({@code contacts}), and with {@code contactRows} > 0 a table of the first {@code tableRows}
-     * (e.g. the {@link #episodes}).
+     * (e.g. the {@link #episodes}); with no contacts, the test that found none ({@code contactOptions}).
      */
     public static void printSummary(PrintWriter err, DgpRun run, List<ContactKept> contacts,
-            List<ContactKept> tableRows, double height, int contactRows) {
+            List<ContactKept> tableRows, double height, int contactRows, ContactOptions contactOptions) {
         RunSummary s = run.summary();
         err.printf(Locale.ROOT, "dgp: %d frames, %d stage%s, %d pairs + %d inter-frame terms (weight %.3g) per frame,"
                 + " delta %.4g%n", s.frames(), s.stages(), s.stages() == 1 ? "" : "s", s.pairs(), s.anchors(),
@@ -151,7 +151,8 @@ public final class RunReport {
                 }
             }
         } else {
-            err.println("dgp: no contacts in the source");
+            err.printf(Locale.ROOT, "dgp: no contacts in the source (no vertices %d or more bones apart closer than %.3g%%"
+                    + " of its height)%n", contactOptions.minBonesApart(), 100 * contactOptions.thresholdFraction());
         }
         err.flush();
     }

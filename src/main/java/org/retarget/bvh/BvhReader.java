@@ -173,6 +173,9 @@ public final class BvhReader {
 
         /** Decodes {@code b[from, to)} as UTF-8, or ISO-8859-1 where it is not valid UTF-8. */
         private String text(int from, int to) {
+            if (isAscii(from, to)) {
+                return new String(b, from, to - from, StandardCharsets.ISO_8859_1);
+            }
             try {
                 return StandardCharsets.UTF_8.newDecoder()
                         .onMalformedInput(CodingErrorAction.REPORT)
@@ -181,6 +184,16 @@ public final class BvhReader {
             } catch (CharacterCodingException e) {
                 return new String(b, from, to - from, StandardCharsets.ISO_8859_1);
             }
+        }
+
+        /** Whether {@code b[from, to)} is ASCII, which UTF-8 and ISO-8859-1 both read as itself. */
+        private boolean isAscii(int from, int to) {
+            for (int i = from; i < to; i++) {
+                if (b[i] < 0) {
+                    return false;
+                }
+            }
+            return true;
         }
 
         // ---------------------------------------------------------------- tokens

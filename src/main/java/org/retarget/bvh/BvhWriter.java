@@ -250,12 +250,38 @@ public final class BvhWriter {
         return b;
     }
 
-    /** The shortest decimal that reads back as {@code x}, without exponent and without ".0". */
+    /**
+     * The shortest decimal that reads back as {@code x}, without exponent and without ".0": the
+     * digits of {@link Double#toString} with its exponent written out (what
+     * {@code BigDecimal.valueOf(x).toPlainString()} gives).
+     */
     static String plain(double x) {
         if (x == 0) {
             return isNegativeZero(x) ? "-0" : "0";
         }
-        return stripZeros(BigDecimal.valueOf(x).toPlainString());
+        if (!Double.isFinite(x)) {
+            throw new NumberFormatException("Infinite or NaN");
+        }
+        String text = Double.toString(x);
+        int e = text.indexOf('E');
+        return stripZeros(e < 0 ? text : withoutExponent(text, e));
+    }
+
+    /** {@code [-]d.ddd} times 10 to the power after {@code text[e] = 'E'}, in positional notation. */
+    private static String withoutExponent(String text, int e) {
+        int from = text.charAt(0) == '-' ? 1 : 0;
+        int point = text.indexOf('.');
+        String digits = text.substring(from, point) + text.substring(point + 1, e);
+        int pointAt = point - from + Integer.parseInt(text.substring(e + 1));
+        StringBuilder b = new StringBuilder(text.length() + Math.abs(pointAt) + 2).append(text, 0, from);
+        if (pointAt <= 0) {
+            b.append("0.").append("0".repeat(-pointAt)).append(digits);
+        } else if (pointAt >= digits.length()) {
+            b.append(digits).append("0".repeat(pointAt - digits.length()));
+        } else {
+            b.append(digits, 0, pointAt).append('.').append(digits, pointAt, digits.length());
+        }
+        return b.toString();
     }
 
     private static boolean isNegativeZero(double x) {

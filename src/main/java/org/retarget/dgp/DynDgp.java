@@ -91,6 +91,53 @@ public final class DynDgp {
         int count = pairSource.length;
         // the reduced tree: pair i's parent is the pair of its nearest mapped ancestor (the same on both
         // trees for a tree-consistent correspondence); its edge is the tree path between the two
+        int[] reducedParent = new int[count];
+        double[] edgeSource = new double[count];
+        double[] edgeTarget = new double[count];
+        reducedTree(reducedParent, edgeSource, edgeTarget);
+        TreeDistances reducedSource = TreeDistances.of(reducedParent, edgeSource);
+        TreeDistances reducedTarget = reducedSource.withLengths(edgeTarget);
+        this.diameterEdges = reducedSource.diameterEdges();
+        KeptPairs kept = new KeptPairs(pairsWithin(count));
+        for (int u = 0; u < count; u++) {
+            keepPairsOf(u, reducedSource, reducedTarget, kept);
+        }
+        this.sourceA = Arrays.copyOf(kept.sourceA, kept.size);
+        this.sourceB = Arrays.copyOf(kept.sourceB, kept.size);
+        this.pairA = Arrays.copyOf(kept.targetA, kept.size);
+        this.pairB = Arrays.copyOf(kept.targetB, kept.size);
+        this.ratio = Arrays.copyOf(kept.ratio, kept.size);
+        this.basePriority = Arrays.copyOf(kept.priority, kept.size);
+        this.bone = Arrays.copyOf(kept.bone, kept.size);
+
+        int[] as = new int[count];
+        int[] ars = new int[count];
+        int[] av = new int[count];
+        int[] ar = new int[count];
+        double[] lever = new double[count];
+        int anchors = 0;
+        for (int i = 0; i < count; i++) {
+            if (reducedSource.rootDistance(i) > 0) {
+                anchor(i, reducedSource, reducedTarget, anchors, as, ars, av, ar, lever);
+                anchors++;
+            }
+        }
+        this.anchorSource = Arrays.copyOf(as, anchors);
+        this.anchorRootSource = Arrays.copyOf(ars, anchors);
+        this.anchorVertex = Arrays.copyOf(av, anchors);
+        this.anchorRoot = Arrays.copyOf(ar, anchors);
+        this.leverRatio = Arrays.copyOf(lever, anchors);
+        this.anchorPriority = new double[anchors];
+        Arrays.fill(anchorPriority, anchorWeight);
+        this.zeroTargets = new double[anchors];
+    }
+
+    /**
+     * The reduced tree of the pairs: each pair's parent pair (−1 for a root) and the path lengths of
+     * its edge on the source and on the target tree.
+     */
+    private void reducedTree(int[] reducedParent, double[] edgeSource, double[] edgeTarget) {
+        int count = pairSource.length;
         int[] pairOfSource = new int[source.vertexCount()];
         int[] pairOfTarget = new int[target.vertexCount()];
         Arrays.fill(pairOfSource, -1);
@@ -99,9 +146,6 @@ public final class DynDgp {
             pairOfSource[pairSource[i]] = i;
             pairOfTarget[pairTarget[i]] = i;
         }
-        int[] reducedParent = new int[count];
-        double[] edgeSource = new double[count];
-        double[] edgeTarget = new double[count];
         for (int i = 0; i < count; i++) {
             int ps = nearestMapped(source, pairSource[i], pairOfSource);
             int pt = nearestMapped(target, pairTarget[i], pairOfTarget);
@@ -114,83 +158,77 @@ public final class DynDgp {
             edgeSource[i] = parentPair < 0 ? 0 : source.pathLengthDown(ps, pairSource[i]);
             edgeTarget[i] = parentPair < 0 ? 0 : target.pathLengthDown(pt, pairTarget[i]);
         }
-        TreeDistances reducedSource = TreeDistances.of(reducedParent, edgeSource);
-        TreeDistances reducedTarget = reducedSource.withLengths(edgeTarget);
-        this.diameterEdges = reducedSource.diameterEdges();
-        int m = pairsWithin(count);
-        int[] sa = new int[m];
-        int[] sb = new int[m];
-        int[] a = new int[m];
-        int[] b = new int[m];
-        double[] r = new double[m];
-        double[] prio = new double[m];
-        boolean[] isBone = new boolean[m];
-        int kept = 0;
-        for (int u = 0; u < count; u++) {
-            for (int v = u + 1; v < count; v++) {
-                int lca = reducedSource.lowestCommonAncestor(u, v);
-                if (lca < 0) {
-                    continue; // another tree of the forest
-                }
-                double tau = reducedSource.pathLength(u, v) - branchCorrection(u, v, lca, source, pairSource);
-                if (!(tau > 0)) {
-                    continue;
-                }
-                double tauTarget = reducedTarget.pathLength(u, v) - branchCorrection(u, v, lca, target, pairTarget);
-                sa[kept] = pairSource[u];
-                sb[kept] = pairSource[v];
-                a[kept] = pairTarget[u];
-                b[kept] = pairTarget[v];
-                r[kept] = tauTarget / tau;
-                if (sampleSource != null) {
-                    r[kept] = sampledRatio(sa[kept], sb[kept], a[kept], b[kept], tau, tauTarget, r[kept]);
-                }
-                int edges = reducedSource.edges(u, v);
-                isBone[kept] = edges == 1;
-                prio[kept] = isBone[kept] ? 1.0 : pathPriority(edges + 1, diameterEdges);
-                kept++;
-            }
-        }
-        this.sourceA = Arrays.copyOf(sa, kept);
-        this.sourceB = Arrays.copyOf(sb, kept);
-        this.pairA = Arrays.copyOf(a, kept);
-        this.pairB = Arrays.copyOf(b, kept);
-        this.ratio = Arrays.copyOf(r, kept);
-        this.basePriority = Arrays.copyOf(prio, kept);
-        this.bone = Arrays.copyOf(isBone, kept);
+    }
 
-        int[] as = new int[count];
-        int[] ars = new int[count];
-        int[] av = new int[count];
-        int[] ar = new int[count];
-        double[] lever = new double[count];
-        int anchors = 0;
-        for (int i = 0; i < count; i++) {
-            double rootSource = reducedSource.rootDistance(i);
-            double rootTarget = reducedTarget.rootDistance(i);
-            if (rootSource > 0) {
-                int root = reducedSource.root(i);
-                as[anchors] = pairSource[i];
-                ars[anchors] = pairSource[root];
-                av[anchors] = pairTarget[i];
-                ar[anchors] = pairTarget[root];
-                lever[anchors] = rootTarget / rootSource;
-                if (sampleSource != null) {
-                    // the same ratio as the pair (root, u): intra and inter-frame terms ask one size
-                    lever[anchors] = sampledRatio(ars[anchors], as[anchors], ar[anchors], av[anchors], rootSource,
-                            rootTarget, lever[anchors]);
-                }
-                anchors++;
-            }
+    /** The kept pairs (τ > 0): their source and target vertices, ratio, priority and bone flag, in order. */
+    private static final class KeptPairs {
+        final int[] sourceA;
+        final int[] sourceB;
+        final int[] targetA;
+        final int[] targetB;
+        final double[] ratio;
+        final double[] priority;
+        final boolean[] bone;
+        int size;
+
+        KeptPairs(int capacity) {
+            sourceA = new int[capacity];
+            sourceB = new int[capacity];
+            targetA = new int[capacity];
+            targetB = new int[capacity];
+            ratio = new double[capacity];
+            priority = new double[capacity];
+            bone = new boolean[capacity];
         }
-        this.anchorSource = Arrays.copyOf(as, anchors);
-        this.anchorRootSource = Arrays.copyOf(ars, anchors);
-        this.anchorVertex = Arrays.copyOf(av, anchors);
-        this.anchorRoot = Arrays.copyOf(ar, anchors);
-        this.leverRatio = Arrays.copyOf(lever, anchors);
-        this.anchorPriority = new double[anchors];
-        Arrays.fill(anchorPriority, anchorWeight);
-        this.zeroTargets = new double[anchors];
+    }
+
+    /** Keeps the pairs {u, v} with v &gt; u (pair indices) that are in one tree and have τ_uv &gt; 0. */
+    private void keepPairsOf(int u, TreeDistances reducedSource, TreeDistances reducedTarget, KeptPairs kept) {
+        for (int v = u + 1; v < pairSource.length; v++) {
+            keepPair(u, v, reducedSource, reducedTarget, kept);
+        }
+    }
+
+    private void keepPair(int u, int v, TreeDistances reducedSource, TreeDistances reducedTarget, KeptPairs kept) {
+        int lca = reducedSource.lowestCommonAncestor(u, v);
+        if (lca < 0) {
+            return; // another tree of the forest
+        }
+        double tau = reducedSource.pathLength(u, v) - branchCorrection(u, v, lca, source, pairSource);
+        if (!(tau > 0)) {
+            return;
+        }
+        double tauTarget = reducedTarget.pathLength(u, v) - branchCorrection(u, v, lca, target, pairTarget);
+        int k = kept.size++;
+        kept.sourceA[k] = pairSource[u];
+        kept.sourceB[k] = pairSource[v];
+        kept.targetA[k] = pairTarget[u];
+        kept.targetB[k] = pairTarget[v];
+        kept.ratio[k] = tauTarget / tau;
+        if (sampleSource != null) {
+            kept.ratio[k] = sampledRatio(kept.sourceA[k], kept.sourceB[k], kept.targetA[k], kept.targetB[k], tau,
+                    tauTarget, kept.ratio[k]);
+        }
+        int edges = reducedSource.edges(u, v);
+        kept.bone[k] = edges == 1;
+        kept.priority[k] = kept.bone[k] ? 1.0 : pathPriority(edges + 1, diameterEdges);
+    }
+
+    /** Inter-frame term {@code k}: pair i's vertices and its tree root's, the lever ratio of its root distances. */
+    private void anchor(int i, TreeDistances reducedSource, TreeDistances reducedTarget, int k, int[] as, int[] ars,
+            int[] av, int[] ar, double[] lever) {
+        double rootSource = reducedSource.rootDistance(i);
+        double rootTarget = reducedTarget.rootDistance(i);
+        int root = reducedSource.root(i);
+        as[k] = pairSource[i];
+        ars[k] = pairSource[root];
+        av[k] = pairTarget[i];
+        ar[k] = pairTarget[root];
+        lever[k] = rootTarget / rootSource;
+        if (sampleSource != null) {
+            // the same ratio as the pair (root, u): intra and inter-frame terms ask one size
+            lever[k] = sampledRatio(ars[k], as[k], ar[k], av[k], rootSource, rootTarget, lever[k]);
+        }
     }
 
     /** Below this fraction of its path length a pair's distance in a sample pose is too short to give a ratio. */

@@ -1,10 +1,12 @@
 package org.retarget.skeleton;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.regex.Pattern;
 
 /**
  * The humanoid landmarks of one skeleton, whatever its joints are called: the pelvis, the spine and
@@ -66,6 +68,8 @@ public final class BodyMap {
     private final Skeleton s;
     private final String[] normal;
     private final List<List<String>> tokens = new ArrayList<>();
+    /** Per landmark, which vertices are named like it ({@link #namedLike}). */
+    private final Map<String, boolean[]> named = new HashMap<>();
     /** BoneGroups' landmarks: root, chest, head; clavicle, upper-arm, elbow, wrist; hip, knee, ankle. */
     final Map<String, Integer> bodyLandmarks = new LinkedHashMap<>();
     final List<Map<String, Integer>> armLandmarks = new ArrayList<>();
@@ -298,7 +302,17 @@ public final class BodyMap {
     }
 
     private boolean matches(String landmark, int v) {
-        return !s.isEndSite(v) && s.parent(v) >= 0 && TABLE.patterns.get(landmark).matcher(normal[v]).matches();
+        return named.computeIfAbsent(landmark, this::namedLike)[v];
+    }
+
+    /** Per vertex, whether it is a joint below the root whose normalised name the landmark's pattern matches. */
+    private boolean[] namedLike(String landmark) {
+        Pattern pattern = TABLE.patterns.get(landmark);
+        boolean[] like = new boolean[s.vertexCount()];
+        for (int v = 0; v < like.length; v++) {
+            like[v] = !s.isEndSite(v) && s.parent(v) >= 0 && pattern.matcher(normal[v]).matches();
+        }
+        return like;
     }
 
     private List<Integer> topmost(String landmark) {
@@ -322,10 +336,14 @@ public final class BodyMap {
         StringBuilder b = new StringBuilder();
         for (String t : tokens.get(v)) {
             if (!TABLE.stemIgnore.contains(t)) {
-                b.append(t);
+                for (int i = 0; i < t.length(); i++) {
+                    if (t.charAt(i) < '0' || t.charAt(i) > '9') {
+                        b.append(t.charAt(i));
+                    }
+                }
             }
         }
-        return b.toString().replaceAll("[0-9]", "");
+        return b.toString();
     }
 
     /**
@@ -538,7 +556,7 @@ public final class BodyMap {
         }
         for (int k = 0; k < s.childCount(head); k++) {
             int c = s.child(head, k);
-            if (!normal[c].matches(".*(top|head|end).*")) {
+            if (!(normal[c].contains("top") || normal[c].contains("head") || normal[c].contains("end"))) {
                 continue;
             }
             while (!s.isEndSite(c) && s.childCount(c) == 1) {

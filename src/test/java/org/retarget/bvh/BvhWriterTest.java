@@ -127,4 +127,35 @@ class BvhWriterTest {
         assertEquals(true, point < 0 || s.length() - point - 1 <= places, s);
         assertEquals(true, Math.abs(Double.parseDouble(s) - x) <= 0.5 * Math.pow(10, -places) * (1 + 1e-9), s);
     }
+
+    /** {@code plain} is BigDecimal's positional text of the shortest decimal, trailing zeros and ".0" cut. */
+    @Property(tries = 3000)
+    void plainIsTheShortestDecimalWithoutExponent(@ForAll long bits) {
+        double x = Double.longBitsToDouble(bits);
+        if (!Double.isFinite(x) || x == 0) {
+            return;
+        }
+        String expected = new java.math.BigDecimal(Double.toString(x)).toPlainString();
+        if (expected.indexOf('.') >= 0) {
+            expected = expected.replaceAll("0+$", "").replaceAll("\\.$", "");
+        }
+        assertEquals(expected, BvhWriter.plain(x));
+        assertEquals(x, Double.parseDouble(BvhWriter.plain(x)));
+    }
+
+    @Test
+    void plainWritesPowersOfTenAndRowValuesWithoutExponent() {
+        assertEquals("10000000000", BvhWriter.plain(1e10));
+        assertEquals("0.00001", BvhWriter.plain(1e-5));
+        assertEquals("-0.000012345", BvhWriter.plain(-1.2345e-5));
+        assertEquals("12340000", BvhWriter.plain(1.234e7));
+        assertEquals("-2.5", BvhWriter.plain(-2.5));
+        assertEquals("7", BvhWriter.plain(7.0));
+        assertEquals("-0", BvhWriter.plain(-0.0));
+        for (int k = -30; k <= 30; k++) {
+            double x = Math.pow(10, k) * 1.75;
+            assertEquals(x, Double.parseDouble(BvhWriter.plain(x)), BvhWriter.plain(x));
+            assertTrue(BvhWriter.plain(x).indexOf('E') < 0, BvhWriter.plain(x));
+        }
+    }
 }

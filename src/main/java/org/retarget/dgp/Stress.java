@@ -159,26 +159,7 @@ public final class Stress {
         this.variableAxis = new int[rotationCount];
         this.positionColumn = new int[positionCount];
         this.positionTarget = new int[positionCount];
-        int r = 0;
-        int q = 0;
-        for (int v = 0; v < vertexCount; v++) {
-            variableStart[v] = r;
-            int start = target.channelStart(v);
-            for (int k = 0; k < target.channelCount(v); k++) {
-                Channel c = target.channel(v, k);
-                if (c.isRotation()) {
-                    variableColumn[r] = start + k;
-                    variableAxis[r] = c.axis();
-                    variableVertex[r] = v;
-                    r++;
-                } else {
-                    positionColumn[q] = start + k;
-                    positionTarget[q] = 3 * v + c.axis();
-                    q++;
-                }
-            }
-        }
-        variableStart[vertexCount] = r;
+        indexChannels(target);
         this.translation = offsets.clone();
         this.positions = new double[3 * vertexCount];
         this.rotations = new double[9 * vertexCount];
@@ -208,6 +189,30 @@ public final class Stress {
         this.anyWorldHeld = any;
         this.heldRotations = any ? new double[9 * vertexCount] : null;
         this.baseKinematics = any ? new ForwardKinematics(target) : null;
+    }
+
+    /** Fills the variables' columns, axes and vertices and the position channels' columns and targets. */
+    private void indexChannels(Skeleton target) {
+        int r = 0;
+        int q = 0;
+        for (int v = 0; v < vertexCount; v++) {
+            variableStart[v] = r;
+            int start = target.channelStart(v);
+            for (int k = 0; k < target.channelCount(v); k++) {
+                Channel c = target.channel(v, k);
+                if (c.isRotation()) {
+                    variableColumn[r] = start + k;
+                    variableAxis[r] = c.axis();
+                    variableVertex[r] = v;
+                    r++;
+                } else {
+                    positionColumn[q] = start + k;
+                    positionTarget[q] = 3 * v + c.axis();
+                    q++;
+                }
+            }
+        }
+        variableStart[vertexCount] = r;
     }
 
     /** Number of variables (rotation channels). */

@@ -6,7 +6,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import java.util.regex.Pattern;
 
 /**
  * The humanoid landmarks of one skeleton, whatever its joints are called: the pelvis, the spine and
@@ -307,10 +306,9 @@ public final class BodyMap {
 
     /** Per vertex, whether it is a joint below the root whose normalised name the landmark's pattern matches. */
     private boolean[] namedLike(String landmark) {
-        Pattern pattern = TABLE.patterns.get(landmark);
         boolean[] like = new boolean[s.vertexCount()];
         for (int v = 0; v < like.length; v++) {
-            like[v] = !s.isEndSite(v) && s.parent(v) >= 0 && pattern.matcher(normal[v]).matches();
+            like[v] = !s.isEndSite(v) && s.parent(v) >= 0 && TABLE.namedLike(landmark, normal[v]);
         }
         return like;
     }

@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.regex.Pattern;
 
 /**
@@ -32,6 +33,9 @@ final class BodyVocabulary {
     final Set<String> stemIgnore = new HashSet<>();
     final Map<String, Pattern> patterns = new LinkedHashMap<>();
     final Map<String, String[]> groups = new LinkedHashMap<>();
+    /** {@link #tokens} and {@link #namedLike} of the names seen so far: a batch's rigs repeat their joint names. */
+    private final Map<String, List<String>> tokensOf = new ConcurrentHashMap<>();
+    private final Map<String, Map<String, Boolean>> namedLike = new ConcurrentHashMap<>();
 
     private BodyVocabulary() {
     }
@@ -108,15 +112,25 @@ final class BodyVocabulary {
         return t.substring(zeros);
     }
 
-    /** {@link #rawTokens} without side, prefix and namespace tokens. */
+    /** {@link #rawTokens} without side, prefix and namespace tokens (unmodifiable). */
     List<String> tokens(String name) {
+        return tokensOf.computeIfAbsent(name, this::kept);
+    }
+
+    private List<String> kept(String name) {
         List<String> out = new ArrayList<>();
         for (String t : rawTokens(name)) {
             if (!drop.contains(t) && !left.contains(t) && !right.contains(t)) {
                 out.add(t);
             }
         }
-        return out;
+        return List.copyOf(out);
+    }
+
+    /** Whether the landmark's pattern matches the whole normalised name {@code normal}. */
+    boolean namedLike(String landmark, String normal) {
+        return namedLike.computeIfAbsent(landmark, k -> new ConcurrentHashMap<>())
+                .computeIfAbsent(normal, n -> patterns.get(landmark).matcher(n).matches());
     }
 
     /** The normalised name: {@link #tokens} joined, e.g. {@code mixamorig1:LeftForeArm → forearm}. */

@@ -51,6 +51,12 @@ public final class TreeDistances {
             d[v] = p[v] < 0 ? 0 : d[p[v]] + 1;
             r[v] = p[v] < 0 ? v : r[p[v]];
         }
+        return new TreeDistances(p, d, r, ancestors(p), rootDistances(p, edgeLength), diameter(p));
+    }
+
+    /** The binary-lifting table: {@code up[k][v]} is v's ancestor 2^k edges up, −1 above the root. */
+    private static int[][] ancestors(int[] p) {
+        int n = p.length;
         int levels = 1;
         while ((1 << levels) < n) {
             levels++;
@@ -58,14 +64,18 @@ public final class TreeDistances {
         int[][] up = new int[levels][];
         up[0] = p;
         for (int k = 1; k < levels; k++) {
-            int[] prev = up[k - 1];
-            int[] next = new int[n];
-            for (int v = 0; v < n; v++) {
-                next[v] = prev[v] < 0 ? -1 : prev[prev[v]];
-            }
-            up[k] = next;
+            up[k] = doubled(up[k - 1]);
         }
-        return new TreeDistances(p, d, r, up, rootDistances(p, edgeLength), diameter(p));
+        return up;
+    }
+
+    /** The ancestor twice as far up as {@code prev} gives, per vertex. */
+    private static int[] doubled(int[] prev) {
+        int[] next = new int[prev.length];
+        for (int v = 0; v < prev.length; v++) {
+            next[v] = prev[v] < 0 ? -1 : prev[prev[v]];
+        }
+        return next;
     }
 
     /** The tree of {@code skeleton} weighted by its bone lengths ‖χ(v)‖. */

@@ -1,5 +1,8 @@
 package org.retarget.pipeline;
 
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
 import java.util.function.Supplier;
 import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.ForwardKinematics;
@@ -8,10 +11,15 @@ import org.retarget.skeleton.Motion;
 /**
  * A clip is never worse than the angle transfer ({@link DgpSettings#clipFloor()}; not in the
  * paper): where the clip's intra-frame error Σ_t Σ π (‖x_a − x_b‖ − δ)² is above the transfer's —
- * its residual is — every frame whose error is above the transfer frame's is moved toward the
- * transfer, each joint's rotation along the geodesic to the transfer's
+ * its residual is — every frame whose error is above the transfer frame's is moved toward a target
+ * pose, each joint's rotation along the geodesic to the target's
  * ({@link DeviationSmoothing#scaleDeviation}), by a fraction that changes smoothly over time:
  * <ul>
+ * <li>the target: the transfer's frame, or where a {@link TransferDescent} is given (and no joint is
+ *     world-held) the transfer's frame improved on the paper's instance, its deviation from the
+ *     transfer's scaled by 1 − n_t (n_t the spread, as below, of whether the source has a contact pair
+ *     touching: near contact the transfer's distances, not the paper's δ that asks the hands apart),
+ *     halved until the frame's error is at most the transfer's;</li>
  * <li>α_t, a fraction that brings frame t to at most the transfer's error, found by bisection from
  *     the solved frame (0 for a frame already there; the error need not be monotone along the way);</li>
  * <li>ᾱ, the maximum of α over ±{@value #WINDOW} frames blurred by a Gaussian of σ = {@value #WINDOW}/2
@@ -20,24 +28,25 @@ import org.retarget.skeleton.Motion;
  *     error is not monotone along the way), by the largest fraction between α_t and a_t that is not.</li>
  * </ul>
  * So no frame ends above the transfer's error (to the rounding of a full move, whose rotations come
- * back through Euler angles), and the clip's residual is at most the transfer's. Near the source's
- * hand contacts (the contact fraction h_t of {@link ContactHold#frames}, with the contact pairs)
- * frame t moves by a_t (1 − h_t (1 − λ_t)) instead, so the frames without contact move all the way
- * and those where the hands touch only as far as the clip's residual needs (λ_t = 1 is the move
- * above). Of three choices of λ_t whose clip is at most the transfer's, the one whose contact pairs
- * end closest to the source's distances (Σ_t h_t E_t, E_t = {@link ContactHold.ContactFrames#error})
- * is kept: λ_t = 1; the least uniform λ (bisection); and the per-frame choice of {@link #perFrame},
- * which trades each frame's contact error against its residual by one multiplier μ. A
- * clip already at most the transfer's is left as it is: frames above the transfer within a clip below
- * it stay, as moving them would jump where the clip needs no floor (docs/quality.md). The
- * world-held joints ({@link EditReach}) are not moved along their own geodesic: at every fraction
- * their angles are derived again from the transfer's world rotations ({@link WorldHeldAngles}).
+ * back through Euler angles), and the clip's residual is at most the transfer's. Where the source's
+ * hands touch (a pair of {@link ContactHold.ContactFrames} within Δ), the moves undo the contacts the
+ * solve kept, and the frames whose error is below the transfer's leave the clip slack: those frames
+ * then move by a_t (1 − P_t) instead, P the protection of {@link #protection}, which spends the slack
+ * on the touching frames whose contact pairs gain the most per error. A clip already at most the
+ * transfer's is left as it is: frames above the transfer within a clip below it stay, as moving them
+ * would jump where the clip needs no floor (docs/quality.md). The world-held joints ({@link EditReach})
+ * are not moved along their own geodesic: at every fraction their angles are derived again from the
+ * transfer's world rotations ({@link WorldHeldAngles}).
  */
 final class ClipFloor {
     /** The half-width, in frames, of the envelope of the fractions. */
     static final int WINDOW = 4;
     /** Halvings of every bisection (to 1/256 of the way). */
     private static final int HALVINGS = 8;
+    /** Levels of the protection of a run of touching frames ({@link #protection}): 1/16, 2/16, …, 1. */
+    private static final int LEVELS = 16;
+    /** How far, in frames, a change of one frame's fraction reaches through {@link #blurredMaximum(double[])}. */
+    private static final int REACH = WINDOW + (int) Math.ceil(3 * (WINDOW / 2.0));
 
     private final Motion transfer;
     private final DynDgp dgp;
@@ -50,6 +59,8 @@ final class ClipFloor {
     private final double[] moved;
     private final double[] sums = new double[3];
     private final DynDgp.PairBuffers pairBuffers;
+    /** The rows the frames move toward: the transfer's, or improved ({@link #improve}). */
+    private double[] targetRows;
     private double[] previous;
     private double[] x;
     private double[] z;
@@ -71,19 +82,20 @@ final class ClipFloor {
         this.from = new double[channels];
         this.to = new double[channels];
         this.moved = new double[channels];
+        this.targetRows = transfer.values();
     }
 
     /**
      * Applies the floor in place to {@code out} (rows of the target) against {@code transfer}, with
      * the source and the stage's instance {@code dgp}; {@code turn} turns the source positions into
      * the target's world (null: none); {@code worldHeld} derives the world-held joints' angles (null:
-     * none); {@code contactFrames} gives the clip's contact fractions h_t ({@link ContactHold#frames};
-     * null: none; asked for only when the clip is above the transfer's), whose frames move by a_t (1 − h_t (1 − λ)) for the least λ that floors the clip, where
-     * that keeps the contacts better than λ = 1 (class comment).
+     * none); {@code contactFrames} gives the source's contact pairs ({@link ContactHold#frames}; null:
+     * none; asked for only when the clip is above the transfer's); {@code descent} improves the
+     * transfer's frames into the targets (null, or with world-held joints: the transfer's frames).
      * Returns how many frames moved (0 when the clip is at most the transfer's).
      */
     static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
-            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames) {
+            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames, TransferDescent descent) {
         int frames = source.frameCount();
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         double[] sourceRow = new double[source.skeleton().channelCount()];
@@ -93,23 +105,35 @@ final class ClipFloor {
             PoseTransfer.turn(turn, sourcePositions[t]);
         }
         ClipFloor floor = new ClipFloor(transfer, dgp, worldHeld);
-        double[] transferRows = transfer.values();
         double clipError = 0;
         double clipTransferError = 0;
-        double[] alpha = new double[frames];
         double[] error = new double[frames];
+        double[] limit = new double[frames];
         for (int t = 0; t < frames; t++) {
-            floor.frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
-            double e = floor.errorAt(0);
-            error[t] = e;
-            clipError += e;
-            clipTransferError += floor.transferError;
-            alpha[t] = e <= floor.transferError ? 0 : floor.boundary(0, 1, false);
+            floor.frame(t, sourcePositions, out);
+            error[t] = floor.errorAt(0);
+            limit[t] = floor.transferError;
+            clipError += error[t];
+            clipTransferError += limit[t];
         }
         if (clipError <= clipTransferError) {
             return 0;
         }
         ContactHold.ContactFrames contact = contactFrames != null ? contactFrames.get() : null;
+        boolean[] touching = new boolean[frames];
+        for (int t = 0; t < frames && contact != null; t++) {
+            touching[t] = contact.touching(sourcePositions[t]);
+        }
+        if (descent != null && worldHeld == null) {
+            floor.improve(descent, touching, error, limit, sourcePositions, out);
+        }
+        double[] alpha = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            if (error[t] > limit[t]) {
+                floor.frame(t, sourcePositions, out);
+                alpha[t] = floor.boundary(0, 1, false);
+            }
+        }
         double[] envelope = blurredMaximum(alpha);
         double[] move = new double[frames];
         boolean eased = false;
@@ -118,25 +142,23 @@ final class ClipFloor {
             if (a <= 0) {
                 continue;
             }
-            floor.frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
+            floor.frame(t, sourcePositions, out);
             if (a > alpha[t] && floor.errorAt(a) > floor.transferError) {
                 a = floor.boundary(alpha[t], a, true);
             }
             move[t] = a;
             error[t] = floor.errorAt(a);
-            eased |= contact != null && contact.fraction()[t] > 0;
+            eased |= touching[t];
         }
-        double[] lambda = eased ? floor.easing(move, contact, error, clipTransferError, sourcePositions, out, transferRows)
-                : null;
-        double[] h = eased ? contact.fraction() : null;
+        double[] fraction = eased ? floor.protection(move, touching, error, clipTransferError, contact, sourcePositions, out)
+                : move;
         int count = 0;
         for (int t = 0; t < frames; t++) {
-            double a = lambda != null ? eased(move[t], h[t], lambda[t]) : move[t];
-            if (a <= 0) {
+            if (fraction[t] <= 0) {
                 continue;
             }
-            floor.frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
-            floor.errorAt(a);
+            floor.frame(t, sourcePositions, out);
+            floor.errorAt(fraction[t]);
             System.arraycopy(floor.moved, 0, out, t * floor.channels, floor.channels);
             count++;
         }
@@ -144,173 +166,214 @@ final class ClipFloor {
     }
 
     /**
-     * λ_t per frame (class comment): of λ = 1 everywhere, the least uniform λ that floors the clip and
-     * the per-frame choice ({@link #perFrame}), the one whose clip is at most the transfer's
-     * ({@code budget}) with the contact pairs closest to the source's; null for λ = 1 everywhere.
+     * The targets of the frames that may move (within {@value #REACH} frames of one above the
+     * transfer's {@code limit}): {@code descent}'s row, its deviation from the transfer's scaled by
+     * 1 − n_t (n = {@link #blurredMaximum(double[])} of {@code touching}) and halved (at most
+     * {@value #HALVINGS} times, then the transfer's) until the frame's error is at most the transfer's.
      */
-    private double[] easing(double[] move, ContactHold.ContactFrames contact, double[] error, double budget,
-            double[][] sourcePositions, double[] out, double[] transferRows) {
-        int frames = move.length;
-        double[] best = null;
-        double[] sums = totals(uniform(frames, 1), move, contact, error, sourcePositions, out, transferRows);
-        double bestContact = sums[1];
-        // the least uniform λ: frames without contact fully moved first
-        double lo = 0;
-        double hi = 1;
-        if (totals(uniform(frames, 0), move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
-            hi = 0;
-        } else {
-            for (int k = 0; k < HALVINGS; k++) {
-                double mid = 0.5 * (lo + hi);
-                if (totals(uniform(frames, mid), move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
-                    hi = mid;
-                } else {
-                    lo = mid;
+    private void improve(TransferDescent descent, boolean[] touching, double[] error, double[] limit,
+            double[][] sourcePositions, double[] out) {
+        int frames = error.length;
+        double[] near = new double[frames];
+        boolean[] mayMove = new boolean[frames];
+        for (int t = 0; t < frames; t++) {
+            near[t] = touching[t] ? 1 : 0;
+            if (error[t] > limit[t]) {
+                for (int s = Math.max(0, t - REACH); s <= Math.min(frames - 1, t + REACH); s++) {
+                    mayMove[s] = true;
                 }
             }
         }
-        double[] candidate = uniform(frames, hi);
-        sums = totals(candidate, move, contact, error, sourcePositions, out, transferRows);
-        if (sums[0] <= budget && sums[1] < bestContact) {
-            best = candidate;
-            bestContact = sums[1];
-        }
-        candidate = perFrame(move, contact, error, budget, sourcePositions, out, transferRows);
-        if (candidate != null) {
-            sums = totals(candidate, move, contact, error, sourcePositions, out, transferRows);
-            if (sums[0] <= budget && sums[1] < bestContact) {
-                best = candidate;
-            }
-        }
-        return best;
-    }
-
-    /** Grid of λ tried per frame by {@link #perFrame}. */
-    private static final int GRID = 4;
-
-    /**
-     * The per-frame choice: on a grid of λ (0, ¼, …, 1) each frame near contact takes the λ that
-     * minimises h_t E_t(λ) + μ e_t(λ) (E_t the contact pairs' error, e_t the frame's error), the choice
-     * blurred over time by a Gaussian of σ = {@value #WINDOW}/2 frames, and μ the least (bisection on
-     * a log scale) whose blurred choice floors the clip; then every λ_t scaled by the least common
-     * factor that still floors it (the blur leaves slack). Null where no μ tried floors the clip.
-     */
-    private double[] perFrame(double[] move, ContactHold.ContactFrames contact, double[] error, double budget,
-            double[][] sourcePositions, double[] out, double[] transferRows) {
-        int frames = move.length;
-        double[] h = contact.fraction();
-        double[][] e = new double[frames][];
-        double[][] c = new double[frames][];
-        double residualRange = 0;
-        double contactRange = 0;
+        double[] spread = blurredMaximum(near);
+        double[] rows = transfer.values().clone();
+        double[] row = new double[channels];
+        double[] target = new double[channels];
         for (int t = 0; t < frames; t++) {
-            if (move[t] <= 0 || h[t] <= 0) {
+            if (!mayMove[t]) {
                 continue;
             }
-            e[t] = new double[GRID + 1];
-            c[t] = new double[GRID + 1];
-            frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
-            for (int j = 0; j <= GRID; j++) {
-                e[t][j] = errorAt(eased(move[t], h[t], j / (double) GRID));
-                c[t][j] = h[t] * contact.error(x, outFk.positions());
+            frame(t, sourcePositions, out);
+            System.arraycopy(transferRow, 0, row, 0, channels);
+            double[] improved = descent.row(t, previous, x, row, z);
+            double keep = 1 - spread[t];
+            for (int k = 0; keep > 0; k++) {
+                DeviationSmoothing.scaleDeviation(transfer.skeleton(), improved, row, keep, target);
+                if (rowError(target) <= transferError) {
+                    break;
+                }
+                keep = k < HALVINGS ? keep / 2 : 0;
             }
-            residualRange += Math.abs(e[t][0] - e[t][GRID]);
-            contactRange += Math.abs(c[t][0] - c[t][GRID]);
-        }
-        if (!(residualRange > 0) || !(contactRange > 0)) {
-            return null;
-        }
-        double scale = contactRange / residualRange;
-        // μ = scale · 2^k: from the contacts' side (k low) to the residual's (k high)
-        double lo = -24;
-        double hi = 24;
-        double[] top = choice(scale * Math.pow(2, hi), e, c);
-        if (totals(top, move, contact, error, sourcePositions, out, transferRows)[0] > budget) {
-            return null;
-        }
-        double[] feasible = top;
-        for (int k = 0; k < 2 * HALVINGS; k++) {
-            double mid = 0.5 * (lo + hi);
-            double[] lambda = choice(scale * Math.pow(2, mid), e, c);
-            if (totals(lambda, move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
-                hi = mid;
-                feasible = lambda;
-            } else {
-                lo = mid;
+            if (keep > 0) {
+                System.arraycopy(target, 0, rows, t * channels, channels);
             }
         }
-        // the blur leaves slack: every λ_t scaled by the least common factor that still floors the clip
-        double keep = 1;
-        double drop = 0;
-        for (int k = 0; k < HALVINGS; k++) {
-            double mid = 0.5 * (keep + drop);
-            double[] lowered = feasible.clone();
+        targetRows = rows;
+    }
+
+    /**
+     * The fractions a_t (1 − P_t) of the protection: P the spread ({@link #blurredMaximum(double[])}, as
+     * the fractions are) of p, which is q_s on the frames of run s (a maximal run of touching frames
+     * that move, a_t &gt; 0) and 0 elsewhere. From q = 0, greedily: of every run's raise to a higher
+     * level (1/{@value #LEVELS}, 2/{@value #LEVELS}, …, 1) that keeps the clip at most the transfer's ({@code budget}), the
+     * one that lowers the contact pairs' error Σ_t E_t (E_t = {@link ContactHold.ContactFrames#error})
+     * the most per error it adds, until no raise lowers it. {@code error} holds each frame's error at
+     * a_t ({@code move}); {@code move} itself where no raise lowers the contact error.
+     */
+    private double[] protection(double[] move, boolean[] touching, double[] error, double budget,
+            ContactHold.ContactFrames contact, double[][] sourcePositions, double[] out) {
+        int frames = move.length;
+        List<int[]> runs = new ArrayList<>();
+        for (int t = 0; t < frames; t++) {
+            if (move[t] > 0 && touching[t]) {
+                int first = t;
+                while (t + 1 < frames && move[t + 1] > 0 && touching[t + 1]) {
+                    t++;
+                }
+                runs.add(new int[] {first, t});
+            }
+        }
+        Protection state = new Protection(move, error.clone(), touching, contact, sourcePositions, out);
+        int[] level = new int[runs.size()];
+        // per run its best raise {level, Δerror, Δcontact} (null: none), computed again near a change
+        double[][] raise = new double[runs.size()][];
+        boolean[] stale = new boolean[runs.size()];
+        Arrays.fill(stale, true);
+        while (true) {
+            int best = -1;
+            for (int r = 0; r < runs.size(); r++) {
+                if (stale[r]) {
+                    raise[r] = state.bestRaise(runs.get(r), level[r], budget);
+                    stale[r] = false;
+                }
+                if (raise[r] != null && (best < 0 || gain(raise[r]) > gain(raise[best]))) {
+                    best = r;
+                }
+            }
+            if (best < 0) {
+                break;
+            }
+            int[] run = runs.get(best);
+            level[best] = (int) raise[best][0];
+            state.raise(run, level[best]);
+            for (int r = 0; r < runs.size(); r++) {
+                int[] other = runs.get(r);
+                boolean overlaps = other[0] - REACH <= run[1] + REACH && other[1] + REACH >= run[0] - REACH;
+                // a raise elsewhere may no longer fit the budget
+                stale[r] |= overlaps || raise[r] != null && state.clip + raise[r][1] > budget;
+            }
+        }
+        double[] fraction = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            fraction[t] = move[t] * (1 - state.spread[t]);
+        }
+        return fraction;
+    }
+
+    /** The contact error a raise {level, Δerror, Δcontact} lowers per error it adds. */
+    private static double gain(double[] raise) {
+        return -raise[2] / Math.max(raise[1], Double.MIN_NORMAL);
+    }
+
+    /** The protection's state: p, its spread, each frame's error and contact error there, the clip's error. */
+    private final class Protection {
+        private final double[] move;
+        private final double[] error;
+        private final double[] contactError;
+        private final boolean[] touching;
+        private final ContactHold.ContactFrames contact;
+        private final double[][] sourcePositions;
+        private final double[] out;
+        final double[] p;
+        final double[] spread;
+        private final double[] trial;
+        double clip;
+
+        Protection(double[] move, double[] error, boolean[] touching, ContactHold.ContactFrames contact,
+                double[][] sourcePositions, double[] out) {
+            int frames = move.length;
+            this.move = move;
+            this.error = error;
+            this.touching = touching;
+            this.contact = contact;
+            this.sourcePositions = sourcePositions;
+            this.out = out;
+            this.p = new double[frames];
+            this.spread = new double[frames];
+            this.trial = new double[frames];
+            this.contactError = new double[frames];
             for (int t = 0; t < frames; t++) {
-                lowered[t] *= mid;
-            }
-            if (totals(lowered, move, contact, error, sourcePositions, out, transferRows)[0] <= budget) {
-                keep = mid;
-            } else {
-                drop = mid;
-            }
-        }
-        for (int t = 0; t < frames; t++) {
-            feasible[t] *= keep;
-        }
-        return feasible;
-    }
-
-    /** Per frame the grid λ minimising c + μ e (1 where a frame has no grid), blurred over time. */
-    private static double[] choice(double mu, double[][] e, double[][] c) {
-        int frames = e.length;
-        double[] lambda = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            if (e[t] == null) {
-                lambda[t] = 1;
-                continue;
-            }
-            int best = GRID;
-            for (int j = 0; j < GRID; j++) {
-                if (c[t][j] + mu * e[t][j] < c[t][best] + mu * e[t][best]) {
-                    best = j;
+                clip += error[t];
+                if (touching[t]) {
+                    frame(t, sourcePositions, out);
+                    errorAt(move[t]);
+                    contactError[t] = contact.error(x, outFk.positions());
                 }
             }
-            lambda[t] = best / (double) GRID;
         }
-        return blurredMaximum(lambda, 0, WINDOW / 2.0);
-    }
 
-    private static double[] uniform(int frames, double lambda) {
-        double[] l = new double[frames];
-        java.util.Arrays.fill(l, lambda);
-        return l;
-    }
-
-    /**
-     * The clip's error and its contact pairs' Σ_t h_t E_t with every frame t moved by
-     * a_t (1 − h_t (1 − λ_t)); {@code error} holds each frame's error at a_t (a frame with h_t = 0 is
-     * not moved again).
-     */
-    private double[] totals(double[] lambda, double[] move, ContactHold.ContactFrames contact, double[] error,
-            double[][] sourcePositions, double[] out, double[] transferRows) {
-        double[] h = contact.fraction();
-        double clip = 0;
-        double contacts = 0;
-        for (int t = 0; t < move.length; t++) {
-            if (h[t] <= 0) {
-                clip += error[t];
-                continue;
+        /**
+         * Of the raises of {@code run} from {@code level} that keep the clip within {@code budget} and
+         * lower the contact error, the one with the most {@link #gain}: {level, Δerror, Δcontact}; null
+         * where none.
+         */
+        double[] bestRaise(int[] run, int level, double budget) {
+            int frames = move.length;
+            int lo = Math.max(0, run[0] - 2 * REACH);
+            int hi = Math.min(frames - 1, run[1] + 2 * REACH);
+            double[] best = null;
+            for (int l = level + 1; l <= LEVELS; l++) {
+                System.arraycopy(p, lo, trial, lo, hi - lo + 1);
+                Arrays.fill(trial, run[0], run[1] + 1, l / (double) LEVELS);
+                double dError = 0;
+                double dContact = 0;
+                for (int t = Math.max(0, run[0] - REACH); t <= Math.min(frames - 1, run[1] + REACH); t++) {
+                    double q = spreadAt(trial, t);
+                    if (q != spread[t]) {
+                        frame(t, sourcePositions, out);
+                        dError += errorAt(move[t] * (1 - q)) - error[t];
+                        dContact += (touching[t] ? contact.error(x, outFk.positions()) : 0) - contactError[t];
+                    }
+                }
+                double[] candidate = {l, dError, dContact};
+                if (dContact < 0 && clip + dError <= budget && (best == null || gain(candidate) > gain(best))) {
+                    best = candidate;
+                }
             }
-            frame(t, sourcePositions[Math.max(0, t - 1)], sourcePositions[t], out, transferRows);
-            clip += errorAt(eased(move[t], h[t], lambda[t]));
-            contacts += h[t] * contact.error(x, outFk.positions());
+            return best;
         }
-        return new double[] {clip, contacts};
+
+        /** Sets q of {@code run} to {@code level} and the frames it reaches to their new fractions. */
+        void raise(int[] run, int level) {
+            int frames = move.length;
+            Arrays.fill(p, run[0], run[1] + 1, level / (double) LEVELS);
+            for (int t = Math.max(0, run[0] - REACH); t <= Math.min(frames - 1, run[1] + REACH); t++) {
+                spread[t] = spreadAt(p, t);
+                frame(t, sourcePositions, out);
+                double e = errorAt(move[t] * (1 - spread[t]));
+                clip += e - error[t];
+                error[t] = e;
+                contactError[t] = touching[t] ? contact.error(x, outFk.positions()) : 0;
+            }
+        }
     }
 
-    /** a (1 − h (1 − λ)): the fraction of a frame with contact fraction h at λ. */
-    private static double eased(double a, double h, double lambda) {
-        return a * (1 - h * (1 - lambda));
+    /** {@link #blurredMaximum(double[])} of {@code p} at frame t. */
+    private static double spreadAt(double[] p, int t) {
+        int frames = p.length;
+        double sigma = WINDOW / 2.0;
+        int radius = (int) Math.ceil(3 * sigma);
+        double sum = 0;
+        double weight = 0;
+        for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
+            double envelope = 0;
+            for (int u = Math.max(0, s - WINDOW); u <= Math.min(frames - 1, s + WINDOW); u++) {
+                envelope = Math.max(envelope, p[u]);
+            }
+            double w = Math.exp(-0.5 * (s - t) * (s - t) / (sigma * sigma));
+            sum += w * envelope;
+            weight += w;
+        }
+        return sum / weight;
     }
 
     /** The maximum of {@code alpha} over ±{@value #WINDOW} frames, blurred by a Gaussian of σ = {@value #WINDOW}/2. */
@@ -350,18 +413,18 @@ final class ClipFloor {
         return blurred;
     }
 
-    /** Frame t of {@code out} and of the transfer for {@link #errorAt}. */
-    private void frame(int t, double[] previousSource, double[] source, double[] out, double[] transferRows) {
+    /** Frame t of {@code out}, of the transfer and of the targets for {@link #errorAt}. */
+    private void frame(int t, double[][] sourcePositions, double[] out) {
         frame = t;
-        previous = previousSource;
-        x = source;
+        previous = sourcePositions[Math.max(0, t - 1)];
+        x = sourcePositions[t];
         z = transferFk.compute(transfer.copyFrame(t, transferRow)).positions();
         System.arraycopy(out, t * channels, from, 0, channels);
-        System.arraycopy(transferRows, t * channels, to, 0, channels);
+        System.arraycopy(targetRows, t * channels, to, 0, channels);
     }
 
     /**
-     * Σ π (d − δ)² of the frame moved the fraction {@code a} toward the transfer, left in
+     * Σ π (d − δ)² of the frame moved the fraction {@code a} toward its target, left in
      * {@link #moved}; the transfer frame's in {@link #transferError}.
      */
     private double errorAt(double a) {
@@ -373,7 +436,12 @@ final class ClipFloor {
                 worldHeld.write(moved, transferRow, frame, a);
             }
         }
-        dgp.pairSums(previous, x, outFk.compute(moved).positions(), z, sums, pairBuffers);
+        return rowError(moved);
+    }
+
+    /** Σ π (d − δ)² of {@code row} at the frame {@link #frame} set; the transfer frame's in {@link #transferError}. */
+    private double rowError(double[] row) {
+        dgp.pairSums(previous, x, outFk.compute(row).positions(), z, sums, pairBuffers);
         transferError = sums[2];
         return sums[1];
     }

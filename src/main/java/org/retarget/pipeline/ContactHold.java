@@ -153,17 +153,29 @@ final class ContactHold {
      * parts and Δ.
      */
     record ContactFrames(double[] fraction, int[][] pairs, double delta) {
-        /** Σ c(d) |d' − d| over the pairs, d their distance in {@code source}, d' in {@code out} (positions). */
+        /**
+         * Σ |d' − d| over the pairs the source has touching (d &lt; Δ), d their distance in
+         * {@code source}, d' in {@code out} (positions): the clip floor's contact error of a frame.
+         */
         double error(double[] source, double[] out) {
             double sum = 0;
             for (int[] p : pairs) {
                 double d = ForwardKinematics.distance(source, p[0], p[1]);
-                double c = ContactTerms.closeness(d, delta);
-                if (c > 0) {
-                    sum += c * Math.abs(ForwardKinematics.distance(out, p[0], p[1]) - d);
+                if (d < delta) {
+                    sum += Math.abs(ForwardKinematics.distance(out, p[0], p[1]) - d);
                 }
             }
             return sum;
+        }
+
+        /** Whether some pair is touching (d &lt; Δ) in {@code source} (positions): else {@link #error} is 0. */
+        boolean touching(double[] source) {
+            for (int[] p : pairs) {
+                if (ForwardKinematics.distance(source, p[0], p[1]) < delta) {
+                    return true;
+                }
+            }
+            return false;
         }
     }
 

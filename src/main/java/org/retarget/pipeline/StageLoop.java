@@ -93,8 +93,8 @@ final class StageLoop {
         boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target) : null;
         this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held, worldHeld);
         // h_t of the source's hands: where the transfer keeps the contacts (a trunk edit) the chest
-        // keeps them too; the clip floor moves the frames without contact first (it asks for h_t only
-        // when it floors the clip)
+        // keeps them too; the clip floor spends its slack on the touching frames (it asks for the
+        // pairs only when it floors the clip)
         boolean contactsOn = reach && settings.contactWeight() > 0;
         Supplier<ContactHold.ContactFrames> contactFrames = contactsOn
                 ? () -> ContactHold.frames(source, ContactTerms.parts(target), dgp.delta()) : null;
@@ -119,9 +119,14 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
+        // the clip floor's targets: the transfer improved on the paper's instance over the joints this stage frees
+        PostureTerms towardTransfer = posture;
+        Supplier<TransferDescent> descent = acrossRigs ? null
+                : () -> new TransferDescent(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held,
+                        worldHeld), dgp, towardTransfer);
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
-                contact != null ? () -> contact : contactFrames);
+                contact != null ? () -> contact : contactFrames, descent);
         this.smoothed = rows.smooths();
         this.out = rows.rows();
         this.theta0 = new double[columns.length];

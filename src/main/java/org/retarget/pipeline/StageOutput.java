@@ -49,8 +49,10 @@ final class StageOutput {
     /** The world-held joints' angles, written again after the smoothing (null: none). */
     private final WorldHeldAngles worldHeldAngles;
     private boolean clipFloored;
-    /** h_t per frame for the clip floor (null: none). */
+    /** The source's contact pairs for the clip floor (null: none). */
     private final Supplier<ContactHold.ContactFrames> contact;
+    /** The clip floor's improved transfer (null: the transfer's frames are its targets). */
+    private final Supplier<TransferDescent> descent;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
     /** Frame t's source and transfer positions are at t mod slots. */
@@ -81,13 +83,16 @@ final class StageOutput {
      * @param worldHeld the angles of the joints that keep the transfer's world rotation ({@link EditReach}) and of
      *     the chest held near contacts ({@link ContactHold}; null: none): derived again from the smoothed rows and
      *     at every row the floors try (its own instance: it holds buffers)
-     * @param contact the clip's contact fraction h_t per frame for the clip floor ({@link ContactHold#frames};
-     *     null: none), asked for only when the floor moves the clip
+     * @param contact the source's contact pairs for the clip floor ({@link ContactHold#frames}; null: none),
+     *     asked for only when the floor moves the clip
+     * @param descent the clip floor's improved transfer ({@link TransferDescent}; null: none), asked for only
+     *     when the floor moves the clip
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
             Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld,
-            Supplier<ContactHold.ContactFrames> contact) {
+            Supplier<ContactHold.ContactFrames> contact, Supplier<TransferDescent> descent) {
         this.contact = contact;
+        this.descent = descent;
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -205,7 +210,8 @@ final class StageOutput {
         await(pending);
         // the figures fed by the floor already say whether the clip is above the transfer
         if (clipFloor && (figures == null || figures.residual() > figures.transferResidual())) {
-            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles, contact) > 0;
+            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles, contact,
+                    descent != null ? descent.get() : null) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

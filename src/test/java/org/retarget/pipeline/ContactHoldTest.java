@@ -182,7 +182,7 @@ class ContactHoldTest {
                 settings.interFrame(), settings.interactionHorizonFrames());
         dgp = dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
         double[] everyFrame = unfloored.output().values();
-        assertTrue(ClipFloor.apply(everyFrame, run.transfer(), m, dgp, null, null, null) > 0);
+        assertTrue(ClipFloor.apply(everyFrame, run.transfer(), m, dgp, null, null, null, null) > 0);
         Motion allTheWay = Motion.ofOwned(morphology.target(), m.frameTimeSeconds(), m.frameCount(), everyFrame);
         double eased = contactError(m, run.output());
         double full = contactError(m, allTheWay);

@@ -1,0 +1,68 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.SharedBvhData;
+import org.retarget.dgp.DynDgp;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+class TransferDescentTest {
+    /**
+     * On every frame of a clip whose shoulders 0.7 solve is above the transfer's residual, the
+     * improved transfer's error on the paper's instance is at most the transfer's, and below it on
+     * most frames (measured: every frame, the clip's Σ error 0.68 of the transfer's); the joints the
+     * edit does not reach keep the transfer's angles.
+     */
+    @Test
+    void theImprovedTransferIsNeverAboveTheTransferAndKeepsTheHeldJoints() {
+        Motion m = SharedBvhData.motion("other/misc/alpttex19_result_virtual_joints.bvh");
+        Skeleton s = m.skeleton();
+        Morphology morphology = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        Skeleton t = morphology.target();
+        DgpSettings settings = DgpSettings.defaults();
+        DynDgp dgp = DynDgp.of(s, t, settings.delta(s.height()), settings.interFrame(), settings.interactionHorizonFrames());
+        dgp = dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
+        boolean[] held = EditReach.heldJoints(s, t);
+        FrameSolver solver = new FrameSolver(settings, settings.spg(), t, dgp.targetVertices(), false, held, null);
+        PostureTerms posture = PostureTerms.of(t, dgp.targetVertices(),
+                settings.postureWeight() * dgp.balancedAnchorWeight(), PostureTerms.TRUNK_FACTOR);
+        TransferDescent descent = new TransferDescent(solver, dgp, posture);
+        Motion transfer = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, morphology);
+        ForwardKinematics sourceFk = new ForwardKinematics(s);
+        ForwardKinematics transferFk = new ForwardKinematics(t);
+        ForwardKinematics improvedFk = new ForwardKinematics(t);
+        double[] previous = null;
+        double[] sums = new double[3];
+        double improvedTotal = 0;
+        double transferTotal = 0;
+        int lower = 0;
+        int[] columns = solver.columns();
+        boolean[] pinned = FrameSolver.pinnedVariables(t, columns, dgp.targetVertices(), held);
+        for (int f = 0; f < m.frameCount(); f++) {
+            double[] x = sourceFk.compute(m.frame(f)).positions().clone();
+            double[] transferRow = transfer.frame(f);
+            double[] z = transferFk.compute(transferRow).positions();
+            double[] row = descent.row(f, previous == null ? x : previous, x, transferRow, z);
+            dgp.pairSums(previous == null ? x : previous, x, improvedFk.compute(row).positions(), z, sums);
+            assertTrue(sums[1] <= sums[2], "frame " + f + ": " + sums[1] + " against the transfer's " + sums[2]);
+            lower += sums[1] < 0.99 * sums[2] ? 1 : 0;
+            improvedTotal += sums[1];
+            transferTotal += sums[2];
+            for (int j = 0; j < columns.length; j++) {
+                if (pinned[j]) {
+                    assertEquals(transferRow[columns[j]], row[columns[j]], 0, "frame " + f + " column " + columns[j]);
+                }
+            }
+            previous = x;
+        }
+        assertTrue(lower > m.frameCount() / 2, lower + " of " + m.frameCount() + " frames lower");
+        assertTrue(improvedTotal < 0.9 * transferTotal, improvedTotal + " against " + transferTotal);
+    }
+}

@@ -47,6 +47,8 @@ final class ClipFloor {
     private static final int LEVELS = 16;
     /** How far, in frames, a change of one frame's fraction reaches through {@link #blurredMaximum(double[])}. */
     private static final int REACH = WINDOW + (int) Math.ceil(3 * (WINDOW / 2.0));
+    /** The least contact error, in Δ, a raise of the protection must lower (no raise for rounding). */
+    private static final double LEAST_GAIN = 1e-6;
 
     private final Motion transfer;
     private final DynDgp dgp;
@@ -335,7 +337,8 @@ final class ClipFloor {
                     }
                 }
                 double[] candidate = {l, dError, dContact};
-                if (dContact < 0 && clip + dError <= budget && (best == null || gain(candidate) > gain(best))) {
+                if (dContact < -LEAST_GAIN * contact.delta() && clip + dError <= budget
+                        && (best == null || gain(candidate) > gain(best))) {
                     best = candidate;
                 }
             }

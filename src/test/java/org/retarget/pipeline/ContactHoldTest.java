@@ -163,14 +163,14 @@ class ContactHoldTest {
     }
 
     /**
-     * The clip floor moves the frames without contact first ({@link ClipFloor}): on a 30 fps clip
+     * The clip floor spends its slack on the touching frames ({@link ClipFloor}): on a 30 fps clip
      * whose shoulders 0.7 solve is above the transfer's residual, the floored clip is at most the
      * transfer's and keeps the hands' distances closer to the source's than the floor that moves
-     * every frame all the way (λ = 1, no contact fractions): measured 0.44 against 1.39 % of the
-     * height on the wrists and the fingertips at the head (transfer 1.54 %).
+     * every frame all the way to the transfer (no contact pairs, no improved targets): measured 0.31
+     * against 1.39 % of the height on the wrists and the fingertips at the head (transfer 1.54 %).
      */
     @Test
-    void theClipFloorMovesTheFramesWithoutContactFirst() {
+    void theClipFloorSpendsItsSlackOnTheTouchingFrames() {
         Motion m = SharedBvhData.motion("other/misc/alpttex19_result_virtual_joints.bvh");
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
         DgpSettings settings = DgpSettings.defaults();
@@ -187,15 +187,15 @@ class ContactHoldTest {
         double eased = contactError(m, run.output());
         double full = contactError(m, allTheWay);
         double transfer = contactError(m, run.transfer());
-        assertTrue(eased < 0.7 * full && full < transfer, "contacts " + eased + " against " + full + " moved all the way,"
+        assertTrue(eased < 0.3 * full && full < transfer, "contacts " + eased + " against " + full + " moved all the way,"
                 + " transfer " + transfer);
     }
 
     /**
-     * The per-frame easing: on a quadruped whose front paws are near its head on every frame, all
-     * 0.9 then shoulders 0.7 solves above the transfer's residual; floored, the clip is at most the
-     * transfer's and the paws keep within ¼ of the transfer's contact error (measured 0.16; with a
-     * uniform λ 0.33, moved all the way 0.53).
+     * On a quadruped whose front paws are near its head on every frame, all 0.9 then shoulders 0.7
+     * solves above the transfer's residual; floored, the clip is at most the transfer's and the paws
+     * keep within ¼ of the transfer's contact error (measured 0.15; the per-frame easing before 0.16,
+     * a uniform easing 0.33, moved all the way 0.53).
      */
     @Test
     void aClipNearContactOnEveryFrameIsFlooredFrameByFrame() {

@@ -97,13 +97,13 @@ public final class BvhReader {
         return parse(sourceName, text.getBytes(StandardCharsets.UTF_8));
     }
 
-    /** 10^0 to 10^15, exact doubles. */
     /**
      * The largest OFFSET or position value accepted: {@value}, so that a squared distance of such
      * values (3 × 1e300) stays finite.
      */
     public static final double MAX_LENGTH = 1e150;
 
+    /** 10^0 to 10^15, exact doubles. */
     private static final double[] POWERS_OF_TEN = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
         1e12, 1e13, 1e14, 1e15};
 

@@ -67,7 +67,7 @@ public final class BodyMap {
     private final Skeleton s;
     private final String[] normal;
     private final List<List<String>> tokens = new ArrayList<>();
-    /** Per landmark, which vertices are named like it ({@link #namedLike}). */
+    /** Per landmark, which vertices are named like it ({@link #verticesNamedLike}). */
     private final Map<String, boolean[]> named = new HashMap<>();
     /** BoneGroups' landmarks: root, chest, head; clavicle, upper-arm, elbow, wrist; hip, knee, ankle. */
     final Map<String, Integer> bodyLandmarks = new LinkedHashMap<>();
@@ -301,11 +301,11 @@ public final class BodyMap {
     }
 
     private boolean matches(String landmark, int v) {
-        return named.computeIfAbsent(landmark, this::namedLike)[v];
+        return named.computeIfAbsent(landmark, this::verticesNamedLike)[v];
     }
 
     /** Per vertex, whether it is a joint below the root whose normalised name the landmark's pattern matches. */
-    private boolean[] namedLike(String landmark) {
+    private boolean[] verticesNamedLike(String landmark) {
         boolean[] like = new boolean[s.vertexCount()];
         for (int v = 0; v < like.length; v++) {
             like[v] = !s.isEndSite(v) && s.parent(v) >= 0 && TABLE.namedLike(landmark, normal[v]);

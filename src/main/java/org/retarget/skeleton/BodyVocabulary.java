@@ -33,9 +33,14 @@ final class BodyVocabulary {
     final Set<String> stemIgnore = new HashSet<>();
     final Map<String, Pattern> patterns = new LinkedHashMap<>();
     final Map<String, String[]> groups = new LinkedHashMap<>();
-    /** {@link #tokens} and {@link #namedLike} of the names seen so far: a batch's rigs repeat their joint names. */
+    /**
+     * Names seen so far (a batch's rigs repeat their joint names), each cache emptied when it holds
+     * {@link #CACHE_LIMIT} entries: {@link #tokens} of a name without its namespace, and per landmark
+     * whether a normalised name is {@link #namedLike} it.
+     */
     private final Map<String, List<String>> tokensOf = new ConcurrentHashMap<>();
-    private final Map<String, Map<String, Boolean>> namedLike = new ConcurrentHashMap<>();
+    private final Map<String, Map<String, Boolean>> landmarkMatches = new ConcurrentHashMap<>();
+    static final int CACHE_LIMIT = 1 << 16;
 
     private BodyVocabulary() {
     }
@@ -114,7 +119,19 @@ final class BodyVocabulary {
 
     /** {@link #rawTokens} without side, prefix and namespace tokens (unmodifiable). */
     List<String> tokens(String name) {
-        return tokensOf.computeIfAbsent(name, this::kept);
+        return bounded(tokensOf).computeIfAbsent(name.substring(name.lastIndexOf(':') + 1), this::kept);
+    }
+
+    /** How many names {@link #tokens} holds now (at most {@link #CACHE_LIMIT}). */
+    int cachedNames() {
+        return tokensOf.size();
+    }
+
+    private static <V> Map<String, V> bounded(Map<String, V> cache) {
+        if (cache.size() >= CACHE_LIMIT) {
+            cache.clear();
+        }
+        return cache;
     }
 
     private List<String> kept(String name) {
@@ -129,7 +146,7 @@ final class BodyVocabulary {
 
     /** Whether the landmark's pattern matches the whole normalised name {@code normal}. */
     boolean namedLike(String landmark, String normal) {
-        return namedLike.computeIfAbsent(landmark, k -> new ConcurrentHashMap<>())
+        return bounded(landmarkMatches.computeIfAbsent(landmark, k -> new ConcurrentHashMap<>()))
                 .computeIfAbsent(normal, n -> patterns.get(landmark).matcher(n).matches());
     }
 

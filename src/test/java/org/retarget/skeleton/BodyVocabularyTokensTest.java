@@ -53,4 +53,15 @@ class BodyVocabularyTokensTest {
         }
         assertTrue(names > 1000, names + " joint names");
     }
+
+    @Test
+    void theTokenCacheIgnoresNamespacesAndStaysBounded() {
+        BodyVocabulary table = BodyVocabulary.TABLE;
+        assertEquals(table.tokens("LeftForeArm"), table.tokens("mixamorig7:LeftForeArm"));
+        for (int i = 0; i < BodyVocabulary.CACHE_LIMIT + 100; i++) {
+            table.tokens("rig" + i + ":Joint" + i);
+            assertTrue(table.cachedNames() <= BodyVocabulary.CACHE_LIMIT, "after " + i + " names");
+        }
+        assertEquals(List.of("joint", "5"), table.tokens("other:Joint_05"));
+    }
 }

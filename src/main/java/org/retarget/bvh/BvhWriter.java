@@ -251,9 +251,10 @@ public final class BvhWriter {
     }
 
     /**
-     * The shortest decimal that reads back as {@code x}, without exponent and without ".0": the
-     * digits of {@link Double#toString} with its exponent written out (what
-     * {@code BigDecimal.valueOf(x).toPlainString()} gives).
+     * The digits of {@link Double#toString} — a decimal that reads back as {@code x}, the shortest
+     * one for every value of a BVH file's range (Java 17 writes a digit more for some values beyond
+     * 1e6 or below 1e-6) — with its exponent written out and without ".0", as
+     * {@code BigDecimal.valueOf(x).toPlainString()} writes it.
      */
     static String plain(double x) {
         if (x == 0) {

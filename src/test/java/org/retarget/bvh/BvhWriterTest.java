@@ -130,7 +130,7 @@ class BvhWriterTest {
 
     /** {@code plain} is BigDecimal's positional text of the shortest decimal, trailing zeros and ".0" cut. */
     @Property(tries = 3000)
-    void plainIsTheShortestDecimalWithoutExponent(@ForAll long bits) {
+    void plainIsDoubleToStringsDigitsWithoutExponent(@ForAll long bits) {
         double x = Double.longBitsToDouble(bits);
         if (!Double.isFinite(x) || x == 0) {
             return;

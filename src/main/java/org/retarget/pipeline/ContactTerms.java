@@ -232,53 +232,61 @@ final class ContactTerms {
         if (pairs.length == 0) {
             return terms;
         }
-        int frames = source.frameCount();
-        int last = frames - 1;
+        int last = source.frameCount() - 1;
         while (read < Math.min(last, t + window + radius)) {
             read++;
-            double[] x = fk.compute(source.copyFrame(read, row), path).positions();
-            double[] c = closeness[read % closeness.length];
-            boolean any = false;
-            for (int i = 0; i < pairs.length; i++) {
-                c[i] = closeness(ForwardKinematics.distance(x, sourceA[i], sourceB[i]));
-                any |= c[i] > 0;
-            }
-            anyClose[read % anyClose.length] = any;
+            readCloseness(read);
         }
         while (maximised < Math.min(last, t + radius)) {
             maximised++;
-            double[] m = maxima[maximised % maxima.length];
-            Arrays.fill(m, 0);
-            int from = Math.max(0, maximised - window);
-            int to = Math.min(last, maximised + window);
-            // frames where no pair is close leave every maximum at 0
-            boolean any = false;
-            for (int s = from; s <= to; s++) {
-                if (anyClose[s % anyClose.length]) {
-                    any = true;
-                    double[] c = closeness[s % closeness.length];
-                    for (int i = 0; i < pairs.length; i++) {
-                        m[i] = Math.max(m[i], c[i]);
-                    }
-                }
-            }
-            anyMaximum[maximised % anyMaximum.length] = any;
+            maximise(maximised, last);
         }
         if (!anyMaximumWithin(Math.max(0, t - radius), Math.min(last, t + radius))) {
             // every blurred maximum is 0: the instance as it is
             return terms;
         }
+        return blended(terms, t, last);
+    }
+
+    /** The closeness c(d) of every contact pair on source frame {@code f}, and whether any is above 0. */
+    private void readCloseness(int f) {
+        double[] x = fk.compute(source.copyFrame(f, row), path).positions();
+        double[] c = closeness[f % closeness.length];
+        boolean any = false;
+        for (int i = 0; i < pairs.length; i++) {
+            c[i] = closeness(ForwardKinematics.distance(x, sourceA[i], sourceB[i]));
+            any |= c[i] > 0;
+        }
+        anyClose[f % anyClose.length] = any;
+    }
+
+    /** Each pair's largest closeness within the window around frame {@code f}, and whether any is above 0. */
+    private void maximise(int f, int last) {
+        double[] m = maxima[f % maxima.length];
+        Arrays.fill(m, 0);
+        // frames where no pair is close leave every maximum at 0
+        boolean any = false;
+        for (int s = Math.max(0, f - window); s <= Math.min(last, f + window); s++) {
+            if (anyClose[s % anyClose.length]) {
+                any = true;
+                raise(m, closeness[s % closeness.length]);
+            }
+        }
+        anyMaximum[f % anyMaximum.length] = any;
+    }
+
+    private static void raise(double[] maxima, double[] c) {
+        for (int i = 0; i < maxima.length; i++) {
+            maxima[i] = Math.max(maxima[i], c[i]);
+        }
+    }
+
+    /** {@code terms} with each pair's target and priority moved by its Gaussian-blurred maximum at frame t. */
+    private FrameInstance blended(FrameInstance terms, int t, int last) {
         double[] target = terms.pairTarget().clone();
         double[] priority = terms.pairPriority().clone();
         for (int i = 0; i < pairs.length; i++) {
-            double sum = 0;
-            double weight = 0;
-            for (int s = Math.max(0, t - radius); s <= Math.min(last, t + radius); s++) {
-                double w = gauss[s - t + radius];
-                sum += w * maxima[s % maxima.length][i];
-                weight += w;
-            }
-            double c = sum / weight;
+            double c = blurredMaximum(i, t, last);
             if (c > 0) {
                 int e = pairs[i];
                 double r = dgp.pathRatio(e);
@@ -288,6 +296,17 @@ final class ContactTerms {
             }
         }
         return terms.withPairs(target, priority);
+    }
+
+    private double blurredMaximum(int i, int t, int last) {
+        double sum = 0;
+        double weight = 0;
+        for (int s = Math.max(0, t - radius); s <= Math.min(last, t + radius); s++) {
+            double w = gauss[s - t + radius];
+            sum += w * maxima[s % maxima.length][i];
+            weight += w;
+        }
+        return sum / weight;
     }
 
     private boolean anyMaximumWithin(int from, int to) {

@@ -66,7 +66,7 @@ class ScriptsTest {
         // our methods' thresholds at a tenth, the JVM told not to print the command
         assertTrue(oneClip.indexOf("-XX:CompileCommand=quiet") >= 0
                 && oneClip.indexOf("-XX:CompileCommand=quiet") < oneClip.indexOf(early), oneClip);
-        assertFalse(launched(Map.of(), demo.toString(), "-d", dir.toString()).contains("CompileCommand"));
+        assertFalse(launched(Map.of(), demo.toString(), "-d", dir.toString()).contains("CompileThresholdScaling"));
         Path longClip = dir.resolve("long.bvh");
         Files.writeString(longClip, "HIERARCHY\nROOT Hips\n{\n}\nMOTION\nFrames: 20000\r\nFrame Time: 0.01\n");
         assertFalse(launched(Map.of(), longClip.toString(), "-o", dir.resolve("o.bvh").toString()).contains(c1));
@@ -82,6 +82,38 @@ class ScriptsTest {
         String batch = launched(Map.of("JAVA_OPTS", "-XX:InlineSmallCode=2500"), demo.toString(), "-d", dir.toString());
         assertTrue(batch.contains(inline) && batch.indexOf(inline) < batch.indexOf("-XX:InlineSmallCode=2500"), batch);
         assertTrue(oneClip.contains(inline), oneClip);
+    }
+
+    @Test
+    void theLauncherKeepsABatchsPerFileMethodsOnC1AndEachOfThemExists() throws Exception {
+        Path demo = Path.of("testdata/demo_contact.bvh").toAbsolutePath();
+        String batch = launched(Map.of(), demo.toString(), "-d", dir.toString());
+        List<String> methods = new ArrayList<>();
+        for (String option : batch.split(" ")) {
+            if (option.startsWith("-XX:CompileCommand=MaxNodeLimit,")) {
+                String[] f = option.substring("-XX:CompileCommand=MaxNodeLimit,".length()).split(",");
+                assertEquals("10", f[1], option);
+                methods.add(f[0]);
+            }
+        }
+        assertTrue(methods.size() >= 10, batch);
+        assertTrue(batch.indexOf("-XX:CompileCommand=quiet") < batch.indexOf("MaxNodeLimit"), batch);
+        // a renamed method would silently keep C2: each pattern names a method of the code
+        for (String m : methods) {
+            String[] cm = m.split("::");
+            boolean found = false;
+            for (java.lang.reflect.Method x : Class.forName(cm[0]).getDeclaredMethods()) {
+                found |= x.getName().equals(cm[1]);
+            }
+            assertTrue(found, m + " is not a method of the code");
+        }
+        String oneClip = launched(Map.of(), demo.toString(), "-o", dir.resolve("o.bvh").toString());
+        assertFalse(oneClip.contains("MaxNodeLimit"), oneClip);
+        Path longClip = dir.resolve("long.bvh");
+        Files.writeString(longClip, "HIERARCHY\nROOT Hips\n{\n}\nMOTION\nFrames: 20000\r\nFrame Time: 0.01\n");
+        assertFalse(launched(Map.of(), longClip.toString(), "-o", "x").contains("MaxNodeLimit"), "one long clip");
+        String tiers = launched(Map.of("JAVA_OPTS", "-XX:TieredStopAtLevel=4"), demo.toString(), "-d", dir.toString());
+        assertFalse(tiers.contains("MaxNodeLimit"), tiers);
     }
 
     @Test

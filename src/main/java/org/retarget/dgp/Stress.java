@@ -694,11 +694,16 @@ public final class Stress {
         // M_j = Σ 2π v v' over the ends strictly below j: one 6 × 6 outer product per term, summed
         // up the tree in one post-order pass. Both ends of a pair lie on its line: one v for both.
         // Coordinates are taken relative to the first root, where the products are of the body's size.
+        java.util.Arrays.fill(lineMoments, 0);
+        java.util.Arrays.fill(subtreeLineMoments, 0);
+        addPairLines();
+        addAnchorLines();
+        return diagonalUpTheTree(out);
+    }
+
+    /** Each pair's line moment, at both of its ends (kinematicDiagonal's v v', relative to the first root). */
+    private void addPairLines() {
         final double[] x = positions;
-        final double[] own = lineMoments;
-        final double[] below = subtreeLineMoments;
-        java.util.Arrays.fill(own, 0);
-        java.util.Arrays.fill(below, 0);
         final double ox = x[0];
         final double oy = x[1];
         final double oz = x[2];
@@ -714,9 +719,17 @@ public final class Stress {
             double d = Math.sqrt(rx * rx + ry * ry + rz * rz);
             if (d > 0) {
                 double inv = 1 / d;
-                addLine(own, a, b, ax, ay, az, rx * inv, ry * inv, rz * inv, 2 * pairPriority[e]);
+                addLine(lineMoments, a, b, ax, ay, az, rx * inv, ry * inv, rz * inv, 2 * pairPriority[e]);
             }
         }
+    }
+
+    /** Each inter-frame term's line moment at its end (three axis lines where its target distance is 0). */
+    private void addAnchorLines() {
+        final double[] x = positions;
+        final double ox = x[0];
+        final double oy = x[1];
+        final double oz = x[2];
         for (int k = 0; k < anchorVertex.length; k++) {
             int m = anchorVertex[k];
             double mx = x[3 * m] - ox;
@@ -729,14 +742,24 @@ public final class Stress {
             double weight = 2 * anchorPriority[k];
             if (anchorTarget[k] == 0 || d == 0) {
                 // ‖w × r‖² = Σ_c (e_c · (w × r))²: three lines through the end, along the axes
-                addLine(own, m, -1, mx, my, mz, 1, 0, 0, weight);
-                addLine(own, m, -1, mx, my, mz, 0, 1, 0, weight);
-                addLine(own, m, -1, mx, my, mz, 0, 0, 1, weight);
+                addLine(lineMoments, m, -1, mx, my, mz, 1, 0, 0, weight);
+                addLine(lineMoments, m, -1, mx, my, mz, 0, 1, 0, weight);
+                addLine(lineMoments, m, -1, mx, my, mz, 0, 0, 1, weight);
             } else {
-                addLine(own, m, -1, mx, my, mz, rx / d, ry / d, rz / d, weight);
+                addLine(lineMoments, m, -1, mx, my, mz, rx / d, ry / d, rz / d, weight);
             }
         }
+    }
+
+    /** The moments summed up the tree in post-order, and each variable's z' M z into {@code out}. */
+    private double[] diagonalUpTheTree(double[] out) {
+        final double[] x = positions;
+        final double[] own = lineMoments;
+        final double[] below = subtreeLineMoments;
         final double[] w = axes;
+        final double ox = x[0];
+        final double oy = x[1];
+        final double oz = x[2];
         for (int v = vertexCount - 1; v >= 0; v--) {
             int p = parent[v];
             double jx = x[3 * v] - ox;

@@ -4,8 +4,6 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
-import java.util.TreeSet;
 
 /**
  * Anatomical bone groups ({@code shoulders}, {@code upper-arms}, {@code forearms}, {@code hands},
@@ -48,9 +46,9 @@ public final class BoneGroups {
         Landmarks lm = new Landmarks(skeleton);
         Map<String, List<Integer>> result = new LinkedHashMap<>();
         for (Map.Entry<String, String[]> g : TABLE.groups.entrySet()) {
-            Set<Integer> set = new TreeSet<>();
-            evaluate(g.getValue(), lm, result, set);
-            result.put(g.getKey(), List.copyOf(set));
+            boolean[] bone = new boolean[skeleton.vertexCount()];
+            evaluate(g.getValue(), lm, result, bone);
+            result.put(g.getKey(), ascending(bone));
         }
         return new BoneGroups(skeleton, result, lm.arms.size(), lm.legs.size());
     }
@@ -104,7 +102,19 @@ public final class BoneGroups {
         return BodyMap.normalise(name);
     }
 
-    private static void evaluate(String[] def, Landmarks lm, Map<String, List<Integer>> done, Set<Integer> out) {
+    /** The marked vertices, ascending. */
+    private static List<Integer> ascending(boolean[] marked) {
+        List<Integer> out = new ArrayList<>();
+        for (int v = 0; v < marked.length; v++) {
+            if (marked[v]) {
+                out.add(v);
+            }
+        }
+        return List.copyOf(out);
+    }
+
+    /** Marks the bones (lower vertices) of the group definition {@code def} in {@code out}. */
+    private static void evaluate(String[] def, Landmarks lm, Map<String, List<Integer>> done, boolean[] out) {
         switch (def[0]) {
             case "union" -> {
                 for (String g : def[1].split(",")) {
@@ -112,7 +122,9 @@ public final class BoneGroups {
                     if (b == null) {
                         throw new IllegalStateException("body-parts.tsv: union of " + g + " before it is defined");
                     }
-                    out.addAll(b);
+                    for (int v : b) {
+                        out[v] = true;
+                    }
                 }
             }
             case "path" -> {
@@ -163,22 +175,22 @@ public final class BoneGroups {
         }
 
         /** Bones from {@code top} (exclusive) down to {@code bottom} (inclusive); none unless top is above bottom. */
-        void path(int top, int bottom, Set<Integer> out) {
+        void path(int top, int bottom, boolean[] out) {
             if (top < 0 || bottom < 0 || !map.isAncestor(top, bottom)) {
                 return;
             }
             for (int v = bottom; v != top; v = s.parent(v)) {
-                out.add(v);
+                out[v] = true;
             }
         }
 
-        void subtree(int top, Set<Integer> out) {
+        void subtree(int top, boolean[] out) {
             if (top < 0) {
                 return;
             }
             for (int v = top + 1; v < s.vertexCount(); v++) {
                 if (map.isAncestor(top, v)) {
-                    out.add(v);
+                    out[v] = true;
                 }
             }
         }

@@ -15,11 +15,13 @@ import org.retarget.skeleton.Motion;
  * pose, each joint's rotation along the geodesic to the target's
  * ({@link DeviationSmoothing#scaleDeviation}), by a fraction that changes smoothly over time:
  * <ul>
- * <li>the target: the transfer's frame, or where a {@link TransferDescent} is given (and no joint is
- *     world-held) the transfer's frame improved on the paper's instance, its deviation from the
- *     transfer's scaled by 1 − n_t (n_t the spread, as below, of whether the source has a contact pair
- *     touching: near contact the transfer's distances, not the paper's δ that asks the hands apart),
- *     halved until the frame's error is at most the transfer's;</li>
+ * <li>with {@link FloorSolves} (and no joint world-held), the rows near contact first re-solved
+ *     ({@link FloorSolves#resolved}), each moved along the geodesic to its re-solved row by n_t, the
+ *     spread (as below) of whether the source has a contact pair touching (within Δ);</li>
+ * <li>the target: the transfer's frame, or with {@link FloorSolves} (and no joint world-held) the
+ *     transfer's frame improved on the paper's instance ({@link FloorSolves#improved}), its deviation
+ *     from the transfer's scaled by 1 − n_t (near contact the transfer's distances, not the paper's
+ *     δ that asks the hands apart), halved until the frame's error is at most the transfer's;</li>
  * <li>α_t, a fraction that brings frame t to at most the transfer's error, found by bisection from
  *     the solved frame (0 for a frame already there; the error need not be monotone along the way);</li>
  * <li>ᾱ, the maximum of α over ±{@value #WINDOW} frames blurred by a Gaussian of σ = {@value #WINDOW}/2
@@ -92,12 +94,13 @@ final class ClipFloor {
      * the source and the stage's instance {@code dgp}; {@code turn} turns the source positions into
      * the target's world (null: none); {@code worldHeld} derives the world-held joints' angles (null:
      * none); {@code contactFrames} gives the source's contact pairs ({@link ContactHold#frames}; null:
-     * none; asked for only when the clip is above the transfer's); {@code descent} improves the
-     * transfer's frames into the targets (null, or with world-held joints: the transfer's frames).
+     * none; asked for only when the clip is above the transfer's); {@code solves} re-solves the rows
+     * near contact and improves the transfer's frames into the targets (null, or with world-held
+     * joints: neither).
      * Returns how many frames moved (0 when the clip is at most the transfer's).
      */
     static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
-            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames, TransferDescent descent) {
+            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames, FloorSolves solves) {
         int frames = source.frameCount();
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         double[] sourceRow = new double[source.skeleton().channelCount()];
@@ -126,8 +129,11 @@ final class ClipFloor {
         for (int t = 0; t < frames && contact != null; t++) {
             touching[t] = contact.touching(sourcePositions[t]);
         }
-        if (descent != null && worldHeld == null) {
-            floor.improve(descent, touching, error, limit, sourcePositions, out);
+        if (solves != null && worldHeld == null) {
+            if (contact != null && solves.hasContacts()) {
+                clipError = floor.resolve(solves, touching, error, sourcePositions, out);
+            }
+            floor.improve(solves, touching, error, limit, sourcePositions, out);
         }
         double[] alpha = new double[frames];
         for (int t = 0; t < frames; t++) {
@@ -168,12 +174,47 @@ final class ClipFloor {
     }
 
     /**
+     * The rows near contact re-solved ({@link FloorSolves#resolved}): frame t's row moved the fraction
+     * n_t (n = {@link #blurredMaximum(double[])} of {@code touching}) along the geodesic to its
+     * re-solved row, in order, each tied to the previous frame's output; {@code error} updated. Returns
+     * the clip's error.
+     */
+    private double resolve(FloorSolves solves, boolean[] touching, double[] error, double[][] sourcePositions,
+            double[] out) {
+        int frames = error.length;
+        double[] near = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            near[t] = touching[t] ? 1 : 0;
+        }
+        double[] spread = blurredMaximum(near);
+        double[] row = new double[channels];
+        double[] previousOutput = null;
+        double clip = 0;
+        for (int t = 0; t < frames; t++) {
+            frame(t, sourcePositions, out);
+            if (spread[t] > 0) {
+                System.arraycopy(out, t * channels, row, 0, channels);
+                double[] resolved = solves.resolved(t, previous, x, row, previousOutput, transferRow, z);
+                DeviationSmoothing.scaleDeviation(transfer.skeleton(), resolved, row, spread[t], moved);
+                System.arraycopy(moved, 0, out, t * channels, channels);
+                frame(t, sourcePositions, out);
+                error[t] = errorAt(0);
+            } else {
+                solves.skip(t, x);
+            }
+            clip += error[t];
+            previousOutput = outFk.compute(from).positions().clone();
+        }
+        return clip;
+    }
+
+    /**
      * The targets of the frames that may move (within {@value #REACH} frames of one above the
-     * transfer's {@code limit}): {@code descent}'s row, its deviation from the transfer's scaled by
+     * transfer's {@code limit}): {@link FloorSolves#improved}, its deviation from the transfer's scaled by
      * 1 − n_t (n = {@link #blurredMaximum(double[])} of {@code touching}) and halved (at most
      * {@value #HALVINGS} times, then the transfer's) until the frame's error is at most the transfer's.
      */
-    private void improve(TransferDescent descent, boolean[] touching, double[] error, double[] limit,
+    private void improve(FloorSolves solves, boolean[] touching, double[] error, double[] limit,
             double[][] sourcePositions, double[] out) {
         int frames = error.length;
         double[] near = new double[frames];
@@ -196,7 +237,7 @@ final class ClipFloor {
             }
             frame(t, sourcePositions, out);
             System.arraycopy(transferRow, 0, row, 0, channels);
-            double[] improved = descent.row(t, previous, x, row, z);
+            double[] improved = solves.improved(t, previous, x, row, z);
             double keep = 1 - spread[t];
             for (int k = 0; keep > 0; k++) {
                 DeviationSmoothing.scaleDeviation(transfer.skeleton(), improved, row, keep, target);

@@ -119,14 +119,16 @@ final class StageLoop {
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
-        // the clip floor's targets: the transfer improved on the paper's instance over the joints this stage frees
+        // the clip floor's own solves, over the joints this stage frees
         PostureTerms towardTransfer = posture;
-        Supplier<TransferDescent> descent = acrossRigs ? null
-                : () -> new TransferDescent(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held,
-                        worldHeld), dgp, towardTransfer);
+        boolean pairs = contacts != null;
+        Supplier<FloorSolves> solves = acrossRigs ? null
+                : () -> new FloorSolves(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held, worldHeld),
+                        dgp, towardTransfer,
+                        pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null);
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
-                contact != null ? () -> contact : contactFrames, descent);
+                contact != null ? () -> contact : contactFrames, solves);
         this.smoothed = rows.smooths();
         this.out = rows.rows();
         this.theta0 = new double[columns.length];

@@ -51,8 +51,8 @@ final class StageOutput {
     private boolean clipFloored;
     /** The source's contact pairs for the clip floor (null: none). */
     private final Supplier<ContactHold.ContactFrames> contact;
-    /** The clip floor's improved transfer (null: the transfer's frames are its targets). */
-    private final Supplier<TransferDescent> descent;
+    /** The clip floor's own solves (null: none). */
+    private final Supplier<FloorSolves> solves;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
     /** Frame t's source and transfer positions are at t mod slots. */
@@ -85,14 +85,14 @@ final class StageOutput {
      *     at every row the floors try (its own instance: it holds buffers)
      * @param contact the source's contact pairs for the clip floor ({@link ContactHold#frames}; null: none),
      *     asked for only when the floor moves the clip
-     * @param descent the clip floor's improved transfer ({@link TransferDescent}; null: none), asked for only
-     *     when the floor moves the clip
+     * @param solves the clip floor's own solves ({@link FloorSolves}; null: none), asked for only when the
+     *     floor moves the clip
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
             Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld,
-            Supplier<ContactHold.ContactFrames> contact, Supplier<TransferDescent> descent) {
+            Supplier<ContactHold.ContactFrames> contact, Supplier<FloorSolves> solves) {
         this.contact = contact;
-        this.descent = descent;
+        this.solves = solves;
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -211,7 +211,7 @@ final class StageOutput {
         // the figures fed by the floor already say whether the clip is above the transfer
         if (clipFloor && (figures == null || figures.residual() > figures.transferResidual())) {
             clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles, contact,
-                    descent != null ? descent.get() : null) > 0;
+                    solves != null ? solves.get() : null) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

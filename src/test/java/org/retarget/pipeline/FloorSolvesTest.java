@@ -13,7 +13,7 @@ import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
-class TransferDescentTest {
+class FloorSolvesTest {
     /**
      * On every frame of a clip whose shoulders 0.7 solve is above the transfer's residual, the
      * improved transfer's error on the paper's instance is at most the transfer's, and below it on
@@ -34,7 +34,7 @@ class TransferDescentTest {
         FrameSolver solver = new FrameSolver(settings, settings.spg(), t, dgp.targetVertices(), false, held, null);
         PostureTerms posture = PostureTerms.of(t, dgp.targetVertices(),
                 settings.postureWeight() * dgp.balancedAnchorWeight(), PostureTerms.TRUNK_FACTOR);
-        TransferDescent descent = new TransferDescent(solver, dgp, posture);
+        FloorSolves descent = new FloorSolves(solver, dgp, posture, null);
         Motion transfer = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, morphology);
         ForwardKinematics sourceFk = new ForwardKinematics(s);
         ForwardKinematics transferFk = new ForwardKinematics(t);
@@ -50,7 +50,7 @@ class TransferDescentTest {
             double[] x = sourceFk.compute(m.frame(f)).positions().clone();
             double[] transferRow = transfer.frame(f);
             double[] z = transferFk.compute(transferRow).positions();
-            double[] row = descent.row(f, previous == null ? x : previous, x, transferRow, z);
+            double[] row = descent.improved(f, previous == null ? x : previous, x, transferRow, z);
             dgp.pairSums(previous == null ? x : previous, x, improvedFk.compute(row).positions(), z, sums);
             assertTrue(sums[1] <= sums[2], "frame " + f + ": " + sums[1] + " against the transfer's " + sums[2]);
             lower += sums[1] < 0.99 * sums[2] ? 1 : 0;

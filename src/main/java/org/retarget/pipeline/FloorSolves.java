@@ -1,0 +1,99 @@
+package org.retarget.pipeline;
+
+import org.retarget.dgp.DynDgp;
+import org.retarget.dgp.FrameInstance;
+
+/**
+ * The clip floor's own solves of a frame ({@link ClipFloor}; not in the paper), by the stage's
+ * {@link FrameSolver} over the joints the stage frees, with the stage's posture terms (which pull each
+ * free vertex toward its transfer position):
+ * <ul>
+ * <li>{@link #improved}: the transfer's frame improved on the paper's instance — frame t's
+ *     intra-frame terms (δ = τ̂/τ · d, the path priorities; no inter-frame, contact or feet terms) and
+ *     the posture terms, from the transfer's angles. The posture terms are 0 there and SPG returns the
+ *     best point it met, so the frame's error Σπ(d − δ)² is at most the transfer frame's; the posture
+ *     terms keep the improved frames near the transfer's, which changes smoothly over time.</li>
+ * <li>{@link #resolved}: a row re-solved on the stage's own terms but the feet's — the intra-frame
+ *     terms with the inter-frame terms tied to the previous frame's output, the contact pairs
+ *     ({@link ContactTerms}, frames in order) and the posture terms — from the row itself: the descent
+ *     the solve stopped goes on where the hands touch.</li>
+ * </ul>
+ */
+final class FloorSolves {
+    private static final int[] NO_VERTEX = new int[0];
+    private static final double[] NOTHING = new double[0];
+    private final FrameSolver solver;
+    private final DynDgp dgp;
+    /** Null: none. */
+    private final PostureTerms posture;
+    /** Null: none. */
+    private final ContactTerms contacts;
+    private final int[] columns;
+    private final double[] theta0;
+
+    /**
+     * With the stage's instance {@code dgp} (its inter-frame weight), a solver of its own, the stage's
+     * posture terms and a fresh instance of its contact pairs (each null: none).
+     */
+    FloorSolves(FrameSolver solver, DynDgp dgp, PostureTerms posture, ContactTerms contacts) {
+        this.solver = solver;
+        this.dgp = dgp;
+        this.posture = posture;
+        this.contacts = contacts;
+        this.columns = solver.columns();
+        this.theta0 = new double[columns.length];
+    }
+
+    /** Whether {@link #resolved} has contact pairs to keep. */
+    boolean hasContacts() {
+        return contacts != null;
+    }
+
+    /**
+     * Frame t's transfer row {@code transferRow} with the free angles improved, on the intra-frame
+     * terms from the source positions at t − 1 and t ({@code previousSource}, {@code source}; the same
+     * at t = 0); {@code transferPositions} are the transfer's positions of the frame.
+     */
+    double[] improved(int t, double[] previousSource, double[] source, double[] transferRow, double[] transferPositions) {
+        FrameInstance all = t == 0 ? dgp.firstFrame(source)
+                : dgp.nextFrame(previousSource, source, transferPositions, transferPositions);
+        FrameInstance terms = new FrameInstance(all.pairA(), all.pairB(), all.pairTarget(), all.pairPriority(),
+                NO_VERTEX, NOTHING, NOTHING, NOTHING);
+        return solve(t, terms, transferRow, transferRow, transferPositions);
+    }
+
+    /**
+     * Frame t's {@code row} re-solved (class comment), the inter-frame terms tied to
+     * {@code previousOutput} (the output's positions at t − 1; null at t = 0: none). Every frame t =
+     * 0, 1, … must be passed in order, to this or to {@link #skip}, for the contact pairs' envelope.
+     */
+    double[] resolved(int t, double[] previousSource, double[] source, double[] row, double[] previousOutput,
+            double[] transferRow, double[] transferPositions) {
+        FrameInstance terms = previousOutput == null ? dgp.firstFrame(source)
+                : dgp.nextFrame(previousSource, source, previousOutput, transferPositions);
+        return solve(t, contacts.applyTo(terms, t), row, transferRow, transferPositions);
+    }
+
+    /** Frame t not re-solved: the contact pairs' envelope moves on. */
+    void skip(int t, double[] source) {
+        contacts.applyTo(dgp.firstFrame(source), t);
+    }
+
+    private double[] solve(int t, FrameInstance terms, double[] start, double[] transferRow, double[] transferPositions) {
+        if (posture != null) {
+            terms = posture.addTo(terms, transferPositions);
+        }
+        for (int j = 0; j < columns.length; j++) {
+            theta0[j] = start[columns[j]];
+        }
+        solver.resetSpectralStep();
+        solver.prepare(transferRow, theta0);
+        double[] theta = solver.solve(t, terms, transferRow, transferPositions, theta0, true).theta();
+        double[] out = start.clone();
+        for (int j = 0; j < columns.length; j++) {
+            double reference = transferRow[columns[j]];
+            out[columns[j]] = reference + Angles.wrap(theta[j] - reference);
+        }
+        return out;
+    }
+}

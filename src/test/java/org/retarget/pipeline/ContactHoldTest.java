@@ -166,7 +166,7 @@ class ContactHoldTest {
      * The clip floor spends its slack on the touching frames ({@link ClipFloor}): on a 30 fps clip
      * whose shoulders 0.7 solve is above the transfer's residual, the floored clip is at most the
      * transfer's and keeps the hands' distances closer to the source's than the floor that moves
-     * every frame all the way to the transfer (no contact pairs, no improved targets): measured 0.31
+     * every frame all the way to the transfer (no contact pairs, no floor solves): measured 0.30
      * against 1.39 % of the height on the wrists and the fingertips at the head (transfer 1.54 %).
      */
     @Test
@@ -194,18 +194,19 @@ class ContactHoldTest {
     /**
      * On a quadruped whose front paws are near its head on every frame, all 0.9 then shoulders 0.7
      * solves above the transfer's residual; floored, the clip is at most the transfer's and the paws
-     * keep within ¼ of the transfer's contact error (measured 0.15; the per-frame easing before 0.16,
-     * a uniform easing 0.33, moved all the way 0.53).
+     * keep within a tenth of the transfer's contact error, as the rows near contact are re-solved
+     * ({@link FloorSolves#resolved}; measured 0.06; without the re-solve 0.15, the per-frame easing
+     * before 0.16, a uniform easing 0.33, moved all the way 0.53).
      */
     @Test
-    void aClipNearContactOnEveryFrameIsFlooredFrameByFrame() {
+    void aClipNearContactOnEveryFrameKeepsItsContactsThroughTheFloor() {
         Motion m = SharedBvhData.motion("other/quadruped_dog/rubtsov_mann_dog_D1_010_KAN01_002.bvh");
         Morphology morphology = Morphology.identity(m.skeleton())
                 .scaled(List.of(MorphologySpec.parse("all=0.9"), MorphologySpec.parse("shoulders=0.7")));
         DgpRun run = flooredAndNot(m, morphology)[0];
         double dgp = contactError(m, run.output());
         double transfer = contactError(m, run.transfer());
-        assertTrue(dgp < 0.25 * transfer, "contacts " + dgp + " against the transfer's " + transfer);
+        assertTrue(dgp < 0.1 * transfer, "contacts " + dgp + " against the transfer's " + transfer);
     }
 
     /**

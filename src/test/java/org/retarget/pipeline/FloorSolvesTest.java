@@ -16,10 +16,10 @@ import org.retarget.skeleton.Skeleton;
 class FloorSolvesTest {
     /**
      * On every frame of a clip whose shoulders 0.7 solve is above the transfer's residual, the
-     * improved transfer's error on the paper's instance is at most the transfer's, and below it on
-     * most frames (measured: 1 % lower or more on every one of the 108 frames, the clip's Σ error 0.73
-     * of the transfer's); the joints the
-     * edit does not reach keep the transfer's angles.
+     * improved transfer's ({@link FloorSolves#improved}) error on the paper's instance is at most the
+     * transfer's, and below it on most frames (measured: 1 % lower or more on every one of the 108
+     * frames, the clip's Σ error 0.73 of the transfer's); the joints the edit does not reach keep the
+     * transfer's angles.
      */
     @Test
     void theImprovedTransferIsNeverAboveTheTransferAndKeepsTheHeldJoints() {

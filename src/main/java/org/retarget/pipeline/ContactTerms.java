@@ -20,7 +20,9 @@ import org.retarget.skeleton.Skeleton;
  * <pre>  π' = π (1 + K g c_t),   δ' = (r + (1 − r) c_t) d,</pre>
  * d the source's distance at frame t, r = τ̂/τ the pair's path ratio (δ = r d the paper's target),
  * K the weight, g = min(1, {@value #FULL_PAIRS}/n) for the n pairs between the pair's two parts
- * (hands with every finger joint have hundreds: each gains less), and c_t the pair's closeness over
+ * (hands with every finger joint have hundreds: each gains less) except g = {@value #TOP_SHARE} for
+ * the pair of the two parts' top joints (the wrists, a wrist and the head joint: it places one part
+ * against the other, the pairs below turn them), and c_t the pair's closeness over
  * time: c(d) = 1 at d ≤ Δ, falling as a cubic smoothstep to 0 at d ≥ {@value #FAR} Δ, then the
  * maximum of c over ±W frames blurred by a Gaussian of σ = W/2
  * ({@link ClipFloor#blurredMaximum(double[], int)}), W = {@value #WINDOW_SECONDS} s in frames. The
@@ -41,6 +43,11 @@ final class ContactTerms {
      * CMU hand) gain.
      */
     static final int FULL_PAIRS = 36;
+    /**
+     * The share g of the pair between the top joints of its two parts (the wrists; a wrist and the
+     * head joint), whatever the parts' vertex count.
+     */
+    static final double TOP_SHARE = 3;
     /** The half-width W of c's envelope over time, in seconds. */
     static final double WINDOW_SECONDS = 0.2;
     /** W in frames at most (a clip at more than 5,000 frames per second). */
@@ -95,11 +102,11 @@ final class ContactTerms {
             count.merge(partPair(part, first.pairA()[e], first.pairB()[e]), 1, Integer::sum);
         }
         for (int i = 0; i < pairs.length; i++) {
-            share[i] = Math.min(1, FULL_PAIRS / (double) count.get(partPair(part, first.pairA()[pairs[i]],
-                    first.pairB()[pairs[i]])));
             // one tree: target vertex v is source vertex v
             sourceA[i] = first.pairA()[pairs[i]];
             sourceB[i] = first.pairB()[pairs[i]];
+            share[i] = isTop(target, part, sourceA[i]) && isTop(target, part, sourceB[i]) ? TOP_SHARE
+                    : Math.min(1, FULL_PAIRS / (double) count.get(partPair(part, sourceA[i], sourceB[i])));
         }
         int[] ends = java.util.stream.IntStream.concat(Arrays.stream(sourceA), Arrays.stream(sourceB))
                 .toArray();
@@ -183,6 +190,11 @@ final class ContactTerms {
             }
         }
         return kept.stream().mapToInt(Integer::intValue).toArray();
+    }
+
+    /** Whether vertex v is the top joint of its part ({@link #parts}): its parent lies in another. */
+    private static boolean isTop(Skeleton s, int[] part, int v) {
+        return s.parent(v) < 0 || part[s.parent(v)] != part[v];
     }
 
     /** The unordered pair of parts of vertices u and v, as one key. */

@@ -18,7 +18,9 @@ import org.retarget.skeleton.Skeleton;
 /**
  * Where a clip's contact error lies: {@code scripts/bench ContactDiagnosis FILE EDIT [VARIANT]} — per
  * pair of the EditSweep contact measure, per band of the source's distance (% of height), frames,
- * the mean |d − d_source| of dgp and of the transfer, and dgp's mean signed error.
+ * the mean |d − d_source| of dgp and of the transfer, and dgp's mean signed error;
+ * {@code JAVA_OPTS=-Dwithin=0.1}: each frame with a pair within that fraction of the height, its
+ * evaluations and each pair's source distance and signed errors (* where the measure counts it).
  */
 public final class ContactDiagnosisBenchmark {
     private ContactDiagnosisBenchmark() {
@@ -63,6 +65,28 @@ public final class ContactDiagnosisBenchmark {
                     System.out.printf(Locale.ROOT, "%-16s %-16s d %4.1f-%4.1f%%h frames %5d  dgp %6.3f (signed %+6.3f)  transfer %6.3f%n",
                             s.name(pair[0]), s.name(pair[1]), 10.0 * b / bands, 10.0 * (b + 1) / bands, n[b],
                             100 * od[b] / n[b] / h, 100 * signed[b] / n[b] / h, 100 * td[b] / n[b] / h);
+                }
+            }
+        }
+        double within = Double.parseDouble(System.getProperty("within", "0"));
+        if (within > 0) {
+            // every frame with a measured pair within `within` × height (* where the measure counts one):
+            // the source's distance, dgp's and the transfer's signed error, % of height
+            for (int f = 0; f < m.frameCount(); f++) {
+                StringBuilder sb = new StringBuilder();
+                boolean counted = false;
+                for (int[] pair : pairs) {
+                    double ds = distance(sx, f * stride, pair);
+                    if (ds < within * h) {
+                        counted |= ds < 0.1 * h;
+                        sb.append(String.format(Locale.ROOT, "  %s-%s %.2f: dgp %+.3f tr %+.3f", s.name(pair[0]),
+                                s.name(pair[1]), 100 * ds / h, 100 * (distance(ox, f * stride, pair) - ds) / h,
+                                100 * (distance(tx, f * stride, pair) - ds) / h));
+                    }
+                }
+                if (sb.length() > 0) {
+                    System.out.printf(Locale.ROOT, "frame %5d %s evals %3d%s%n", f, counted ? "*" : " ",
+                            run.frames().evaluations(f), sb);
                 }
             }
         }

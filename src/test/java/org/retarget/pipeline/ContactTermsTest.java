@@ -112,9 +112,17 @@ class ContactTermsTest {
             }
         }
         assertTrue(boosted > minBoosted, "the demo's hands meet: " + boosted + " pair-frames with c > 1/2");
+        int[] part = ContactTerms.parts(s);
+        int tops = 0;
         for (int i = 0; i < pairs.length; i++) {
-            assertEquals(1, contacts.share(i), "a CMU hand has six vertices: 36 pairs between the hands");
+            int a = first.pairA()[pairs[i]];
+            int b = first.pairB()[pairs[i]];
+            boolean top = part[s.parent(a)] != part[a] && part[s.parent(b)] != part[b];
+            tops += top ? 1 : 0;
+            assertEquals(top ? ContactTerms.TOP_SHARE : 1, contacts.share(i), s.name(a) + " - " + s.name(b)
+                    + ": a CMU hand has six vertices, 36 pairs between the hands; the wrists' and wrist-head pairs more");
         }
+        assertEquals(3, tops, "the wrists, each wrist and the head joint");
         assertThrows(IllegalStateException.class, () -> contacts.applyTo(dgp.firstFrame(java.util.Arrays.copyOf(x, stride)), 3));
         return window;
     }

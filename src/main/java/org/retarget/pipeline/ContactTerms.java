@@ -47,7 +47,7 @@ final class ContactTerms {
      * The share g of the pair between the top joints of its two parts (the wrists; a wrist and the
      * head joint), whatever the parts' vertex count.
      */
-    static final double TOP_SHARE = 3;
+    static final double TOP_SHARE = 2;
     /** The half-width W of c's envelope over time, in seconds. */
     static final double WINDOW_SECONDS = 0.2;
     /** W in frames at most (a clip at more than 5,000 frames per second). */

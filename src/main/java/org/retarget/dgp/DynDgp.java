@@ -478,6 +478,14 @@ public final class DynDgp {
     }
 
     /**
+     * The intra-frame terms of frame t alone, no anchor ({@code xPrevious} the source positions at
+     * t − 1, {@code x} at t; the same at t = 1).
+     */
+    public FrameInstance intraFrame(double[] xPrevious, double[] x) {
+        return intraFrame(xPrevious, x, new int[0], new double[0], new double[0], new double[0]);
+    }
+
+    /**
      * The terms of frame t ≥ 2.
      *
      * @param xPrevious the source positions at t − 1

@@ -29,12 +29,13 @@ import org.retarget.skeleton.Motion;
  * <li>frame t moved by a_t = max(α_t, ᾱ_t), or, where that pose is above the transfer's error (the
  *     error is not monotone along the way), by the largest fraction between α_t and a_t that is not.</li>
  * </ul>
- * So no frame ends above the transfer's error (to the rounding of a full move, whose rotations come
- * back through Euler angles), and the clip's residual is at most the transfer's. Where the source's
- * hands touch (a pair of {@link ContactHold.ContactFrames} within Δ), the moves undo the contacts the
- * solve kept, and the frames whose error is below the transfer's leave the clip slack: those frames
- * then move by a_t (1 − P_t) instead, P the protection of {@link #protection}, which spends the slack
- * on the touching frames whose contact pairs gain the most per error. A clip already at most the
+ * So no frame moved by a_t ends above the transfer frame's error (to the rounding of a full move,
+ * whose rotations come back through Euler angles). Where the source's hands touch (a pair of
+ * {@link ContactHold.ContactFrames} within Δ), the moves undo the contacts the solve kept, and the
+ * frames whose error is below the transfer's leave the clip slack: the frames then move by
+ * a_t (1 − P_t) instead, P the protection of {@link #protection}, which spends the slack on the
+ * touching frames whose contact pairs gain the most per error — frames near them may then end above
+ * the transfer frame's error, the clip's total Σ_t not: the clip's residual is at most the transfer's. A clip already at most the
  * transfer's is left as it is: frames above the transfer within a clip below it stay, as moving them
  * would jump where the clip needs no floor (docs/quality.md). The world-held joints ({@link EditReach})
  * are not moved along their own geodesic: at every fraction their angles are derived again from the
@@ -47,7 +48,7 @@ final class ClipFloor {
     private static final int HALVINGS = 8;
     /** Levels of the protection of a run of touching frames ({@link #protection}): 1/16, 2/16, …, 1. */
     private static final int LEVELS = 16;
-    /** How far, in frames, a change of one frame's fraction reaches through {@link #blurredMaximum(double[])}. */
+    /** How far, in frames, a change of one frame's fraction reaches through {@link #blurredMaximum(double[])}: ±W, then ±⌈3σ⌉. */
     private static final int REACH = WINDOW + (int) Math.ceil(3 * (WINDOW / 2.0));
     /** The least contact error, in Δ, a raise of the protection must lower (no raise for rounding). */
     private static final double LEAST_GAIN = 1e-6;
@@ -63,7 +64,7 @@ final class ClipFloor {
     private final double[] moved;
     private final double[] sums = new double[3];
     private final DynDgp.PairBuffers pairBuffers;
-    /** The rows the frames move toward: the transfer's, or improved ({@link #improve}). */
+    /** The rows the frames move toward, set once before the fractions: null the transfer's, else {@link #improvedTargets}. */
     private double[] targetRows;
     private double[] previous;
     private double[] x;
@@ -86,7 +87,6 @@ final class ClipFloor {
         this.from = new double[channels];
         this.to = new double[channels];
         this.moved = new double[channels];
-        this.targetRows = transfer.values();
     }
 
     /**
@@ -133,7 +133,7 @@ final class ClipFloor {
             if (contact != null && solves.hasContacts()) {
                 clipError = floor.resolve(solves, touching, error, sourcePositions, out);
             }
-            floor.improve(solves, touching, error, limit, sourcePositions, out);
+            floor.targetRows = floor.improvedTargets(solves, touching, error, limit, sourcePositions, out);
         }
         double[] alpha = new double[frames];
         for (int t = 0; t < frames; t++) {
@@ -144,7 +144,7 @@ final class ClipFloor {
         }
         double[] envelope = blurredMaximum(alpha);
         double[] move = new double[frames];
-        boolean eased = false;
+        boolean touchingMoves = false;
         for (int t = 0; t < frames; t++) {
             double a = Math.min(1, Math.max(alpha[t], envelope[t]));
             if (a <= 0) {
@@ -156,9 +156,9 @@ final class ClipFloor {
             }
             move[t] = a;
             error[t] = floor.errorAt(a);
-            eased |= touching[t];
+            touchingMoves |= touching[t];
         }
-        double[] fraction = eased ? floor.protection(move, touching, error, clipTransferError, contact, sourcePositions, out)
+        double[] fraction = touchingMoves ? floor.protection(move, touching, error, clipTransferError, contact, sourcePositions, out)
                 : move;
         int count = 0;
         for (int t = 0; t < frames; t++) {
@@ -212,9 +212,10 @@ final class ClipFloor {
      * The targets of the frames that may move (within {@value #REACH} frames of one above the
      * transfer's {@code limit}): {@link FloorSolves#improved}, its deviation from the transfer's scaled by
      * 1 − n_t (n = {@link #blurredMaximum(double[])} of {@code touching}) and halved (at most
-     * {@value #HALVINGS} times, then the transfer's) until the frame's error is at most the transfer's.
+     * {@value #HALVINGS} times, then the transfer's) until the frame's error is at most the transfer's;
+     * the transfer's where n_t = 1 (no solve). Returns the rows of all frames, the transfer's elsewhere.
      */
-    private void improve(FloorSolves solves, boolean[] touching, double[] error, double[] limit,
+    private double[] improvedTargets(FloorSolves solves, boolean[] touching, double[] error, double[] limit,
             double[][] sourcePositions, double[] out) {
         int frames = error.length;
         double[] near = new double[frames];
@@ -228,17 +229,17 @@ final class ClipFloor {
             }
         }
         double[] spread = blurredMaximum(near);
-        double[] rows = transfer.values().clone();
+        double[] rows = transfer.values();
         double[] row = new double[channels];
         double[] target = new double[channels];
         for (int t = 0; t < frames; t++) {
-            if (!mayMove[t]) {
+            double keep = 1 - spread[t];
+            if (!mayMove[t] || keep <= 0) {
                 continue;
             }
             frame(t, sourcePositions, out);
             System.arraycopy(transferRow, 0, row, 0, channels);
             double[] improved = solves.improved(t, previous, x, row, z);
-            double keep = 1 - spread[t];
             for (int k = 0; keep > 0; k++) {
                 DeviationSmoothing.scaleDeviation(transfer.skeleton(), improved, row, keep, target);
                 if (rowError(target) <= transferError) {
@@ -250,7 +251,7 @@ final class ClipFloor {
                 System.arraycopy(target, 0, rows, t * channels, channels);
             }
         }
-        targetRows = rows;
+        return rows;
     }
 
     /**
@@ -277,8 +278,8 @@ final class ClipFloor {
         }
         Protection state = new Protection(move, error.clone(), touching, contact, sourcePositions, out);
         int[] level = new int[runs.size()];
-        // per run its best raise {level, Δerror, Δcontact} (null: none), computed again near a change
-        double[][] raise = new double[runs.size()][];
+        // per run its best raise (null: none), computed again near a change
+        Raise[] raise = new Raise[runs.size()];
         boolean[] stale = new boolean[runs.size()];
         Arrays.fill(stale, true);
         while (true) {
@@ -288,7 +289,7 @@ final class ClipFloor {
                     raise[r] = state.bestRaise(runs.get(r), level[r], budget);
                     stale[r] = false;
                 }
-                if (raise[r] != null && (best < 0 || gain(raise[r]) > gain(raise[best]))) {
+                if (raise[r] != null && (best < 0 || raise[r].gain() > raise[best].gain())) {
                     best = r;
                 }
             }
@@ -296,13 +297,13 @@ final class ClipFloor {
                 break;
             }
             int[] run = runs.get(best);
-            level[best] = (int) raise[best][0];
+            level[best] = raise[best].level();
             state.raise(run, level[best]);
             for (int r = 0; r < runs.size(); r++) {
                 int[] other = runs.get(r);
                 boolean overlaps = other[0] - REACH <= run[1] + REACH && other[1] + REACH >= run[0] - REACH;
                 // a raise elsewhere may no longer fit the budget
-                stale[r] |= overlaps || raise[r] != null && state.clip + raise[r][1] > budget;
+                stale[r] |= overlaps || raise[r] != null && state.clip + raise[r].error() > budget;
             }
         }
         double[] fraction = new double[frames];
@@ -312,9 +313,12 @@ final class ClipFloor {
         return fraction;
     }
 
-    /** The contact error a raise {level, Δerror, Δcontact} lowers per error it adds. */
-    private static double gain(double[] raise) {
-        return -raise[2] / Math.max(raise[1], Double.MIN_NORMAL);
+    /** A raise of a run's protection to {@code level}: the error it adds and the contact error it adds (&lt; 0). */
+    private record Raise(int level, double error, double contact) {
+        /** The contact error it lowers per error it adds. */
+        double gain() {
+            return -contact / Math.max(error, Double.MIN_NORMAL);
+        }
     }
 
     /** The protection's state: p, its spread, each frame's error and contact error there, the clip's error. */
@@ -356,30 +360,29 @@ final class ClipFloor {
 
         /**
          * Of the raises of {@code run} from {@code level} that keep the clip within {@code budget} and
-         * lower the contact error, the one with the most {@link #gain}: {level, Δerror, Δcontact}; null
-         * where none.
+         * lower the contact error, the one with the most {@link Raise#gain}; null where none.
          */
-        double[] bestRaise(int[] run, int level, double budget) {
+        Raise bestRaise(int[] run, int level, double budget) {
             int frames = move.length;
             int lo = Math.max(0, run[0] - 2 * REACH);
             int hi = Math.min(frames - 1, run[1] + 2 * REACH);
-            double[] best = null;
+            Raise best = null;
             for (int l = level + 1; l <= LEVELS; l++) {
                 System.arraycopy(p, lo, trial, lo, hi - lo + 1);
                 Arrays.fill(trial, run[0], run[1] + 1, l / (double) LEVELS);
                 double dError = 0;
                 double dContact = 0;
                 for (int t = Math.max(0, run[0] - REACH); t <= Math.min(frames - 1, run[1] + REACH); t++) {
-                    double q = spreadAt(trial, t);
+                    double q = blurredMaximumAt(trial, t, WINDOW, WINDOW / 2.0);
                     if (q != spread[t]) {
                         frame(t, sourcePositions, out);
                         dError += errorAt(move[t] * (1 - q)) - error[t];
                         dContact += (touching[t] ? contact.error(x, outFk.positions()) : 0) - contactError[t];
                     }
                 }
-                double[] candidate = {l, dError, dContact};
+                Raise candidate = new Raise(l, dError, dContact);
                 if (dContact < -LEAST_GAIN * contact.delta() && clip + dError <= budget
-                        && (best == null || gain(candidate) > gain(best))) {
+                        && (best == null || candidate.gain() > best.gain())) {
                     best = candidate;
                 }
             }
@@ -391,7 +394,7 @@ final class ClipFloor {
             int frames = move.length;
             Arrays.fill(p, run[0], run[1] + 1, level / (double) LEVELS);
             for (int t = Math.max(0, run[0] - REACH); t <= Math.min(frames - 1, run[1] + REACH); t++) {
-                spread[t] = spreadAt(p, t);
+                spread[t] = blurredMaximumAt(p, t, WINDOW, WINDOW / 2.0);
                 frame(t, sourcePositions, out);
                 double e = errorAt(move[t] * (1 - spread[t]));
                 clip += e - error[t];
@@ -399,25 +402,6 @@ final class ClipFloor {
                 contactError[t] = touching[t] ? contact.error(x, outFk.positions()) : 0;
             }
         }
-    }
-
-    /** {@link #blurredMaximum(double[])} of {@code p} at frame t. */
-    private static double spreadAt(double[] p, int t) {
-        int frames = p.length;
-        double sigma = WINDOW / 2.0;
-        int radius = (int) Math.ceil(3 * sigma);
-        double sum = 0;
-        double weight = 0;
-        for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
-            double envelope = 0;
-            for (int u = Math.max(0, s - WINDOW); u <= Math.min(frames - 1, s + WINDOW); u++) {
-                envelope = Math.max(envelope, p[u]);
-            }
-            double w = Math.exp(-0.5 * (s - t) * (s - t) / (sigma * sigma));
-            sum += w * envelope;
-            weight += w;
-        }
-        return sum / weight;
     }
 
     /** The maximum of {@code alpha} over ±{@value #WINDOW} frames, blurred by a Gaussian of σ = {@value #WINDOW}/2. */
@@ -435,26 +419,29 @@ final class ClipFloor {
      * {@code sigma} over ±⌈3σ⌉ frames.
      */
     static double[] blurredMaximum(double[] alpha, int window, double sigma) {
-        int frames = alpha.length;
-        double[] envelope = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            for (int s = Math.max(0, t - window); s <= Math.min(frames - 1, t + window); s++) {
-                envelope[t] = Math.max(envelope[t], alpha[s]);
-            }
-        }
-        int radius = (int) Math.ceil(3 * sigma);
-        double[] blurred = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            double sum = 0;
-            double weight = 0;
-            for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
-                double w = sigma > 0 ? Math.exp(-0.5 * (s - t) * (s - t) / (sigma * sigma)) : 1;
-                sum += w * envelope[s];
-                weight += w;
-            }
-            blurred[t] = sum / weight;
+        double[] blurred = new double[alpha.length];
+        for (int t = 0; t < alpha.length; t++) {
+            blurred[t] = blurredMaximumAt(alpha, t, window, sigma);
         }
         return blurred;
+    }
+
+    /** {@link #blurredMaximum(double[], int, double)} at frame t alone. */
+    private static double blurredMaximumAt(double[] alpha, int t, int window, double sigma) {
+        int frames = alpha.length;
+        int radius = (int) Math.ceil(3 * sigma);
+        double sum = 0;
+        double weight = 0;
+        for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
+            double envelope = 0;
+            for (int u = Math.max(0, s - window); u <= Math.min(frames - 1, s + window); u++) {
+                envelope = Math.max(envelope, alpha[u]);
+            }
+            double w = sigma > 0 ? Math.exp(-0.5 * (s - t) * (s - t) / (sigma * sigma)) : 1;
+            sum += w * envelope;
+            weight += w;
+        }
+        return sum / weight;
     }
 
     /** Frame t of {@code out}, of the transfer and of the targets for {@link #errorAt}. */
@@ -464,7 +451,11 @@ final class ClipFloor {
         x = sourcePositions[t];
         z = transferFk.compute(transfer.copyFrame(t, transferRow)).positions();
         System.arraycopy(out, t * channels, from, 0, channels);
-        System.arraycopy(targetRows, t * channels, to, 0, channels);
+        if (targetRows != null) {
+            System.arraycopy(targetRows, t * channels, to, 0, channels);
+        } else {
+            System.arraycopy(transferRow, 0, to, 0, channels);
+        }
     }
 
     /**

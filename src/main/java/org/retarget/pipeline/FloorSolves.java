@@ -20,8 +20,6 @@ import org.retarget.dgp.FrameInstance;
  * </ul>
  */
 final class FloorSolves {
-    private static final int[] NO_VERTEX = new int[0];
-    private static final double[] NOTHING = new double[0];
     private final FrameSolver solver;
     private final DynDgp dgp;
     /** Null: none. */
@@ -55,11 +53,7 @@ final class FloorSolves {
      * at t = 0); {@code transferPositions} are the transfer's positions of the frame.
      */
     double[] improved(int t, double[] previousSource, double[] source, double[] transferRow, double[] transferPositions) {
-        FrameInstance all = t == 0 ? dgp.firstFrame(source)
-                : dgp.nextFrame(previousSource, source, transferPositions, transferPositions);
-        FrameInstance terms = new FrameInstance(all.pairA(), all.pairB(), all.pairTarget(), all.pairPriority(),
-                NO_VERTEX, NOTHING, NOTHING, NOTHING);
-        return solve(t, terms, transferRow, transferRow, transferPositions);
+        return solve(t, dgp.intraFrame(previousSource, source), transferRow, transferRow, transferPositions);
     }
 
     /**

@@ -73,6 +73,23 @@ class ThreadsRealFilesTest {
                 without.run(demo, longer, i -> { }).output().values()), "the contact pairs are active on the demo");
     }
 
+    /**
+     * A floored clip (the clip floor's re-solved touching rows, improved targets and protected runs,
+     * after the helper's smoothing): alpttex19 at shoulders 0.7, whose solve is above the transfer's
+     * residual, gives the same output on one and two threads.
+     */
+    @Test
+    void aFlooredClipIsTheSameOnOneAndTwoThreads() {
+        Motion clip = SharedBvhData.motion("other/misc/alpttex19_result_virtual_joints.bvh");
+        Morphology shorter = Morphology.identity(clip.skeleton()).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
+        AngleTransfer transfer = AngleTransfer.of(RootTranslation.COPY, 1);
+        sameOnOneAndTwoThreads(clip, shorter, DgpSettings.defaults(), transfer);
+        DgpRun floored = DistanceRetargeting.of(DgpSettings.defaults(), transfer).withThreads(2).run(clip, shorter, i -> { });
+        DgpRun unfloored = DistanceRetargeting.of(DgpSettings.defaults().withClipFloor(false), transfer).withThreads(2)
+                .run(clip, shorter, i -> { });
+        assertFalse(Arrays.equals(floored.output().values(), unfloored.output().values()), "the clip is floored");
+    }
+
     @Test
     void aHelperFarBehindTheSolveGivesTheSameOutput() throws InterruptedException {
         // every block handed to the helper starts 30 ms late: the solve runs ahead until it must wait

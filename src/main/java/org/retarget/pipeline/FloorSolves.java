@@ -28,12 +28,16 @@ final class FloorSolves {
     private final ContactTerms contacts;
     private final int[] columns;
     private final double[] theta0;
+    /** Where the solves' work is counted, frame by frame (the run's). */
+    private final FrameLog log;
 
     /**
      * With the stage's instance {@code dgp} (its inter-frame weight), a solver of its own, the stage's
-     * posture terms and a fresh instance of its contact pairs (each null: none).
+     * posture terms and a fresh instance of its contact pairs (each null: none); each solve's
+     * iterations and evaluations are added to its frame's in {@code log} ({@link FrameLog#floorSolved}).
      */
-    FloorSolves(FrameSolver solver, DynDgp dgp, PostureTerms posture, ContactTerms contacts) {
+    FloorSolves(FrameSolver solver, DynDgp dgp, PostureTerms posture, ContactTerms contacts, FrameLog log) {
+        this.log = log;
         this.solver = solver;
         this.dgp = dgp;
         this.posture = posture;
@@ -82,7 +86,9 @@ final class FloorSolves {
         }
         solver.resetSpectralStep();
         solver.prepare(transferRow, theta0);
-        double[] theta = solver.solve(t, terms, transferRow, transferPositions, theta0, true).theta();
+        FrameSolver.Solution solution = solver.solve(t, terms, transferRow, transferPositions, theta0, true);
+        log.floorSolved(t, solution.iterations(), solution.evaluations());
+        double[] theta = solution.theta();
         double[] out = start.clone();
         for (int j = 0; j < columns.length; j++) {
             double reference = transferRow[columns[j]];

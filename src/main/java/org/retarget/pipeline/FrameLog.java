@@ -6,7 +6,8 @@ import org.retarget.solve.StopReason;
 /**
  * What the solver did on every frame of a {@link DistanceRetargeting} run, in parallel arrays
  * indexed by frame (owned by this object; the getters read single entries). Iterations and
- * evaluations are summed over the stages of {@code --steps}; stress and stop reason are the last
+ * evaluations are summed over the stages of {@code --steps} and the clip floor's own solves of the
+ * frame ({@link FloorSolves}); stress and stop reason are the last
  * stage's; residuals are measured against the one-stage instance from the source to the final
  * target (so they compare with plain transfer).
  */
@@ -46,12 +47,12 @@ public final class FrameLog {
         return transferResidual[t];
     }
 
-    /** SPG iterations on frame t, summed over stages. */
+    /** SPG iterations on frame t, summed over stages and the clip floor's solves. */
     public int iterations(int t) {
         return iterations[t];
     }
 
-    /** Stress+gradient evaluations on frame t, summed over stages. */
+    /** Stress+gradient evaluations on frame t, summed over stages and the clip floor's solves. */
     public int evaluations(int t) {
         return evaluations[t];
     }
@@ -77,6 +78,12 @@ public final class FrameLog {
         iterations[t] += iter;
         evaluations[t] += eval;
         stopReason[t] = reason;
+    }
+
+    /** The clip floor solved frame t once more ({@link FloorSolves}): the solver's work. */
+    void floorSolved(int t, int iter, int eval) {
+        iterations[t] += iter;
+        evaluations[t] += eval;
     }
 
     /** Frame t repeated frame t − 1's output: its stress, no work. */

@@ -125,7 +125,7 @@ final class StageLoop {
         Supplier<FloorSolves> solves = acrossRigs ? null
                 : () -> new FloorSolves(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held, worldHeld),
                         dgp, towardTransfer,
-                        pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null);
+                        pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null, log);
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
                 contact != null ? () -> contact : contactFrames, solves);

@@ -96,11 +96,11 @@ final class ClipFloor {
      * none); {@code contactFrames} gives the source's contact pairs ({@link ContactHold#frames}; null:
      * none; asked for only when the clip is above the transfer's); {@code solves} re-solves the rows
      * near contact and improves the transfer's frames into the targets (null, or with world-held
-     * joints: neither).
+     * joints: neither; asked for only when the clip is above the transfer's).
      * Returns how many frames moved (0 when the clip is at most the transfer's).
      */
     static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
-            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames, FloorSolves solves) {
+            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames, Supplier<FloorSolves> floorSolves) {
         int frames = source.frameCount();
         ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
         double[] sourceRow = new double[source.skeleton().channelCount()];
@@ -129,7 +129,8 @@ final class ClipFloor {
         for (int t = 0; t < frames && contact != null; t++) {
             touching[t] = contact.touching(sourcePositions[t]);
         }
-        if (solves != null && worldHeld == null) {
+        if (floorSolves != null && worldHeld == null) {
+            FloorSolves solves = floorSolves.get();
             if (contact != null && solves.hasContacts()) {
                 clipError = floor.resolve(solves, touching, error, sourcePositions, out);
             }

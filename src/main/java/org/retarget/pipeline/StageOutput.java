@@ -86,7 +86,7 @@ final class StageOutput {
      * @param contact the source's contact pairs for the clip floor ({@link ContactHold#frames}; null: none),
      *     asked for only when the floor moves the clip
      * @param solves the clip floor's own solves ({@link FloorSolves}; null: none), asked for only when the
-     *     floor moves the clip
+     *     floor moves the clip and no joint is world-held
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
             Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld,
@@ -210,8 +210,7 @@ final class StageOutput {
         await(pending);
         // the figures fed by the floor already say whether the clip is above the transfer
         if (clipFloor && (figures == null || figures.residual() > figures.transferResidual())) {
-            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles, contact,
-                    solves != null ? solves.get() : null) > 0;
+            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles, contact, solves) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

@@ -131,10 +131,15 @@ final class ClipFloor {
         }
         if (floorSolves != null && worldHeld == null) {
             FloorSolves solves = floorSolves.get();
-            if (contact != null && solves.hasContacts()) {
-                clipError = floor.resolve(solves, touching, error, sourcePositions, out);
+            double[] near = new double[frames];
+            for (int t = 0; t < frames; t++) {
+                near[t] = touching[t] ? 1 : 0;
             }
-            floor.targetRows = floor.improvedTargets(solves, touching, error, limit, sourcePositions, out);
+            double[] spread = blurredMaximum(near);
+            if (contact != null && solves.hasContacts()) {
+                clipError = floor.resolve(solves, spread, error, sourcePositions, out);
+            }
+            floor.targetRows = floor.improvedTargets(solves, spread, error, limit, sourcePositions, out);
         }
         double[] alpha = new double[frames];
         for (int t = 0; t < frames; t++) {
@@ -176,18 +181,13 @@ final class ClipFloor {
 
     /**
      * The rows near contact re-solved ({@link FloorSolves#resolved}): frame t's row moved the fraction
-     * n_t (n = {@link #blurredMaximum(double[])} of {@code touching}) along the geodesic to its
-     * re-solved row, in order, each tied to the previous frame's output; {@code error} updated. Returns
-     * the clip's error.
+     * n_t ({@code spread}: {@link #blurredMaximum(double[])} of whether the source's hands touch) along
+     * the geodesic to its re-solved row, in order, each tied to the previous frame's output;
+     * {@code error} updated. Returns the clip's error.
      */
-    private double resolve(FloorSolves solves, boolean[] touching, double[] error, double[][] sourcePositions,
+    private double resolve(FloorSolves solves, double[] spread, double[] error, double[][] sourcePositions,
             double[] out) {
         int frames = error.length;
-        double[] near = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            near[t] = touching[t] ? 1 : 0;
-        }
-        double[] spread = blurredMaximum(near);
         double[] row = new double[channels];
         double[] previousOutput = null;
         double clip = 0;
@@ -212,24 +212,21 @@ final class ClipFloor {
     /**
      * The targets of the frames that may move (within {@value #REACH} frames of one above the
      * transfer's {@code limit}): {@link FloorSolves#improved}, its deviation from the transfer's scaled by
-     * 1 − n_t (n = {@link #blurredMaximum(double[])} of {@code touching}) and halved (at most
-     * {@value #HALVINGS} times, then the transfer's) until the frame's error is at most the transfer's;
-     * the transfer's where n_t = 1 (no solve). Returns the rows of all frames, the transfer's elsewhere.
+     * 1 − n_t (n = {@code spread}, as in {@link #resolve}) and halved (at most {@value #HALVINGS} times,
+     * then the transfer's) until the frame's error is at most the transfer's; the transfer's where
+     * n_t = 1 (no solve). Returns the rows of all frames, the transfer's elsewhere.
      */
-    private double[] improvedTargets(FloorSolves solves, boolean[] touching, double[] error, double[] limit,
+    private double[] improvedTargets(FloorSolves solves, double[] spread, double[] error, double[] limit,
             double[][] sourcePositions, double[] out) {
         int frames = error.length;
-        double[] near = new double[frames];
         boolean[] mayMove = new boolean[frames];
         for (int t = 0; t < frames; t++) {
-            near[t] = touching[t] ? 1 : 0;
             if (error[t] > limit[t]) {
                 for (int s = Math.max(0, t - REACH); s <= Math.min(frames - 1, t + REACH); s++) {
                     mayMove[s] = true;
                 }
             }
         }
-        double[] spread = blurredMaximum(near);
         double[] rows = transfer.values();
         double[] row = new double[channels];
         double[] target = new double[channels];

@@ -50,7 +50,7 @@ public final class DgpOptions {
         Map<String, List<String>> g = new LinkedHashMap<>();
         g.put("The paper's method", List.of("--paper", "--chained-steps"));
         g.put("Terms of the instance", List.of("--delta", "--interaction-horizon", "--inter-frame", "--anchor-weight",
-                "--keep-feet", "--foot-weight", "--posture-weight", "--contact-weight", "--edit-reach"));
+                "--keep-feet", "--foot-weight", "--posture-weight", "--contact-weight", "--edit-reach", "--clip-floor"));
         g.put("Start of each frame", List.of("--warm-start", "--transfer-check"));
         g.put("Solver and stop rule", List.of("--tolerance", "--gradient-tolerance", "--max-iterations",
                 "--max-evaluations", "--nonmonotone", "--memory", "--precondition", "--fresh-spectral-step"));
@@ -117,8 +117,8 @@ public final class DgpOptions {
             description = "With --steps: build each stage from the previous one's output and solve it fully, as the paper (K times one stage's cost).")
     boolean chainedSteps;
 
-    @Option(hidden = true, names = "--fresh-spectral-step",
-            description = "Restart SPG's spectral step on every frame instead of carrying it over from the previous frame.")
+    @Option(hidden = true, names = "--fresh-spectral-step", negatable = true,
+            description = "Restart SPG's spectral step on every frame instead of carrying it over from the previous frame (the paper).")
     boolean freshSpectralStep;
 
     @Option(hidden = true, names = "--transfer-check", negatable = true, defaultValue = "false", fallbackValue = "true",
@@ -152,6 +152,10 @@ public final class DgpOptions {
     @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "Move only the joints the --scale edit reaches (default).")
     boolean editReach;
+
+    @Option(hidden = true, names = "--clip-floor", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "On one rig, a clip whose error summed over its frames is above the angle transfer's has frames moved toward the transfer (default).")
+    boolean clipFloor;
 
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
             description = "Report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
@@ -243,6 +247,9 @@ public final class DgpOptions {
         }
         if (chosen("--edit-reach")) {
             s = s.withEditReach(editReach);
+        }
+        if (chosen("--clip-floor")) {
+            s = s.withClipFloor(clipFloor);
         }
         Arguments.positive("--contact-threshold", contactThreshold);
         return s;

@@ -189,6 +189,8 @@ class DgpOptionsTest {
         assertEquals(paper.withContactWeight(100), parsed("--paper", "--contact-weight", "100"));
         assertEquals(paper.withFootWeightOfTheInterFrameTerms(), parsed("--paper", "--keep-feet"));
         assertEquals(paper.withFootWeight(3), parsed("--paper", "--foot-weight", "3"));
+        assertEquals(paper.withCarrySpectralStep(true), parsed("--paper", "--no-fresh-spectral-step"));
+        assertEquals(paper.withClipFloor(true), parsed("--paper", "--clip-floor"));
     }
 
     @Test
@@ -230,6 +232,14 @@ class DgpOptionsTest {
         new CommandLine(off).parseArgs("--no-edit-reach");
         assertFalse(off.settings().editReach());
         assertFalse(parsed("--paper").editReach());
+    }
+
+    @Test
+    void clipFloorOption() {
+        assertTrue(parsed().clipFloor());
+        assertFalse(parsed("--no-clip-floor").clipFloor());
+        assertEquals(DgpSettings.defaults().withClipFloor(false), parsed("--no-clip-floor"),
+                "--no-clip-floor changes nothing else");
     }
 
     @Test

@@ -118,7 +118,7 @@ public final class DgpOptions {
     boolean chainedSteps;
 
     @Option(hidden = true, names = "--fresh-spectral-step", negatable = true,
-            description = "Restart SPG's spectral step on every frame instead of carrying it over from the previous frame (the paper).")
+            description = "Restart the spectral step on every frame (the paper).")
     boolean freshSpectralStep;
 
     @Option(hidden = true, names = "--transfer-check", negatable = true, defaultValue = "false", fallbackValue = "true",
@@ -146,7 +146,7 @@ public final class DgpOptions {
     Double postureWeight;
 
     @Option(hidden = true, names = "--contact-weight", paramLabel = "K",
-            description = "Hands touching each other or the head keep the source's distance: weight K (0: off). Default: " + (int) DgpSettings.DEFAULT_CONTACT_WEIGHT + ". e.g. --contact-weight 0")
+            description = "Weight of hands touching each other or the head keeping the source's distance (0: off). Default: " + (int) DgpSettings.DEFAULT_CONTACT_WEIGHT)
     Double contactWeight;
 
     @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",
@@ -154,11 +154,11 @@ public final class DgpOptions {
     boolean editReach;
 
     @Option(hidden = true, names = "--clip-floor", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "On one rig, a clip whose error summed over its frames is above the angle transfer's has frames moved toward the transfer (default).")
+            description = "Move a clip above the angle transfer's error toward it (default).")
     boolean clipFloor;
 
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
-            description = "Report: source vertices (>= 4 bones apart) closer than FRACTION x height are contacts. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
+            description = "Report: source vertices >= 4 bones apart closer than FRACTION x height touch. Default: ${DEFAULT-VALUE}")
     double contactThreshold;
 
     @Option(names = "--report", paramLabel = "FILE.json",

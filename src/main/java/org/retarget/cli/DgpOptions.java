@@ -146,7 +146,7 @@ public final class DgpOptions {
     Double postureWeight;
 
     @Option(hidden = true, names = "--contact-weight", paramLabel = "K",
-            description = "Weight of hands touching each other or the head keeping the source's distance (0: off). Default: " + (int) DgpSettings.DEFAULT_CONTACT_WEIGHT)
+            description = "Weight K of the hands' contacts with each other and the head (0: off). Default: " + (int) DgpSettings.DEFAULT_CONTACT_WEIGHT + ". e.g. --contact-weight 0")
     Double contactWeight;
 
     @Option(hidden = true, names = "--edit-reach", negatable = true, defaultValue = "true", fallbackValue = "true",
@@ -158,7 +158,7 @@ public final class DgpOptions {
     boolean clipFloor;
 
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
-            description = "Report: source vertices >= 4 bones apart closer than FRACTION x height touch. Default: ${DEFAULT-VALUE}")
+            description = "Report: vertices >= 4 bones apart within FRACTION x height touch. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
     double contactThreshold;
 
     @Option(names = "--report", paramLabel = "FILE.json",

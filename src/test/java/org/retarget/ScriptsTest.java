@@ -114,6 +114,10 @@ class ScriptsTest {
         assertFalse(launched(Map.of(), longClip.toString(), "-o", "x").contains("MaxNodeLimit"), "one long clip");
         String tiers = launched(Map.of("JAVA_OPTS", "-XX:TieredStopAtLevel=4"), demo.toString(), "-d", dir.toString());
         assertFalse(tiers.contains("MaxNodeLimit"), tiers);
+        // on-stack compiles by C2 later in a batch only, and not when JAVA_OPTS sets the tiers
+        String osr = "-XX:Tier4BackEdgeThreshold=400000";
+        assertTrue(batch.contains(osr), batch);
+        assertFalse(oneClip.contains(osr) || tiers.contains(osr), oneClip + "\n" + tiers);
     }
 
     @Test

@@ -19,10 +19,13 @@ import org.retarget.skeleton.Skeleton;
  * the source has them close:
  * <pre>  π' = π (1 + K g c_t),   δ' = (r + (1 − r) c_t) d,</pre>
  * d the source's distance at frame t, r = τ̂/τ the pair's path ratio (δ = r d the paper's target),
- * K the weight, g = min(1, {@value #FULL_PAIRS}/n) for the n pairs between the pair's two parts
- * (hands with every finger joint have hundreds: each gains less) except g = {@value #TOP_SHARE} for
- * the pair of the two parts' top joints (the wrists, a wrist and the head joint: it places one part
- * against the other, the pairs below turn them), and c_t the pair's closeness over
+ * K the weight, g the pair's share ({@link #share(boolean, boolean, int)}: for the n pairs between
+ * the pair's two parts, min(1, {@value #FULL_PAIRS}/n) between two hands and
+ * min({@value #HEAD_SHARE_CAP}, (36/n)^½) for n &lt; {@value #FULL_PAIRS} between a hand and the head,
+ * so that hands with every finger joint, with hundreds of pairs, gain less each and a hand of few
+ * vertices at the head more; g = {@value #TOP_SHARE} for the pair of the two parts' top joints, the
+ * wrists or a wrist and the head joint, which places one part against the other while the pairs
+ * below turn them), and c_t the pair's closeness over
  * time: c(d) = 1 at d ≤ Δ, falling as a cubic smoothstep to 0 at d ≥ {@value #FAR} Δ, then the
  * maximum of c over ±W frames blurred by a Gaussian of σ = W/2
  * ({@link ClipFloor#blurredMaximum(double[], int)}), W = {@value #WINDOW_SECONDS} s in frames. The
@@ -48,6 +51,12 @@ final class ContactTerms {
      * head joint), whatever the parts' vertex count.
      */
     static final double TOP_SHARE = 2;
+    /**
+     * The largest share g of a pair between a hand and the head other than the top joints' pair:
+     * a part pair of n &lt; {@value #FULL_PAIRS} pairs gains min({@value #HEAD_SHARE_CAP}, (36/n)^½)
+     * per pair, n (36/n)^½ = (36 n)^½ in all, between n and 36.
+     */
+    static final double HEAD_SHARE_CAP = 3;
     /** The half-width W of c's envelope over time, in seconds. */
     static final double WINDOW_SECONDS = 0.2;
     /** W in frames at most (a clip at more than 5,000 frames per second). */
@@ -105,8 +114,8 @@ final class ContactTerms {
             // one tree: target vertex v is source vertex v
             sourceA[i] = first.pairA()[pairs[i]];
             sourceB[i] = first.pairB()[pairs[i]];
-            share[i] = isTop(target, part, sourceA[i]) && isTop(target, part, sourceB[i]) ? TOP_SHARE
-                    : Math.min(1, FULL_PAIRS / (double) count.get(partPair(part, sourceA[i], sourceB[i])));
+            share[i] = share(isTop(target, part, sourceA[i]) && isTop(target, part, sourceB[i]),
+                    part[sourceA[i]] < 0 || part[sourceB[i]] < 0, count.get(partPair(part, sourceA[i], sourceB[i])));
         }
         int[] ends = java.util.stream.IntStream.concat(Arrays.stream(sourceA), Arrays.stream(sourceB))
                 .toArray();
@@ -202,6 +211,20 @@ final class ContactTerms {
         int a = Math.min(part[u], part[v]);
         int b = Math.max(part[u], part[v]);
         return ((long) a << 32) ^ (b & 0xffffffffL);
+    }
+
+    /**
+     * The share g of a contact pair, of the parts' top joints ({@code top}) or not, between a hand and
+     * the head ({@code atHead}) or the two hands, whose two parts have {@code n} pairs: {@value #TOP_SHARE}
+     * for the top joints' pair; else min(1, 36/n) between the hands and, at the head,
+     * min({@value #HEAD_SHARE_CAP}, (36/n)^½) for n &lt; 36 (36/n from 36 pairs on).
+     */
+    static double share(boolean top, boolean atHead, int n) {
+        if (top) {
+            return TOP_SHARE;
+        }
+        double even = FULL_PAIRS / (double) n;
+        return atHead && even > 1 ? Math.min(HEAD_SHARE_CAP, Math.sqrt(even)) : Math.min(1, even);
     }
 
     /** The share g of pair i of {@link #pairs()}. */

@@ -20,7 +20,8 @@ import org.retarget.skeleton.Skeleton;
  * pair of the EditSweep contact measure, per band of the source's distance (% of height), frames,
  * the mean |d − d_source| of dgp and of the transfer, and dgp's mean signed error;
  * {@code JAVA_OPTS=-Dwithin=0.1}: each frame with a pair within that fraction of the height, its
- * evaluations and each pair's source distance and signed errors (* where the measure counts it).
+ * evaluations, the solve's stop reason, its intra-frame error over the transfer frame's and each
+ * pair's source distance and signed errors (* where the measure counts it).
  */
 public final class ContactDiagnosisBenchmark {
     private ContactDiagnosisBenchmark() {
@@ -85,8 +86,9 @@ public final class ContactDiagnosisBenchmark {
                     }
                 }
                 if (sb.length() > 0) {
-                    System.out.printf(Locale.ROOT, "frame %5d %s evals %3d%s%n", f, counted ? "*" : " ",
-                            run.frames().evaluations(f), sb);
+                    System.out.printf(Locale.ROOT, "frame %5d %s evals %3d %-18s e/e~ %5.2f%s%n", f, counted ? "*" : " ",
+                            run.frames().evaluations(f), run.frames().stopReason(f).map(Enum::name).orElse("-"),
+                            run.frames().residual(f) / run.frames().transferResidual(f), sb);
                 }
             }
         }

@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.dgp.DynDgp;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.dgp.InterFrame;
@@ -118,13 +119,32 @@ class ContactTermsTest {
             int a = first.pairA()[pairs[i]];
             int b = first.pairB()[pairs[i]];
             boolean top = part[s.parent(a)] != part[a] && part[s.parent(b)] != part[b];
+            boolean atHead = part[a] < 0 || part[b] < 0;
             tops += top ? 1 : 0;
-            assertEquals(top ? ContactTerms.TOP_SHARE : 1, contacts.share(i), s.name(a) + " - " + s.name(b)
-                    + ": a CMU hand has six vertices, 36 pairs between the hands; the wrists' and wrist-head pairs more");
+            assertEquals(top ? ContactTerms.TOP_SHARE : atHead ? Math.sqrt(3) : 1, contacts.share(i), 1e-15,
+                    s.name(a) + " - " + s.name(b) + ": a CMU hand has six vertices, 36 pairs between the hands,"
+                    + " 12 to the head (Head and its end site), (36/12)^1/2 each; the wrists' and wrist-head pairs 2");
         }
         assertEquals(3, tops, "the wrists, each wrist and the head joint");
         assertThrows(IllegalStateException.class, () -> contacts.applyTo(dgp.firstFrame(java.util.Arrays.copyOf(x, stride)), 3));
         return window;
+    }
+
+    /**
+     * Between the hands a part pair of n ≤ 36 pairs gains the full weight per pair; at the head a hand
+     * of few vertices gains more per pair, (36/n)^½ up to 3; from 36 pairs on each gains 36/n.
+     */
+    @Test
+    void aFewVertexHandGainsMorePerPairAtTheHead() {
+        assertEquals(1, ContactTerms.share(false, false, 4));
+        assertEquals(3, ContactTerms.share(false, true, 4), 1e-15, "a wrist and its end site at a head and its end site");
+        assertEquals(ContactTerms.HEAD_SHARE_CAP, ContactTerms.share(false, true, 2), "capped");
+        assertEquals(Math.sqrt(3), ContactTerms.share(false, true, 12), 1e-15, "a CMU hand at the head");
+        assertEquals(1, ContactTerms.share(false, true, 36));
+        assertEquals(36.0 / 42, ContactTerms.share(false, true, 42), 1e-15, "a hand of 21 vertices at the head");
+        assertEquals(36.0 / 441, ContactTerms.share(false, false, 441), 1e-15, "two hands of 21 vertices");
+        assertEquals(ContactTerms.TOP_SHARE, ContactTerms.share(true, true, 4));
+        assertEquals(ContactTerms.TOP_SHARE, ContactTerms.share(true, false, 441));
     }
 
     @Test
@@ -171,11 +191,35 @@ class ContactTermsTest {
         assertTrue(with.summary().residual() < with.summary().transferResidual(), with.summary().toString());
     }
 
+    /**
+     * A few-vertex hand at the head keeps the source's distance on longer arms: assimp's Boxing (a
+     * wrist and its end site per hand, the head and its end site), frames 300–459 of 3,070 with the
+     * left fist at the face on 46 frames, arms 1.2.
+     */
+    @Test
+    void aFistAtTheFaceStaysThereOnLongerArms() {
+        SharedBvhData.assumePresent();
+        Motion m = SharedBvhData.motion("other/misc/assimp_Boxing_Toes.bvh").frames(300, 460);
+        Morphology morph = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morph,
+                i -> { });
+        double kept = pairError(m, run.output(), "LeftWrist_End", "Head_End");
+        double transferred = pairError(m, run.transfer(), "LeftWrist_End", "Head_End");
+        // measured: 0.11 % of height against the transfer's 0.69; 0.27 with the share 1 of a CMU hand's pairs
+        assertTrue(kept <= 0.25 * transferred, kept + " % of height against the transfer's " + transferred);
+        assertTrue(run.summary().residual() < run.summary().transferResidual(), run.summary().toString());
+    }
+
     /** Mean |d − d_source| over the frames the source has its wrists within 10 % of its height, in % of height. */
     private static double handError(Motion source, Motion output) {
+        return pairError(source, output, "LeftHand", "RightHand");
+    }
+
+    /** Mean |d − d_source| of vertices a and b over the frames the source has them within 10 % of its height, % of height. */
+    private static double pairError(Motion source, Motion output, String a, String b) {
         Skeleton s = source.skeleton();
-        int left = s.indexOf("LeftHand");
-        int right = s.indexOf("RightHand");
+        int left = s.indexOf(a);
+        int right = s.indexOf(b);
         double[] x = ForwardKinematics.positionsOfAllFrames(source);
         double[] y = ForwardKinematics.positionsOfAllFrames(output);
         int stride = 3 * s.vertexCount();

@@ -41,9 +41,10 @@ final class ContactTerms {
     /** c(d) is 0 from this multiple of Δ on. */
     static final double FAR = 1.5;
     /**
-     * The most pairs between two parts whose every pair gains the full weight K: a part pair with n
-     * pairs gains K min(1, {@value #FULL_PAIRS}/n) per pair, at most what two hands of six vertices (a
-     * CMU hand) gain.
+     * The most pairs between two parts whose every pair gains the full weight K: two hands with n
+     * pairs gain K min(1, {@value #FULL_PAIRS}/n) per pair, at most what two hands of six vertices (a
+     * CMU hand) gain; a hand and the head with more pairs gain K {@value #FULL_PAIRS}/n, with fewer
+     * more ({@link #HEAD_SHARE_CAP}).
      */
     static final int FULL_PAIRS = 36;
     /**

@@ -83,7 +83,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public static final double DEFAULT_POSTURE_WEIGHT = 0.1;
     /**
      * Default weight K of the contact pairs: a pair from one hand to the other or to the head that
-     * the source has within Δ weighs π (1 + K g), g the pair's share of its part pair (at most 1; 2 for the parts' top joints), and keeps the source's distance ({@link ContactTerms};
+     * the source has within Δ weighs π (1 + K g), g the pair's share of its part pair (at most 1 between the hands, up to 3 between a hand of few vertices and the head; 2 for the parts' top joints), and keeps the source's distance ({@link ContactTerms};
      * measurements: docs/quality.md).
      */
     public static final double DEFAULT_CONTACT_WEIGHT = 100;

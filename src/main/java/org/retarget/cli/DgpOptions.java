@@ -118,7 +118,7 @@ public final class DgpOptions {
     boolean chainedSteps;
 
     @Option(hidden = true, names = "--fresh-spectral-step", negatable = true,
-            description = "Restart the spectral step on every frame (the paper).")
+            description = "Restart SPG's step each frame (the paper; off by default).")
     boolean freshSpectralStep;
 
     @Option(hidden = true, names = "--transfer-check", negatable = true, defaultValue = "false", fallbackValue = "true",
@@ -154,7 +154,7 @@ public final class DgpOptions {
     boolean editReach;
 
     @Option(hidden = true, names = "--clip-floor", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "Move a clip above the angle transfer's error toward it (default).")
+            description = "One rig: move a clip above the transfer's error to it (default).")
     boolean clipFloor;
 
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",

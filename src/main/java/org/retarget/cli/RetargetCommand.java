@@ -328,19 +328,25 @@ public final class RetargetCommand implements Callable<Integer> {
         return m;
     }
 
+    /** The dgp options that act on one skeleton tree only (onto another rig dgp has none of these terms or floors). */
+    private static final List<String> ONE_TREE_OPTIONS = List.of("--contact-weight", "--posture-weight", "--edit-reach",
+            "--clip-floor");
+
     /**
-     * Unless quiet, once per run: a warning that {@code --contact-weight} and {@code --posture-weight}
-     * do nothing onto another rig (dgp has no contact pairs or posture terms there).
+     * Unless quiet, once per run: a warning that the {@link #ONE_TREE_OPTIONS} given do nothing onto
+     * another rig.
      */
     void warnIfUnusedAcrossRigs() {
-        List<String> unused = method == Method.DGP ? dgpOptionsGiven().stream()
-                .filter(o -> o.equals("--contact-weight") || o.equals("--posture-weight")).toList() : List.of();
+        List<String> unused = method == Method.DGP ? dgpOptionsGiven().stream().filter(ONE_TREE_OPTIONS::contains).toList()
+                : List.of();
         if (!unused.isEmpty() && !quietOption.quiet && !warnedUnusedAcrossRigs.getAndSet(true)) {
             PrintWriter err = spec.commandLine().getErr();
             synchronized (err) {
-                err.println("retarget: warning: " + String.join(" and ", unused) + " do" + (unused.size() == 1 ? "es" : "")
+                String listed = unused.size() == 1 ? unused.get(0)
+                        : String.join(", ", unused.subList(0, unused.size() - 1)) + " and " + unused.get(unused.size() - 1);
+                err.println("retarget: warning: " + listed + " do" + (unused.size() == 1 ? "es" : "")
                         + " nothing onto another rig (--target-skeleton " + targetSkeleton
-                        + "): dgp has no contact pairs or posture terms across rigs");
+                        + "): dgp uses them on one skeleton tree only");
                 err.flush();
             }
         }

@@ -102,14 +102,14 @@ class CrossRigCommandTest {
     }
 
     @Test
-    void contactAndPostureWeightsOntoAnotherRigAreWarnedOnceAsDoingNothing() throws IOException {
+    void oneTreeOptionsOntoAnotherRigAreWarnedOnceAsDoingNothing() throws IOException {
         Path character = rig("other/rokoko/animdrawings_rokoko_jesse_dance.bvh");
         Path clip = SharedBvhData.file("cmu/01_02_25frames.bvh");
         CommandRun run = CommandRun.of(clip.toString(), "--target-skeleton", character.toString(), "--contact-weight",
-                "50", "--posture-weight", "2", "-o", dir.resolve("one.bvh").toString());
+                "50", "--posture-weight", "2", "--no-clip-floor", "-o", dir.resolve("one.bvh").toString());
         assertEquals(0, run.exitCode(), run.err());
-        String warning = "retarget: warning: --contact-weight and --posture-weight do nothing onto another rig"
-                + " (--target-skeleton " + character + "): dgp has no contact pairs or posture terms across rigs\n";
+        String warning = "retarget: warning: --contact-weight, --posture-weight and --clip-floor do nothing onto another rig"
+                + " (--target-skeleton " + character + "): dgp uses them on one skeleton tree only\n";
         assertTrue(run.err().startsWith(warning), run.err());
 
         Path lib = dir.resolve("lib");

@@ -27,7 +27,9 @@ import org.retarget.skeleton.Motion;
  * <li>ᾱ, the maximum of α over ±{@value #WINDOW} frames blurred by a Gaussian of σ = {@value #WINDOW}/2
  *     frames, so the move ramps in and out instead of jumping;</li>
  * <li>frame t moved by a_t = max(α_t, ᾱ_t), or, where that pose is above the transfer's error (the
- *     error is not monotone along the way), by the largest fraction between α_t and a_t that is not.</li>
+ *     error is not monotone along the way), by the fraction nearest a_t that is not: the largest
+ *     between α_t and a_t, or the smallest between a_t and 1 where that is nearer (and the full move
+ *     is at most the transfer's error), so the move keeps to its ramp where it can.</li>
  * </ul>
  * So no frame moved by a_t ends above the transfer frame's error (to the rounding of a full move,
  * whose rotations come back through Euler angles). Where the source's hands touch (a pair of
@@ -158,7 +160,7 @@ final class ClipFloor {
             }
             floor.frame(t, sourcePositions, out);
             if (a > alpha[t] && floor.errorAt(a) > floor.transferError) {
-                a = floor.boundary(alpha[t], a, true);
+                a = floor.nearestAtMost(alpha[t], a);
             }
             move[t] = a;
             error[t] = floor.errorAt(a);
@@ -477,6 +479,20 @@ final class ClipFloor {
         dgp.pairSums(previous, x, outFk.compute(row).positions(), z, sums, pairBuffers);
         transferError = sums[2];
         return sums[1];
+    }
+
+    /**
+     * Of the fractions whose error is at most the transfer's, the one {@link #boundary} finds nearest
+     * {@code a} (above the transfer's): the highest between {@code alpha} and a, or, where the full
+     * move is at most the transfer's, the lowest between a and 1 when that is nearer.
+     */
+    private double nearestAtMost(double alpha, double a) {
+        double below = boundary(alpha, a, true);
+        if (a >= 1 || errorAt(1) > transferError) {
+            return below;
+        }
+        double above = boundary(a, 1, false);
+        return above - a < a - below ? above : below;
     }
 
     /**

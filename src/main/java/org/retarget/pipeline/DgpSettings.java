@@ -47,11 +47,15 @@ import org.retarget.solve.SpgOptions;
  *     them, on a trunk edit the chest keeps the transfer's world rotation near contacts
  *     ({@link ContactHold}) and the clip floor moves the frames without contact first; 0: off,
  *     the paper's instance; on one tree only
+ * @param twistToTransfer whether, on one tree, each solved row's turn of a joint about its one child
+ *     bone, which no distance sees, is set to the transfer's before the smoothing and the floors
+ *     ({@link TwistToTransfer}; not in the paper); off: the solve's, the paper's output
  */
 public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
         SpgOptions spg, AnchorWeight anchorWeight, OptionalDouble footWeight, double smoothingFrames, boolean precondition,
-        StageChain stageChain, double postureWeight, boolean editReach, boolean clipFloor, double contactWeight) {
+        StageChain stageChain, double postureWeight, boolean editReach, boolean clipFloor, double contactWeight,
+        boolean twistToTransfer) {
 
     /**
      * Default step-decrease tolerance τ_s: a frame stops when the next step's first-order decrease
@@ -132,7 +136,8 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * transfer check, one stage (guided when more), step-decrease stop 3e-4, preconditioned,
      * inter-frame weight 3.5 × balanced, planted feet kept with the same weight, the correction
      * smoothed over σ = 1 frame, and on one tree posture terms of 0.1 × balanced, only the joints the
-     * edit reaches free, the clip floor at the transfer and the contact pairs of weight 100.
+     * edit reaches free, the clip floor at the transfer, the contact pairs of weight 100 and the turn
+     * no distance sees at the transfer's.
      */
     public static DgpSettings defaults() {
         return new DgpSettings(0.1, OptionalDouble.empty(), Double.POSITIVE_INFINITY, InterFrame.POSITION,
@@ -141,7 +146,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
                         .withMaxIterations(DEFAULT_MAX_ITERATIONS).withMaxEvaluations(DEFAULT_MAX_EVALUATIONS),
                 DEFAULT_ANCHOR_WEIGHT, OptionalDouble.empty(), DEFAULT_SMOOTHING_FRAMES, true, StageChain.GUIDED,
-                DEFAULT_POSTURE_WEIGHT, true, true, DEFAULT_CONTACT_WEIGHT);
+                DEFAULT_POSTURE_WEIGHT, true, true, DEFAULT_CONTACT_WEIGHT, true);
     }
 
     /**
@@ -149,14 +154,14 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
      * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check, no
      * preconditioning, chained stages, no posture terms, every joint free, no clip floor, no contact
-     * pairs. Δ, the stop rule, the limits and the number of stages are kept (the paper gives no stop
+     * pairs, the solve's turn about each bone. Δ, the stop rule, the limits and the number of stages are kept (the paper gives no stop
      * rule; an absolute tolerance is never met on this stress, METHOD.md §3).
      */
     public DgpSettings paperLiteral() {
         return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
                 .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false)
                 .withPrecondition(false).withStageChain(StageChain.CHAINED).withPostureWeight(0).withEditReach(false)
-                .withClipFloor(false).withContactWeight(0);
+                .withClipFloor(false).withContactWeight(0).withTwistToTransfer(false);
     }
 
     /** Δ in file units for a source skeleton of this height. */
@@ -167,54 +172,54 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withDeltaUnits(double units) {
         return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
-                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, check, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withSteps(int k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withInteractionHorizon(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, weight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** The inter-frame weight {@code weight} > 0. */
@@ -235,7 +240,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     private DgpSettings withFootWeight(OptionalDouble weight) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** The planted-feet anchors' weight where the inter-frame terms weigh {@code anchorWeight}. */
@@ -247,47 +252,54 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     public DgpSettings withSmoothingFrames(double frames) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                frames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                frames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, on, stageChain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, on, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withStageChain(StageChain chain) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, chain, postureWeight, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, chain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** {@code multiple} ≥ 0 of the balanced weight for the {@link PostureTerms}; 0 switches them off. */
     public DgpSettings withPostureWeight(double multiple) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, multiple, editReach, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, multiple, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** Whether the joints the edit does not reach keep the transfer's rotations (see {@link #editReach()}). */
     public DgpSettings withEditReach(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, on, clipFloor, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, on, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** The contact pairs' weight K ≥ 0 (see {@link #contactWeight()}); 0 switches them off. */
     public DgpSettings withContactWeight(double k) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, k);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, k, twistToTransfer);
     }
 
     /** Whether a clip whose residual is above the transfer's is floored at it (see {@link #clipFloor()}). */
     public DgpSettings withClipFloor(boolean on) {
         return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
-                smoothingFrames, precondition, stageChain, postureWeight, editReach, on, contactWeight);
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, on, contactWeight, twistToTransfer);
+    }
+
+    /** Whether the turn no distance sees is set to the transfer's after each solve (see {@link #twistToTransfer()}). */
+    public DgpSettings withTwistToTransfer(boolean on) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+                carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
+                smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, on);
     }
 }

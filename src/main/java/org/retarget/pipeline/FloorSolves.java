@@ -18,8 +18,12 @@ import org.retarget.dgp.FrameInstance;
  *     ({@link ContactTerms}, frames in order) and the posture terms — from the row itself: the descent
  *     the solve stopped goes on where the hands touch.</li>
  * </ul>
+ * Each solve starts from SPG2's own initial step when the one before was of the other kind (or
+ * none), else from the spectral step the one before ended with (the frames come in order).
  */
 final class FloorSolves {
+    private enum Kind { RESOLVED, IMPROVED }
+
     private final FrameSolver solver;
     private final DynDgp dgp;
     /** Null: none. */
@@ -28,6 +32,8 @@ final class FloorSolves {
     private final ContactTerms contacts;
     private final int[] columns;
     private final double[] theta0;
+    /** The kind of the last solve (null: none yet): a solve of the same kind starts from its spectral step. */
+    private Kind last;
     /** Where the solves' work is counted, frame by frame (the run's). */
     private final FrameLog log;
 
@@ -57,7 +63,7 @@ final class FloorSolves {
      * at t = 0); {@code transferPositions} are the transfer's positions of the frame.
      */
     double[] improved(int t, double[] previousSource, double[] source, double[] transferRow, double[] transferPositions) {
-        return solve(t, dgp.intraFrame(previousSource, source), transferRow, transferRow, transferPositions);
+        return solve(false, t, dgp.intraFrame(previousSource, source), transferRow, transferRow, transferPositions);
     }
 
     /**
@@ -69,7 +75,7 @@ final class FloorSolves {
             double[] transferRow, double[] transferPositions) {
         FrameInstance terms = previousOutput == null ? dgp.firstFrame(source)
                 : dgp.nextFrame(previousSource, source, previousOutput, transferPositions);
-        return solve(t, contacts.applyTo(terms, t), row, transferRow, transferPositions);
+        return solve(true, t, contacts.applyTo(terms, t), row, transferRow, transferPositions);
     }
 
     /** Frame t not re-solved: the contact pairs' envelope moves on. */
@@ -77,14 +83,17 @@ final class FloorSolves {
         contacts.applyTo(dgp.firstFrame(source), t);
     }
 
-    private double[] solve(int t, FrameInstance terms, double[] start, double[] transferRow, double[] transferPositions) {
+    private double[] solve(boolean resolving, int t, FrameInstance terms, double[] start, double[] transferRow, double[] transferPositions) {
         if (posture != null) {
             terms = posture.addTo(terms, transferPositions);
         }
         for (int j = 0; j < columns.length; j++) {
             theta0[j] = start[columns[j]];
         }
-        solver.resetSpectralStep();
+        if (last != (resolving ? Kind.RESOLVED : Kind.IMPROVED)) {
+            solver.resetSpectralStep();
+            last = resolving ? Kind.RESOLVED : Kind.IMPROVED;
+        }
         solver.prepare(transferRow, theta0);
         FrameSolver.Solution solution = solver.solve(t, terms, transferRow, transferPositions, theta0, true);
         log.floorSolved(t, solution.iterations(), solution.evaluations());

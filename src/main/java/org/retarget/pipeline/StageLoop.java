@@ -58,6 +58,7 @@ final class StageLoop {
 
     private final double[] theta0;
     private final double[] row;
+    private final TwistToTransfer twist;
     private final double[] transferRow;
     private final double[] solvedPrevious;
     private final double[] basePositions;
@@ -103,6 +104,9 @@ final class StageLoop {
         ContactHold hold = contact != null ? ContactHold.of(source.skeleton(), target, held, worldHeld, contact) : null;
         this.worldHeldAngles = reach ? WorldHeldAngles.of(target, worldHeld, hold) : null;
         this.columns = solver.columns();
+        this.twist = settings.twistToTransfer() && !acrossRigs
+                ? TwistToTransfer.of(target, columns, FrameSolver.pinnedVariables(target, columns, dgp.targetVertices(), held))
+                : null;
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
         double footWeight = settings.footWeight(dgp.anchorWeight());
         this.feet = footWeight > 0 ? FootTerms.along(PlantedFeet.of(source, sourceUp), map, footWeight) : null;
@@ -202,6 +206,10 @@ final class StageLoop {
             // the chest held near contacts: in the output only, the next frame's solve starts from the
             // row as solved (with the smoothing, the smoothed row is held: StageOutput)
             worldHeldAngles.solved(row, transferRow, t);
+        }
+        if (twist != null) {
+            // the output's row only: the next frame's solve starts from its own angles
+            twist.apply(row, transferRow);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
         rows.solved(t, x, basePositions, floorTerms);

@@ -17,6 +17,7 @@ import org.retarget.pipeline.AngleTransfer;
 import org.retarget.pipeline.DgpRun;
 import org.retarget.pipeline.DgpSettings;
 import org.retarget.pipeline.DistanceRetargeting;
+import org.retarget.pipeline.FrameAccelerations;
 import org.retarget.pipeline.PlantedFeet;
 import org.retarget.pipeline.RootTranslation;
 import org.retarget.pipeline.RunSummary;
@@ -52,7 +53,9 @@ import org.retarget.skeleton.Skeleton;
  * <li>{@code slide%}: horizontal travel per frame, in % of height, of the foot vertices the source has
  *     planted ({@link PlantedFeet} weight > ½ on both frames); {@code drift%} the mean distance of those
  *     vertices from their transfer position (dgp only);</li>
- * <li>{@code acc}: mean acceleration over the source's; {@code ev/f}: evaluations per frame.</li>
+ * <li>{@code acc}: mean acceleration over the source's; {@code accPeak}: the largest per-frame mean acceleration
+ *     over the larger of the source's and the transfer's at that frame ({@link FrameAccelerations}); {@code ev/f}:
+ *     evaluations per frame.</li>
  * </ul>
  * Then per edit and measure: on how many files dgp is better / equal / worse than the transfer (equal:
  * within {@link Measure#equalWithin}), the median and max of both, and of dgp's over transfer's where
@@ -91,18 +94,18 @@ public final class EditSweepBenchmark {
     record Posture(double residual, double torso, double limbs, double worstLimb, double contact, double slide, double drift) { }
 
     /** One file and edit: dgp's and the transfer's figures. */
-    record Row(String file, String edit, RunSummary summary, Posture dgp, Posture transfer) {
+    record Row(String file, String edit, RunSummary summary, Posture dgp, Posture transfer, double accPeak) {
         static String header() {
             return "file\tedit\tframes\tres\tresTr\ttorso\ttorsoTr\tlimbs\tworst\tcontact\tcontactTr\tslide\tslideTr"
-                    + "\tdrift\tacc\taccTr\tevals";
+                    + "\tdrift\tacc\taccTr\tevals\taccPeak";
         }
 
         String line() {
             RunSummary s = summary;
             return String.format(Locale.ROOT, "%s\t%s\t%d\t%.5f\t%.5f\t%.2f\t%.2f\t%.2f\t%.2f\t%.3f\t%.3f\t%.4f\t%.4f"
-                    + "\t%.3f\t%.3f\t%.3f\t%.1f", file, edit, s.frames(), dgp.residual, transfer.residual, dgp.torso,
+                    + "\t%.3f\t%.3f\t%.3f\t%.1f\t%.2f", file, edit, s.frames(), dgp.residual, transfer.residual, dgp.torso,
                     transfer.torso, dgp.limbs, dgp.worstLimb, dgp.contact, transfer.contact, dgp.slide, transfer.slide,
-                    dgp.drift, s.accelerationRatio(), s.transferAccelerationRatio(), s.meanEvaluations());
+                    dgp.drift, s.accelerationRatio(), s.transferAccelerationRatio(), s.meanEvaluations(), accPeak);
         }
     }
 
@@ -134,6 +137,7 @@ public final class EditSweepBenchmark {
             new Measure("drift %h", r -> r.dgp.drift, null, 0, 0),
             new Measure("acc ×", r -> r.summary.accelerationRatio(), r -> r.summary.transferAccelerationRatio(),
                     0.01, 0),
+            new Measure("acc peak ×", r -> r.accPeak, null, 0, 0),
             new Measure("ev/f", r -> r.summary.meanEvaluations(), null, 0, 0));
 
     private EditSweepBenchmark() {
@@ -203,7 +207,8 @@ public final class EditSweepBenchmark {
                             done -> { });
                     Measurer measurer = new Measurer(m, morph);
                     row = new Row(name, edit.label(), run.summary(), measurer.of(run.output(), run.transfer()),
-                            measurer.of(run.transfer(), run.transfer()));
+                            measurer.of(run.transfer(), run.transfer()),
+                            FrameAccelerations.worst(run.output(), m, run.transfer()).ratio());
                 } catch (RuntimeException e) {
                     System.out.println("# FAIL: " + name + " " + edit.label() + ": " + e);
                     continue;

@@ -13,6 +13,7 @@ import org.retarget.dgp.InterFrame;
 import org.retarget.pipeline.AngleTransfer;
 import org.retarget.pipeline.DgpRun;
 import org.retarget.pipeline.DistanceRetargeting;
+import org.retarget.pipeline.FrameAccelerations;
 import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
@@ -26,7 +27,8 @@ import org.retarget.skeleton.Skeleton;
  * paper's instance over the transfer frame's ({@code e/ẽ}) and its EditSweep contact error (Σ over
  * the measure's pairs within 10 % of height of |d' − d|, % of height); then per kind of pair (hand,
  * arm, head, trunk, legs of either end) Σ_t π(d − δ)² of each output and of the transfer.
- * {@code -Dframes=false} leaves out the frame table.
+ * {@code -Dframes=false} leaves out the frame table; {@code -Dacc=N} lists each output's N frames of
+ * the largest acceleration over the larger of the source's and the transfer's ({@link FrameAccelerations}).
  */
 public final class FloorDiagnosisBenchmark {
     private FloorDiagnosisBenchmark() {
@@ -48,12 +50,20 @@ public final class FloorDiagnosisBenchmark {
         double[] sx = ForwardKinematics.positionsOfAllFrames(m);
         List<double[]> outputs = new ArrayList<>();
         double[] tx = null;
+        int worstFrames = Integer.getInteger("acc", 0);
         for (String v : variants) {
             DgpRun run = DistanceRetargeting.of(JitterBenchmark.variant(v), AngleTransfer.of(edit.root(), 1)).run(m,
                     morph, done -> { });
             outputs.add(ForwardKinematics.positionsOfAllFrames(run.output()));
             tx = ForwardKinematics.positionsOfAllFrames(run.transfer());
-            System.out.println(v + ": " + run.summary().meanEvaluations() + " ev/f");
+            System.out.println(v + ": " + run.summary().meanEvaluations() + " ev/f, acc " + run.summary().accelerationRatio()
+                    + " (transfer " + run.summary().transferAccelerationRatio() + ")");
+            FrameAccelerations.Worst[] ranked = FrameAccelerations.ranked(run.output(), m, run.transfer());
+            for (int i = 0; i < Math.min(worstFrames, ranked.length); i++) {
+                FrameAccelerations.Worst w = ranked[i];
+                System.out.printf(Locale.ROOT, "  frame %5d acc %.4f / max(source %.4f, transfer %.4f) = %.2f%n", w.frame(),
+                        w.output(), w.source(), w.transfer(), w.ratio());
+            }
         }
         outputs.add(tx);
         int k = outputs.size();

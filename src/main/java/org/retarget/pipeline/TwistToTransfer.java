@@ -1,0 +1,270 @@
+package org.retarget.pipeline;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.apache.commons.geometry.euclidean.threed.rotation.AxisSequence;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The turn no distance sees, set to the transfer's (not in the paper): a joint j whose children all
+ * lie on one line through it (one child bone: an arm's shoulder and elbow, a leg's hip and knee) may
+ * turn about that line, its children's rotations turning back, with every vertex where it was — the
+ * stress, whose terms are all distances and positions of vertices, does not change, and the solve
+ * leaves that turn wherever its steps carried it (an arm's rotations up to π from the transfer's
+ * with the hand in the same place). Each solved row of the output, before the smoothing and the
+ * floors blend its rotations with the transfer's (the solve goes on from its own angles), has for each
+ * such joint whose rotation and whose children's are free (three rotation channels, no position
+ * channel on a child) its world rotation G_j made exp(φ u) G_j, u the unit world direction of its
+ * child bone, with φ the angle that brings it nearest the transfer's world rotation G̃_j: with the
+ * quaternions q = G_j, p = G̃_j (⟨q, p⟩ ≥ 0), φ/2 = atan2(⟨u q, p⟩, ⟨q, p⟩). The local rotations of
+ * j and of its children follow (R = G_parent⁻¹ G), each written as the Euler triple nearest the
+ * transfer's. Every position stays (to rounding).
+ */
+final class TwistToTransfer {
+    /** Below this turn, in radians, a joint is left as it is. */
+    private static final double LEAST_TURN = 1e-9;
+
+    private final Skeleton skeleton;
+    private final int vertices;
+    /** Per vertex, whether it is turned about its child bone. */
+    private final boolean[] turned;
+    /** Per turned vertex, the child whose bone gives the axis. */
+    private final int[] axisChild;
+    /** Per vertex, whether its local rotation is written again (turned, or its parent is). */
+    private final boolean[] rewritten;
+    /** Per vertex, whether the last {@link #apply} turned it. */
+    private final boolean[] moved;
+    private final int[][] rotationColumns;
+    private final int[][] axes;
+    /** World quaternions (w, x, y, z), four per vertex, of the row and of the transfer. */
+    private final double[] world;
+    private final double[] transferWorld;
+    private final double[] local = new double[4];
+    private final double[] product = new double[4];
+    private final double[] factor = new double[4];
+
+    private TwistToTransfer(Skeleton skeleton, boolean[] turned, int[] axisChild) {
+        this.skeleton = skeleton;
+        this.vertices = skeleton.vertexCount();
+        this.turned = turned;
+        this.axisChild = axisChild;
+        this.rewritten = new boolean[vertices];
+        this.moved = new boolean[vertices];
+        this.rotationColumns = new int[vertices][];
+        this.axes = new int[vertices][];
+        for (int v = 0; v < vertices; v++) {
+            rotationColumns[v] = DeviationSmoothing.rotationColumns(skeleton, v);
+        }
+        for (int v = 0; v < vertices; v++) {
+            if (turned[v]) {
+                rewritten[v] = true;
+                for (int k = 0; k < skeleton.childCount(v); k++) {
+                    rewritten[skeleton.child(v, k)] |= rotationColumns[skeleton.child(v, k)].length > 0;
+                }
+            }
+        }
+        for (int v = 0; v < vertices; v++) {
+            if (rewritten[v]) {
+                AxisSequence order = DeviationSmoothing.order(skeleton, v);
+                axes[v] = new int[3];
+                for (int k = 0; k < 3; k++) {
+                    axes[v][k] = order.name().charAt(k) - 'X';
+                }
+            }
+        }
+        this.world = new double[4 * vertices];
+        this.transferWorld = new double[4 * vertices];
+    }
+
+    /**
+     * The joints of {@code target} to turn, of those whose rotation channels are all among the
+     * variables {@code columns} not {@code pinned} (as {@link FrameSolver#pinnedVariables}); null
+     * where none.
+     */
+    static TwistToTransfer of(Skeleton target, int[] columns, boolean[] pinned) {
+        int n = target.vertexCount();
+        boolean[] free = new boolean[n];
+        int[] joint = FrameSolver.jointsOf(target, columns);
+        int[] freeChannels = new int[n];
+        for (int j = 0; j < columns.length; j++) {
+            freeChannels[joint[j]] += pinned[j] ? 0 : 1;
+        }
+        for (int v = 0; v < n; v++) {
+            free[v] = DeviationSmoothing.rotationColumns(target, v).length == 3 && DeviationSmoothing.order(target, v) != null
+                    && freeChannels[v] == 3;
+        }
+        boolean[] turned = new boolean[n];
+        int[] axisChild = new int[n];
+        boolean any = false;
+        for (int v = 0; v < n; v++) {
+            if (!free[v] || target.childCount(v) == 0) {
+                continue;
+            }
+            List<Integer> bones = new ArrayList<>();
+            boolean ok = true;
+            for (int k = 0; k < target.childCount(v) && ok; k++) {
+                int c = target.child(v, k);
+                ok = hasNoPosition(target, c) && (DeviationSmoothing.rotationColumns(target, c).length == 0 || free[c]);
+                if (target.boneLength(c) > 0) {
+                    bones.add(c);
+                }
+            }
+            if (!ok || bones.isEmpty() || !collinear(target, bones)) {
+                continue;
+            }
+            turned[v] = true;
+            axisChild[v] = bones.get(0);
+            any = true;
+        }
+        return any ? new TwistToTransfer(target, turned, axisChild) : null;
+    }
+
+    private static boolean hasNoPosition(Skeleton s, int v) {
+        for (int k = 0; k < s.channelCount(v); k++) {
+            if (!s.channel(v, k).isRotation()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Whether the offsets of {@code bones} lie on one line through their parent (to 1e-9 of their lengths). */
+    private static boolean collinear(Skeleton s, List<Integer> bones) {
+        int a = bones.get(0);
+        double la = s.boneLength(a);
+        for (int b : bones.subList(1, bones.size())) {
+            double lb = s.boneLength(b);
+            double dot = 0;
+            for (int k = 0; k < 3; k++) {
+                dot += s.offset(a, k) * s.offset(b, k);
+            }
+            if (dot / (la * lb) < 1 - 1e-9) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Turns {@code row}'s joints (class comment) toward {@code transferRow}'s rotations, in place. */
+    void apply(double[] row, double[] transferRow) {
+        worldQuaternions(row, world);
+        worldQuaternions(transferRow, transferWorld);
+        boolean any = false;
+        for (int v = 0; v < vertices; v++) {
+            moved[v] = turned[v] && turn(v);
+            any |= moved[v];
+        }
+        if (!any) {
+            return;
+        }
+        double[] reference = new double[3];
+        for (int v = 0; v < vertices; v++) {
+            int p = skeleton.parent(v);
+            if (!rewritten[v] || !(moved[v] || p >= 0 && moved[p])) {
+                continue;
+            }
+            // local = conj(G_parent) · G_v
+            if (p < 0) {
+                System.arraycopy(world, 4 * v, local, 0, 4);
+            } else {
+                factor[0] = world[4 * p];
+                factor[1] = -world[4 * p + 1];
+                factor[2] = -world[4 * p + 2];
+                factor[3] = -world[4 * p + 3];
+                DeviationSmoothing.multiply(factor, 0, slice(world, v), local);
+            }
+            double[] angles = DeviationSmoothing.taitBryanAngles(local, axes[v]);
+            int[] columns = rotationColumns[v];
+            for (int k = 0; k < 3; k++) {
+                reference[k] = transferRow[columns[k]];
+            }
+            double[] nearest = DeviationSmoothing.nearestTriple(angles, reference);
+            for (int k = 0; k < 3; k++) {
+                row[columns[k]] = nearest[k];
+            }
+        }
+    }
+
+    /** Turns G_v about its child bone toward the transfer's; whether it turned. */
+    private boolean turn(int v) {
+        int c = axisChild[v];
+        double[] u = rotate(world, v, skeleton.offset(c, 0), skeleton.offset(c, 1), skeleton.offset(c, 2));
+        double norm = Math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        int q = 4 * v;
+        double a = 0;
+        for (int k = 0; k < 4; k++) {
+            a += world[q + k] * transferWorld[q + k];
+        }
+        // u q with u the pure quaternion (0, u / |u|)
+        factor[0] = 0;
+        factor[1] = u[0] / norm;
+        factor[2] = u[1] / norm;
+        factor[3] = u[2] / norm;
+        DeviationSmoothing.multiply(factor, 0, slice(world, v), product);
+        double b = 0;
+        for (int k = 0; k < 4; k++) {
+            b += product[k] * transferWorld[q + k];
+        }
+        if (a < 0) {
+            a = -a;
+            b = -b;
+        }
+        double half = Math.atan2(b, a);
+        if (Math.abs(half) < LEAST_TURN) {
+            return false;
+        }
+        double cos = Math.cos(half);
+        double sin = Math.sin(half);
+        for (int k = 0; k < 4; k++) {
+            world[q + k] = cos * world[q + k] + sin * product[k];
+        }
+        return true;
+    }
+
+    private static double[] slice(double[] quaternions, int v) {
+        return new double[] {quaternions[4 * v], quaternions[4 * v + 1], quaternions[4 * v + 2], quaternions[4 * v + 3]};
+    }
+
+    /** The vector (x, y, z) turned by vertex v's world quaternion. */
+    private static double[] rotate(double[] quaternions, int v, double x, double y, double z) {
+        double w = quaternions[4 * v];
+        double qx = quaternions[4 * v + 1];
+        double qy = quaternions[4 * v + 2];
+        double qz = quaternions[4 * v + 3];
+        // t = 2 q_v × v; v' = v + w t + q_v × t
+        double tx = 2 * (qy * z - qz * y);
+        double ty = 2 * (qz * x - qx * z);
+        double tz = 2 * (qx * y - qy * x);
+        return new double[] {x + w * tx + (qy * tz - qz * ty), y + w * ty + (qz * tx - qx * tz),
+            z + w * tz + (qx * ty - qy * tx)};
+    }
+
+    /** G_v of every vertex of {@code row}: the product down the tree of each joint's rotation channels in listed order. */
+    private void worldQuaternions(double[] row, double[] into) {
+        for (int v = 0; v < vertices; v++) {
+            int p = skeleton.parent(v);
+            if (p < 0) {
+                into[4 * v] = 1;
+                into[4 * v + 1] = 0;
+                into[4 * v + 2] = 0;
+                into[4 * v + 3] = 0;
+            } else {
+                System.arraycopy(into, 4 * p, into, 4 * v, 4);
+            }
+            int start = skeleton.channelStart(v);
+            for (int k = 0; k < skeleton.channelCount(v); k++) {
+                if (!skeleton.channel(v, k).isRotation()) {
+                    continue;
+                }
+                double half = row[start + k] / 2;
+                factor[0] = Math.cos(half);
+                factor[1] = 0;
+                factor[2] = 0;
+                factor[3] = 0;
+                factor[1 + skeleton.channel(v, k).axis()] = Math.sin(half);
+                DeviationSmoothing.multiply(into, 4 * v, factor, product);
+                System.arraycopy(product, 0, into, 4 * v, 4);
+            }
+        }
+    }
+}

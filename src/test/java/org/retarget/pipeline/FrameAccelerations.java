@@ -1,0 +1,65 @@
+package org.retarget.pipeline;
+
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+
+/**
+ * Per-frame accelerations of a clip (test helper): a_t = the mean over the vertices of
+ * ‖x^{t+1} − 2x^t + x^{t−1}‖ (0 at the first and last frame), and the worst frame of an output against
+ * the larger of the source's and the transfer's there (the clips on one tree: the same vertices).
+ */
+public final class FrameAccelerations {
+    private FrameAccelerations() {
+    }
+
+    /** The worst frame of an output: its index, a_t of the output, of the source, of the transfer. */
+    public record Worst(int frame, double output, double source, double transfer) {
+        /** a_t of the output over the larger of the source's and the transfer's. */
+        public double ratio() {
+            return output / Math.max(source, transfer);
+        }
+    }
+
+    /** a_t of every frame of {@code motion}. */
+    public static double[] of(Motion motion) {
+        double[] x = ForwardKinematics.positionsOfAllFrames(motion);
+        int frames = motion.frameCount();
+        int stride = x.length / Math.max(1, frames);
+        int vertices = stride / 3;
+        double[] a = new double[frames];
+        for (int t = 1; t + 1 < frames; t++) {
+            double sum = 0;
+            for (int i = t * stride; i < (t + 1) * stride; i += 3) {
+                double ax = x[i + stride] - 2 * x[i] + x[i - stride];
+                double ay = x[i + 1 + stride] - 2 * x[i + 1] + x[i + 1 - stride];
+                double az = x[i + 2 + stride] - 2 * x[i + 2] + x[i + 2 - stride];
+                sum += Math.sqrt(ax * ax + ay * ay + az * az);
+            }
+            a[t] = sum / vertices;
+        }
+        return a;
+    }
+
+    /** The frames of {@code output}, sorted by a_t over max(source's, transfer's), worst first. */
+    public static Worst[] ranked(Motion output, Motion source, Motion transfer) {
+        double[] o = of(output);
+        double[] s = of(source);
+        double[] r = of(transfer);
+        Worst[] all = new Worst[o.length];
+        for (int t = 0; t < o.length; t++) {
+            all[t] = new Worst(t, o[t], s[t], r[t]);
+        }
+        java.util.Arrays.sort(all, (a, b) -> Double.compare(ratioOf(b), ratioOf(a)));
+        return all;
+    }
+
+    /** The worst frame of {@code output} ({@link #ranked}'s first). */
+    public static Worst worst(Motion output, Motion source, Motion transfer) {
+        return ranked(output, source, transfer)[0];
+    }
+
+    private static double ratioOf(Worst w) {
+        double den = Math.max(w.source(), w.transfer());
+        return den > 0 ? w.output() / den : 0;
+    }
+}

@@ -1,0 +1,87 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.retarget.bvh.SharedBvhData;
+import org.retarget.dgp.DynDgp;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+class TwistToTransferTest {
+    /**
+     * On a real rig's frames with every free angle moved at random by up to 1 rad: the turns leave
+     * every vertex where it was (to 1e-9 of the height), bring each turned joint's world rotation no
+     * further from the transfer's, and a second pass changes nothing.
+     */
+    @Test
+    void theTurnsKeepEveryVertexAndComeNearerTheTransfer() {
+        Motion m = SharedBvhData.motion("other/misc/woosubwon_Coda03_center_root.bvh");
+        Skeleton s = m.skeleton();
+        Morphology morphology = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("arms=1.2")));
+        Skeleton t = morphology.target();
+        Motion transfer = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, morphology);
+        DgpSettings settings = DgpSettings.defaults();
+        DynDgp dgp = DynDgp.of(s, t, settings.delta(s.height()), settings.interFrame(), settings.interactionHorizonFrames());
+        boolean[] held = EditReach.heldJoints(s, t);
+        FrameSolver solver = new FrameSolver(settings, settings.spg(), t, dgp.targetVertices(), false, held, null);
+        int[] columns = solver.columns();
+        boolean[] pinned = FrameSolver.pinnedVariables(t, columns, dgp.targetVertices(), held);
+        TwistToTransfer twist = TwistToTransfer.of(t, columns, pinned);
+        assertNotNull(twist, "an arm edit frees shoulders and elbows");
+        ForwardKinematics before = new ForwardKinematics(t);
+        ForwardKinematics after = new ForwardKinematics(t);
+        ForwardKinematics reference = new ForwardKinematics(t);
+        Random random = new Random(15);
+        int nearer = 0;
+        for (int f = 0; f < m.frameCount(); f += 97) {
+            double[] transferRow = transfer.frame(f);
+            double[] row = transferRow.clone();
+            for (int j = 0; j < columns.length; j++) {
+                if (!pinned[j]) {
+                    row[columns[j]] += random.nextDouble(-1, 1);
+                }
+            }
+            double[] turned = row.clone();
+            twist.apply(turned, transferRow);
+            double[] x = before.compute(row).positions();
+            double[] y = after.compute(turned).positions();
+            for (int i = 0; i < x.length; i++) {
+                assertEquals(x[i], y[i], 1e-9 * t.height(), "frame " + f + " coordinate " + i);
+            }
+            reference.compute(transferRow);
+            double distanceBefore = 0;
+            double distanceAfter = 0;
+            for (int v = 0; v < t.vertexCount(); v++) {
+                distanceBefore += angle(before.rotations(), reference.rotations(), v);
+                distanceAfter += angle(after.rotations(), reference.rotations(), v);
+            }
+            assertTrue(distanceAfter <= distanceBefore + 1e-9, "frame " + f + ": " + distanceAfter + " against " + distanceBefore);
+            nearer += distanceAfter < distanceBefore - 1e-3 ? 1 : 0;
+            double[] again = turned.clone();
+            twist.apply(again, transferRow);
+            for (int c = 0; c < again.length; c++) {
+                assertEquals(turned[c], again[c], 1e-9, "frame " + f + " column " + c + " after a second pass");
+            }
+        }
+        assertTrue(nearer > 0, "some frame came nearer the transfer");
+    }
+
+    /** The angle between two world rotations (row-major, nine per vertex) of vertex v. */
+    private static double angle(double[] a, double[] b, int v) {
+        double trace = 0;
+        for (int i = 0; i < 3; i++) {
+            for (int k = 0; k < 3; k++) {
+                trace += a[9 * v + 3 * k + i] * b[9 * v + 3 * k + i];
+            }
+        }
+        return Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2)));
+    }
+}

@@ -61,6 +61,8 @@ final class ClipFloor {
     private final ForwardKinematics outFk;
     private final ForwardKinematics transferFk;
     private final double[] transferRow;
+    /** The transfer's positions of each frame, computed when first needed. */
+    private final double[][] transferPositions;
     private final double[] from;
     private final double[] to;
     private final double[] moved;
@@ -86,6 +88,7 @@ final class ClipFloor {
         this.outFk = new ForwardKinematics(transfer.skeleton());
         this.transferFk = new ForwardKinematics(transfer.skeleton());
         this.transferRow = new double[channels];
+        this.transferPositions = new double[transfer.frameCount()][];
         this.from = new double[channels];
         this.to = new double[channels];
         this.moved = new double[channels];
@@ -203,7 +206,7 @@ final class ClipFloor {
                 frame(t, sourcePositions, out);
                 error[t] = errorAt(0);
             } else {
-                solves.skip(t, x);
+                solves.skip(t);
             }
             clip += error[t];
             previousOutput = outFk.compute(from).positions().clone();
@@ -449,7 +452,11 @@ final class ClipFloor {
         frame = t;
         previous = sourcePositions[Math.max(0, t - 1)];
         x = sourcePositions[t];
-        z = transferFk.compute(transfer.copyFrame(t, transferRow)).positions();
+        transfer.copyFrame(t, transferRow);
+        if (transferPositions[t] == null) {
+            transferPositions[t] = transferFk.compute(transferRow).positions().clone();
+        }
+        z = transferPositions[t];
         System.arraycopy(out, t * channels, from, 0, channels);
         if (targetRows != null) {
             System.arraycopy(targetRows, t * channels, to, 0, channels);

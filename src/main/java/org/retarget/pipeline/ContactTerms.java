@@ -261,12 +261,26 @@ final class ContactTerms {
      * priorities and targets as the class comment says; {@code terms} itself when it has none.
      */
     FrameInstance applyTo(FrameInstance terms, int t) {
+        if (!advance(t)) {
+            // no pair, or every blurred maximum is 0: the instance as it is
+            return terms;
+        }
+        return blended(terms, t, source.frameCount() - 1);
+    }
+
+    /** Frame {@code t} passed without terms ({@link #applyTo}'s order kept, its envelope moved on). */
+    void skip(int t) {
+        advance(t);
+    }
+
+    /** Moves the envelope to frame {@code t} (the next in order); whether some pair's blurred maximum there is above 0. */
+    private boolean advance(int t) {
         if (t != next) {
             throw new IllegalStateException("frame " + t + " out of order, expected " + next);
         }
         next++;
         if (pairs.length == 0) {
-            return terms;
+            return false;
         }
         int last = source.frameCount() - 1;
         while (read < Math.min(last, t + window + radius)) {
@@ -277,11 +291,7 @@ final class ContactTerms {
             maximised++;
             maximise(maximised, last);
         }
-        if (!anyMaximumWithin(Math.max(0, t - radius), Math.min(last, t + radius))) {
-            // every blurred maximum is 0: the instance as it is
-            return terms;
-        }
-        return blended(terms, t, last);
+        return anyMaximumWithin(Math.max(0, t - radius), Math.min(last, t + radius));
     }
 
     /** The closeness c(d) of every contact pair on source frame {@code f}, and whether any is above 0. */

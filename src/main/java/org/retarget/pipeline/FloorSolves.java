@@ -79,8 +79,8 @@ final class FloorSolves {
     }
 
     /** Frame t not re-solved: the contact pairs' envelope moves on. */
-    void skip(int t, double[] source) {
-        contacts.applyTo(dgp.firstFrame(source), t);
+    void skip(int t) {
+        contacts.skip(t);
     }
 
     private double[] solve(boolean resolving, int t, FrameInstance terms, double[] start, double[] transferRow, double[] transferPositions) {

@@ -53,8 +53,11 @@ public final class FrameAccelerations {
         return all;
     }
 
-    /** The worst frame of {@code output} ({@link #ranked}'s first). */
+    /** The worst frame of {@code output} ({@link #ranked}'s first); frame −1 and NaN without three frames. */
     public static Worst worst(Motion output, Motion source, Motion transfer) {
+        if (output.frameCount() < 3) {
+            return new Worst(-1, Double.NaN, Double.NaN, Double.NaN);
+        }
         return ranked(output, source, transfer)[0];
     }
 

@@ -18,13 +18,18 @@ import org.retarget.dgp.FrameInstance;
  *     ({@link ContactTerms}, frames in order) and the posture terms — from the row itself: the descent
  *     the solve stopped goes on where the hands touch.</li>
  * </ul>
- * Each solve starts from SPG2's own initial step when the one before was of the other kind (or
- * none), else from the spectral step the one before ended with (the frames come in order).
+ * Each kind has its solver: a solve starts from the spectral step its kind's last one ended with
+ * (the frames come in order; the first from SPG2's own).
  */
 final class FloorSolves {
-    private enum Kind { RESOLVED, IMPROVED }
+    /**
+     * The improved targets' solves stop at this multiple of the stage's step-decrease tolerance: a
+     * target needs no more than to be below the transfer's error and near the transfer's pose.
+     */
+    static final double IMPROVED_STOP_FACTOR = 3;
 
-    private final FrameSolver solver;
+    private final FrameSolver resolving;
+    private final FrameSolver improving;
     private final DynDgp dgp;
     /** Null: none. */
     private final PostureTerms posture;
@@ -32,23 +37,25 @@ final class FloorSolves {
     private final ContactTerms contacts;
     private final int[] columns;
     private final double[] theta0;
-    /** The kind of the last solve (null: none yet): a solve of the same kind starts from its spectral step. */
-    private Kind last;
     /** Where the solves' work is counted, frame by frame (the run's). */
     private final FrameLog log;
 
     /**
-     * With the stage's instance {@code dgp} (its inter-frame weight), a solver of its own, the stage's
-     * posture terms and a fresh instance of its contact pairs (each null: none); each solve's
-     * iterations and evaluations are added to its frame's in {@code log} ({@link FrameLog#floorSolved}).
+     * With the stage's instance {@code dgp} (its inter-frame weight), a solver of its own for each kind
+     * of solve ({@code resolving}: the stage's stop; {@code improving}: the stage's step-decrease
+     * tolerance times {@link #IMPROVED_STOP_FACTOR}), the stage's posture terms and a fresh instance of
+     * its contact pairs (each null: none); each solve's iterations and evaluations are added to its
+     * frame's in {@code log} ({@link FrameLog#floorSolved}).
      */
-    FloorSolves(FrameSolver solver, DynDgp dgp, PostureTerms posture, ContactTerms contacts, FrameLog log) {
+    FloorSolves(FrameSolver resolving, FrameSolver improving, DynDgp dgp, PostureTerms posture, ContactTerms contacts,
+            FrameLog log) {
         this.log = log;
-        this.solver = solver;
+        this.resolving = resolving;
+        this.improving = improving;
         this.dgp = dgp;
         this.posture = posture;
         this.contacts = contacts;
-        this.columns = solver.columns();
+        this.columns = resolving.columns();
         this.theta0 = new double[columns.length];
     }
 
@@ -63,7 +70,7 @@ final class FloorSolves {
      * at t = 0); {@code transferPositions} are the transfer's positions of the frame.
      */
     double[] improved(int t, double[] previousSource, double[] source, double[] transferRow, double[] transferPositions) {
-        return solve(false, t, dgp.intraFrame(previousSource, source), transferRow, transferRow, transferPositions);
+        return solve(improving, t, dgp.intraFrame(previousSource, source), transferRow, transferRow, transferPositions);
     }
 
     /**
@@ -75,7 +82,7 @@ final class FloorSolves {
             double[] transferRow, double[] transferPositions) {
         FrameInstance terms = previousOutput == null ? dgp.firstFrame(source)
                 : dgp.nextFrame(previousSource, source, previousOutput, transferPositions);
-        return solve(true, t, contacts.applyTo(terms, t), row, transferRow, transferPositions);
+        return solve(resolving, t, contacts.applyTo(terms, t), row, transferRow, transferPositions);
     }
 
     /** Frame t not re-solved: the contact pairs' envelope moves on. */
@@ -83,16 +90,13 @@ final class FloorSolves {
         contacts.skip(t);
     }
 
-    private double[] solve(boolean resolving, int t, FrameInstance terms, double[] start, double[] transferRow, double[] transferPositions) {
+    private double[] solve(FrameSolver solver, int t, FrameInstance terms, double[] start, double[] transferRow,
+            double[] transferPositions) {
         if (posture != null) {
             terms = posture.addTo(terms, transferPositions);
         }
         for (int j = 0; j < columns.length; j++) {
             theta0[j] = start[columns[j]];
-        }
-        if (last != (resolving ? Kind.RESOLVED : Kind.IMPROVED)) {
-            solver.resetSpectralStep();
-            last = resolving ? Kind.RESOLVED : Kind.IMPROVED;
         }
         solver.prepare(transferRow, theta0);
         FrameSolver.Solution solution = solver.solve(t, terms, transferRow, transferPositions, theta0, true);

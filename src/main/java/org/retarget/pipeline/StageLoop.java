@@ -128,6 +128,8 @@ final class StageLoop {
         boolean pairs = contacts != null;
         Supplier<FloorSolves> solves = acrossRigs ? null
                 : () -> new FloorSolves(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held, worldHeld),
+                        new FrameSolver(settings, spg.withStepDecreaseTolerance(FloorSolves.IMPROVED_STOP_FACTOR * spg.stepDecreaseTolerance()),
+                                target, dgp.targetVertices(), false, held, worldHeld),
                         dgp, towardTransfer,
                         pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null, log);
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,

@@ -14,10 +14,10 @@ import org.retarget.skeleton.Motion;
  * Issue 15's "acceleration no worse" on two clips the clip floor moves (arms 1.2; the solve's
  * residual above the transfer's): no frame's mean acceleration more than twice the larger of the
  * source's and the transfer's at that frame ({@link FrameAccelerations}), and the clip's mean
- * acceleration at most the transfer's (to EditSweep's 0.01 ×). Measured: woosubwon 1.30 and 1.047 ×
- * against the transfer's 1.056 ×, bvhfilesjl 1.66 and 1.038 × against 1.050 ×; with the solve's turns
- * about the arm bones ({@link DgpSettings#twistToTransfer()} off) and the floor's cut to the highest
- * fraction below 3.64 (frame 1513) and 4.07 (frame 226).
+ * acceleration at most the transfer's (to EditSweep's 0.01 ×). Measured: woosubwon 1.30 and 1.046 ×
+ * against the transfer's 1.056 ×, bvhfilesjl 1.64 and 1.040 × against 1.050 ×; with the solve's turns
+ * about the arm bones in the rows the floor and the smoothing blend ({@link DgpSettings#twistToTransfer()}
+ * off) and the floor's cut to the highest fraction below: 3.64 (frame 1513) and 1.087 ×, 1.81 and 1.061 ×.
  */
 class FloorAccelerationRealFilesTest {
     @ParameterizedTest

@@ -52,6 +52,11 @@ final class ClipFloor {
     private static final int LEVELS = 16;
     /** How far, in frames, a change of one frame's fraction reaches through {@link #blurredMaximum(double[])}: ±W, then ±⌈3σ⌉. */
     private static final int REACH = WINDOW + (int) Math.ceil(3 * (WINDOW / 2.0));
+    /**
+     * Below this fraction no improved target is solved: where the frame's move (at most the spread of
+     * the frames above the transfer's) or the target's kept deviation 1 − n_t is below it.
+     */
+    static final double LEAST_MOVE = 0.05;
     /** The least contact error, in Δ, a raise of the protection must lower (no raise for rounding). */
     private static final double LEAST_GAIN = 1e-6;
 
@@ -215,29 +220,28 @@ final class ClipFloor {
     }
 
     /**
-     * The targets of the frames that may move (within {@value #REACH} frames of one above the
-     * transfer's {@code limit}): {@link FloorSolves#improved}, its deviation from the transfer's scaled by
-     * 1 − n_t (n = {@code spread}, as in {@link #resolve}) and halved (at most {@value #HALVINGS} times,
-     * then the transfer's) until the frame's error is at most the transfer's; the transfer's where
-     * n_t = 1 (no solve). Returns the rows of all frames, the transfer's elsewhere.
+     * The targets of the frames that may move by {@value #LEAST_MOVE} or more (where the spread of the
+     * frames above the transfer's {@code limit} is): {@link FloorSolves#improved}, its deviation from the
+     * transfer's scaled by 1 − n_t (n = {@code spread}, as in {@link #resolve}) and halved (at most
+     * {@value #HALVINGS} times, then the transfer's) until the frame's error is at most the transfer's;
+     * the transfer's where 1 − n_t is below {@value #LEAST_MOVE} (no solve). Returns the rows of all
+     * frames, the transfer's elsewhere.
      */
     private double[] improvedTargets(FloorSolves solves, double[] spread, double[] error, double[] limit,
             double[][] sourcePositions, double[] out) {
         int frames = error.length;
-        boolean[] mayMove = new boolean[frames];
+        double[] above = new double[frames];
         for (int t = 0; t < frames; t++) {
-            if (error[t] > limit[t]) {
-                for (int s = Math.max(0, t - REACH); s <= Math.min(frames - 1, t + REACH); s++) {
-                    mayMove[s] = true;
-                }
-            }
+            above[t] = error[t] > limit[t] ? 1 : 0;
         }
+        // a_t is at most the spread of the frames above the transfer's
+        double[] reach = blurredMaximum(above);
         double[] rows = transfer.values();
         double[] row = new double[channels];
         double[] target = new double[channels];
         for (int t = 0; t < frames; t++) {
             double keep = 1 - spread[t];
-            if (!mayMove[t] || keep <= 0) {
+            if (reach[t] < LEAST_MOVE || keep < LEAST_MOVE) {
                 continue;
             }
             frame(t, sourcePositions, out);

@@ -20,8 +20,10 @@ import org.retarget.skeleton.Skeleton;
  * between Euler triples, because near gimbal lock the solver may reach the same rotation through
  * another triple (docs/dgp.md, "Measurements behind the code"). Joints with other than three
  * rotation channels, or a repeated axis, get the same smoothing on each angle's wrapped difference.
- * A deviation near π is not handled specially (r and −r would average out; the deviations stay far
- * below it).
+ * A deviation past a half turn: r_s and r_s − 2π r_s/|r_s| are the same rotation, and each r_s of a
+ * joint with |r_s| or |r_t| above π/2 enters frame t's sum as whichever of the two lies nearer r_t
+ * (else a deviation crossing π, whose log flips from about +π n to −π n, would average to about 0:
+ * the transfer's rotation where the solve turned the joint half round).
  *
  * <p>The source's own motion — every frequency of it — is carried by R_t untouched; only the
  * frame-to-frame noise a per-frame solve leaves in the correction (each frame stops somewhere in a
@@ -192,6 +194,10 @@ public final class DeviationSmoothing {
         private final double[][] deviation;
         /** Per slot: the transfer's quaternion of each rotation. */
         private final double[][] transferQuaternion;
+        /** Per slot: whether some rotation's deviation is above π/2. */
+        private final boolean[] pastQuarterTurn;
+        /** A slot's deviations with the half-turn ones next to the smoothed frame's. */
+        private final double[] aligned;
         private final double[] sums;
         private final double[] q = new double[4];
         private final double[] solvedQuaternion = new double[4];
@@ -246,6 +252,8 @@ public final class DeviationSmoothing {
             int slots = Math.min(frames, 2 * (kernel.length - 1) + 1);
             this.deviation = new double[slots][3 * rotations.length + angles.length];
             this.transferQuaternion = new double[slots][4 * rotations.length];
+            this.pastQuarterTurn = new boolean[slots];
+            this.aligned = new double[3 * rotations.length + angles.length];
             this.sums = new double[3 * rotations.length + angles.length];
         }
 
@@ -280,17 +288,19 @@ public final class DeviationSmoothing {
             double[] r = deviation[t % deviation.length];
             double[] quaternions = transferQuaternion[t % deviation.length];
             // a method per joint: short loops here, so a cold run compiles no copy of this one on the stack
+            boolean past = false;
             for (int j = 0; j < rotations.length; j++) {
-                rotationDeviation(t, j, r, quaternions);
+                past |= rotationDeviation(t, j, r, quaternions) > QUARTER_TURN;
             }
+            pastQuarterTurn[t % deviation.length] = past;
             for (int i = 0; i < angles.length; i++) {
                 int c = angles[i];
                 r[3 * rotations.length + i] = Angles.wrap(solved[t * channels + c] - transfer.value(t, c));
             }
         }
 
-        /** r_t of rotation j into r[3j…], the transfer's quaternion into quaternions[4j…]. */
-        private void rotationDeviation(int t, int j, double[] r, double[] quaternions) {
+        /** r_t of rotation j into r[3j…], the transfer's quaternion into quaternions[4j…]; returns |r_t|. */
+        private double rotationDeviation(int t, int j, double[] r, double[] quaternions) {
             int[] columns = rotations[j];
             for (int k = 0; k < 3; k++) {
                 baseAngles[k] = transfer.value(t, columns[k]);
@@ -319,6 +329,7 @@ public final class DeviationSmoothing {
             r[3 * j] = scale * x;
             r[3 * j + 1] = scale * y;
             r[3 * j + 2] = scale * z;
+            return scale * sine;
         }
 
         /** Whether {@code values[row + columns[k]]} is {@code angles[k]} bit for bit, k = 0, 1, 2. */
@@ -347,7 +358,11 @@ public final class DeviationSmoothing {
                     continue;
                 }
                 double g = kernel[Math.abs(s - t)];
-                accumulate(sums, g, deviation[s % deviation.length]);
+                double[] rs = deviation[s % deviation.length];
+                if (s != t && (pastQuarterTurn[s % deviation.length] || pastQuarterTurn[t % deviation.length])) {
+                    rs = nearer(rs, deviation[t % deviation.length]);
+                }
+                accumulate(sums, g, rs);
                 weight += g;
             }
             double[] r = deviation[t % deviation.length];
@@ -370,6 +385,44 @@ public final class DeviationSmoothing {
                 out[t * channels + angles[i]] += sums[k] / weight - r[k];
             }
         }
+
+        /**
+         * {@code rs}, or {@link #aligned} holding it with each rotation's r_s replaced by
+         * r_s − 2π r_s/|r_s| (the same rotation) where that lies nearer {@code rt}'s.
+         */
+        private double[] nearer(double[] rs, double[] rt) {
+            double[] out = rs;
+            for (int j = 0; j < rotations.length; j++) {
+                int k = 3 * j;
+                double norm = Math.sqrt(rs[k] * rs[k] + rs[k + 1] * rs[k + 1] + rs[k + 2] * rs[k + 2]);
+                if (norm < 1e-12) {
+                    continue;
+                }
+                double f = 1 - 2 * Math.PI / norm;
+                double same = distanceSquared(rs[k], rs[k + 1], rs[k + 2], rt, k);
+                double other = distanceSquared(f * rs[k], f * rs[k + 1], f * rs[k + 2], rt, k);
+                if (other < same) {
+                    if (out == rs) {
+                        System.arraycopy(rs, 0, aligned, 0, rs.length);
+                        out = aligned;
+                    }
+                    out[k] = f * rs[k];
+                    out[k + 1] = f * rs[k + 1];
+                    out[k + 2] = f * rs[k + 2];
+                }
+            }
+            return out;
+        }
+    }
+
+    /** Past this |r| (π/2) a deviation may enter a neighbour's sum as its other representation. */
+    static final double QUARTER_TURN = Math.PI / 2;
+
+    private static double distanceSquared(double x, double y, double z, double[] r, int k) {
+        double dx = x - r[k];
+        double dy = y - r[k + 1];
+        double dz = z - r[k + 2];
+        return dx * dx + dy * dy + dz * dz;
     }
 
     private static final int[] FIRST_THREE = {0, 1, 2};

@@ -130,6 +130,28 @@ class DeviationSmoothingTest {
     }
 
     /**
+     * A correction about a fixed axis whose angle grows linearly through a half turn (2.8 to 3.5
+     * rad): its log flips from about +π u to −π u where it crosses π, and a symmetric kernel gives a
+     * linear angle back unchanged away from the clip's ends only when each frame's deviation enters
+     * the sums next to the smoothed frame's (else the flipped ones cancel: the transfer's rotation).
+     */
+    @Test
+    void aCorrectionThroughAHalfTurnPassesUnchanged() {
+        Motion t = transfer(skeleton());
+        QuaternionRotation[] d = new QuaternionRotation[FRAMES];
+        for (int i = 0; i < FRAMES; i++) {
+            d[i] = QuaternionRotation.fromAxisAngle(Vector3D.of(1, 2, -1), 2.8 + 0.7 * i / (FRAMES - 1));
+        }
+        Motion solved = corrected(t, d, new double[FRAMES]);
+        double sigma = 2;
+        Motion out = DeviationSmoothing.smooth(solved, t, sigma);
+        int radius = (int) Math.ceil(3 * sigma);
+        Motion inner = solved.frames(radius, FRAMES - radius);
+        double moved = largestPositionDifference(inner, out.frames(radius, FRAMES - radius));
+        assertTrue(moved < 1e-9, "moved by " + moved);
+    }
+
+    /**
      * A correction growing as c·(t − t0)² about a fixed axis: a symmetric kernel adds exactly its
      * second moment m2 = Σ k² g(k) / Σ g(k) times c away from the clip's ends — so the rotations the
      * smoothing writes back (through another Euler triple than the solver's on most frames) are known.

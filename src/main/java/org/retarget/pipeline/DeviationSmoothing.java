@@ -22,7 +22,7 @@ import org.retarget.skeleton.Skeleton;
  * rotation channels, or a repeated axis, get the same smoothing on each angle's wrapped difference.
  * A deviation past a half turn: r_s and r_s − 2π r_s/|r_s| are the same rotation, and each r_s of a
  * joint with |r_s| or |r_t| above π/2 enters frame t's sum as whichever of the two lies nearer r_t
- * (else a deviation crossing π, whose log flips from about +π n to −π n, would average to about 0:
+ * (else a deviation crossing π, whose log flips from about +π u to −π u, would average to about 0:
  * the transfer's rotation where the solve turned the joint half round).
  *
  * <p>The source's own motion — every frequency of it — is carried by R_t untouched; only the

@@ -25,7 +25,7 @@ import org.retarget.skeleton.Skeleton;
  * so that hands with every finger joint, with hundreds of pairs, gain less each and a hand of few
  * vertices at the head more; g = {@value #TOP_SHARE} for the pair of the two parts' top joints, the
  * wrists or a wrist and the head joint, which places one part against the other while the pairs
- * below turn them), and c_t the pair's closeness over
+ * below turn them; at the head, parts of fewer than 9 pairs give those below more than it), and c_t the pair's closeness over
  * time: c(d) = 1 at d ≤ Δ, falling as a cubic smoothstep to 0 at d ≥ {@value #FAR} Δ, then the
  * maximum of c over ±W frames blurred by a Gaussian of σ = W/2
  * ({@link ClipFloor#blurredMaximum(double[], int)}), W = {@value #WINDOW_SECONDS} s in frames. The

@@ -161,6 +161,13 @@ public final class EditSweepBenchmark {
                 case "--tsv" -> tsv = Path.of(args[++i]);
                 case "--edits" -> {
                     List<String> names = List.of(args[++i].split(","));
+                    List<String> labels = EDITS.stream().map(Edit::label).toList();
+                    for (String name : names) {
+                        if (!labels.contains(name)) {
+                            throw new IllegalArgumentException("--edits: unknown edit '" + name + "'; expected some of "
+                                    + String.join(",", labels));
+                        }
+                    }
                     edits = EDITS.stream().filter(e -> names.contains(e.label())).toList();
                 }
                 default -> throw new IllegalArgumentException("unknown argument " + args[i]);

@@ -50,7 +50,7 @@ public final class DgpOptions {
         Map<String, List<String>> g = new LinkedHashMap<>();
         g.put("The paper's method", List.of("--paper", "--chained-steps"));
         g.put("Terms of the instance", List.of("--delta", "--interaction-horizon", "--inter-frame", "--anchor-weight",
-                "--keep-feet", "--foot-weight", "--posture-weight", "--contact-weight", "--edit-reach", "--clip-floor"));
+                "--keep-feet", "--foot-weight", "--posture-weight", "--contact-weight", "--edit-reach", "--clip-floor", "--transfer-twist"));
         g.put("Start of each frame", List.of("--warm-start", "--transfer-check"));
         g.put("Solver and stop rule", List.of("--tolerance", "--gradient-tolerance", "--max-iterations",
                 "--max-evaluations", "--nonmonotone", "--memory", "--precondition", "--fresh-spectral-step"));
@@ -142,7 +142,7 @@ public final class DgpOptions {
     Double footWeight;
 
     @Option(hidden = true, names = "--posture-weight", paramLabel = "N",
-            description = "Hold the transfer's posture: N x balanced (10 N off the arms with the edit's reach; 0: off). Default: " + DgpSettings.DEFAULT_POSTURE_WEIGHT + ". e.g. --posture-weight 0")
+            description = "Weight N x balanced of the transfer's posture (x10 off the arms on reach; 0: off). Default: " + DgpSettings.DEFAULT_POSTURE_WEIGHT + ". e.g. --posture-weight 0")
     Double postureWeight;
 
     @Option(hidden = true, names = "--contact-weight", paramLabel = "K",
@@ -156,6 +156,10 @@ public final class DgpOptions {
     @Option(hidden = true, names = "--clip-floor", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "One rig: move a clip above the transfer's error to it (default).")
     boolean clipFloor;
+
+    @Option(hidden = true, names = "--transfer-twist", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "One rig: the turn no distance sees is the transfer's (default).")
+    boolean transferTwist;
 
     @Option(hidden = true, names = "--contact-threshold", paramLabel = "FRACTION", defaultValue = "0.05",
             description = "Report: vertices >= 4 bones apart within FRACTION x height touch. Default: ${DEFAULT-VALUE}. e.g. --contact-threshold 0.1")
@@ -250,6 +254,9 @@ public final class DgpOptions {
         }
         if (chosen("--clip-floor")) {
             s = s.withClipFloor(clipFloor);
+        }
+        if (chosen("--transfer-twist")) {
+            s = s.withTwistToTransfer(transferTwist);
         }
         Arguments.positive("--contact-threshold", contactThreshold);
         return s;

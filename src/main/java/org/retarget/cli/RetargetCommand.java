@@ -330,7 +330,7 @@ public final class RetargetCommand implements Callable<Integer> {
 
     /** The dgp options that act on one skeleton tree only (onto another rig dgp has none of these terms or floors). */
     private static final List<String> ONE_TREE_OPTIONS = List.of("--contact-weight", "--posture-weight", "--edit-reach",
-            "--clip-floor");
+            "--clip-floor", "--transfer-twist");
 
     /**
      * Unless quiet, once per run: a warning that the {@link #ONE_TREE_OPTIONS} given do nothing onto

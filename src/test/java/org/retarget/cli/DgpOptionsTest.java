@@ -191,6 +191,7 @@ class DgpOptionsTest {
         assertEquals(paper.withFootWeight(3), parsed("--paper", "--foot-weight", "3"));
         assertEquals(paper.withCarrySpectralStep(true), parsed("--paper", "--no-fresh-spectral-step"));
         assertEquals(paper.withClipFloor(true), parsed("--paper", "--clip-floor"));
+        assertEquals(paper.withTwistToTransfer(true), parsed("--paper", "--transfer-twist"));
     }
 
     @Test
@@ -240,6 +241,9 @@ class DgpOptionsTest {
         assertFalse(parsed("--no-clip-floor").clipFloor());
         assertEquals(DgpSettings.defaults().withClipFloor(false), parsed("--no-clip-floor"),
                 "--no-clip-floor changes nothing else");
+        assertTrue(parsed().twistToTransfer());
+        assertEquals(DgpSettings.defaults().withTwistToTransfer(false), parsed("--no-transfer-twist"),
+                "--no-transfer-twist changes nothing else");
     }
 
     @Test

@@ -18,8 +18,8 @@ import org.retarget.dgp.FrameInstance;
  *     ({@link ContactTerms}, frames in order) and the posture terms — from the row itself: the descent
  *     the solve stopped goes on where the hands touch.</li>
  * </ul>
- * Each kind has its solver: a solve starts from the spectral step its kind's last one ended with
- * (the frames come in order; the first from SPG2's own).
+ * Each kind has its solver: with {@link DgpSettings#carrySpectralStep()} a solve starts from the
+ * spectral step its kind's last one ended with (the frames come in order; the first from SPG2's own).
  */
 final class FloorSolves {
     /**

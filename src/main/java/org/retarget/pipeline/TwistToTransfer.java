@@ -12,9 +12,10 @@ import org.retarget.skeleton.Skeleton;
  * stress, whose terms are all distances and positions of vertices, does not change, and the solve
  * leaves that turn wherever its steps carried it (an arm's rotations up to π from the transfer's
  * with the hand in the same place). Each solved row of the output, before the smoothing and the
- * floors blend its rotations with the transfer's (the solve goes on from its own angles), has for each
- * such joint whose rotation and whose children's are free (three rotation channels, no position
- * channel on a child) its world rotation G_j made exp(φ u) G_j, u the unit world direction of its
+ * floors blend its rotations with the transfer's (the frame loop goes on from its own angles; a later
+ * {@code --steps} stage starts from the turned rows), has for each such joint whose rotation and
+ * whose children's are free (three rotation channels and no other variable on it, no position
+ * channel on a child, a child without rotation channels only a leaf) its world rotation G_j made exp(φ u) G_j, u the unit world direction of its
  * child bone, with φ the angle that brings it nearest the transfer's world rotation G̃_j: with the
  * quaternions q = G_j, p = G̃_j (⟨q, p⟩ ≥ 0), φ/2 = atan2(⟨u q, p⟩, ⟨q, p⟩). The local rotations of
  * j and of its children follow (R = G_parent⁻¹ G), each written as the Euler triple nearest the
@@ -104,7 +105,9 @@ final class TwistToTransfer {
             boolean ok = true;
             for (int k = 0; k < target.childCount(v) && ok; k++) {
                 int c = target.child(v, k);
-                ok = hasNoPosition(target, c) && (DeviationSmoothing.rotationColumns(target, c).length == 0 || free[c]);
+                // a child without rotation channels turns with j: only an End Site (or a leaf) may
+                ok = hasNoPosition(target, c) && (DeviationSmoothing.rotationColumns(target, c).length == 0
+                        ? target.childCount(c) == 0 : free[c]);
                 if (target.boneLength(c) > 0) {
                     bones.add(c);
                 }
@@ -128,17 +131,23 @@ final class TwistToTransfer {
         return true;
     }
 
-    /** Whether the offsets of {@code bones} lie on one line through their parent (to 1e-9 of their lengths). */
+    /**
+     * Whether the offsets of {@code bones} point one way from their parent: each one's component
+     * across the first's at most 1e-9 of its length.
+     */
     private static boolean collinear(Skeleton s, List<Integer> bones) {
         int a = bones.get(0);
         double la = s.boneLength(a);
         for (int b : bones.subList(1, bones.size())) {
             double lb = s.boneLength(b);
             double dot = 0;
+            double cross = 0;
             for (int k = 0; k < 3; k++) {
                 dot += s.offset(a, k) * s.offset(b, k);
+                double c = s.offset(a, (k + 1) % 3) * s.offset(b, (k + 2) % 3) - s.offset(a, (k + 2) % 3) * s.offset(b, (k + 1) % 3);
+                cross += c * c;
             }
-            if (dot / (la * lb) < 1 - 1e-9) {
+            if (dot <= 0 || Math.sqrt(cross) > 1e-9 * la * lb) {
                 return false;
             }
         }

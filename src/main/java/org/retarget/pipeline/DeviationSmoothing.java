@@ -584,6 +584,20 @@ public final class DeviationSmoothing {
     }
 
     /**
+     * Writes into {@code row}'s rotation {@code columns} of one joint the Tait–Bryan triple about
+     * {@code axes} of the quaternion q ({@link #taitBryanAngles}) nearest {@code transferRow}'s angles
+     * there ({@link #nearestTriple}).
+     */
+    static void writeNearestTriple(double[] q, int[] axes, int[] columns, double[] transferRow, double[] row) {
+        double[] angles = taitBryanAngles(q, axes);
+        double[] reference = {transferRow[columns[0]], transferRow[columns[1]], transferRow[columns[2]]};
+        double[] nearest = nearestTriple(angles, reference);
+        for (int k = 0; k < 3; k++) {
+            row[columns[k]] = nearest[k];
+        }
+    }
+
+    /**
      * Of the Tait–Bryan triples (a, b, c) and (a + π, π − b, c + π) of one rotation, each angle moved
      * by 2π next to {@code reference}, the one nearest {@code reference} (sum of absolute changes).
      */

@@ -166,7 +166,6 @@ final class TwistToTransfer {
         if (!any) {
             return;
         }
-        double[] reference = new double[3];
         for (int v = 0; v < vertices; v++) {
             int p = skeleton.parent(v);
             if (!rewritten[v] || !(moved[v] || p >= 0 && moved[p])) {
@@ -182,15 +181,7 @@ final class TwistToTransfer {
                 factor[3] = -world[4 * p + 3];
                 DeviationSmoothing.multiply(factor, 0, slice(world, v), local);
             }
-            double[] angles = DeviationSmoothing.taitBryanAngles(local, axes[v]);
-            int[] columns = rotationColumns[v];
-            for (int k = 0; k < 3; k++) {
-                reference[k] = transferRow[columns[k]];
-            }
-            double[] nearest = DeviationSmoothing.nearestTriple(angles, reference);
-            for (int k = 0; k < 3; k++) {
-                row[columns[k]] = nearest[k];
-            }
+            DeviationSmoothing.writeNearestTriple(local, axes[v], rotationColumns[v], transferRow, row);
         }
     }
 

@@ -23,7 +23,6 @@ final class WorldHeldAngles {
     private final ForwardKinematics solvedKinematics;
     private final ForwardKinematics transferKinematics;
     private final double[] local = new double[9];
-    private final double[] reference = new double[3];
     private final double[] row;
     private final double[] transferRow;
     /** The chest held near contacts (null: none), derived before the world-held joints. */
@@ -109,15 +108,7 @@ final class WorldHeldAngles {
         double[] solved = solvedKinematics.compute(row).rotations();
         for (int i = 0; i < joints.length; i++) {
             PoseTransfer.multiplyTransposedLeft(solved, 9 * parents[i], held, 9 * joints[i], local, 0);
-            double[] angles = DeviationSmoothing.taitBryanAngles(PoseTransfer.quaternion(local), axes[i]);
-            int[] c = columns[i];
-            for (int k = 0; k < 3; k++) {
-                reference[k] = transferRow[c[k]];
-            }
-            double[] nearest = DeviationSmoothing.nearestTriple(angles, reference);
-            for (int k = 0; k < 3; k++) {
-                row[c[k]] = nearest[k];
-            }
+            DeviationSmoothing.writeNearestTriple(PoseTransfer.quaternion(local), axes[i], columns[i], transferRow, row);
         }
     }
 }

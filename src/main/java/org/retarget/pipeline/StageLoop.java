@@ -58,7 +58,6 @@ final class StageLoop {
 
     private final double[] theta0;
     private final double[] row;
-    private final TwistToTransfer twist;
     private final double[] transferRow;
     private final double[] solvedPrevious;
     private final double[] basePositions;
@@ -104,7 +103,8 @@ final class StageLoop {
         ContactHold hold = contact != null ? ContactHold.of(source.skeleton(), target, held, worldHeld, contact) : null;
         this.worldHeldAngles = reach ? WorldHeldAngles.of(target, worldHeld, hold) : null;
         this.columns = solver.columns();
-        this.twist = settings.twistToTransfer() && !acrossRigs
+        // the output's rows only (StageOutput): the next frame's solve starts from its own angles
+        TwistToTransfer twist = settings.twistToTransfer() && !acrossRigs
                 ? TwistToTransfer.of(target, columns, FrameSolver.pinnedVariables(target, columns, dgp.targetVertices(), held))
                 : null;
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
@@ -133,7 +133,7 @@ final class StageLoop {
                         dgp, towardTransfer,
                         pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null, log);
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
-                settings.clipFloor() && !acrossRigs, turn, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
+                settings.clipFloor() && !acrossRigs, turn, twist, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
                 contact != null ? () -> contact : contactFrames, solves);
         this.smoothed = rows.smooths();
         this.out = rows.rows();
@@ -208,10 +208,6 @@ final class StageLoop {
             // the chest held near contacts: in the output only, the next frame's solve starts from the
             // row as solved (with the smoothing, the smoothed row is held: StageOutput)
             worldHeldAngles.solved(row, transferRow, t);
-        }
-        if (twist != null) {
-            // the output's row only: the next frame's solve starts from its own angles
-            twist.apply(row, transferRow);
         }
         System.arraycopy(row, 0, out, t * channels, channels);
         rows.solved(t, x, basePositions, floorTerms);

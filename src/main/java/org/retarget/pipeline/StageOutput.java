@@ -11,8 +11,9 @@ import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
 /**
- * The rows of one stage as its frames are solved, {@link DeviationSmoothing.Trailing smoothed} and
- * {@link TransferFloor floored} frame by frame behind the solve, ⌈3σ⌉ frames back: on a helper
+ * The rows of one stage as its frames are solved, {@link TwistToTransfer turned}, {@link
+ * DeviationSmoothing.Trailing smoothed} and {@link TransferFloor floored} frame by frame behind the
+ * solve (the turn first, the smoothing ⌈3σ⌉ frames back): on a helper
  * thread when one is given (the second core smooths while the first solves), else on the caller's.
  * The output is the same either way, bit for bit: the same arithmetic on the same rows in the same
  * order. Frames are handed to the helper in blocks of {@value #BLOCK}; the helper only reads rows
@@ -46,6 +47,11 @@ final class StageOutput {
     private final double[] turn;
     private final boolean clipFloor;
     private final RunFigures figures;
+    /** The turn about one-child bones set to the transfer's, in each row before the smoothing (null: none). */
+    private final TwistToTransfer twist;
+    /** Frame t's row and the transfer's as the turn takes them (on the thread that smooths). */
+    private final double[] twistRow;
+    private final double[] twistTransferRow;
     /** The world-held joints' angles, written again after the smoothing (null: none). */
     private final WorldHeldAngles worldHeldAngles;
     private boolean clipFloored;
@@ -80,6 +86,7 @@ final class StageOutput {
      *     {@link TransferFloor}); nothing is fed without smoothing
      * @param clipFloor whether a clip above the transfer's residual is floored at it ({@link ClipFloor})
      * @param turn the rotation of the source's positions into the target's world, for the clip floor (null: none)
+     * @param twist the turn set to the transfer's in each row as solved ({@link TwistToTransfer}; null: none)
      * @param worldHeld the angles of the joints that keep the transfer's world rotation ({@link EditReach}) and of
      *     the chest held near contacts ({@link ContactHold}; null: none): derived again from the smoothed rows and
      *     at every row the floors try (its own instance: it holds buffers)
@@ -89,8 +96,8 @@ final class StageOutput {
      *     floor moves the clip and no joint is world-held
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
-            Executor helper, RunFigures figures, boolean clipFloor, double[] turn, WorldHeldAngles worldHeld,
-            Supplier<ContactHold.ContactFrames> contact, Supplier<FloorSolves> solves) {
+            Executor helper, RunFigures figures, boolean clipFloor, double[] turn, TwistToTransfer twist,
+            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contact, Supplier<FloorSolves> solves) {
         this.contact = contact;
         this.solves = solves;
         this.target = target;
@@ -102,6 +109,9 @@ final class StageOutput {
         this.out = smooth ? new double[solved.length] : solved;
         this.smoothing = smooth ? new DeviationSmoothing.Trailing(base, smoothingFrames, segment, solved, out) : null;
         this.worldHeldAngles = worldHeld;
+        this.twist = twist;
+        this.twistRow = new double[twist != null ? channels : 0];
+        this.twistTransferRow = new double[twistRow.length];
         this.floor = smooth ? new TransferFloor(target, dgp, figures, worldHeldAngles, base) : null;
         this.helper = smooth ? helper : null;
         this.slots = smooth ? Math.min(frames, Math.max(MIN_SLOTS, smoothing.radius() + 2 * BLOCK + 1)) : 0;
@@ -143,6 +153,7 @@ final class StageOutput {
      */
     void solved(int t, double[] source, double[] transfer, FrameInstance terms) {
         if (smoothing == null) {
+            turn(t);
             return;
         }
         if (helper != null && t >= slots) {
@@ -181,6 +192,7 @@ final class StageOutput {
     /** Smooths and floors what frames {@code from} … {@code to} complete. */
     private void smooth(int from, int to) {
         for (int t = from; t <= to; t++) {
+            turn(t);
             int done = smoothing.add(t);
             for (; floored < done; floored++) {
                 int f = floored;
@@ -198,6 +210,17 @@ final class StageOutput {
                 slotTerms[f % slots] = null;
             }
         }
+    }
+
+    /** Frame t's row as solved turned to the transfer's ({@link TwistToTransfer}), in place. */
+    private void turn(int t) {
+        if (twist == null) {
+            return;
+        }
+        System.arraycopy(solved, t * channels, twistRow, 0, channels);
+        base.copyFrame(t, twistTransferRow);
+        twist.apply(twistRow, twistTransferRow);
+        System.arraycopy(twistRow, 0, solved, t * channels, channels);
     }
 
     /**

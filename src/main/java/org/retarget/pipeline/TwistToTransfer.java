@@ -26,46 +26,65 @@ final class TwistToTransfer {
     private static final double LEAST_TURN = 1e-9;
 
     private final Skeleton skeleton;
-    private final int vertices;
-    /** Per vertex, whether it is turned about its child bone. */
-    private final boolean[] turned;
-    /** Per turned vertex, the child whose bone gives the axis. */
+    /** The turned vertices, in order. */
+    private final int[] turned;
+    /** Per vertex, the child whose bone gives the axis (turned vertices only). */
     private final int[] axisChild;
-    /** Per vertex, whether its local rotation is written again (turned, or its parent is). */
-    private final boolean[] rewritten;
+    /** The vertices whose local rotation is written again (turned, or a turned one's child), in order. */
+    private final int[] rewritten;
     /** Per vertex, whether the last {@link #apply} turned it. */
     private final boolean[] moved;
+    /** Per vertex, its rotation columns in listed order and each one's axis (0 = x). */
     private final int[][] rotationColumns;
+    private final int[][] rotationAxes;
     private final int[][] axes;
+    /**
+     * The vertices whose world rotation {@link #apply} needs, in order: of the row, the rewritten
+     * ones and their ancestors; of the transfer, the turned ones and their ancestors.
+     */
+    private final int[] rowWorld;
+    private final boolean[] transferWorldNeeded;
+    /** Per vertex, whether the row's world rotation is the transfer's, bit for bit (set by {@link #apply}). */
+    private final boolean[] sameAsTransfer;
     /** World quaternions (w, x, y, z), four per vertex, of the row and of the transfer. */
     private final double[] world;
     private final double[] transferWorld;
+    private final int[] transferWorldOrder;
     private final double[] local = new double[4];
     private final double[] product = new double[4];
     private final double[] factor = new double[4];
+    private final double[] quaternion = new double[4];
+    private final double[] axis = new double[3];
 
     private TwistToTransfer(Skeleton skeleton, boolean[] turned, int[] axisChild) {
         this.skeleton = skeleton;
-        this.vertices = skeleton.vertexCount();
-        this.turned = turned;
+        int vertices = skeleton.vertexCount();
         this.axisChild = axisChild;
-        this.rewritten = new boolean[vertices];
         this.moved = new boolean[vertices];
+        this.sameAsTransfer = new boolean[vertices];
         this.rotationColumns = new int[vertices][];
+        this.rotationAxes = new int[vertices][];
         this.axes = new int[vertices][];
         for (int v = 0; v < vertices; v++) {
             rotationColumns[v] = DeviationSmoothing.rotationColumns(skeleton, v);
+            rotationAxes[v] = new int[rotationColumns[v].length];
+            for (int k = 0, i = 0; k < skeleton.channelCount(v); k++) {
+                if (skeleton.channel(v, k).isRotation()) {
+                    rotationAxes[v][i++] = skeleton.channel(v, k).axis();
+                }
+            }
         }
+        boolean[] rewrite = new boolean[vertices];
         for (int v = 0; v < vertices; v++) {
             if (turned[v]) {
-                rewritten[v] = true;
+                rewrite[v] = true;
                 for (int k = 0; k < skeleton.childCount(v); k++) {
-                    rewritten[skeleton.child(v, k)] |= rotationColumns[skeleton.child(v, k)].length > 0;
+                    rewrite[skeleton.child(v, k)] |= rotationColumns[skeleton.child(v, k)].length > 0;
                 }
             }
         }
         for (int v = 0; v < vertices; v++) {
-            if (rewritten[v]) {
+            if (rewrite[v]) {
                 AxisSequence order = DeviationSmoothing.order(skeleton, v);
                 axes[v] = new int[3];
                 for (int k = 0; k < 3; k++) {
@@ -73,8 +92,38 @@ final class TwistToTransfer {
                 }
             }
         }
+        this.turned = indices(turned);
+        this.rewritten = indices(rewrite);
+        this.transferWorldNeeded = withAncestors(skeleton, turned);
+        this.transferWorldOrder = indices(transferWorldNeeded);
+        this.rowWorld = indices(withAncestors(skeleton, rewrite));
         this.world = new double[4 * vertices];
         this.transferWorld = new double[4 * vertices];
+    }
+
+    private static int[] indices(boolean[] set) {
+        int n = 0;
+        for (boolean b : set) {
+            n += b ? 1 : 0;
+        }
+        int[] list = new int[n];
+        for (int v = 0, i = 0; v < set.length; v++) {
+            if (set[v]) {
+                list[i++] = v;
+            }
+        }
+        return list;
+    }
+
+    /** {@code set} and every ancestor of a vertex in it. */
+    private static boolean[] withAncestors(Skeleton s, boolean[] set) {
+        boolean[] closed = set.clone();
+        for (int v = closed.length - 1; v >= 0; v--) {
+            if (closed[v] && s.parent(v) >= 0) {
+                closed[s.parent(v)] = true;
+            }
+        }
+        return closed;
     }
 
     /**
@@ -156,19 +205,29 @@ final class TwistToTransfer {
 
     /** Turns {@code row}'s joints (class comment) toward {@code transferRow}'s rotations, in place. */
     void apply(double[] row, double[] transferRow) {
-        worldQuaternions(row, world);
-        worldQuaternions(transferRow, transferWorld);
+        for (int v : transferWorldOrder) {
+            worldQuaternion(transferRow, v, transferWorld);
+        }
+        for (int v : rowWorld) {
+            int p = skeleton.parent(v);
+            sameAsTransfer[v] = transferWorldNeeded[v] && (p < 0 || sameAsTransfer[p]) && sameRotation(row, transferRow, v);
+            if (sameAsTransfer[v]) {
+                System.arraycopy(transferWorld, 4 * v, world, 4 * v, 4);
+            } else {
+                worldQuaternion(row, v, world);
+            }
+        }
         boolean any = false;
-        for (int v = 0; v < vertices; v++) {
-            moved[v] = turned[v] && turn(v);
+        for (int v : turned) {
+            moved[v] = turn(v);
             any |= moved[v];
         }
         if (!any) {
             return;
         }
-        for (int v = 0; v < vertices; v++) {
+        for (int v : rewritten) {
             int p = skeleton.parent(v);
-            if (!rewritten[v] || !(moved[v] || p >= 0 && moved[p])) {
+            if (!(moved[v] || p >= 0 && moved[p])) {
                 continue;
             }
             // local = conj(G_parent) · G_v
@@ -179,17 +238,27 @@ final class TwistToTransfer {
                 factor[1] = -world[4 * p + 1];
                 factor[2] = -world[4 * p + 2];
                 factor[3] = -world[4 * p + 3];
-                DeviationSmoothing.multiply(factor, 0, slice(world, v), local);
+                DeviationSmoothing.multiply(factor, 0, quaternionOf(world, v), local);
             }
             DeviationSmoothing.writeNearestTriple(local, axes[v], rotationColumns[v], transferRow, row);
         }
     }
 
+    /** Whether vertex v's rotation angles in {@code row} and {@code transferRow} are the same bits. */
+    private boolean sameRotation(double[] row, double[] transferRow, int v) {
+        for (int c : rotationColumns[v]) {
+            if (Double.doubleToRawLongBits(row[c]) != Double.doubleToRawLongBits(transferRow[c])) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     /** Turns G_v about its child bone toward the transfer's; whether it turned. */
     private boolean turn(int v) {
         int c = axisChild[v];
-        double[] u = rotate(world, v, skeleton.offset(c, 0), skeleton.offset(c, 1), skeleton.offset(c, 2));
-        double norm = Math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        rotate(world, v, skeleton.offset(c, 0), skeleton.offset(c, 1), skeleton.offset(c, 2));
+        double norm = Math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
         int q = 4 * v;
         double a = 0;
         for (int k = 0; k < 4; k++) {
@@ -197,10 +266,10 @@ final class TwistToTransfer {
         }
         // u q with u the pure quaternion (0, u / |u|)
         factor[0] = 0;
-        factor[1] = u[0] / norm;
-        factor[2] = u[1] / norm;
-        factor[3] = u[2] / norm;
-        DeviationSmoothing.multiply(factor, 0, slice(world, v), product);
+        factor[1] = axis[0] / norm;
+        factor[2] = axis[1] / norm;
+        factor[3] = axis[2] / norm;
+        DeviationSmoothing.multiply(factor, 0, quaternionOf(world, v), product);
         double b = 0;
         for (int k = 0; k < 4; k++) {
             b += product[k] * transferWorld[q + k];
@@ -221,12 +290,14 @@ final class TwistToTransfer {
         return true;
     }
 
-    private static double[] slice(double[] quaternions, int v) {
-        return new double[] {quaternions[4 * v], quaternions[4 * v + 1], quaternions[4 * v + 2], quaternions[4 * v + 3]};
+    /** Vertex v's quaternion of {@code quaternions}, in a buffer. */
+    private double[] quaternionOf(double[] quaternions, int v) {
+        System.arraycopy(quaternions, 4 * v, quaternion, 0, 4);
+        return quaternion;
     }
 
-    /** The vector (x, y, z) turned by vertex v's world quaternion. */
-    private static double[] rotate(double[] quaternions, int v, double x, double y, double z) {
+    /** Into {@link #axis}: the vector (x, y, z) turned by vertex v's world quaternion. */
+    private void rotate(double[] quaternions, int v, double x, double y, double z) {
         double w = quaternions[4 * v];
         double qx = quaternions[4 * v + 1];
         double qy = quaternions[4 * v + 2];
@@ -235,36 +306,35 @@ final class TwistToTransfer {
         double tx = 2 * (qy * z - qz * y);
         double ty = 2 * (qz * x - qx * z);
         double tz = 2 * (qx * y - qy * x);
-        return new double[] {x + w * tx + (qy * tz - qz * ty), y + w * ty + (qz * tx - qx * tz),
-            z + w * tz + (qx * ty - qy * tx)};
+        axis[0] = x + w * tx + (qy * tz - qz * ty);
+        axis[1] = y + w * ty + (qz * tx - qx * tz);
+        axis[2] = z + w * tz + (qx * ty - qy * tx);
     }
 
-    /** G_v of every vertex of {@code row}: the product down the tree of each joint's rotation channels in listed order. */
-    private void worldQuaternions(double[] row, double[] into) {
-        for (int v = 0; v < vertices; v++) {
-            int p = skeleton.parent(v);
-            if (p < 0) {
-                into[4 * v] = 1;
-                into[4 * v + 1] = 0;
-                into[4 * v + 2] = 0;
-                into[4 * v + 3] = 0;
-            } else {
-                System.arraycopy(into, 4 * p, into, 4 * v, 4);
-            }
-            int start = skeleton.channelStart(v);
-            for (int k = 0; k < skeleton.channelCount(v); k++) {
-                if (!skeleton.channel(v, k).isRotation()) {
-                    continue;
-                }
-                double half = row[start + k] / 2;
-                factor[0] = Math.cos(half);
-                factor[1] = 0;
-                factor[2] = 0;
-                factor[3] = 0;
-                factor[1 + skeleton.channel(v, k).axis()] = Math.sin(half);
-                DeviationSmoothing.multiply(into, 4 * v, factor, product);
-                System.arraycopy(product, 0, into, 4 * v, 4);
-            }
+    /**
+     * G_v of {@code row} into {@code into}: its parent's (already there) times the joint's rotation
+     * channels in listed order.
+     */
+    private void worldQuaternion(double[] row, int v, double[] into) {
+        int p = skeleton.parent(v);
+        if (p < 0) {
+            into[4 * v] = 1;
+            into[4 * v + 1] = 0;
+            into[4 * v + 2] = 0;
+            into[4 * v + 3] = 0;
+        } else {
+            System.arraycopy(into, 4 * p, into, 4 * v, 4);
+        }
+        int[] columns = rotationColumns[v];
+        for (int k = 0; k < columns.length; k++) {
+            double half = row[columns[k]] / 2;
+            factor[0] = Math.cos(half);
+            factor[1] = 0;
+            factor[2] = 0;
+            factor[3] = 0;
+            factor[1 + rotationAxes[v][k]] = Math.sin(half);
+            DeviationSmoothing.multiply(into, 4 * v, factor, product);
+            System.arraycopy(product, 0, into, 4 * v, 4);
         }
     }
 }

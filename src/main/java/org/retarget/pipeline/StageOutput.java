@@ -16,8 +16,8 @@ import org.retarget.skeleton.Skeleton;
  * solve (the turn first, the smoothing ⌈3σ⌉ frames back): on a helper
  * thread when one is given (the second core smooths while the first solves), else on the caller's.
  * The output is the same either way, bit for bit: the same arithmetic on the same rows in the same
- * order. Frames are handed to the helper in blocks of {@value #BLOCK}; the helper only reads rows
- * the solve has finished, and the solve reads the output only after {@link #output()} has waited for
+ * order. Frames are handed to the helper in blocks of {@value #BLOCK}; the helper only reads (and
+ * turns) rows the solve has finished, and the solve reads the output only after {@link #output()} has waited for
  * the helper. The floor takes the source's and the transfer's positions the solve computed (kept
  * for the last {@value #MIN_SLOTS} frames or more; the solve waits for the helper rather than overwrite
  * positions it has not used), and the solve's intra-frame terms of those frames while they fit
@@ -153,7 +153,7 @@ final class StageOutput {
      */
     void solved(int t, double[] source, double[] transfer, FrameInstance terms) {
         if (smoothing == null) {
-            turn(t);
+            twistToTransfer(t);
             return;
         }
         if (helper != null && t >= slots) {
@@ -192,7 +192,7 @@ final class StageOutput {
     /** Smooths and floors what frames {@code from} … {@code to} complete. */
     private void smooth(int from, int to) {
         for (int t = from; t <= to; t++) {
-            turn(t);
+            twistToTransfer(t);
             int done = smoothing.add(t);
             for (; floored < done; floored++) {
                 int f = floored;
@@ -213,7 +213,7 @@ final class StageOutput {
     }
 
     /** Frame t's row as solved turned to the transfer's ({@link TwistToTransfer}), in place. */
-    private void turn(int t) {
+    private void twistToTransfer(int t) {
         if (twist == null) {
             return;
         }

@@ -38,18 +38,16 @@ final class TwistToTransfer {
     private final int[][] rotationColumns;
     private final int[][] rotationAxes;
     private final int[][] axes;
-    /**
-     * The vertices whose world rotation {@link #apply} needs, in order: of the row, the rewritten
-     * ones and their ancestors; of the transfer, the turned ones and their ancestors.
-     */
-    private final int[] rowWorld;
-    private final boolean[] transferWorldNeeded;
+    /** The vertices whose world rotation {@link #apply} needs, in order: of the row, the rewritten ones and their ancestors. */
+    private final int[] rowWorldVertices;
+    /** Of the transfer: the turned ones and their ancestors (and per vertex, whether it is one). */
+    private final int[] transferWorldVertices;
+    private final boolean[] inTransferWorld;
     /** Per vertex, whether the row's world rotation is the transfer's, bit for bit (set by {@link #apply}). */
     private final boolean[] sameAsTransfer;
     /** World quaternions (w, x, y, z), four per vertex, of the row and of the transfer. */
     private final double[] world;
     private final double[] transferWorld;
-    private final int[] transferWorldOrder;
     private final double[] local = new double[4];
     private final double[] product = new double[4];
     private final double[] factor = new double[4];
@@ -94,13 +92,14 @@ final class TwistToTransfer {
         }
         this.turned = indices(turned);
         this.rewritten = indices(rewrite);
-        this.transferWorldNeeded = withAncestors(skeleton, turned);
-        this.transferWorldOrder = indices(transferWorldNeeded);
-        this.rowWorld = indices(withAncestors(skeleton, rewrite));
+        this.inTransferWorld = withAncestors(skeleton, turned);
+        this.transferWorldVertices = indices(inTransferWorld);
+        this.rowWorldVertices = indices(withAncestors(skeleton, rewrite));
         this.world = new double[4 * vertices];
         this.transferWorld = new double[4 * vertices];
     }
 
+    /** The vertices in {@code set}, in order. */
     private static int[] indices(boolean[] set) {
         int n = 0;
         for (boolean b : set) {
@@ -205,12 +204,12 @@ final class TwistToTransfer {
 
     /** Turns {@code row}'s joints (class comment) toward {@code transferRow}'s rotations, in place. */
     void apply(double[] row, double[] transferRow) {
-        for (int v : transferWorldOrder) {
+        for (int v : transferWorldVertices) {
             worldQuaternion(transferRow, v, transferWorld);
         }
-        for (int v : rowWorld) {
+        for (int v : rowWorldVertices) {
             int p = skeleton.parent(v);
-            sameAsTransfer[v] = transferWorldNeeded[v] && (p < 0 || sameAsTransfer[p]) && sameRotation(row, transferRow, v);
+            sameAsTransfer[v] = inTransferWorld[v] && (p < 0 || sameAsTransfer[p]) && sameRotation(row, transferRow, v);
             if (sameAsTransfer[v]) {
                 System.arraycopy(transferWorld, 4 * v, world, 4 * v, 4);
             } else {

@@ -28,11 +28,14 @@ import org.retarget.skeleton.Motion;
  *     frames, so the move ramps in and out instead of jumping;</li>
  * <li>frame t moved by a_t = max(α_t, ᾱ_t), or, where that pose is above the transfer's error (the
  *     error is not monotone along the way), by the fraction nearest a_t that is not: the largest
- *     between α_t and a_t, or the smallest between a_t and 1 where that is nearer (and the full move
- *     is at most the transfer's error), so the move keeps to its ramp where it can.</li>
+ *     between α_t and a_t, or the smallest between a_t and 1 where that is nearer (the full move is
+ *     the target, at most the transfer's error), so the move keeps to its ramp where it can;</li>
+ * <li>the runs of frames so cut short of their ramp (a step in the fractions: a one-frame pop where
+ *     the error humps above the transfer's along the way) moved by a_t after all, cheapest first,
+ *     where the clip's error stays at most the transfer's ({@link #keepRamps}).</li>
  * </ul>
- * So no frame moved by a_t ends above the transfer frame's error (to the rounding of a full move,
- * whose rotations come back through Euler angles). Where the source's hands touch (a pair of
+ * So no frame ends above the transfer frame's error but those of a ramp kept (to the rounding of a
+ * full move, whose rotations come back through Euler angles). Where the source's hands touch (a pair of
  * {@link ContactHold.ContactFrames} within Δ), the moves undo the contacts the solve kept, and the
  * frames whose error is below the transfer's leave the clip slack: the frames then move by
  * a_t (1 − P_t) instead, P the protection of {@link #protection}, which spends the slack on the
@@ -159,23 +162,34 @@ final class ClipFloor {
             }
         }
         double[] envelope = blurredMaximum(alpha);
+        double[] ramp = new double[frames];
         double[] move = new double[frames];
         boolean touchingMoves = false;
+        boolean cut = false;
         for (int t = 0; t < frames; t++) {
             double a = Math.min(1, Math.max(alpha[t], envelope[t]));
             if (a <= 0) {
                 continue;
             }
+            ramp[t] = a;
             floor.frame(t, sourcePositions, out);
             if (a > alpha[t] && floor.errorAt(a) > floor.transferError) {
                 a = floor.nearestAtMost(alpha[t], a);
+                cut = true;
             }
             move[t] = a;
             error[t] = floor.errorAt(a);
             touchingMoves |= touching[t];
         }
-        double[] fraction = touchingMoves ? floor.protection(move, touching, error, clipTransferError, contact, sourcePositions, out)
-                : move;
+        double[] protection = touchingMoves ? floor.protection(move, touching, error, clipTransferError, contact, sourcePositions, out)
+                : new double[frames];
+        double[] fraction = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            fraction[t] = move[t] * (1 - protection[t]);
+        }
+        if (cut) {
+            floor.keepRamps(ramp, move, protection, fraction, clipTransferError, sourcePositions, out);
+        }
         int count = 0;
         for (int t = 0; t < frames; t++) {
             if (fraction[t] <= 0) {
@@ -262,13 +276,13 @@ final class ClipFloor {
     }
 
     /**
-     * The fractions a_t (1 − P_t) of the protection: P the spread ({@link #blurredMaximum(double[])}, as
+     * The protection P of the fractions a_t (1 − P_t): P the spread ({@link #blurredMaximum(double[])}, as
      * the fractions are) of p, which is q_s on the frames of run s (a maximal run of touching frames
      * that move, a_t &gt; 0) and 0 elsewhere. From q = 0, greedily: of every run's raise to a higher
      * level (1/{@value #LEVELS}, 2/{@value #LEVELS}, …, 1) that keeps the clip at most the transfer's ({@code budget}), the
      * one that lowers the contact pairs' error Σ_t E_t (E_t = {@link ContactHold.ContactFrames#error})
      * the most per error it adds, until no raise lowers it. {@code error} holds each frame's error at
-     * a_t ({@code move}); {@code move} itself where no raise lowers the contact error.
+     * a_t ({@code move}); 0 where no raise lowers the contact error.
      */
     private double[] protection(double[] move, boolean[] touching, double[] error, double budget,
             ContactHold.ContactFrames contact, double[][] sourcePositions, double[] out) {
@@ -313,11 +327,48 @@ final class ClipFloor {
                 stale[r] |= overlaps || raise[r] != null && state.clip + raise[r].error() > budget;
             }
         }
-        double[] fraction = new double[frames];
+        return state.spread;
+    }
+
+    /**
+     * The runs of frames whose move was cut short of the ramp a_t ({@code ramp} ≠ {@code move}: a
+     * step in the fractions, so a one-frame pop) moved by a_t (1 − P_t) after all ({@code protection}
+     * = P), in place in {@code fraction}: the runs that add the least error first, each where the
+     * clip's error stays at most the transfer's ({@code budget}) — their frames end a little above
+     * the transfer frame's error, the clip not.
+     */
+    private void keepRamps(double[] ramp, double[] move, double[] protection, double[] fraction, double budget,
+            double[][] sourcePositions, double[] out) {
+        int frames = fraction.length;
+        double clip = 0;
+        double[] error = new double[frames];
         for (int t = 0; t < frames; t++) {
-            fraction[t] = move[t] * (1 - state.spread[t]);
+            frame(t, sourcePositions, out);
+            error[t] = errorAt(fraction[t]);
+            clip += error[t];
         }
-        return fraction;
+        List<double[]> runs = new ArrayList<>();
+        for (int t = 0; t < frames; t++) {
+            if (ramp[t] != move[t]) {
+                int first = t;
+                double added = 0;
+                for (; t < frames && ramp[t] != move[t]; t++) {
+                    frame(t, sourcePositions, out);
+                    added += errorAt(ramp[t] * (1 - protection[t])) - error[t];
+                }
+                runs.add(new double[] {added, first, t});
+            }
+        }
+        runs.sort((a, b) -> Double.compare(a[0], b[0]));
+        for (double[] run : runs) {
+            if (clip + run[0] > budget) {
+                break;
+            }
+            clip += run[0];
+            for (int t = (int) run[1]; t < (int) run[2]; t++) {
+                fraction[t] = ramp[t] * (1 - protection[t]);
+            }
+        }
     }
 
     /** A raise of a run's protection to {@code level}: the error it adds and the contact error it adds (&lt; 0). */
@@ -494,12 +545,14 @@ final class ClipFloor {
 
     /**
      * Of the fractions whose error is at most the transfer's, the one {@link #boundary} finds nearest
-     * {@code a} (above the transfer's): the highest between {@code alpha} and a, or, where the full
-     * move is at most the transfer's, the lowest between a and 1 when that is nearer.
+     * {@code a} (above the transfer's): the highest between {@code alpha} and a, or the lowest between
+     * a and 1 when that is nearer (the full move is the target, at most the transfer's error by
+     * construction: an error above it by the rounding of the rotations' way back through Euler angles
+     * does not rule it out).
      */
     private double nearestAtMost(double alpha, double a) {
         double below = boundary(alpha, a, true);
-        if (a >= 1 || errorAt(1) > transferError) {
+        if (a >= 1) {
             return below;
         }
         double above = boundary(a, 1, false);

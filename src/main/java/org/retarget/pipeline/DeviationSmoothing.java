@@ -85,31 +85,57 @@ public final class DeviationSmoothing {
 
     /**
      * The segment of every frame: a new one starts where the motion jumps (the T-pose first frame of
-     * many CMU files, a cut between takes): the summed change of the rotation channels from the
-     * previous frame is over {@value #CUT_FACTOR} × the clip's median, over {@value #CUT_RADIANS} rad,
+     * many CMU files, a cut between takes): the change from the previous frame — over the joints with
+     * three distinct rotation axes the angle 2·acos|q_{t−1}·q_t| between their rotations, so that a
+     * rotation written as another Euler triple is no change, plus each other rotation channel's
+     * wrapped difference — is over {@value #CUT_FACTOR} × the clip's median, over {@value #CUT_RADIANS} rad,
      * and over {@value #CUT_ISOLATION} × the changes just before and after it (a jump in a clip, not
      * a fast movement). The smoothing does not average across a cut.
      */
     static int[] segments(Motion motion) {
         Skeleton skeleton = motion.skeleton();
         int frames = motion.frameCount();
-        int channels = skeleton.channelCount();
         double[] values = motion.values();
-        boolean[] rotation = new boolean[channels];
+        int channels = skeleton.channelCount();
+        List<int[]> rotationList = new ArrayList<>();
+        List<int[]> axisList = new ArrayList<>();
+        List<Integer> angleList = new ArrayList<>();
         for (int v = 0; v < skeleton.vertexCount(); v++) {
-            for (int k = 0; k < skeleton.channelCount(v); k++) {
-                rotation[skeleton.channelStart(v) + k] = skeleton.channel(v, k).isRotation();
-            }
-        }
-        double[] change = new double[frames];
-        for (int t = 1; t < frames; t++) {
-            double sum = 0;
-            for (int c = 0; c < channels; c++) {
-                if (rotation[c]) {
-                    sum += Math.abs(Angles.wrap(values[t * channels + c] - values[(t - 1) * channels + c]));
+            int[] columns = rotationColumns(skeleton, v);
+            AxisSequence order = columns.length == 3 ? order(skeleton, v) : null;
+            if (order != null) {
+                rotationList.add(columns);
+                axisList.add(order.name().chars().map(c -> c - 'X').toArray());
+            } else {
+                for (int c : columns) {
+                    angleList.add(c);
                 }
             }
-            change[t] = sum;
+        }
+        double[] previous = new double[4];
+        double[] current = new double[4];
+        double[] change = new double[frames];
+        if (frames < 2) {
+            return new int[frames];
+        }
+        for (int t = 1; t < frames; t++) {
+            double sum = 0;
+            double largest = 0;
+            for (int j = 0; j < rotationList.size(); j++) {
+                eulerQuaternion(values, (t - 1) * channels, rotationList.get(j), axisList.get(j), previous);
+                eulerQuaternion(values, t * channels, rotationList.get(j), axisList.get(j), current);
+                double dot = Math.abs(previous[0] * current[0] + previous[1] * current[1] + previous[2] * current[2]
+                        + previous[3] * current[3]);
+                double angle = 2 * Math.acos(Math.min(1, dot));
+                sum += angle;
+                largest = Math.max(largest, angle);
+            }
+            for (int c : angleList) {
+                double angle = Math.abs(Angles.wrap(values[t * channels + c] - values[(t - 1) * channels + c]));
+                sum += angle;
+                largest = Math.max(largest, angle);
+            }
+            change[t] = sum - largest;
         }
         double[] sorted = Arrays.copyOfRange(change, 1, frames);
         Arrays.sort(sorted);

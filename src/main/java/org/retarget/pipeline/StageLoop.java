@@ -25,7 +25,9 @@ import org.retarget.solve.SpgOptions;
  * the start θ0 from the guide's angles at a restart, else the {@link WarmStartPredictor}'s; then
  * {@link FrameSolver}. A restart is frame 0 and, across rigs, the first frame after a cut
  * ({@link DeviationSmoothing#segments}: the T-pose first frame of many CMU files, a jump between
- * takes), which would otherwise carry that pose's deviation from the transfer for dozens of frames. A
+ * takes), which would otherwise carry that pose's deviation from the transfer for dozens of frames; on
+ * one tree as across rigs the smoothing does not average across a cut (a T-pose frame's deviation
+ * would bend the first frames of the take: a one-frame pop at frame 2). A
  * frame whose source channel values equal the previous frame's, bit for bit, repeats the previous
  * output frame without a solve (0 evaluations): a fresh solve would carry on descending from where the
  * last one stopped, and a held pose would creep.
@@ -48,7 +50,10 @@ final class StageLoop {
     private final PostureTerms posture;
     private final ContactTerms contacts;
     private final int[] columns;
+    /** The cuts ({@link DeviationSmoothing#segments}): the smoothing does not cross them. */
     private final int[] segment;
+    /** Whether a cut restarts the solve (across rigs). */
+    private final boolean restartsAtCuts;
     private final double[] turn;
     private final ForwardKinematics sourceFk;
     private final ForwardKinematics targetFk;
@@ -119,7 +124,8 @@ final class StageLoop {
         this.contacts = !acrossRigs && settings.contactWeight() > 0
                 ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
-        this.segment = acrossRigs ? DeviationSmoothing.segments(base) : null;
+        this.segment = DeviationSmoothing.segments(base);
+        this.restartsAtCuts = acrossRigs;
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();
@@ -161,7 +167,7 @@ final class StageLoop {
         // on one tree the transfer's rotations are the source's: its positions then need no trigonometry
         System.arraycopy(targetFk.computeWithRotationsOf(transferRow, sourceFk, sourceRow).positions(), 0, basePositions, 0,
                 basePositions.length);
-        boolean restart = t == 0 || (segment != null && segment[t] != segment[t - 1]);
+        boolean restart = t == 0 || (restartsAtCuts && segment[t] != segment[t - 1]);
         FrameInstance terms;
         if (restart) {
             start.restart(guideRow, theta0);

@@ -88,7 +88,8 @@ public final class DeviationSmoothing {
      * many CMU files, a cut between takes): the change from the previous frame — over the joints with
      * three distinct rotation axes the angle 2·acos|q_{t−1}·q_t| between their rotations, so that a
      * rotation written as another Euler triple is no change, plus each other rotation channel's
-     * wrapped difference — is over {@value #CUT_FACTOR} × the clip's median, over {@value #CUT_RADIANS} rad,
+     * wrapped difference, less the largest of these terms (a jump of the body, not of one joint: a toe
+     * turning half round in one frame is none) — is over {@value #CUT_FACTOR} × the clip's median, over {@value #CUT_RADIANS} rad,
      * and over {@value #CUT_ISOLATION} × the changes just before and after it (a jump in a clip, not
      * a fast movement). The smoothing does not average across a cut.
      */

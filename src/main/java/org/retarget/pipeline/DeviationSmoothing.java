@@ -113,20 +113,28 @@ public final class DeviationSmoothing {
                 }
             }
         }
-        double[] previous = new double[4];
-        double[] current = new double[4];
         double[] change = new double[frames];
         if (frames < 2) {
             return new int[frames];
         }
+        // each frame's quaternions once: frame t's are frame t + 1's previous
+        int joints = rotationList.size();
+        double[] previous = new double[4 * joints];
+        double[] current = new double[4 * joints];
+        double[] q = new double[4];
+        for (int j = 0; j < joints; j++) {
+            eulerQuaternion(values, 0, rotationList.get(j), axisList.get(j), q);
+            System.arraycopy(q, 0, previous, 4 * j, 4);
+        }
         for (int t = 1; t < frames; t++) {
             double sum = 0;
             double largest = 0;
-            for (int j = 0; j < rotationList.size(); j++) {
-                eulerQuaternion(values, (t - 1) * channels, rotationList.get(j), axisList.get(j), previous);
-                eulerQuaternion(values, t * channels, rotationList.get(j), axisList.get(j), current);
-                double dot = Math.abs(previous[0] * current[0] + previous[1] * current[1] + previous[2] * current[2]
-                        + previous[3] * current[3]);
+            for (int j = 0; j < joints; j++) {
+                eulerQuaternion(values, t * channels, rotationList.get(j), axisList.get(j), q);
+                System.arraycopy(q, 0, current, 4 * j, 4);
+                int i = 4 * j;
+                double dot = Math.abs(previous[i] * current[i] + previous[i + 1] * current[i + 1]
+                        + previous[i + 2] * current[i + 2] + previous[i + 3] * current[i + 3]);
                 double angle = 2 * Math.acos(Math.min(1, dot));
                 sum += angle;
                 largest = Math.max(largest, angle);
@@ -137,6 +145,9 @@ public final class DeviationSmoothing {
                 largest = Math.max(largest, angle);
             }
             change[t] = sum - largest;
+            double[] swap = previous;
+            previous = current;
+            current = swap;
         }
         double[] sorted = Arrays.copyOfRange(change, 1, frames);
         Arrays.sort(sorted);
@@ -580,22 +591,31 @@ public final class DeviationSmoothing {
      * The same rotation as Commons Geometry's {@code AxisAngleSequence.createRelative} (tested).
      */
     static void eulerQuaternion(double[] values, int row, int[] columns, int[] axes, double[] q) {
-        q[0] = 1;
-        q[1] = 0;
-        q[2] = 0;
-        q[3] = 0;
-        double[] factor = new double[4];
-        double[] product = new double[4];
+        double w = 1;
+        double x = 0;
+        double y = 0;
+        double z = 0;
         for (int k = 0; k < 3; k++) {
+            // multiply(q, (cos, sin e_ak)) written out with its zeros: the same arithmetic, no array
             double half = values[row + columns[k]] / 2;
-            factor[0] = Math.cos(half);
-            factor[1] = 0;
-            factor[2] = 0;
-            factor[3] = 0;
-            factor[1 + axes[k]] = Math.sin(half);
-            multiply(q, 0, factor, product);
-            System.arraycopy(product, 0, q, 0, 4);
+            double bw = Math.cos(half);
+            double sin = Math.sin(half);
+            double bx = axes[k] == 0 ? sin : 0;
+            double by = axes[k] == 1 ? sin : 0;
+            double bz = axes[k] == 2 ? sin : 0;
+            double nw = w * bw - x * bx - y * by - z * bz;
+            double nx = w * bx + x * bw + y * bz - z * by;
+            double ny = w * by - x * bz + y * bw + z * bx;
+            double nz = w * bz + x * by - y * bx + z * bw;
+            w = nw;
+            x = nx;
+            y = ny;
+            z = nz;
         }
+        q[0] = w;
+        q[1] = x;
+        q[2] = y;
+        q[3] = z;
     }
 
     /** out = a[from..from+3] · b, Hamilton product (w, x, y, z). */

@@ -227,7 +227,8 @@ final class StageOutput {
      * The stage's output once every frame is solved: the correction over the transfer smoothed,
      * no frame's intra-frame error lifted above the transfer's where the solve kept it below; with
      * the clip floor, a clip whose error is then above the transfer's floored at it ({@link ClipFloor},
-     * on the caller's thread: it needs every frame).
+     * on the caller's thread: it needs every frame; a frame it puts back on its ramp may end above
+     * its own transfer frame's error, the clip not).
      */
     Motion output() {
         await(pending);

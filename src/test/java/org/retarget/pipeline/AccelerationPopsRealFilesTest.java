@@ -26,6 +26,8 @@ class AccelerationPopsRealFilesTest {
         // the Euler angles of this take jump 32 times (another triple of the same rotation); its motion does not
         assertArrayEquals(new int[0], cuts(SharedBvhData.motion("other/cmu_asfnames/animdrawings_cmu_new2_mawashigeri.bvh")));
         assertArrayEquals(new int[] {1}, cuts(SharedBvhData.motion("cmu/01_02_25frames.bvh")));
+        // a toe turning half round in one frame is one joint's jump, not the body's
+        assertArrayEquals(new int[0], cuts(SharedBvhData.motion("other/sst/animdrawings_sst_walk_circle.bvh")));
     }
 
     @Test

@@ -38,9 +38,13 @@ import org.retarget.skeleton.Motion;
  * full move, whose rotations come back through Euler angles). Where the source's hands touch (a pair of
  * {@link ContactHold.ContactFrames} within Δ), the moves undo the contacts the solve kept, and the
  * frames whose error is below the transfer's leave the clip slack: the frames then move by
- * a_t (1 − P_t) instead, P the protection of {@link #protection}, which spends the slack on the
- * touching frames whose contact pairs gain the most per error — frames near them may then end above
- * the transfer frame's error, the clip's total Σ_t not: the clip's residual is at most the transfer's. A clip already at most the
+ * (a_t + G_t (1 − a_t)) (1 − P_t) instead, toward the target moved G_t of the way to the row that keeps
+ * the contacts ({@link FloorSolves#kept}: the improved frame with the contact pairs, its deviation from
+ * the transfer's smoothed over σ = {@value #KEPT_SMOOTHING} frames; with {@link FloorSolves}, near
+ * contact, where the frame may move): P (back toward the solved row) and G (toward the contacts kept)
+ * as {@link #protection} spends the slack on the touching frames whose contact pairs gain the most per
+ * error — frames near them may then end above the transfer frame's error, the clip's total Σ_t not:
+ * the clip's residual is at most the transfer's. A clip already at most the
  * transfer's is left as it is: frames above the transfer within a clip below it stay, as moving them
  * would jump where the clip needs no floor (docs/quality.md). The world-held joints ({@link EditReach})
  * are not moved along their own geodesic: at every fraction their angles are derived again from the
@@ -60,6 +64,8 @@ final class ClipFloor {
      * the frames above the transfer's) or the target's kept deviation 1 − n_t is below it.
      */
     static final double LEAST_MOVE = 0.05;
+    /** σ in frames of the smoothing of the rows that keep the contacts (their deviation from the transfer's, {@link #keptRows}). */
+    static final double KEPT_SMOOTHING = 3;
     /** The least contact error, in Δ, a raise of the protection must lower (no raise for rounding). */
     private static final double LEAST_GAIN = 1e-6;
 
@@ -78,6 +84,11 @@ final class ClipFloor {
     private final DynDgp.PairBuffers pairBuffers;
     /** The rows the frames move toward, set once before the fractions: null the transfer's, else {@link #improvedTargets}. */
     private double[] targetRows;
+    /** Per frame the row that keeps the contacts ({@link FloorSolves#kept}; null: none), set with {@link #targetRows}. */
+    private double[][] keptRows;
+    /** Frame {@link #frame}'s row of {@link #keptRows} (null: none). */
+    private double[] kept;
+    private final double[] toKept;
     private double[] previous;
     private double[] x;
     private double[] z;
@@ -100,6 +111,7 @@ final class ClipFloor {
         this.from = new double[channels];
         this.to = new double[channels];
         this.moved = new double[channels];
+        this.toKept = new double[channels];
     }
 
     /**
@@ -152,7 +164,16 @@ final class ClipFloor {
             if (contact != null && solves.hasContacts()) {
                 clipError = floor.resolve(solves, spread, error, sourcePositions, out);
             }
-            floor.targetRows = floor.improvedTargets(solves, spread, error, limit, sourcePositions, out);
+            double[] above = new double[frames];
+            for (int t = 0; t < frames; t++) {
+                above[t] = error[t] > limit[t] ? 1 : 0;
+            }
+            // a_t is at most the spread of the frames above the transfer's
+            double[] reach = blurredMaximum(above);
+            floor.targetRows = floor.improvedTargets(solves, spread, reach, sourcePositions, out);
+            if (contact != null && solves.hasContacts()) {
+                floor.keptRows = floor.keptRows(solves, spread, reach, sourcePositions, out);
+            }
         }
         double[] alpha = new double[frames];
         for (int t = 0; t < frames; t++) {
@@ -181,22 +202,20 @@ final class ClipFloor {
             error[t] = floor.errorAt(a);
             touchingMoves |= touching[t];
         }
-        double[] protection = touchingMoves ? floor.protection(move, touching, error, clipTransferError, contact, sourcePositions, out)
-                : new double[frames];
-        double[] fraction = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            fraction[t] = move[t] * (1 - protection[t]);
-        }
+        double[][] protection = touchingMoves
+                ? floor.protection(move, touching, error, clipTransferError, contact, sourcePositions, out)
+                : new double[][] {new double[frames], new double[frames]};
         if (cut) {
-            floor.keepRamps(ramp, move, protection, fraction, clipTransferError, sourcePositions, out);
+            // the moves the frames end with: a_t, or the ramp where it is kept
+            move = floor.keepRamps(ramp, move, protection, clipTransferError, sourcePositions, out);
         }
         int count = 0;
         for (int t = 0; t < frames; t++) {
-            if (fraction[t] <= 0) {
+            floor.frame(t, sourcePositions, out);
+            if (floor.fraction(move[t], protection[0][t], protection[1][t]) <= 0) {
                 continue;
             }
-            floor.frame(t, sourcePositions, out);
-            floor.errorAt(fraction[t]);
+            floor.errorAt(move[t], protection[0][t], protection[1][t]);
             System.arraycopy(floor.moved, 0, out, t * floor.channels, floor.channels);
             count++;
         }
@@ -241,15 +260,9 @@ final class ClipFloor {
      * the transfer's where 1 − n_t is below {@value #LEAST_MOVE} (no solve). Returns the rows of all
      * frames, the transfer's elsewhere.
      */
-    private double[] improvedTargets(FloorSolves solves, double[] spread, double[] error, double[] limit,
-            double[][] sourcePositions, double[] out) {
-        int frames = error.length;
-        double[] above = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            above[t] = error[t] > limit[t] ? 1 : 0;
-        }
-        // a_t is at most the spread of the frames above the transfer's
-        double[] reach = blurredMaximum(above);
+    private double[] improvedTargets(FloorSolves solves, double[] spread, double[] reach, double[][] sourcePositions,
+            double[] out) {
+        int frames = spread.length;
         double[] rows = transfer.values();
         double[] row = new double[channels];
         double[] target = new double[channels];
@@ -276,15 +289,52 @@ final class ClipFloor {
     }
 
     /**
-     * The protection P of the fractions a_t (1 − P_t): P the spread ({@link #blurredMaximum(double[])}, as
-     * the fractions are) of p, which is q_s on the frames of run s (a maximal run of touching frames
-     * that move, a_t &gt; 0) and 0 elsewhere. From q = 0, greedily: of every run's raise to a higher
-     * level (1/{@value #LEVELS}, 2/{@value #LEVELS}, …, 1) that keeps the clip at most the transfer's ({@code budget}), the
-     * one that lowers the contact pairs' error Σ_t E_t (E_t = {@link ContactHold.ContactFrames#error})
-     * the most per error it adds, until no raise lowers it. {@code error} holds each frame's error at
-     * a_t ({@code move}); 0 where no raise lowers the contact error.
+     * The rows that keep the contacts ({@link FloorSolves#kept}) of the frames near contact
+     * ({@code spread} above 0) that may move by {@value #LEAST_MOVE} or more ({@code reach}, the spread
+     * of the frames above the transfer's), their deviation from the transfer's smoothed over σ =
+     * {@value #KEPT_SMOOTHING} frames with the targets' rows ({@link #improvedTargets}) between them;
+     * null elsewhere.
      */
-    private double[] protection(double[] move, boolean[] touching, double[] error, double budget,
+    private double[][] keptRows(FloorSolves solves, double[] spread, double[] reach, double[][] sourcePositions,
+            double[] out) {
+        int frames = spread.length;
+        double[][] rows = new double[frames][];
+        for (int t = 0; t < frames; t++) {
+            if (spread[t] > 0 && reach[t] >= LEAST_MOVE) {
+                frame(t, sourcePositions, out);
+                rows[t] = solves.kept(t, previous, x, transferRow.clone(), z);
+            } else {
+                solves.skipKept(t);
+            }
+        }
+        // each frame's solve stops somewhere in a flat valley: smooth their deviation from the transfer's
+        // (the targets' rows between them), as the solve's own rows are
+        double[] all = targetRows.clone();
+        for (int t = 0; t < frames; t++) {
+            if (rows[t] != null) {
+                System.arraycopy(rows[t], 0, all, t * channels, channels);
+            }
+        }
+        DeviationSmoothing.smoothInPlace(all, transfer, KEPT_SMOOTHING);
+        for (int t = 0; t < frames; t++) {
+            if (rows[t] != null) {
+                System.arraycopy(all, t * channels, rows[t], 0, channels);
+            }
+        }
+        return rows;
+    }
+
+    /**
+     * The protection P and the contact keeping G of each frame ({@link #fraction}): each the spread
+     * ({@link #blurredMaximum(double[])}, as the fractions are) of a level that is q_s (for P; g_s for
+     * G) on the frames of run s (a maximal run of touching frames that move, a_t &gt; 0) and 0
+     * elsewhere. From q = g = 0, greedily: of every run's raise of q or g (without rows that keep the
+     * contacts, q alone) to a higher level (1/{@value #LEVELS}, 2/{@value #LEVELS}, …, 1) that keeps the
+     * clip at most the transfer's ({@code budget}), the one that lowers the contact pairs' error Σ_t E_t
+     * (E_t = {@link ContactHold.ContactFrames#error}) the most per error it adds, until no raise lowers
+     * it. {@code error} holds each frame's error at a_t ({@code move}). Returns {P, G}.
+     */
+    private double[][] protection(double[] move, boolean[] touching, double[] error, double budget,
             ContactHold.ContactFrames contact, double[][] sourcePositions, double[] out) {
         int frames = move.length;
         List<int[]> runs = new ArrayList<>();
@@ -297,9 +347,10 @@ final class ClipFloor {
                 runs.add(new int[] {first, t});
             }
         }
+        int kinds = keptRows != null ? 2 : 1;
         Protection state = new Protection(move, error.clone(), touching, contact, sourcePositions, out);
-        int[] level = new int[runs.size()];
-        // per run its best raise (null: none), computed again near a change
+        int[][] level = new int[kinds][runs.size()];
+        // per run its best raise of either kind (null: none), computed again near a change
         Raise[] raise = new Raise[runs.size()];
         boolean[] stale = new boolean[runs.size()];
         Arrays.fill(stale, true);
@@ -307,7 +358,13 @@ final class ClipFloor {
             int best = -1;
             for (int r = 0; r < runs.size(); r++) {
                 if (stale[r]) {
-                    raise[r] = state.bestRaise(runs.get(r), level[r], budget);
+                    raise[r] = null;
+                    for (int kind = 0; kind < kinds; kind++) {
+                        Raise candidate = state.bestRaise(runs.get(r), kind, level[kind][r], budget);
+                        if (candidate != null && (raise[r] == null || candidate.gain() > raise[r].gain())) {
+                            raise[r] = candidate;
+                        }
+                    }
                     stale[r] = false;
                 }
                 if (raise[r] != null && (best < 0 || raise[r].gain() > raise[best].gain())) {
@@ -318,8 +375,8 @@ final class ClipFloor {
                 break;
             }
             int[] run = runs.get(best);
-            level[best] = raise[best].level();
-            state.raise(run, level[best]);
+            level[raise[best].kind()][best] = raise[best].level();
+            state.raise(run, raise[best].kind(), raise[best].level());
             for (int r = 0; r < runs.size(); r++) {
                 int[] other = runs.get(r);
                 boolean overlaps = other[0] - REACH <= run[1] + REACH && other[1] + REACH >= run[0] - REACH;
@@ -332,19 +389,20 @@ final class ClipFloor {
 
     /**
      * The runs of frames whose move was cut short of the ramp a_t ({@code ramp} ≠ {@code move}: a
-     * step in the fractions, so a one-frame pop) moved by a_t (1 − P_t) after all ({@code protection}
-     * = P), in place in {@code fraction}: the runs that add the least error first, each where the
-     * clip's error stays at most the transfer's ({@code budget}) — their frames end a little above
-     * the transfer frame's error, the clip not.
+     * step in the fractions, so a one-frame pop) moved by the ramp after all ({@link #fraction} with
+     * {@code protection} = {P, G}): the runs that add the least error first, each where the clip's
+     * error stays at most the transfer's ({@code budget}) — their frames end a little above the
+     * transfer frame's error, the clip not. Returns the moves, {@code move} with the ramps kept.
      */
-    private void keepRamps(double[] ramp, double[] move, double[] protection, double[] fraction, double budget,
+    private double[] keepRamps(double[] ramp, double[] move, double[][] protection, double budget,
             double[][] sourcePositions, double[] out) {
-        int frames = fraction.length;
+        int frames = move.length;
+        double[] moves = move.clone();
         double clip = 0;
         double[] error = new double[frames];
         for (int t = 0; t < frames; t++) {
             frame(t, sourcePositions, out);
-            error[t] = errorAt(fraction[t]);
+            error[t] = errorAt(move[t], protection[0][t], protection[1][t]);
             clip += error[t];
         }
         List<double[]> runs = new ArrayList<>();
@@ -354,7 +412,7 @@ final class ClipFloor {
                 double added = 0;
                 for (; t < frames && ramp[t] != move[t]; t++) {
                     frame(t, sourcePositions, out);
-                    added += errorAt(ramp[t] * (1 - protection[t])) - error[t];
+                    added += errorAt(ramp[t], protection[0][t], protection[1][t]) - error[t];
                 }
                 runs.add(new double[] {added, first, t});
             }
@@ -365,21 +423,20 @@ final class ClipFloor {
                 break;
             }
             clip += run[0];
-            for (int t = (int) run[1]; t < (int) run[2]; t++) {
-                fraction[t] = ramp[t] * (1 - protection[t]);
-            }
+            System.arraycopy(ramp, (int) run[1], moves, (int) run[1], (int) run[2] - (int) run[1]);
         }
+        return moves;
     }
 
-    /** A raise of a run's protection to {@code level}: the error it adds and the contact error it adds (&lt; 0). */
-    private record Raise(int level, double error, double contact) {
+    /** A raise of a run's protection ({@code kind} 0) or contact keeping (1) to {@code level}: the error it adds and the contact error it adds (&lt; 0). */
+    private record Raise(int kind, int level, double error, double contact) {
         /** The contact error it lowers per error it adds. */
         double gain() {
             return -contact / Math.max(error, Double.MIN_NORMAL);
         }
     }
 
-    /** The protection's state: p, its spread, each frame's error and contact error there, the clip's error. */
+    /** The protection's state: p and g, their spreads, each frame's error and contact error there, the clip's error. */
     private final class Protection {
         private final double[] move;
         private final double[] error;
@@ -388,8 +445,9 @@ final class ClipFloor {
         private final ContactHold.ContactFrames contact;
         private final double[][] sourcePositions;
         private final double[] out;
-        final double[] p;
-        final double[] spread;
+        /** Per kind (0 protection, 1 contact keeping) the level of each frame and its spread. */
+        final double[][] p;
+        final double[][] spread;
         private final double[] trial;
         double clip;
 
@@ -402,8 +460,8 @@ final class ClipFloor {
             this.contact = contact;
             this.sourcePositions = sourcePositions;
             this.out = out;
-            this.p = new double[frames];
-            this.spread = new double[frames];
+            this.p = new double[2][frames];
+            this.spread = new double[2][frames];
             this.trial = new double[frames];
             this.contactError = new double[frames];
             for (int t = 0; t < frames; t++) {
@@ -417,28 +475,30 @@ final class ClipFloor {
         }
 
         /**
-         * Of the raises of {@code run} from {@code level} that keep the clip within {@code budget} and
+         * Of the raises of {@code run}'s {@code kind} from {@code level} that keep the clip within {@code budget} and
          * lower the contact error, the one with the most {@link Raise#gain}; null where none.
          */
-        Raise bestRaise(int[] run, int level, double budget) {
+        Raise bestRaise(int[] run, int kind, int level, double budget) {
             int frames = move.length;
             int lo = Math.max(0, run[0] - 2 * REACH);
             int hi = Math.min(frames - 1, run[1] + 2 * REACH);
             Raise best = null;
+            double[] levels = p[kind];
+            double[] other = spread[1 - kind];
             for (int l = level + 1; l <= LEVELS; l++) {
-                System.arraycopy(p, lo, trial, lo, hi - lo + 1);
+                System.arraycopy(levels, lo, trial, lo, hi - lo + 1);
                 Arrays.fill(trial, run[0], run[1] + 1, l / (double) LEVELS);
                 double dError = 0;
                 double dContact = 0;
                 for (int t = Math.max(0, run[0] - REACH); t <= Math.min(frames - 1, run[1] + REACH); t++) {
                     double q = blurredMaximumAt(trial, t, WINDOW, WINDOW / 2.0);
-                    if (q != spread[t]) {
+                    if (q != spread[kind][t]) {
                         frame(t, sourcePositions, out);
-                        dError += errorAt(move[t] * (1 - q)) - error[t];
+                        dError += errorAt(move[t], kind == 0 ? q : other[t], kind == 1 ? q : other[t]) - error[t];
                         dContact += (touching[t] ? contact.error(x, outFk.positions()) : 0) - contactError[t];
                     }
                 }
-                Raise candidate = new Raise(l, dError, dContact);
+                Raise candidate = new Raise(kind, l, dError, dContact);
                 if (dContact < -LEAST_GAIN * contact.delta() && clip + dError <= budget
                         && (best == null || candidate.gain() > best.gain())) {
                     best = candidate;
@@ -447,14 +507,14 @@ final class ClipFloor {
             return best;
         }
 
-        /** Sets q of {@code run} to {@code level} and the frames it reaches to their new fractions. */
-        void raise(int[] run, int level) {
+        /** Sets {@code kind}'s level of {@code run} to {@code level} and the frames it reaches to their new fractions. */
+        void raise(int[] run, int kind, int level) {
             int frames = move.length;
-            Arrays.fill(p, run[0], run[1] + 1, level / (double) LEVELS);
+            Arrays.fill(p[kind], run[0], run[1] + 1, level / (double) LEVELS);
             for (int t = Math.max(0, run[0] - REACH); t <= Math.min(frames - 1, run[1] + REACH); t++) {
-                spread[t] = blurredMaximumAt(p, t, WINDOW, WINDOW / 2.0);
+                spread[kind][t] = blurredMaximumAt(p[kind], t, WINDOW, WINDOW / 2.0);
                 frame(t, sourcePositions, out);
-                double e = errorAt(move[t] * (1 - spread[t]));
+                double e = errorAt(move[t], spread[0][t], spread[1][t]);
                 clip += e - error[t];
                 error[t] = e;
                 contactError[t] = touching[t] ? contact.error(x, outFk.positions()) : 0;
@@ -513,6 +573,7 @@ final class ClipFloor {
         }
         z = transferPositions[t];
         System.arraycopy(out, t * channels, from, 0, channels);
+        kept = keptRows != null ? keptRows[t] : null;
         if (targetRows != null) {
             System.arraycopy(targetRows, t * channels, to, 0, channels);
         } else {
@@ -525,10 +586,41 @@ final class ClipFloor {
      * {@link #moved}; the transfer frame's in {@link #transferError}.
      */
     private double errorAt(double a) {
+        return errorAt(a, 0);
+    }
+
+    /**
+     * The fraction of the way to its target of frame {@link #frame} that moves a = {@code move},
+     * protected by P = {@code protect} and keeping the contacts by G = {@code keep}: (a + G(1 − a))(1 − P)
+     * where it has a row that keeps the contacts ({@link #keptRows}), else a (1 − P).
+     */
+    private double fraction(double move, double protect, double keep) {
+        return (kept != null ? move + keep * (1 - move) : move) * (1 - protect);
+    }
+
+    /**
+     * Σ π (d − δ)² of frame {@link #frame} moved {@link #fraction} of the way toward its target
+     * moved G = {@code keep} of the way to its row that keeps the contacts (none: the target), left
+     * in {@link #moved}.
+     */
+    private double errorAt(double move, double protect, double keep) {
+        return errorAt(fraction(move, protect, keep), kept != null ? keep : 0);
+    }
+
+    /**
+     * Σ π (d − δ)² of the frame moved the fraction {@code a} toward its target moved {@code keep} of
+     * the way to the row that keeps the contacts ({@link #keptRows}), left in {@link #moved}.
+     */
+    private double errorAt(double a, double keep) {
+        double[] target = to;
+        if (keep > 0) {
+            DeviationSmoothing.scaleDeviation(transfer.skeleton(), kept, to, keep, toKept);
+            target = toKept;
+        }
         if (a == 0) {
             System.arraycopy(from, 0, moved, 0, channels);
         } else {
-            DeviationSmoothing.scaleDeviation(transfer.skeleton(), from, to, 1 - a, moved);
+            DeviationSmoothing.scaleDeviation(transfer.skeleton(), from, target, 1 - a, moved);
             if (worldHeld != null) {
                 worldHeld.write(moved, transferRow, frame, a);
             }

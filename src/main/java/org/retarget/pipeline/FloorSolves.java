@@ -13,6 +13,10 @@ import org.retarget.dgp.FrameInstance;
  *     the posture terms, from the transfer's angles. The posture terms are 0 there and SPG returns the
  *     best point it met, so the frame's error Σπ(d − δ)² is at most the transfer frame's; the posture
  *     terms keep the improved frames near the transfer's, which changes smoothly over time.</li>
+ * <li>{@link #kept}: the transfer's frame improved as by {@link #improved} with the contact pairs
+ *     ({@link ContactTerms}, frames in order) added: near contact a row that keeps the source's hands
+ *     together at about the improved frame's error (the paper's δ alone asks them apart); away from
+ *     contact the improved frame's terms.</li>
  * <li>{@link #resolved}: a row re-solved on the stage's own terms but the feet's — the intra-frame
  *     terms with the inter-frame terms tied to the previous frame's output, the contact pairs
  *     ({@link ContactTerms}, frames in order) and the posture terms — from the row itself: the descent
@@ -23,18 +27,22 @@ import org.retarget.dgp.FrameInstance;
  */
 final class FloorSolves {
     /**
-     * The improved targets' solves stop at this multiple of the stage's step-decrease tolerance: a
-     * target needs no more than to be below the transfer's error and near the transfer's pose.
+     * The improved targets' and the kept rows' solves stop at this multiple of the stage's
+     * step-decrease tolerance: a target needs no more than to be below the transfer's error (or, for
+     * a kept row, its contacts) and near the transfer's pose.
      */
     static final double IMPROVED_STOP_FACTOR = 3;
 
     private final FrameSolver resolving;
     private final FrameSolver improving;
+    private final FrameSolver keeping;
     private final DynDgp dgp;
     /** Null: none. */
     private final PostureTerms posture;
     /** Null: none. */
     private final ContactTerms contacts;
+    /** The contact pairs of {@link #kept} (another instance: its frames come in their own order); null: none. */
+    private final ContactTerms targetContacts;
     private final int[] columns;
     private final double[] theta0;
     /** Where the solves' work is counted, frame by frame (the run's). */
@@ -42,16 +50,19 @@ final class FloorSolves {
 
     /**
      * With the stage's instance {@code dgp} (its inter-frame weight), a solver of its own for each kind
-     * of solve ({@code resolving}: the stage's stop; {@code improving}: the stage's step-decrease
-     * tolerance times {@link #IMPROVED_STOP_FACTOR}), the stage's posture terms and a fresh instance of
-     * its contact pairs (each null: none); each solve's iterations and evaluations are added to its
+     * of solve ({@code resolving}: the stage's stop; {@code improving} and {@code keeping}: the stage's
+     * step-decrease tolerance times {@link #IMPROVED_STOP_FACTOR}), the stage's posture terms and two
+     * fresh instances of its contact pairs, for {@link #resolved} and for {@link #kept} (each null:
+     * none); each solve's iterations and evaluations are added to its
      * frame's in {@code log} ({@link FrameLog#floorSolved}).
      */
-    FloorSolves(FrameSolver resolving, FrameSolver improving, DynDgp dgp, PostureTerms posture, ContactTerms contacts,
-            FrameLog log) {
+    FloorSolves(FrameSolver resolving, FrameSolver improving, FrameSolver keeping, DynDgp dgp, PostureTerms posture,
+            ContactTerms contacts, ContactTerms targetContacts, FrameLog log) {
         this.log = log;
         this.resolving = resolving;
         this.improving = improving;
+        this.keeping = keeping;
+        this.targetContacts = targetContacts;
         this.dgp = dgp;
         this.posture = posture;
         this.contacts = contacts;
@@ -59,7 +70,7 @@ final class FloorSolves {
         this.theta0 = new double[columns.length];
     }
 
-    /** Whether {@link #resolved} has contact pairs to keep. */
+    /** Whether {@link #resolved} and {@link #kept} have contact pairs to keep. */
     boolean hasContacts() {
         return contacts != null;
     }
@@ -88,6 +99,21 @@ final class FloorSolves {
     /** Frame t not re-solved: the contact pairs' envelope moves on. */
     void skip(int t) {
         contacts.skip(t);
+    }
+
+    /**
+     * Frame t's transfer row improved on the paper's intra-frame terms with the contact pairs (as
+     * {@link #improved}, the contact pairs' priorities and targets of frame t added). Every frame t =
+     * 0, 1, … must be passed in order, to this or to {@link #skipKept}.
+     */
+    double[] kept(int t, double[] previousSource, double[] source, double[] transferRow, double[] transferPositions) {
+        return solve(keeping, t, targetContacts.applyTo(dgp.intraFrame(previousSource, source), t), transferRow,
+                transferRow, transferPositions);
+    }
+
+    /** Frame t without a {@link #kept} row: the envelope of its contact pairs moves on. */
+    void skipKept(int t) {
+        targetContacts.skip(t);
     }
 
     private double[] solve(FrameSolver solver, int t, FrameInstance terms, double[] start, double[] transferRow,

@@ -132,11 +132,13 @@ final class StageLoop {
         // the clip floor's own solves, over the joints this stage frees
         PostureTerms towardTransfer = posture;
         boolean pairs = contacts != null;
+        SpgOptions improvedStop = spg.withStepDecreaseTolerance(FloorSolves.IMPROVED_STOP_FACTOR * spg.stepDecreaseTolerance());
         Supplier<FloorSolves> solves = acrossRigs ? null
                 : () -> new FloorSolves(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held, worldHeld),
-                        new FrameSolver(settings, spg.withStepDecreaseTolerance(FloorSolves.IMPROVED_STOP_FACTOR * spg.stepDecreaseTolerance()),
-                                target, dgp.targetVertices(), false, held, worldHeld),
+                        new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, held, worldHeld),
+                        new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, held, worldHeld),
                         dgp, towardTransfer,
+                        pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null,
                         pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null, log);
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, twist, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,

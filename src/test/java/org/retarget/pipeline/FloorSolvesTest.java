@@ -34,7 +34,7 @@ class FloorSolvesTest {
         FrameSolver solver = new FrameSolver(settings, settings.spg(), t, dgp.targetVertices(), false, held, null);
         PostureTerms posture = PostureTerms.of(t, dgp.targetVertices(),
                 settings.postureWeight() * dgp.balancedAnchorWeight(), PostureTerms.TRUNK_FACTOR);
-        FloorSolves descent = new FloorSolves(solver, solver, dgp, posture, null, new FrameLog(m.frameCount()));
+        FloorSolves descent = new FloorSolves(solver, solver, solver, dgp, posture, null, null, new FrameLog(m.frameCount()));
         Motion transfer = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, morphology);
         ForwardKinematics sourceFk = new ForwardKinematics(s);
         ForwardKinematics transferFk = new ForwardKinematics(t);

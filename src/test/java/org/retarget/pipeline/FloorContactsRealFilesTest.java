@@ -1,0 +1,50 @@
+package org.retarget.pipeline;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.retarget.bvh.SharedBvhData;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
+import org.retarget.skeleton.Motion;
+
+/**
+ * Issue 15's "contacts at most ¼ of the transfer's error where the edit changes the hands' reach" on
+ * the two clips the clip floor left above it at arms 1.2 (the solve's residual above the transfer's,
+ * every touching frame above the transfer frame's error): the floor's contact error Σ_t Σ |d' − d| over
+ * the source's hand–hand and hand–head pairs within Δ ({@link ContactHold.ContactFrames#error}) at most
+ * ¼ of the transfer's, the residual at most the transfer's. Measured: alpttex19 0.13 and bvhfilesjl
+ * 0.15 of the transfer's; with the transfer as the target near contact (no rows that keep the
+ * contacts, {@link FloorSolves#kept}) 0.37 and 0.31.
+ */
+class FloorContactsRealFilesTest {
+    @ParameterizedTest
+    @ValueSource(strings = {"other/misc/alpttex19_result_virtual_joints.bvh", "other/misc/bvhfilesjl_Example_J_L_Hip.bvh"})
+    void aFlooredClipKeepsItsContacts(String file) {
+        Motion m = SharedBvhData.motion(file);
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
+        DgpSettings settings = DgpSettings.defaults();
+        DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
+        RunSummary s = run.summary();
+        assertTrue(s.residual() <= s.transferResidual(), s.toString());
+        ContactHold.ContactFrames contact = ContactHold.frames(m, ContactTerms.parts(morphology.target()),
+                settings.delta(m.skeleton().height()));
+        ForwardKinematics sourceFk = new ForwardKinematics(m.skeleton());
+        ForwardKinematics outFk = new ForwardKinematics(morphology.target());
+        ForwardKinematics transferFk = new ForwardKinematics(morphology.target());
+        double[] sourceRow = new double[m.skeleton().channelCount()];
+        double[] row = new double[morphology.target().channelCount()];
+        double output = 0;
+        double transfer = 0;
+        for (int t = 0; t < m.frameCount(); t++) {
+            double[] x = sourceFk.compute(m.copyFrame(t, sourceRow)).positions();
+            output += contact.error(x, outFk.compute(run.output().copyFrame(t, row)).positions());
+            transfer += contact.error(x, transferFk.compute(run.transfer().copyFrame(t, row)).positions());
+        }
+        assertTrue(transfer > 0, "the source's hands touch");
+        assertTrue(output <= 0.25 * transfer, "contact error " + output + " against the transfer's " + transfer);
+    }
+}

@@ -16,9 +16,9 @@ import org.retarget.skeleton.Motion;
  * the two clips the clip floor left above it at arms 1.2 (the solve's residual above the transfer's,
  * every touching frame above the transfer frame's error): the floor's contact error Σ_t Σ |d' − d| over
  * the source's hand–hand and hand–head pairs within Δ ({@link ContactHold.ContactFrames#error}) at most
- * ¼ of the transfer's, the residual at most the transfer's. Measured: alpttex19 0.13 and bvhfilesjl
- * 0.15 of the transfer's; with the transfer as the target near contact (no rows that keep the
- * contacts, {@link FloorSolves#kept}) 0.37 and 0.31.
+ * ¼ of the transfer's, the residual at most the transfer's. Measured: alpttex19 0.20 and bvhfilesjl
+ * 0.16 of the transfer's; without the rows that keep the contacts ({@link FloorSolves#kept}: the
+ * targets near contact the transfer's) 0.36 and 0.33.
  */
 class FloorContactsRealFilesTest {
     @ParameterizedTest

@@ -24,11 +24,8 @@ class FloorAccelerationRealFilesTest {
     @ValueSource(strings = {"other/misc/woosubwon_Coda03_center_root.bvh", "other/misc/bvhfilesjl_Example_J_L_Hip.bvh"})
     void aFlooredClipHasNoAccelerationSpike(String file) {
         Motion m = SharedBvhData.motion(file);
-        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
-        DgpSettings settings = DgpSettings.defaults();
-        DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
-        DgpRun unfloored = DistanceRetargeting.of(settings.withClipFloor(false), AngleTransfer.of(RootTranslation.COPY, 1))
-                .run(m, morphology, i -> { });
+        DgpRun run = atLongerArms(m, DgpSettings.defaults());
+        DgpRun unfloored = atLongerArms(m, DgpSettings.defaults().withClipFloor(false));
         RunSummary s = run.summary();
         assertTrue(unfloored.summary().residual() > unfloored.summary().transferResidual(),
                 "the floor has something to do: " + unfloored.summary());
@@ -36,5 +33,11 @@ class FloorAccelerationRealFilesTest {
         FrameAccelerations.Worst worst = FrameAccelerations.worst(run.output(), m, run.transfer());
         assertTrue(worst.ratio() <= 2, "frame " + worst.frame() + ": " + worst);
         assertTrue(s.accelerationRatio() <= s.transferAccelerationRatio() + 0.01, s.toString());
+    }
+
+    /** {@code m} retargeted by {@code settings} with the arms 1.2 × as long, the root translation copied. */
+    static DgpRun atLongerArms(Motion m, DgpSettings settings) {
+        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
+        return DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
     }
 }

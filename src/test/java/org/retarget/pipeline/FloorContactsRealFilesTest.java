@@ -2,14 +2,12 @@ package org.retarget.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.util.List;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
-import org.retarget.skeleton.Morphology;
-import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
 
 /**
  * Issue 15's "contacts at most ¼ of the transfer's error where the edit changes the hands' reach" on
@@ -25,18 +23,18 @@ class FloorContactsRealFilesTest {
     @ValueSource(strings = {"other/misc/alpttex19_result_virtual_joints.bvh", "other/misc/bvhfilesjl_Example_J_L_Hip.bvh"})
     void aFlooredClipKeepsItsContacts(String file) {
         Motion m = SharedBvhData.motion(file);
-        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
         DgpSettings settings = DgpSettings.defaults();
-        DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
+        DgpRun run = FloorAccelerationRealFilesTest.atLongerArms(m, settings);
         RunSummary s = run.summary();
         assertTrue(s.residual() <= s.transferResidual(), s.toString());
-        ContactHold.ContactFrames contact = ContactHold.frames(m, ContactTerms.parts(morphology.target()),
+        Skeleton target = run.output().skeleton();
+        ContactHold.ContactFrames contact = ContactHold.frames(m, ContactTerms.parts(target),
                 settings.delta(m.skeleton().height()));
         ForwardKinematics sourceFk = new ForwardKinematics(m.skeleton());
-        ForwardKinematics outFk = new ForwardKinematics(morphology.target());
-        ForwardKinematics transferFk = new ForwardKinematics(morphology.target());
+        ForwardKinematics outFk = new ForwardKinematics(target);
+        ForwardKinematics transferFk = new ForwardKinematics(target);
         double[] sourceRow = new double[m.skeleton().channelCount()];
-        double[] row = new double[morphology.target().channelCount()];
+        double[] row = new double[target.channelCount()];
         double output = 0;
         double transfer = 0;
         for (int t = 0; t < m.frameCount(); t++) {

@@ -41,9 +41,9 @@ import org.retarget.skeleton.Motion;
  * (a_t + G_t (1 − a_t)) (1 − P_t) instead, toward the target moved G_t of the way to the row that keeps
  * the contacts ({@link FloorSolves#kept}: the improved frame with the contact pairs, its deviation from
  * the transfer's smoothed over σ = {@value #KEPT_SMOOTHING} frames; with {@link FloorSolves}, near
- * contact, where the frame may move): P (back toward the solved row) and G (toward the contacts kept)
- * as {@link #protection} spends the slack on the touching frames whose contact pairs gain the most per
- * error — frames near them may then end above the transfer frame's error, the clip's total Σ_t not:
+ * contact, where the frame may move): P (back toward the solved row), then also G (toward the contacts
+ * kept), as {@link #protection} spends the slack on the touching frames whose contact pairs gain the most
+ * per error — frames near them may then end above the transfer frame's error, the clip's total Σ_t not:
  * the clip's residual is at most the transfer's. A clip already at most the
  * transfer's is left as it is: frames above the transfer within a clip below it stay, as moving them
  * would jump where the clip needs no floor (docs/quality.md). The world-held joints ({@link EditReach})
@@ -328,11 +328,14 @@ final class ClipFloor {
      * The protection P and the contact keeping G of each frame ({@link #fraction}): each the spread
      * ({@link #blurredMaximum(double[])}, as the fractions are) of a level that is q_s (for P; g_s for
      * G) on the frames of run s (a maximal run of touching frames that move, a_t &gt; 0) and 0
-     * elsewhere. From q = g = 0, greedily: of every run's raise of q or g (without rows that keep the
-     * contacts, q alone) to a higher level (1/{@value #LEVELS}, 2/{@value #LEVELS}, …, 1) that keeps the
-     * clip at most the transfer's ({@code budget}), the one that lowers the contact pairs' error Σ_t E_t
-     * (E_t = {@link ContactHold.ContactFrames#error}) the most per error it adds, until no raise lowers
-     * it. {@code error} holds each frame's error at a_t ({@code move}). Returns {P, G}.
+     * elsewhere. From q = g = 0, greedily: of every run's raise of q to a higher level (1/{@value #LEVELS},
+     * 2/{@value #LEVELS}, …, 1) that keeps the clip at most the transfer's ({@code budget}), the one that
+     * lowers the contact pairs' error Σ_t E_t (E_t = {@link ContactHold.ContactFrames#error}) the most per
+     * error it adds, until no raise lowers it; then, with rows that keep the contacts, so on with the
+     * raises of q and of g (the protection first: raising g from the start spends the slack where the
+     * floor's pairs gain most, which may leave a touching frame's top pairs further off than the
+     * protection alone, docs/quality.md). {@code error} holds each frame's error at a_t ({@code move}).
+     * Returns {P, G}.
      */
     private double[][] protection(double[] move, boolean[] touching, double[] error, double budget,
             ContactHold.ContactFrames contact, double[][] sourcePositions, double[] out) {
@@ -347,9 +350,20 @@ final class ClipFloor {
                 runs.add(new int[] {first, t});
             }
         }
-        int kinds = keptRows != null ? 2 : 1;
         Protection state = new Protection(move, error.clone(), touching, contact, sourcePositions, out);
-        int[][] level = new int[kinds][runs.size()];
+        int[][] level = new int[2][runs.size()];
+        // the protection first, then (with rows that keep the contacts) either kind from there
+        for (int kinds = 1; kinds <= (keptRows != null ? 2 : 1); kinds++) {
+            raiseGreedily(state, runs, level, kinds, budget);
+        }
+        return state.spread;
+    }
+
+    /**
+     * Raises the levels of {@code runs}' first {@code kinds} kinds (q; q and g) in {@code state},
+     * greedily ({@link #protection}), from {@code level}; {@code level} updated.
+     */
+    private void raiseGreedily(Protection state, List<int[]> runs, int[][] level, int kinds, double budget) {
         // per run its best raise of either kind (null: none), computed again near a change
         Raise[] raise = new Raise[runs.size()];
         boolean[] stale = new boolean[runs.size()];
@@ -384,7 +398,6 @@ final class ClipFloor {
                 stale[r] |= overlaps || raise[r] != null && state.clip + raise[r].error() > budget;
             }
         }
-        return state.spread;
     }
 
     /**

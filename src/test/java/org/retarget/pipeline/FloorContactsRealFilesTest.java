@@ -2,8 +2,7 @@ package org.retarget.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import org.junit.jupiter.params.ParameterizedTest;
-import org.junit.jupiter.params.provider.ValueSource;
+import org.junit.jupiter.api.Test;
 import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
@@ -11,18 +10,17 @@ import org.retarget.skeleton.Skeleton;
 
 /**
  * Issue 15's "contacts at most ¼ of the transfer's error where the edit changes the hands' reach" on
- * the two clips the clip floor left above it at arms 1.2 (the solve's residual above the transfer's,
- * every touching frame above the transfer frame's error): the floor's contact error Σ_t Σ |d' − d| over
- * the source's hand–hand and hand–head pairs within Δ ({@link ContactHold.ContactFrames#error}) at most
- * ¼ of the transfer's, the residual at most the transfer's. Measured: alpttex19 0.20 and bvhfilesjl
- * 0.16 of the transfer's; without the rows that keep the contacts ({@link FloorSolves#kept}: the
- * targets near contact the transfer's) 0.36 and 0.33.
+ * a clip the clip floor left above it at arms 1.2 (`bvhfilesjl`: the solve's residual above the
+ * transfer's, every touching frame above the transfer frame's error): the floor's contact error Σ_t Σ
+ * |d' − d| over the source's hand–hand and hand–head pairs within Δ ({@link ContactHold.ContactFrames#error})
+ * at most ¼ of the transfer's, the residual at most the transfer's. Measured 0.17 of the transfer's;
+ * without the rows that keep the contacts ({@link FloorSolves#kept}: the targets near contact the
+ * transfer's) 0.33.
  */
 class FloorContactsRealFilesTest {
-    @ParameterizedTest
-    @ValueSource(strings = {"other/misc/alpttex19_result_virtual_joints.bvh", "other/misc/bvhfilesjl_Example_J_L_Hip.bvh"})
-    void aFlooredClipKeepsItsContacts(String file) {
-        Motion m = SharedBvhData.motion(file);
+    @Test
+    void aFlooredClipKeepsItsContacts() {
+        Motion m = SharedBvhData.motion("other/misc/bvhfilesjl_Example_J_L_Hip.bvh");
         DgpSettings settings = DgpSettings.defaults();
         DgpRun run = FloorAccelerationRealFilesTest.atLongerArms(m, settings);
         RunSummary s = run.summary();

@@ -135,7 +135,7 @@ public final class DeviationSmoothing {
                 int i = 4 * j;
                 double dot = Math.abs(previous[i] * current[i] + previous[i + 1] * current[i + 1]
                         + previous[i + 2] * current[i + 2] + previous[i + 3] * current[i + 3]);
-                double angle = 2 * Math.acos(Math.min(1, dot));
+                double angle = 2 * StrictArcs.acos(Math.min(1, dot));
                 sum += angle;
                 largest = Math.max(largest, angle);
             }
@@ -363,7 +363,7 @@ public final class DeviationSmoothing {
             double z = sign * d[3];
             double sine = Math.sqrt(x * x + y * y + z * z);
             // log: angle 2·atan2(|v|, w) about v / |v|; 2v in the limit |v| → 0
-            double scale = sine < 1e-12 ? 2 : 2 * Math.atan2(sine, w) / sine;
+            double scale = sine < 1e-12 ? 2 : 2 * StrictArcs.atan2(sine, w) / sine;
             r[3 * j] = scale * x;
             r[3 * j + 1] = scale * y;
             r[3 * j + 2] = scale * z;
@@ -515,7 +515,7 @@ public final class DeviationSmoothing {
             if (sine < UNCHANGED) {
                 continue;
             }
-            double scale = sign * keep * 2 * Math.atan2(sine, sign * d[0]) / sine;
+            double scale = sign * keep * 2 * StrictArcs.atan2(sine, sign * d[0]) / sine;
             applyCorrection(result, 0, columns, axes, q, 0, scale * d[1], scale * d[2], scale * d[3], reference, step,
                     product);
         }
@@ -568,10 +568,10 @@ public final class DeviationSmoothing {
         double e = (j - i + 3) % 3 == 1 ? 1 : -1;
         double sine = e * matrix(w, v, i, k);
         if (Math.abs(sine) > GIMBAL_LOCK) {
-            return new double[] {Math.atan2(e * matrix(w, v, k, j), matrix(w, v, j, j)), Math.copySign(Math.PI / 2, sine), 0};
+            return new double[] {StrictArcs.atan2(e * matrix(w, v, k, j), matrix(w, v, j, j)), Math.copySign(Math.PI / 2, sine), 0};
         }
-        return new double[] {Math.atan2(-e * matrix(w, v, j, k), matrix(w, v, k, k)), Math.asin(sine),
-            Math.atan2(-e * matrix(w, v, i, j), matrix(w, v, i, i))};
+        return new double[] {StrictArcs.atan2(-e * matrix(w, v, j, k), matrix(w, v, k, k)), StrictArcs.asin(sine),
+            StrictArcs.atan2(-e * matrix(w, v, i, j), matrix(w, v, i, i))};
     }
 
     /** R_ab of the unit quaternion (w, v): δ_ab (1 − 2|v|²) + 2 v_a v_b + 2 w ε_acb v_c. */

@@ -277,7 +277,7 @@ final class TwistToTransfer {
             a = -a;
             b = -b;
         }
-        double half = Math.atan2(b, a);
+        double half = StrictArcs.atan2(b, a);
         if (Math.abs(half) < LEAST_TURN) {
             return false;
         }

@@ -11,7 +11,7 @@ final class Angles {
      * {@code a} moved by a multiple of 2π into (−π, π]: {@code Math.IEEEremainder(a, 2π)} (then +2π
      * at −π), which within a turn either side, a ∈ (π, 9) or (−9, −π] (9 &lt; 3π, so the
      * nearest multiple is one turn), is a ∓ 2π exactly (Sterbenz: a and 2π within a factor 2), written
-     * so without the native call but at ±2π (whose zero keeps the sign of a).
+     * so without the native call except at ±2π (where the remainder's zero keeps the sign of a).
      */
     static double wrap(double a) {
         if (a > -Math.PI && a <= Math.PI) {

@@ -45,11 +45,12 @@ final class StrictArcs {
     private StrictArcs() {
     }
 
-    /** x R(x²)'s numerator over x: P(t), t = x². */
+    /** R's numerator times t: P(t), t = x². */
     private static double p(double t) {
         return t * (PS0 + t * (PS1 + t * (PS2 + t * (PS3 + t * (PS4 + t * PS5)))));
     }
 
+    /** R's denominator: Q(t), t = x². */
     private static double q(double t) {
         return 1 + t * (QS1 + t * (QS2 + t * (QS3 + t * QS4)));
     }

@@ -172,7 +172,7 @@ final class ClipFloor {
             double[] reach = blurredMaximum(above);
             floor.targetRows = floor.improvedTargets(solves, spread, reach, sourcePositions, out);
             if (contact != null && solves.hasContacts()) {
-                floor.keptRows = floor.keptRows(solves, spread, reach, sourcePositions, out);
+                floor.keptRows = floor.keptRows(solves, spread, sourcePositions, out);
             }
         }
         double[] alpha = new double[frames];
@@ -290,17 +290,16 @@ final class ClipFloor {
 
     /**
      * The rows that keep the contacts ({@link FloorSolves#kept}) of the frames near contact
-     * ({@code spread} above 0) that may move by {@value #LEAST_MOVE} or more ({@code reach}, the spread
-     * of the frames above the transfer's), their deviation from the transfer's smoothed over σ =
-     * {@value #KEPT_SMOOTHING} frames with the targets' rows ({@link #improvedTargets}) between them;
-     * null elsewhere.
+     * ({@code spread} above 0: every frame G may reach, so G moves no frame by a step), their deviation
+     * from the transfer's smoothed over σ = {@value #KEPT_SMOOTHING} frames with the targets' rows
+     * ({@link #improvedTargets}) between them; null elsewhere.
      */
-    private double[][] keptRows(FloorSolves solves, double[] spread, double[] reach, double[][] sourcePositions,
+    private double[][] keptRows(FloorSolves solves, double[] spread, double[][] sourcePositions,
             double[] out) {
         int frames = spread.length;
         double[][] rows = new double[frames][];
         for (int t = 0; t < frames; t++) {
-            if (spread[t] > 0 && reach[t] >= LEAST_MOVE) {
+            if (spread[t] > 0) {
                 frame(t, sourcePositions, out);
                 rows[t] = solves.kept(t, previous, x, transferRow.clone(), z);
             } else {

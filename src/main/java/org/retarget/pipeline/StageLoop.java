@@ -50,7 +50,7 @@ final class StageLoop {
     private final PostureTerms posture;
     private final ContactTerms contacts;
     private final int[] columns;
-    /** The cuts ({@link DeviationSmoothing#segments}): the smoothing does not cross them. */
+    /** The cuts ({@link DeviationSmoothing#segments}): the smoothing does not cross them (null: no smoothing, one tree). */
     private final int[] segment;
     /** Whether a cut restarts the solve (across rigs). */
     private final boolean restartsAtCuts;
@@ -124,8 +124,8 @@ final class StageLoop {
         this.contacts = !acrossRigs && settings.contactWeight() > 0
                 ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
-        this.segment = DeviationSmoothing.segments(base);
         this.restartsAtCuts = acrossRigs;
+        this.segment = restartsAtCuts || settings.smoothingFrames() > 0 ? DeviationSmoothing.segments(base) : null;
         this.sourceFk = new ForwardKinematics(source.skeleton());
         this.targetFk = new ForwardKinematics(target);
         this.channels = target.channelCount();

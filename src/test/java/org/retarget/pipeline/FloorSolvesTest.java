@@ -3,13 +3,9 @@ package org.retarget.pipeline;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.retarget.bvh.SharedBvhData;
 import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.ForwardKinematics;
-import org.retarget.skeleton.Morphology;
-import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
@@ -23,20 +19,16 @@ class FloorSolvesTest {
      */
     @Test
     void theImprovedTransferIsNeverAboveTheTransferAndKeepsTheHeldJoints() {
-        Motion m = SharedBvhData.motion("other/misc/alpttex19_result_virtual_joints.bvh");
-        Skeleton s = m.skeleton();
-        Morphology morphology = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("shoulders=0.7")));
-        Skeleton t = morphology.target();
-        DgpSettings settings = DgpSettings.defaults();
-        DynDgp dgp = DynDgp.of(s, t, settings.delta(s.height()), settings.interFrame(), settings.interactionHorizonFrames());
-        dgp = dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
-        boolean[] held = EditReach.heldJoints(s, t);
-        FrameSolver solver = new FrameSolver(settings, settings.spg(), t, dgp.targetVertices(), false, held, null);
+        EditedClip clip = EditedClip.of("other/misc/alpttex19_result_virtual_joints.bvh", "shoulders=0.7");
+        Motion m = clip.motion();
+        Skeleton t = clip.target();
+        DynDgp dgp = clip.dgp();
+        FrameSolver solver = clip.solver();
         PostureTerms posture = PostureTerms.of(t, dgp.targetVertices(),
-                settings.postureWeight() * dgp.balancedAnchorWeight(), PostureTerms.TRUNK_FACTOR);
+                clip.settings().postureWeight() * dgp.balancedAnchorWeight(), PostureTerms.TRUNK_FACTOR);
         FloorSolves descent = new FloorSolves(solver, solver, solver, dgp, posture, null, null, new FrameLog(m.frameCount()));
-        Motion transfer = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, morphology);
-        ForwardKinematics sourceFk = new ForwardKinematics(s);
+        Motion transfer = clip.transfer();
+        ForwardKinematics sourceFk = new ForwardKinematics(clip.source());
         ForwardKinematics transferFk = new ForwardKinematics(t);
         ForwardKinematics improvedFk = new ForwardKinematics(t);
         double[] previous = null;
@@ -44,8 +36,8 @@ class FloorSolvesTest {
         double improvedTotal = 0;
         double transferTotal = 0;
         int lower = 0;
-        int[] columns = solver.columns();
-        boolean[] pinned = FrameSolver.pinnedVariables(t, columns, dgp.targetVertices(), held);
+        int[] columns = clip.columns();
+        boolean[] pinned = clip.pinned();
         for (int f = 0; f < m.frameCount(); f++) {
             double[] x = sourceFk.compute(m.frame(f)).positions().clone();
             double[] transferRow = transfer.frame(f);

@@ -12,11 +12,8 @@ import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhFormatException;
 import org.retarget.bvh.BvhReader;
 import org.retarget.bvh.SharedBvhData;
-import org.retarget.dgp.DynDgp;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.ForwardKinematics;
-import org.retarget.skeleton.Morphology;
-import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
@@ -28,17 +25,12 @@ class TwistToTransferTest {
      */
     @Test
     void theTurnsKeepEveryVertexAndComeNearerTheTransfer() {
-        Motion m = SharedBvhData.motion("other/misc/woosubwon_Coda03_center_root.bvh");
-        Skeleton s = m.skeleton();
-        Morphology morphology = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("arms=1.2")));
-        Skeleton t = morphology.target();
-        Motion transfer = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, morphology);
-        DgpSettings settings = DgpSettings.defaults();
-        DynDgp dgp = DynDgp.of(s, t, settings.delta(s.height()), settings.interFrame(), settings.interactionHorizonFrames());
-        boolean[] held = EditReach.heldJoints(s, t);
-        FrameSolver solver = new FrameSolver(settings, settings.spg(), t, dgp.targetVertices(), false, held, null);
-        int[] columns = solver.columns();
-        boolean[] pinned = FrameSolver.pinnedVariables(t, columns, dgp.targetVertices(), held);
+        EditedClip clip = EditedClip.of("other/misc/woosubwon_Coda03_center_root.bvh", "arms=1.2");
+        Motion m = clip.motion();
+        Skeleton t = clip.target();
+        Motion transfer = clip.transfer();
+        int[] columns = clip.columns();
+        boolean[] pinned = clip.pinned();
         TwistToTransfer twist = TwistToTransfer.of(t, columns, pinned);
         assertNotNull(twist, "an arm edit frees shoulders and elbows");
         ForwardKinematics before = new ForwardKinematics(t);

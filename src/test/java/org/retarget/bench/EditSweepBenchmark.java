@@ -55,11 +55,12 @@ import org.retarget.skeleton.Skeleton;
  *     vertices from their transfer position (dgp only);</li>
  * <li>{@code acc}: mean acceleration over the source's; {@code accPeak}: the largest per-frame mean acceleration
  *     over the larger of the source's and the transfer's at that frame ({@link FrameAccelerations}); {@code ev/f}:
- *     evaluations per frame.</li>
+ *     evaluations per frame; {@code contactRatio}: dgp's {@code contact%} over the transfer's, unrounded.</li>
  * </ul>
  * Then per edit and measure: on how many files dgp is better / equal / worse than the transfer (equal:
  * within {@link Measure#equalWithin}), the median and max of both, and of dgp's over transfer's where
- * the transfer's is not 0. Counts only, no timings.
+ * the transfer's is not 0; and per edit the files whose contact ratio is above {@value #QUARTER} (issue
+ * 15's goal), of the unrounded figures. Counts only, no timings.
  */
 public final class EditSweepBenchmark {
     private static final double CLOSE = 0.10;
@@ -97,15 +98,24 @@ public final class EditSweepBenchmark {
     record Row(String file, String edit, RunSummary summary, Posture dgp, Posture transfer, double accPeak) {
         static String header() {
             return "file\tedit\tframes\tres\tresTr\ttorso\ttorsoTr\tlimbs\tworst\tcontact\tcontactTr\tslide\tslideTr"
-                    + "\tdrift\tacc\taccTr\tevals\taccPeak";
+                    + "\tdrift\tacc\taccTr\tevals\taccPeak\tcontactRatio";
         }
 
         String line() {
             RunSummary s = summary;
             return String.format(Locale.ROOT, "%s\t%s\t%d\t%.5f\t%.5f\t%.2f\t%.2f\t%.2f\t%.2f\t%.3f\t%.3f\t%.4f\t%.4f"
-                    + "\t%.3f\t%.3f\t%.3f\t%.1f\t%.2f", file, edit, s.frames(), dgp.residual, transfer.residual, dgp.torso,
-                    transfer.torso, dgp.limbs, dgp.worstLimb, dgp.contact, transfer.contact, dgp.slide, transfer.slide,
-                    dgp.drift, s.accelerationRatio(), s.transferAccelerationRatio(), s.meanEvaluations(), accPeak);
+                    + "\t%.3f\t%.3f\t%.3f\t%.1f\t%.2f\t%.3f", file, edit, s.frames(), dgp.residual, transfer.residual,
+                    dgp.torso, transfer.torso, dgp.limbs, dgp.worstLimb, dgp.contact, transfer.contact, dgp.slide,
+                    transfer.slide, dgp.drift, s.accelerationRatio(), s.transferAccelerationRatio(), s.meanEvaluations(),
+                    accPeak, contactRatio());
+        }
+
+        /**
+         * dgp's contact error over the transfer's, of the unrounded figures (the columns {@code contact}
+         * and {@code contactTr} are rounded to 0.001 % of height); NaN where the transfer's is not above 0.
+         */
+        double contactRatio() {
+            return transfer.contact > 0 ? dgp.contact / transfer.contact : Double.NaN;
         }
     }
 
@@ -127,12 +137,17 @@ public final class EditSweepBenchmark {
         }
     }
 
+    /** Contact errors (% of height) within this of each other count as equal. */
+    static final double CONTACT_EQUAL = 0.01;
+    /** Issue 15's goal where the edit changes the hands' reach: dgp's contact error at most this share of the transfer's. */
+    static final double QUARTER = 0.25;
+
     static final List<Measure> MEASURES = List.of(
             new Measure("residual", r -> r.dgp.residual, r -> r.transfer.residual, 1e-6, 0.01),
             new Measure("torso°", r -> r.dgp.torso, r -> r.transfer.torso, 0.5, 0),
             new Measure("limbs°", r -> r.dgp.limbs, r -> r.transfer.limbs, 0.5, 0),
             new Measure("worst limb°", r -> r.dgp.worstLimb, r -> r.transfer.worstLimb, 0.5, 0),
-            new Measure("contact %h", r -> r.dgp.contact, r -> r.transfer.contact, 0.01, 0.02),
+            new Measure("contact %h", r -> r.dgp.contact, r -> r.transfer.contact, CONTACT_EQUAL, 0.02),
             new Measure("slide %h/f", r -> r.dgp.slide, r -> r.transfer.slide, 0.002, 0.02),
             new Measure("drift %h", r -> r.dgp.drift, null, 0, 0),
             new Measure("acc ×", r -> r.summary.accelerationRatio(), r -> r.summary.transferAccelerationRatio(),
@@ -289,6 +304,22 @@ public final class EditSweepBenchmark {
                         m.name, m.transfer == null ? "" : count[0] + " / " + count[1] + " / " + count[2], spread(d),
                         m.transfer == null ? "" : spread(t), m.transfer == null ? "" : spread(ratio));
             }
+        }
+        System.out.println();
+        System.out.println("| edit | contact ratio ≤ ¼ | above ¼: file ratio (transfer's contact error, % of height) |");
+        System.out.println("|---|---|---|");
+        for (Edit edit : edits) {
+            List<Row> measured = rows.stream().filter(r -> r.edit.equals(edit.label()) && !Double.isNaN(r.contactRatio()))
+                    .toList();
+            if (measured.isEmpty()) {
+                continue;
+            }
+            List<String> above = measured.stream().filter(r -> r.contactRatio() > QUARTER)
+                    .map(r -> String.format(Locale.ROOT, "%s %.3f (%.3g%s)", r.file, r.contactRatio(), r.transfer.contact,
+                            r.transfer.contact < CONTACT_EQUAL ? ", below the equal tolerance" : ""))
+                    .toList();
+            System.out.printf(Locale.ROOT, "| %s | %d of %d | %s |%n", edit.label(), measured.size() - above.size(),
+                    measured.size(), above.isEmpty() ? "–" : String.join("; ", above));
         }
     }
 

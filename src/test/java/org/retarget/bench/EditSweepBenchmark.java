@@ -306,6 +306,7 @@ public final class EditSweepBenchmark {
             }
         }
         System.out.println();
+        // issue 15 asks the ¼ where the edit changes the hands' reach (arms, shoulders); other edits are listed too
         System.out.println("| edit | contact ratio ≤ ¼ | above ¼: file ratio (transfer's contact error, % of height) |");
         System.out.println("|---|---|---|");
         for (Edit edit : edits) {

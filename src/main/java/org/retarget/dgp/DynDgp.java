@@ -361,6 +361,30 @@ public final class DynDgp {
                 horizonFrames, 1.0);
     }
 
+    /**
+     * {@link #of(Skeleton, Skeleton, double, InterFrame, double)} on the vertices that move with the
+     * body carried by {@code bodyRoot}, the joint whose position channels carry the clip's
+     * translation: every vertex but {@code bodyRoot}'s proper ancestors. Those (a still
+     * {@code joint_Root} on the floor above a translated {@code Hips}) only place the clip in the
+     * world, the role of METHOD.md's fictive root v0: their distances to the body are where the actor
+     * stands, not its shape, and τ̂/τ over the OFFSET the translation replaces means nothing. With
+     * {@code bodyRoot} a root this is the whole tree.
+     */
+    public static DynDgp of(Skeleton source, Skeleton target, int bodyRoot, double delta, InterFrame interFrame,
+            double horizonFrames) {
+        if (!source.sameTopology(target)) {
+            throw new IllegalArgumentException("source and target skeletons differ in joints or channels");
+        }
+        int[] body = bodyVertices(source, bodyRoot);
+        return new DynDgp(source, target, body, body.clone(), null, null, delta, interFrame, horizonFrames, 1.0);
+    }
+
+    /** Every vertex of {@code s} but the proper ancestors of {@code bodyRoot}, ascending. */
+    static int[] bodyVertices(Skeleton s, int bodyRoot) {
+        return java.util.stream.IntStream.range(0, s.vertexCount())
+                .filter(v -> v == bodyRoot || !s.tree().isAncestor(v, bodyRoot)).toArray();
+    }
+
     /** {@link #of(Skeleton, Skeleton, double, InterFrame, double)} with an unbounded horizon. */
     public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame) {
         return of(source, target, delta, interFrame, Double.POSITIVE_INFINITY);

@@ -11,11 +11,14 @@ import org.retarget.skeleton.Skeleton;
  *
  * <p>Two things besides the rotations move along:
  * <ul>
- * <li>the root's position channels, per {@link RootTranslation};</li>
- * <li>position channels of <em>non-root</em> joints (6 channels on every joint: Perception Neuron,
- *     mocopi, Blender exports). They replace the OFFSET (see {@code ForwardKinematics}), so they
- *     are the bone; each is scaled by {@link Morphology#factor(int)} of its joint, the length ratio
- *     of its bone, so that the edit shows in the output.</li>
+ * <li>the root's position channels, per {@link RootTranslation}; where the clip's translation is on
+ *     a joint below a still root ({@link RootTranslation#translatedJoint}: a {@code Hips} below
+ *     Bandai Namco's {@code joint_Root}), that joint's, whatever an edit does to its OFFSET (a
+ *     {@code spine} edit does not lift the clip off the floor);</li>
+ * <li>position channels of the other <em>non-root</em> joints (6 channels on every joint: Perception
+ *     Neuron, mocopi, Blender exports). They replace the OFFSET (see {@code ForwardKinematics}), so
+ *     they are the bone; each is scaled by {@link Morphology#factor(int)} of its joint, the length
+ *     ratio of its bone, so that the edit shows in the output.</li>
  * </ul>
  * With the identity morphology and {@link RootTranslation#COPY} the output equals the input value
  * for value.
@@ -95,7 +98,7 @@ public final class AngleTransfer implements Retargeter {
         int translated = RootTranslation.translatedJoint(from, values, frames);
         for (int v = 0; v < from.vertexCount(); v++) {
             double f = morphology.factor(v);
-            if (from.parent(v) < 0 || f == 1.0) {
+            if (from.parent(v) < 0 || f == 1.0 || v == translated) {
                 continue;
             }
             int start = from.channelStart(v);

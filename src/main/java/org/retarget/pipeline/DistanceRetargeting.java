@@ -357,7 +357,9 @@ public final class DistanceRetargeting {
     private DynDgp instance(Correspondence map, double delta, Motion source, Motion base) {
         DynDgp dgp;
         if (map.isIdentity()) {
-            dgp = DynDgp.of(map.source(), map.target(), delta, settings.interFrame(), settings.interactionHorizonFrames());
+            dgp = DynDgp.of(map.source(), map.target(),
+                    RootTranslation.translatedJoint(source), delta,
+                    settings.interFrame(), settings.interactionHorizonFrames());
         } else {
             int frames = source.frameCount();
             int count = Math.min(RATIO_SAMPLES, frames);

@@ -14,8 +14,12 @@ import org.retarget.skeleton.Skeleton;
  * {@code shoulders=0.7}; 0.8 for {@code legs=0.8 arms=0.8}, which then frees the trunk); bone v (the OFFSET of v from parent(v)) is
  * <em>edited</em> when its target offset is not s times the source's. The angle transfer is exact up
  * to s wherever no edited bone lies between two vertices, so the joints the solve may turn are, for
- * every edited bone v, parent(v) and every joint below it; when parent(v) is a root, only v and the
- * joints below it (the root's orientation and the other limbs off it stay). Every other joint keeps
+ * every edited bone v, parent(v) and every joint below it; when parent(v) is the body's root, only v
+ * and the joints below it (the root's orientation and the other limbs off it stay). The body's root
+ * is the joint that carries the clip's translation ({@link RootTranslation#translatedJoint}): a root,
+ * or a translated {@code Hips} below a still {@code joint_Root}, whose joints above only place the
+ * clip and are never freed; its OFFSET and theirs are replaced by the translation, so an edit of
+ * them frees nothing. Every other joint keeps
  * the transfer's rotation: its world direction, and that of every bone it carries, stays the
  * source's exactly. A uniform scale (or no edit) frees nothing: the output is the transfer.
  *
@@ -43,8 +47,13 @@ final class EditReach {
      * transfer's rotation under this edit.
      */
     static boolean[] heldJoints(Skeleton source, Skeleton target) {
-        boolean[] held = locallyHeld(source, target);
-        boolean[] world = worldHeldJoints(source, target);
+        return heldJoints(source, target, 0);
+    }
+
+    /** {@link #heldJoints(Skeleton, Skeleton)} with the body's root {@code bodyRoot} (class comment). */
+    static boolean[] heldJoints(Skeleton source, Skeleton target, int bodyRoot) {
+        boolean[] held = locallyHeld(source, target, bodyRoot);
+        boolean[] world = worldHeldJoints(source, target, bodyRoot);
         int n = target.vertexCount();
         boolean[] below = new boolean[n];
         for (int v = 0; v < n; v++) {
@@ -60,8 +69,13 @@ final class EditReach {
      * they and every joint below them are among {@link #heldJoints}.
      */
     static boolean[] worldHeldJoints(Skeleton source, Skeleton target) {
+        return worldHeldJoints(source, target, 0);
+    }
+
+    /** {@link #worldHeldJoints(Skeleton, Skeleton)} with the body's root {@code bodyRoot} (class comment). */
+    static boolean[] worldHeldJoints(Skeleton source, Skeleton target, int bodyRoot) {
         int n = target.vertexCount();
-        boolean[] held = locallyHeld(source, target);
+        boolean[] held = locallyHeld(source, target, bodyRoot);
         double s = uniformScale(source, target);
         // whether some bone strictly below v is edited; children come after their parents
         boolean[] editedBelow = new boolean[n];
@@ -100,14 +114,16 @@ final class EditReach {
     }
 
     /** Whether each joint keeps the transfer's local rotation by the edit's reach alone (no world-held limbs). */
-    private static boolean[] locallyHeld(Skeleton source, Skeleton target) {
+    private static boolean[] locallyHeld(Skeleton source, Skeleton target, int bodyRoot) {
         int n = target.vertexCount();
         double s = uniformScale(source, target);
         boolean[] free = new boolean[n];
         for (int v = 0; v < n; v++) {
             int p = target.parent(v);
-            if (p >= 0 && edited(source, target, v, s)) {
-                free[target.parent(p) >= 0 ? p : v] = true;
+            // the body's root's OFFSET and those above it are replaced by the clip's translation
+            boolean body = v != bodyRoot && !target.tree().isAncestor(v, bodyRoot);
+            if (p >= 0 && body && edited(source, target, v, s)) {
+                free[target.parent(p) < 0 || p == bodyRoot ? v : p] = true;
             }
         }
         boolean[] held = new boolean[n];

@@ -67,6 +67,16 @@ public enum RootTranslation {
      */
     public static int translatedJoint(Skeleton s, double[] values, int frameCount) {
         int width = s.channelCount();
+        return translatedJoint(s, frameCount, (t, column) -> values[t * width + column]);
+    }
+
+    /** {@link #translatedJoint(Skeleton, double[], int)} of {@code motion}'s skeleton and values. */
+    public static int translatedJoint(Motion motion) {
+        return translatedJoint(motion.skeleton(), motion.frameCount(), motion::value);
+    }
+
+    /** The values are {@code value(frame, column)}. */
+    private static int translatedJoint(Skeleton s, int frameCount, ChannelValues value) {
         int best = 0;
         int bestDepth = Integer.MAX_VALUE;
         for (int v = 0; v < s.vertexCount(); v++) {
@@ -80,7 +90,7 @@ public enum RootTranslation {
                 int column = s.channelStart(v) + k;
                 boolean moves = false;
                 for (int t = 1; t < frameCount && !moves; t++) {
-                    moves = values[t * width + column] != values[column];
+                    moves = value.at(t, column) != value.at(0, column);
                 }
                 if (moves) {
                     best = v;
@@ -90,6 +100,12 @@ public enum RootTranslation {
             }
         }
         return best;
+    }
+
+    /** A clip's channel values by frame and column. */
+    @FunctionalInterface
+    private interface ChannelValues {
+        double at(int frame, int column);
     }
 
     /**

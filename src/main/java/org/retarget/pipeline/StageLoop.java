@@ -94,8 +94,9 @@ final class StageLoop {
         this.log = log;
         boolean acrossRigs = !map.isIdentity();
         boolean reach = !acrossRigs && settings.editReach();
-        boolean[] held = reach ? EditReach.heldJoints(source.skeleton(), target) : null;
-        boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target) : null;
+        int bodyRoot = reach ? RootTranslation.translatedJoint(source) : 0;
+        boolean[] held = reach ? EditReach.heldJoints(source.skeleton(), target, bodyRoot) : null;
+        boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target, bodyRoot) : null;
         this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held, worldHeld);
         // h_t of the source's hands: where the transfer keeps the contacts (a trunk edit) the chest
         // keeps them too; the clip floor spends its slack on the touching frames (it asks for the

@@ -218,7 +218,7 @@ public final class EditSweepBenchmark {
                 Morphology morph;
                 try {
                     morph = Morphology.identity(m.skeleton()).scaled(edit.specs());
-                    edit.root().factor(m.skeleton(), morph.target(), 1);
+                    edit.root().factor(m, morph.target(), m.values(), 1, RootTranslation.translatedJoint(m));
                 } catch (RuntimeException e) {
                     System.out.println("# refused: " + name + " " + edit.label() + ": " + e.getMessage());
                     continue;
@@ -349,8 +349,9 @@ public final class EditSweepBenchmark {
         private final DynDgp paper;
 
         Measurer(Motion source, Morphology morphology) {
-            this.paper = DynDgp.of(source.skeleton(), morphology.target(), 0.1 * source.skeleton().height(),
-                    InterFrame.POSITION);
+            int bodyRoot = RootTranslation.translatedJoint(source);
+            this.paper = DynDgp.of(source.skeleton(), morphology.target(), bodyRoot, 0.1 * source.skeleton().height(),
+                    InterFrame.POSITION, Double.POSITIVE_INFINITY);
             this.source = source;
             this.skeleton = source.skeleton();
             this.height = skeleton.height();
@@ -358,7 +359,7 @@ public final class EditSweepBenchmark {
             this.pelvis = body.pelvis();
             this.neck = body.neck().isEmpty() ? body.head() : body.neck().get(0);
             this.closePairs = closePairs(body);
-            this.untouched = untouchedBones(body, morphology);
+            this.untouched = untouchedBones(body, morphology, bodyRoot);
             this.feet = PlantedFeet.of(source, 1);
         }
 
@@ -398,8 +399,12 @@ public final class EditSweepBenchmark {
             return pairs.toArray(new int[0][]);
         }
 
-        /** The bones of the limbs (arms, legs, torso) none of whose bones the morphology changes. */
-        private static int[] untouchedBones(BodyMap body, Morphology morphology) {
+        /**
+         * The bones of the limbs (arms, legs, torso) none of whose bones the morphology changes; not the
+         * link from a still {@code joint_Root} to the translated {@code bodyRoot} below it, nor any
+         * above it (a translation, not a bone).
+         */
+        private static int[] untouchedBones(BodyMap body, Morphology morphology, int bodyRoot) {
             Skeleton s = body.skeleton();
             int n = s.vertexCount();
             // limb of each bone: 0 torso, 1 + i arm i, 1 + arms + i leg i
@@ -427,7 +432,8 @@ public final class EditSweepBenchmark {
                 }
             }
             return java.util.stream.IntStream.range(0, n)
-                    .filter(v -> s.parent(v) >= 0 && !touched[limb[v]] && s.boneLength(v) > 1e-3 * s.height())
+                    .filter(v -> s.parent(v) >= 0 && !touched[limb[v]] && s.boneLength(v) > 1e-3 * s.height()
+                            && v != bodyRoot && !s.tree().isAncestor(v, bodyRoot))
                     .toArray();
         }
 

@@ -67,6 +67,26 @@ class DynDgpTest {
     }
 
     @Test
+    void theJointsAboveTheBodysRootAreLeftOut() {
+        // the body carried by the spine (1): the root above it only places it, the leg under the root
+        // is another tree of the forest
+        DynDgp dgp = DynDgp.of(BODY, longerLeftArm(), 1, 0.1, InterFrame.POSITION, Double.POSITIVE_INFINITY);
+        FrameInstance f = dgp.firstFrame(rest(BODY));
+        assertEquals(21 + 3, f.pairCount());
+        for (int v = 1; v < BODY.vertexCount(); v++) {
+            assertEquals(-1, pair(f, 0, v));
+        }
+        assertEquals(-1, pair(f, 4, 9));
+        assertTrue(pair(f, 1, 2) >= 0 && pair(f, 8, 9) >= 0);
+        // inter-frame terms for 2…7 and 9, 10; the left hand end's lever from the spine: (1 + 2) / (1 + 1)
+        assertEquals(8, dgp.anchorCount());
+        assertEquals(1.5, dgp.leverRatio(3), 1e-12);
+        // from the root (the whole tree, where the spine has a term too): (2 + 1 + 2) / (2 + 1 + 1)
+        assertEquals(5.0 / 4, DynDgp.of(BODY, longerLeftArm(), 0.1, InterFrame.POSITION).leverRatio(4), 1e-12);
+        assertEquals(dgp.pairCount(), DynDgp.of(BODY, BODY, 0, 0.1, InterFrame.POSITION, 1).pairCount() - 30);
+    }
+
+    @Test
     void intraFrameTargetIsTheRatioOfPathWeightsTimesTheSourceDistance() {
         Skeleton target = longerLeftArm();
         DynDgp dgp = DynDgp.of(BODY, target, 0.1, InterFrame.POSITION);

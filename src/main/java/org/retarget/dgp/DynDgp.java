@@ -1,6 +1,7 @@
 package org.retarget.dgp;
 
 import java.util.Arrays;
+import java.util.stream.IntStream;
 import org.retarget.skeleton.Correspondence;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.MorphologyException;
@@ -11,7 +12,8 @@ import org.retarget.skeleton.TreeDistances;
  * The dynDGP instance of Section IV between a source morphology χ and a target χ̂, handed out one
  * frame at a time so that memory does not grow with pairs × frames.
  *
- * <p>On one tree ({@link #of}) the vertices are all joints and End Sites; across two rigs
+ * <p>On one tree ({@link #of}) the vertices are all joints and End Sites (but those above the joint
+ * that carries the translation, {@link #of(Skeleton, Skeleton, int, double, InterFrame, double)}); across two rigs
  * ({@link #across}) they are the mapped vertex pairs, and tree paths are those of the reduced tree
  * (see there), τ and τ̂ the path lengths on each rig's own tree. For every pair {u, v} in one tree with τ_uv > 0 (pairs
  * joined only by zero-length OFFSETs are skipped: their source distance is 0 on every frame and the
@@ -299,14 +301,6 @@ public final class DynDgp {
         return 2 * s.pathLengthDown(reducedLca, lca);
     }
 
-    private static int[] allVertices(Skeleton s) {
-        int[] v = new int[s.vertexCount()];
-        for (int i = 0; i < v.length; i++) {
-            v[i] = i;
-        }
-        return v;
-    }
-
     /**
      * The instance across two rigs: its vertices are the pairs of {@code map} (source vertex ↔ target
      * vertex); for a pair of pairs the target distance is the source distance times τ̂/τ, the ratio of
@@ -354,11 +348,7 @@ public final class DynDgp {
      */
     public static DynDgp of(Skeleton source, Skeleton target, double delta, InterFrame interFrame,
             double horizonFrames) {
-        if (!source.sameTopology(target)) {
-            throw new IllegalArgumentException("source and target skeletons differ in joints or channels");
-        }
-        return new DynDgp(source, target, allVertices(source), allVertices(target), null, null, delta, interFrame,
-                horizonFrames, 1.0);
+        return of(source, target, 0, delta, interFrame, horizonFrames);
     }
 
     /**
@@ -380,9 +370,8 @@ public final class DynDgp {
     }
 
     /** Every vertex of {@code s} but the proper ancestors of {@code bodyRoot}, ascending. */
-    static int[] bodyVertices(Skeleton s, int bodyRoot) {
-        return java.util.stream.IntStream.range(0, s.vertexCount())
-                .filter(v -> v == bodyRoot || !s.tree().isAncestor(v, bodyRoot)).toArray();
+    private static int[] bodyVertices(Skeleton s, int bodyRoot) {
+        return IntStream.range(0, s.vertexCount()).filter(v -> !s.tree().isAncestor(v, bodyRoot)).toArray();
     }
 
     /** {@link #of(Skeleton, Skeleton, double, InterFrame, double)} with an unbounded horizon. */

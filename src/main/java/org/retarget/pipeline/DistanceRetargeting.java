@@ -357,8 +357,7 @@ public final class DistanceRetargeting {
     private DynDgp instance(Correspondence map, double delta, Motion source, Motion base) {
         DynDgp dgp;
         if (map.isIdentity()) {
-            dgp = DynDgp.of(map.source(), map.target(),
-                    RootTranslation.translatedJoint(source), delta,
+            dgp = DynDgp.of(map.source(), map.target(), RootTranslation.translatedJoint(source), delta,
                     settings.interFrame(), settings.interactionHorizonFrames());
         } else {
             int frames = source.frameCount();

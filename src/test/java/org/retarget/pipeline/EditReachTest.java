@@ -1,6 +1,7 @@
 package org.retarget.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
@@ -67,6 +68,24 @@ class EditReachTest {
         for (int v = 0; v < s.vertexCount(); v++) {
             assertEquals(!spine.contains(s.name(v)), held[v], s.name(v) + " (" + v + ")");
         }
+    }
+
+    @Test
+    void aSpineEditBelowAStillRootFreesOnlyTheSpine() {
+        // joint_Root (rotations only) at the origin, the translation on Hips below it; spine =
+        // joint_Root → Hips, Hips → Spine, Spine → Chest: the first is the translation's, not a bone
+        Motion m = SharedBvhData.motion("edge/channel_count/bvhio_test_root3channels.bvh");
+        Skeleton s = m.skeleton();
+        int hips = RootTranslation.translatedJoint(m);
+        boolean[] held = EditReach.heldJoints(s, edited(s, "spine=1.2"), hips);
+        Set<String> spine = Set.of("Spine", "Chest");
+        for (int v = 0; v < s.vertexCount(); v++) {
+            assertEquals(!spine.contains(s.name(v)), held[v], s.name(v) + " (" + v + ")");
+        }
+        // a legs edit: the thighs and below, as on a translated root
+        assertFreeExactly(s, EditReach.heldJoints(s, edited(s, "legs=0.8"), hips), Set.of("UpperLeg_L", "UpperLeg_R"));
+        // taking joint_Root for the body's root, the spine edit frees the hips too
+        assertFalse(EditReach.heldJoints(s, edited(s, "spine=1.2"), 0)[hips]);
     }
 
     private static Set<String> worldHeld(Skeleton s, String... specs) {

@@ -41,9 +41,9 @@ import org.retarget.skeleton.Motion;
  * (a_t + G_t (1 − a_t)) (1 − P_t) instead, toward the target moved G_t of the way to the row that keeps
  * the contacts ({@link FloorSolves#kept}: the improved frame with the contact pairs, its deviation from
  * the transfer's smoothed over σ = {@value #KEPT_SMOOTHING} frames; with {@link FloorSolves}, near
- * contact, where the frame may move): P (back toward the solved row), then also G (toward the contacts
- * kept), as {@link #protection} spends the slack on the touching frames whose contact pairs gain the most
- * per error — frames near them may then end above the transfer frame's error, the clip's total Σ_t not:
+ * contact, where the frame may move): P (back toward the solved row) and G (toward the contacts
+ * kept), as {@link #protection} spends the slack on the touching frames whose hands' contact pairs
+ * (the wrists, each fingertip with the head top) gain the most per error — frames near them may then end above the transfer frame's error, the clip's total Σ_t not:
  * the clip's residual is at most the transfer's. A clip already at most the
  * transfer's is left as it is: frames above the transfer within a clip below it stay, as moving them
  * would jump where the clip needs no floor (docs/quality.md). The world-held joints ({@link EditReach})
@@ -329,12 +329,13 @@ final class ClipFloor {
      * G) on the frames of run s (a maximal run of touching frames that move, a_t &gt; 0) and 0
      * elsewhere. From q = g = 0, greedily: of every run's raise of q to a higher level (1/{@value #LEVELS},
      * 2/{@value #LEVELS}, …, 1) that keeps the clip at most the transfer's ({@code budget}), the one that
-     * lowers the contact pairs' error Σ_t E_t (E_t = {@link ContactHold.ContactFrames#error}) the most per
+     * lowers the hands' contact error Σ_t E_t (E_t = {@link ContactHold.ContactFrames#error}) the most per
      * error it adds, until no raise lowers it; then, with rows that keep the contacts, so on with the
-     * raises of q and of g (the protection first: raising g from the start spends the slack where the
-     * floor's pairs gain most, which may leave a touching frame's top pairs further off than the
-     * protection alone, docs/quality.md). {@code error} holds each frame's error at a_t ({@code move}).
-     * Returns {P, G}.
+     * raises of q and of g. With rows that keep the contacts the greedy also runs raising q or g from
+     * q = g = 0, and the allocation of the lower Σ_t E_t is kept (the protection first spends the slack
+     * on moving frames back to their solved rows before any g is raised; from the start, a run whose
+     * kept rows cost much may end worse, docs/quality.md). {@code error} holds each frame's error at
+     * a_t ({@code move}). Returns {P, G}.
      */
     private double[][] protection(double[] move, boolean[] touching, double[] error, double budget,
             ContactHold.ContactFrames contact, double[][] sourcePositions, double[] out) {
@@ -349,13 +350,16 @@ final class ClipFloor {
                 runs.add(new int[] {first, t});
             }
         }
-        Protection state = new Protection(move, error.clone(), touching, contact, sourcePositions, out);
         int[][] level = new int[2][runs.size()];
-        // the protection first, then (with rows that keep the contacts) either kind from there
-        for (int kinds = 1; kinds <= (keptRows != null ? 2 : 1); kinds++) {
-            raiseGreedily(state, runs, level, kinds, budget);
+        Protection first = new Protection(move, error.clone(), touching, contact, sourcePositions, out);
+        raiseGreedily(first, runs, level, 1, budget);
+        if (keptRows == null) {
+            return first.spread;
         }
-        return state.spread;
+        raiseGreedily(first, runs, level, 2, budget);
+        Protection both = new Protection(move, error.clone(), touching, contact, sourcePositions, out);
+        raiseGreedily(both, runs, new int[2][runs.size()], 2, budget);
+        return both.contactError() < first.contactError() ? both.spread : first.spread;
     }
 
     /**
@@ -517,6 +521,15 @@ final class ClipFloor {
                 }
             }
             return best;
+        }
+
+        /** Σ_t E_t, the clip's contact error. */
+        double contactError() {
+            double sum = 0;
+            for (double e : contactError) {
+                sum += e;
+            }
+            return sum;
         }
 
         /** Sets {@code kind}'s level of {@code run} to {@code level} and the frames it reaches to their new fractions. */

@@ -3,6 +3,7 @@ package org.retarget.pipeline;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -150,16 +151,19 @@ final class ContactHold {
 
     /**
      * The contact fractions of a clip: h_t per frame (class comment), the pairs between two contact
-     * parts and Δ.
+     * parts, the hands' contact pairs ({@link BodyMap#handContactPairs}: the wrists, each fingertip
+     * with the head top) and Δ.
      */
-    record ContactFrames(double[] fraction, int[][] pairs, double delta) {
+    record ContactFrames(double[] fraction, int[][] pairs, int[][] handPairs, double delta) {
         /**
-         * Σ |d' − d| over the pairs the source has touching (d &lt; Δ), d their distance in
-         * {@code source}, d' in {@code out} (positions): the clip floor's contact error of a frame.
+         * Σ |d' − d| over the hands' contact pairs the source has touching (d &lt; Δ), d their
+         * distance in {@code source}, d' in {@code out} (positions): the clip floor's contact error
+         * of a frame, on the pairs a viewer sees touch (summed over every pair between the parts,
+         * hundreds on hands with finger joints, it weighs the fingers' distances over the hands').
          */
         double error(double[] source, double[] out) {
             double sum = 0;
-            for (int[] p : pairs) {
+            for (int[] p : handPairs) {
                 double d = ForwardKinematics.distance(source, p[0], p[1]);
                 if (d < delta) {
                     sum += Math.abs(ForwardKinematics.distance(out, p[0], p[1]) - d);
@@ -168,7 +172,7 @@ final class ContactHold {
             return sum;
         }
 
-        /** Whether some pair is touching (d &lt; Δ) in {@code source} (positions): else {@link #error} is 0. */
+        /** Whether some pair between two contact parts is touching (d &lt; Δ) in {@code source} (positions). */
         boolean touching(double[] source) {
             for (int[] p : pairs) {
                 if (ForwardKinematics.distance(source, p[0], p[1]) < delta) {
@@ -213,7 +217,8 @@ final class ContactHold {
         int window = ContactTerms.windowFrames(source.frameTimeSeconds());
         double sigma = window / 2.0;
         int radius = (int) Math.ceil(3 * sigma);
-        return new ContactFrames(ClipFloor.blurredMaximum(close, radius, sigma), pairs.toArray(new int[0][]), delta);
+        return new ContactFrames(ClipFloor.blurredMaximum(close, radius, sigma), pairs.toArray(new int[0][]),
+                BodyMap.of(s).handContactPairs(), delta);
     }
 
     /** h_t. */

@@ -186,6 +186,27 @@ public final class BodyMap {
         return List.copyOf(arms);
     }
 
+    /**
+     * The pairs whose distance shows where the hands touch, as a viewer sees it: the two hands (wrist
+     * joints, when there are two arms with a wrist joint each), and each arm's fingertip (else its
+     * wrist) with the head top (else the head joint); absent landmarks give no pair.
+     */
+    public int[][] handContactPairs() {
+        List<int[]> pairs = new ArrayList<>();
+        if (arms.size() == 2 && arms.get(0).hand() >= 0 && arms.get(1).hand() >= 0) {
+            pairs.add(new int[] {arms.get(0).hand(), arms.get(1).hand()});
+        }
+        for (Arm arm : arms) {
+            boolean tips = headTop >= 0 && arm.handTip() >= 0;
+            int h = tips ? headTop : head;
+            int a = tips ? arm.handTip() : arm.hand();
+            if (h >= 0 && a >= 0) {
+                pairs.add(new int[] {a, h});
+            }
+        }
+        return pairs.toArray(new int[0][]);
+    }
+
     /** Every leg found (normally two). */
     public List<Leg> legs() {
         return List.copyOf(legs);

@@ -380,23 +380,9 @@ public final class EditSweepBenchmark {
             return false;
         }
 
-        /** The wrists' pair and each fingertip (else wrist) with the head top (else head). */
+        /** The wrists' pair and each fingertip (else wrist) with the head top (else head): {@link BodyMap#handContactPairs}. */
         static int[][] closePairs(BodyMap body) {
-            List<int[]> pairs = new ArrayList<>();
-            List<BodyMap.Arm> arms = body.arms();
-            if (arms.size() == 2 && arms.get(0).hand() >= 0 && arms.get(1).hand() >= 0) {
-                pairs.add(new int[] {arms.get(0).hand(), arms.get(1).hand()});
-            }
-            int headTop = body.headTop();
-            for (BodyMap.Arm arm : arms) {
-                boolean tips = headTop >= 0 && arm.handTip() >= 0;
-                int h = tips ? headTop : body.head();
-                int a = tips ? arm.handTip() : arm.hand();
-                if (h >= 0 && a >= 0) {
-                    pairs.add(new int[] {a, h});
-                }
-            }
-            return pairs.toArray(new int[0][]);
+            return body.handContactPairs();
         }
 
         /**

@@ -195,8 +195,9 @@ class ContactHoldTest {
      * On a quadruped whose front paws are near its head on every frame, all 0.9 then shoulders 0.7
      * solves above the transfer's residual; floored, the clip is at most the transfer's and the paws
      * keep within a tenth of the transfer's contact error, as the rows near contact are re-solved
-     * ({@link FloorSolves#resolved}; measured 0.06; without the re-solve 0.15, the per-frame easing
-     * before 0.16, a uniform easing 0.33, moved all the way 0.53).
+     * ({@link FloorSolves#resolved}; measured 0.016, 0.05 while the floor's contact error summed every
+     * hand–hand and hand–head pair; without the re-solve 0.15, the per-frame easing before 0.16, a
+     * uniform easing 0.33, moved all the way 0.53).
      */
     @Test
     void aClipNearContactOnEveryFrameKeepsItsContactsThroughTheFloor() {
@@ -224,15 +225,9 @@ class ContactHoldTest {
         return new DgpRun[] {run, unfloored};
     }
 
-    /** Mean |d' − d| / height of the wrists and of each fingertip with the head top, over the frames the source has them within 0.1 × height. */
+    /** Mean |d' − d| / height of the hands' contact pairs (the wrists, each fingertip with the head top), over the frames the source has them within 0.1 × height. */
     private static double contactError(Motion source, Motion out) {
-        BodyMap body = BodyMap.of(source.skeleton());
-        List<BodyMap.Arm> arms = body.arms();
-        List<int[]> pairs = new java.util.ArrayList<>();
-        pairs.add(new int[] {arms.get(0).hand(), arms.get(1).hand()});
-        for (BodyMap.Arm arm : arms) {
-            pairs.add(new int[] {arm.handTip() >= 0 ? arm.handTip() : arm.hand(), body.headTop() >= 0 ? body.headTop() : body.head()});
-        }
+        int[][] pairs = BodyMap.of(source.skeleton()).handContactPairs();
         double height = source.skeleton().height();
         ForwardKinematics sf = new ForwardKinematics(source.skeleton());
         ForwardKinematics of = new ForwardKinematics(out.skeleton());

@@ -12,10 +12,10 @@ import org.retarget.skeleton.Skeleton;
  * Issue 15's "contacts at most ¼ of the transfer's error where the edit changes the hands' reach" on
  * a clip the clip floor left above it at arms 1.2 (`bvhfilesjl`: the solve's residual above the
  * transfer's, every touching frame above the transfer frame's error): the floor's contact error Σ_t Σ
- * |d' − d| over the source's hand–hand and hand–head pairs within Δ ({@link ContactHold.ContactFrames#error})
- * at most ¼ of the transfer's, the residual at most the transfer's. Measured 0.17 of the transfer's;
- * without the rows that keep the contacts ({@link FloorSolves#kept}: the targets near contact the
- * transfer's) 0.33.
+ * |d' − d| over the hands' contact pairs the source has within Δ (the wrists, each fingertip with the
+ * head top: {@link ContactHold.ContactFrames#error}) at most ¼ of the transfer's, the residual at most
+ * the transfer's. Measured 0.167 of the transfer's; without the rows that keep the contacts
+ * ({@link FloorSolves#kept}: the targets near contact the transfer's) 0.31.
  */
 class FloorContactsRealFilesTest {
     @Test

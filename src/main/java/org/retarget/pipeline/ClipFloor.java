@@ -43,8 +43,9 @@ import org.retarget.skeleton.Motion;
  * the transfer's smoothed over σ = {@value #KEPT_SMOOTHING} frames; with {@link FloorSolves}, near
  * contact, where the frame may move): P (back toward the solved row) and G (toward the contacts
  * kept), as {@link #protection} spends the slack on the touching frames whose hands' contact pairs
- * (the wrists, each fingertip with the head top) gain the most per error — frames near them may then end above the transfer frame's error, the clip's total Σ_t not:
- * the clip's residual is at most the transfer's. A clip already at most the
+ * (the wrists, each fingertip with the head top) gain the most per error — frames near them may then
+ * end above the transfer frame's error, the clip's total Σ_t not: the clip's residual is at most the
+ * transfer's. A clip already at most the
  * transfer's is left as it is: frames above the transfer within a clip below it stay, as moving them
  * would jump where the clip needs no floor (docs/quality.md). The world-held joints ({@link EditReach})
  * are not moved along their own geodesic: at every fraction their angles are derived again from the

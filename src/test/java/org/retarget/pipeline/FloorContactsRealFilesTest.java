@@ -2,7 +2,8 @@ package org.retarget.pipeline;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
@@ -15,12 +16,15 @@ import org.retarget.skeleton.Skeleton;
  * |d' − d| over the hands' contact pairs the source has within Δ (the wrists, each fingertip with the
  * head top: {@link ContactHold.ContactFrames#error}) at most ¼ of the transfer's, the residual at most
  * the transfer's. Measured 0.167 of the transfer's; without the rows that keep the contacts
- * ({@link FloorSolves#kept}: the targets near contact the transfer's) 0.31.
+ * ({@link FloorSolves#kept}: the targets near contact the transfer's) 0.31. Likewise alpttex19
+ * (the hands together on two runs of frames): 0.189; 0.345 while the floor counted every hand–hand
+ * and hand–head pair and raised the protection first.
  */
 class FloorContactsRealFilesTest {
-    @Test
-    void aFlooredClipKeepsItsContacts() {
-        Motion m = SharedBvhData.motion("other/misc/bvhfilesjl_Example_J_L_Hip.bvh");
+    @ParameterizedTest
+    @ValueSource(strings = {"other/misc/bvhfilesjl_Example_J_L_Hip.bvh", "other/misc/alpttex19_result_virtual_joints.bvh"})
+    void aFlooredClipKeepsItsContacts(String file) {
+        Motion m = SharedBvhData.motion(file);
         DgpSettings settings = DgpSettings.defaults();
         DgpRun run = FloorAccelerationRealFilesTest.atLongerArms(m, settings);
         RunSummary s = run.summary();

@@ -12,7 +12,8 @@ import org.retarget.skeleton.Skeleton;
 
 /**
  * The rows of one stage as its frames are solved, {@link TwistToTransfer turned}, {@link
- * DeviationSmoothing.Trailing smoothed} and {@link TransferFloor floored} frame by frame behind the
+ * DeviationSmoothing.Trailing smoothed}, {@link ContactResolve re-solved near contact} where the
+ * smoothing parted the hands, and {@link TransferFloor floored} frame by frame behind the
  * solve (the turn first, the smoothing ⌈3σ⌉ frames back): on a helper
  * thread when one is given (the second core smooths while the first solves), else on the caller's.
  * The output is the same either way, bit for bit: the same arithmetic on the same rows in the same
@@ -59,6 +60,8 @@ final class StageOutput {
     private final Supplier<ContactHold.ContactFrames> contact;
     /** The clip floor's own solves (null: none). */
     private final Supplier<FloorSolves> solves;
+    /** The smoothed rows near contact re-solved where the smoothing lifted the hands' contact error (null: none). */
+    private final ContactResolve contactResolve;
     /** Null: everything on the caller's thread. */
     private final Executor helper;
     /** Frame t's source and transfer positions are at t mod slots. */
@@ -98,7 +101,6 @@ final class StageOutput {
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
             Executor helper, RunFigures figures, boolean clipFloor, double[] turn, TwistToTransfer twist,
             WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contact, Supplier<FloorSolves> solves) {
-        this.contact = contact;
         this.solves = solves;
         this.target = target;
         this.source = source;
@@ -125,6 +127,9 @@ final class StageOutput {
         this.turn = turn;
         this.clipFloor = clipFloor;
         this.figures = smooth ? figures : null;
+        ContactHold.ContactFrames near = smooth && worldHeld == null && contact != null && solves != null ? contact.get() : null;
+        this.contactResolve = near != null ? ContactResolve.of(target, source, base, near, solves) : null;
+        this.contact = near != null ? () -> near : contact;
     }
 
     /**
@@ -201,6 +206,10 @@ final class StageOutput {
                     throw new IllegalStateException("the positions of frame " + previous
                             + " were overwritten before frame " + f + " was floored");
                 }
+                if (contactResolve != null) {
+                    contactResolve.smoothed(f, out, solved, sourcePositions[previous % slots], sourcePositions[f % slots],
+                            transferPositions[f % slots]);
+                }
                 if (worldHeldAngles != null) {
                     worldHeldAngles.smoothed(out, f, base);
                 }
@@ -208,6 +217,9 @@ final class StageOutput {
                         transferPositions[f % slots], slotTerms[f % slots]);
                 // what the solve writes into this slot next waits for frame f + 1's floor
                 slotTerms[f % slots] = null;
+                if (contactResolve != null) {
+                    contactResolve.finished(f, out);
+                }
             }
         }
     }
@@ -234,7 +246,13 @@ final class StageOutput {
         await(pending);
         // the figures fed by the floor already say whether the clip is above the transfer
         if (clipFloor && (figures == null || figures.residual() > figures.transferResidual())) {
-            clipFloored = ClipFloor.apply(out, base, source, dgp, turn, worldHeldAngles, contact, solves) > 0;
+            // the floor re-solves its rows near contact itself: it starts from the rows before the smoothing's re-solve
+            double[] unresolved = contactResolve != null ? contactResolve.unresolved(out) : null;
+            double[] rows = unresolved != null ? unresolved : out;
+            clipFloored = ClipFloor.apply(rows, base, source, dgp, turn, worldHeldAngles, contact, solves) > 0;
+            if (clipFloored && rows != out) {
+                System.arraycopy(rows, 0, out, 0, out.length);
+            }
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

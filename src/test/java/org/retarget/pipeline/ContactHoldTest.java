@@ -226,7 +226,7 @@ class ContactHoldTest {
     }
 
     /** Mean |d' − d| / height of the hands' contact pairs (the wrists, each fingertip with the head top), over the frames the source has them within 0.1 × height. */
-    private static double contactError(Motion source, Motion out) {
+    static double contactError(Motion source, Motion out) {
         int[][] pairs = BodyMap.of(source.skeleton()).handContactPairs();
         double height = source.skeleton().height();
         ForwardKinematics sf = new ForwardKinematics(source.skeleton());

@@ -1,0 +1,139 @@
+package org.retarget.pipeline;
+
+import java.util.Arrays;
+import java.util.function.Supplier;
+import org.retarget.skeleton.ForwardKinematics;
+import org.retarget.skeleton.Motion;
+import org.retarget.skeleton.Skeleton;
+
+/**
+ * The smoothing never undoes the contacts the solve kept (not in the paper). Smoothing blends the
+ * correction over neighbouring frames; where the source's hands meet for a few frames only (the
+ * distance dipping within Δ and out again), the blend takes in frames whose correction keeps other
+ * distances, and the hands of the smoothed frame end apart. So where the source has a pair between
+ * two contact parts within Δ ({@link ContactHold.ContactFrames#touching}) and the smoothed frame's
+ * hands' contact error E ({@link ContactHold.ContactFrames#error}: the wrists, each fingertip with
+ * the head top) is above the solved frame's by more than {@value #LIFT} Δ, the smoothed row is
+ * re-solved ({@link FloorSolves#resolved}: the stage's terms but the feet's, the inter-frame terms
+ * tied to the previous frame's output, from the smoothed row) and moved along the geodesic to the
+ * re-solved row by n_t, the spread ({@link ClipFloor#blurredMaximum(double[])}) of whether the
+ * source's hands touch, as the clip floor's rows near contact are. Frames come in order; the rows
+ * before the re-solve are kept, for a clip the floor moves ({@link #unresolved}): the floor
+ * re-solves its rows near contact itself.
+ */
+final class ContactResolve {
+    /** The least rise of the hands' contact error, in Δ, that the smoothing must cause for a re-solve. */
+    static final double LIFT = 0.01;
+
+    private final Skeleton target;
+    private final Motion transfer;
+    private final ContactHold.ContactFrames contact;
+    private final Supplier<FloorSolves> supplier;
+    /** n_t. */
+    private final double[] spread;
+    private final int channels;
+    private final ForwardKinematics fk;
+    private final double[] row;
+    private final double[] solvedRow;
+    private final double[] transferRow;
+    private final double[] moved;
+    /** Per frame re-solved its row before (null elsewhere). */
+    private final double[][] before;
+    private FloorSolves solves;
+    private double[] previousOutput;
+    private int next;
+
+    private ContactResolve(Skeleton target, Motion transfer, ContactHold.ContactFrames contact, double[] spread,
+            Supplier<FloorSolves> supplier) {
+        this.target = target;
+        this.transfer = transfer;
+        this.contact = contact;
+        this.spread = spread;
+        this.supplier = supplier;
+        this.channels = target.channelCount();
+        this.fk = new ForwardKinematics(target);
+        this.row = new double[channels];
+        this.solvedRow = new double[channels];
+        this.transferRow = new double[channels];
+        this.moved = new double[channels];
+        this.before = new double[spread.length][];
+    }
+
+    /**
+     * The re-solve of a clip of {@code source} on {@code target} (one tree) against {@code transfer},
+     * with the source's contact pairs {@code contact} (null: none) and the floor's solves
+     * {@code solves} (asked for at the first re-solve); null where no frame of the source touches.
+     */
+    static ContactResolve of(Skeleton target, Motion source, Motion transfer, ContactHold.ContactFrames contact,
+            Supplier<FloorSolves> solves) {
+        if (contact == null) {
+            return null;
+        }
+        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
+        double[] sourceRow = new double[source.skeleton().channelCount()];
+        double[] near = new double[source.frameCount()];
+        boolean any = false;
+        for (int t = 0; t < near.length; t++) {
+            near[t] = contact.touching(sourceFk.compute(source.copyFrame(t, sourceRow)).positions()) ? 1 : 0;
+            any |= near[t] > 0;
+        }
+        return any ? new ContactResolve(target, transfer, contact, ClipFloor.blurredMaximum(near), solves) : null;
+    }
+
+    /**
+     * Frame {@code t} of {@code out} as smoothed (changed in place), {@code solved} the rows as
+     * solved, the source's positions at t − 1 and t and the transfer's at t; every frame t = 0, 1, …
+     * in order, then {@link #finished}.
+     */
+    void smoothed(int t, double[] out, double[] solved, double[] previousSource, double[] source,
+            double[] transferPositions) {
+        if (t != next) {
+            throw new IllegalStateException("frame " + t + " out of order, expected " + next);
+        }
+        System.arraycopy(out, t * channels, row, 0, channels);
+        boolean lifted = false;
+        if (spread[t] > 0) {
+            System.arraycopy(solved, t * channels, solvedRow, 0, channels);
+            double smoothedError = contact.error(source, fk.compute(row).positions());
+            lifted = smoothedError > contact.error(source, fk.compute(solvedRow).positions()) + LIFT * contact.delta();
+        }
+        if (solves == null && lifted) {
+            solves = supplier.get();
+            for (int s = 0; s < t; s++) {
+                solves.skip(s);
+            }
+        }
+        if (!lifted) {
+            if (solves != null) {
+                solves.skip(t);
+            }
+            return;
+        }
+        transfer.copyFrame(t, transferRow);
+        double[] resolved = solves.resolved(t, previousSource, source, row, t == 0 ? null : previousOutput, transferRow,
+                transferPositions);
+        DeviationSmoothing.scaleDeviation(target, resolved, row, spread[t], moved);
+        before[t] = row.clone();
+        System.arraycopy(moved, 0, out, t * channels, channels);
+    }
+
+    /** Frame {@code t}'s row of {@code out} is final (the next frame's re-solve is tied to its positions). */
+    void finished(int t, double[] out) {
+        next = t + 1;
+        if (next < spread.length && spread[next] > 0) {
+            previousOutput = fk.compute(Arrays.copyOfRange(out, t * channels, (t + 1) * channels)).positions().clone();
+        }
+    }
+
+    /** {@code out} with each re-solved frame's row as before the re-solve (a copy), or null where none was. */
+    double[] unresolved(double[] out) {
+        double[] rows = null;
+        for (int t = 0; t < before.length; t++) {
+            if (before[t] != null) {
+                rows = rows != null ? rows : out.clone();
+                System.arraycopy(before[t], 0, rows, t * channels, channels);
+            }
+        }
+        return rows;
+    }
+}

@@ -70,8 +70,8 @@ public final class DgpOptions {
             description = "Pairs whose interaction distance is below it get priority 1. Default: 0.1 x height. e.g. --delta 2.5")
     Double delta;
 
-    @Option(hidden = true, names = "--interaction-horizon", paramLabel = "FRAMES",
-            description = "The interaction distance looks at most FRAMES ahead (default: unbounded). e.g. --interaction-horizon 30")
+    @Option(hidden = true, names = "--interaction-horizon", paramLabel = "SECONDS",
+            description = "The interaction distance looks at most SECONDS ahead (default: 1; --paper: unbounded). e.g. --interaction-horizon 0.25")
     Double interactionHorizon;
 
     @Option(hidden = true, names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",

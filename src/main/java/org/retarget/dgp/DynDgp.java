@@ -392,6 +392,46 @@ public final class DynDgp {
     }
 
     /**
+     * This instance with the interaction distance looking at most {@code frames} ahead (the same
+     * instance when it already does): the pairs, their ratios and the inter-frame terms shared.
+     */
+    public DynDgp withInteractionHorizon(double frames) {
+        return frames == horizonFrames ? this : new DynDgp(this, frames);
+    }
+
+    /** {@code other} with another horizon, its arrays shared (none is ever changed). */
+    private DynDgp(DynDgp other, double horizonFrames) {
+        if (!(horizonFrames > 0)) {
+            throw new IllegalArgumentException("interaction horizon must be > 0 frames, was " + horizonFrames);
+        }
+        this.source = other.source;
+        this.target = other.target;
+        this.pairSource = other.pairSource;
+        this.pairTarget = other.pairTarget;
+        this.sampleSource = other.sampleSource;
+        this.sampleTarget = other.sampleTarget;
+        this.delta = other.delta;
+        this.interFrame = other.interFrame;
+        this.horizonFrames = horizonFrames;
+        this.anchorWeight = other.anchorWeight;
+        this.diameterEdges = other.diameterEdges;
+        this.sourceA = other.sourceA;
+        this.sourceB = other.sourceB;
+        this.pairA = other.pairA;
+        this.pairB = other.pairB;
+        this.ratio = other.ratio;
+        this.basePriority = other.basePriority;
+        this.bone = other.bone;
+        this.anchorSource = other.anchorSource;
+        this.anchorRootSource = other.anchorRootSource;
+        this.anchorVertex = other.anchorVertex;
+        this.anchorRoot = other.anchorRoot;
+        this.leverRatio = other.leverRatio;
+        this.anchorPriority = other.anchorPriority;
+        this.zeroTargets = other.zeroTargets;
+    }
+
+    /**
      * The weight that gives the inter-frame group the intra-frame group's total path priority:
      * Σ_e π_path(e) / (number of inter-frame terms); 1 without inter-frame terms.
      */

@@ -10,8 +10,8 @@ import org.retarget.solve.SpgOptions;
  * @param deltaHeightFraction the interaction threshold Δ as a fraction of the source skeleton's
  *     height (used when {@code deltaUnits} is empty)
  * @param deltaUnits Δ in file units; empty: {@code deltaHeightFraction × height}
- * @param interactionHorizonFrames how far ahead the interaction distance looks, in frames
- *     ({@code Double.POSITIVE_INFINITY}: unbounded)
+ * @param interactionHorizonSeconds how far ahead the interaction distance looks, in seconds of the
+ *     clip ({@link #interactionHorizonFrames}; {@code Double.POSITIVE_INFINITY}: unbounded, the paper's)
  * @param interFrame the form of the inter-frame terms
  * @param warmStart where frame t ≥ 2 starts
  * @param carrySpectralStep whether the spectral step λ of frame t − 1 starts frame t (otherwise λ0
@@ -51,7 +51,7 @@ import org.retarget.solve.SpgOptions;
  *     bone, which no distance sees, is set to the transfer's before the smoothing and the floors
  *     ({@link TwistToTransfer}; not in the paper); off: the solve's, the paper's output
  */
-public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonFrames,
+public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits, double interactionHorizonSeconds,
         InterFrame interFrame, WarmStart warmStart, boolean carrySpectralStep, boolean transferCheck, int steps,
         SpgOptions spg, AnchorWeight anchorWeight, OptionalDouble footWeight, double smoothingFrames, boolean precondition,
         StageChain stageChain, double postureWeight, boolean editReach, boolean clipFloor, double contactWeight,
@@ -91,6 +91,14 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * measurements: docs/quality.md).
      */
     public static final double DEFAULT_CONTACT_WEIGHT = 100;
+    /**
+     * Default horizon of the interaction distance, in seconds: a pair counts as interacting when the
+     * source's relative motion, continued for at most this long, brings it within Δ. Unbounded, any
+     * pair whose line of motion passes within Δ counts however slowly it moves, and where the source
+     * barely moves the direction of that motion turns from frame to frame (docs/quality.md, issue
+     * 15's eleventh round).
+     */
+    public static final double DEFAULT_INTERACTION_HORIZON_SECONDS = 1;
     /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */
     public static final double DEFAULT_SMOOTHING_FRAMES = 1;
     /** Default projected-gradient tolerance ε (rarely the binding stop: the stress is flat). */
@@ -125,9 +133,9 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
         if (!(contactWeight >= 0) || Double.isInfinite(contactWeight)) {
             throw new IllegalArgumentException("contact weight must be >= 0, was " + contactWeight);
         }
-        if (!(interactionHorizonFrames > 0)) {
-            throw new IllegalArgumentException("interaction horizon must be > 0 frames, was "
-                    + interactionHorizonFrames);
+        if (!(interactionHorizonSeconds > 0)) {
+            throw new IllegalArgumentException("interaction horizon must be > 0 s, was "
+                    + interactionHorizonSeconds);
         }
     }
 
@@ -140,7 +148,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * no distance sees at the transfer's.
      */
     public static DgpSettings defaults() {
-        return new DgpSettings(0.1, OptionalDouble.empty(), Double.POSITIVE_INFINITY, InterFrame.POSITION,
+        return new DgpSettings(0.1, OptionalDouble.empty(), DEFAULT_INTERACTION_HORIZON_SECONDS, InterFrame.POSITION,
                 WarmStart.EXTRAPOLATED, true, false, 1,
                 SpgOptions.defaults().withStepDecreaseTolerance(DEFAULT_STEP_TOLERANCE)
                         .withProjectedGradientTolerance(DEFAULT_GRADIENT_TOLERANCE)
@@ -152,13 +160,14 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     /**
      * These settings with the paper's literal choices wherever the defaults depart from them: the
      * unscaled inter-frame distance, the plain warm start, SPG2's initial step on every frame,
-     * inter-frame weight 1, no planted-feet terms, no smoothing, no transfer check, no
+     * inter-frame weight 1, an unbounded horizon of the interaction distance, no planted-feet terms, no smoothing, no transfer check, no
      * preconditioning, chained stages, no posture terms, every joint free, no clip floor, no contact
      * pairs, the solve's turn about each bone. Δ, the stop rule, the limits and the number of stages are kept (the paper gives no stop
      * rule; an absolute tolerance is never met on this stress, METHOD.md §3).
      */
     public DgpSettings paperLiteral() {
-        return withInterFrame(InterFrame.DISTANCE_UNSCALED).withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
+        return withInterFrame(InterFrame.DISTANCE_UNSCALED).withInteractionHorizon(Double.POSITIVE_INFINITY)
+                .withWarmStart(WarmStart.PLAIN).withCarrySpectralStep(false)
                 .withAnchorWeight(AnchorWeight.of(1)).withFootWeight(0).withSmoothingFrames(0).withTransferCheck(false)
                 .withPrecondition(false).withStageChain(StageChain.CHAINED).withPostureWeight(0).withEditReach(false)
                 .withClipFloor(false).withContactWeight(0).withTwistToTransfer(false);
@@ -170,54 +179,62 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     }
 
     public DgpSettings withDeltaUnits(double units) {
-        return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, OptionalDouble.of(units), interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withInterFrame(InterFrame f) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, f, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, f, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withWarmStart(WarmStart w) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, w,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, w,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withCarrySpectralStep(boolean carry) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carry, transferCheck, steps, spg, anchorWeight, footWeight, smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withTransferCheck(boolean check) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, check, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withSteps(int k) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, k, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
-    public DgpSettings withInteractionHorizon(double frames) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, frames, interFrame, warmStart,
+    /**
+     * The horizon in frames of a clip of {@code frameTimeSeconds} a frame; unbounded for a frame
+     * time that is not a positive number.
+     */
+    public double interactionHorizonFrames(double frameTimeSeconds) {
+        return frameTimeSeconds > 0 ? interactionHorizonSeconds / frameTimeSeconds : Double.POSITIVE_INFINITY;
+    }
+
+    public DgpSettings withInteractionHorizon(double seconds) {
+        return new DgpSettings(deltaHeightFraction, deltaUnits, seconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withSpg(SpgOptions options) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, options, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withAnchorWeight(AnchorWeight weight) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, weight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
@@ -238,7 +255,7 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     }
 
     private DgpSettings withFootWeight(OptionalDouble weight) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, weight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
@@ -250,55 +267,55 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
 
     /** σ ≥ 0 frames of the {@link DeviationSmoothing}; 0 switches it off. */
     public DgpSettings withSmoothingFrames(double frames) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 frames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** Whether the spectral step is scaled by the inverse kinematic diagonal (see {@link #precondition()}). */
     public DgpSettings withPrecondition(boolean on) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, on, stageChain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     public DgpSettings withStageChain(StageChain chain) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, chain, postureWeight, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** {@code multiple} ≥ 0 of the balanced weight for the {@link PostureTerms}; 0 switches them off. */
     public DgpSettings withPostureWeight(double multiple) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, multiple, editReach, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** Whether the joints the edit does not reach keep the transfer's rotations (see {@link #editReach()}). */
     public DgpSettings withEditReach(boolean on) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, on, clipFloor, contactWeight, twistToTransfer);
     }
 
     /** The contact pairs' weight K ≥ 0 (see {@link #contactWeight()}); 0 switches them off. */
     public DgpSettings withContactWeight(double k) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, k, twistToTransfer);
     }
 
     /** Whether a clip whose residual is above the transfer's is floored at it (see {@link #clipFloor()}). */
     public DgpSettings withClipFloor(boolean on) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, on, contactWeight, twistToTransfer);
     }
 
     /** Whether the turn no distance sees is set to the transfer's after each solve (see {@link #twistToTransfer()}). */
     public DgpSettings withTwistToTransfer(boolean on) {
-        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonFrames, interFrame, warmStart,
+        return new DgpSettings(deltaHeightFraction, deltaUnits, interactionHorizonSeconds, interFrame, warmStart,
                 carrySpectralStep, transferCheck, steps, spg, anchorWeight, footWeight,
                 smoothingFrames, precondition, stageChain, postureWeight, editReach, clipFloor, contactWeight, on);
     }

@@ -349,7 +349,9 @@ public final class DistanceRetargeting {
     }
 
     /**
-     * The instance of the settings along {@code map}: inter-frame form, horizon and anchor weight;
+     * The instance of the settings along {@code map}: inter-frame form and anchor weight, the paper's
+     * unbounded horizon of the interaction distance (the figures' and the floors'; each stage's solve
+     * looks the settings' horizon ahead, {@link StageLoop});
      * across rigs with the pair ratios sampled from {@value #RATIO_SAMPLES} frames of {@code source}
      * and their transfer {@code base} ({@link DynDgp#across(Correspondence, double[][], double[][],
      * double, org.retarget.dgp.InterFrame, double)}).
@@ -358,7 +360,7 @@ public final class DistanceRetargeting {
         DynDgp dgp;
         if (map.isIdentity()) {
             dgp = DynDgp.of(map.source(), map.target(), RootTranslation.translatedJoint(source), delta,
-                    settings.interFrame(), settings.interactionHorizonFrames());
+                    settings.interFrame(), Double.POSITIVE_INFINITY);
         } else {
             int frames = source.frameCount();
             int count = Math.min(RATIO_SAMPLES, frames);
@@ -372,7 +374,7 @@ public final class DistanceRetargeting {
                 sampleTarget[i] = targetFk.compute(base.frame(t)).positions().clone();
             }
             dgp = DynDgp.across(map, sampleSource, sampleTarget, delta, settings.interFrame(),
-                    settings.interactionHorizonFrames());
+                    Double.POSITIVE_INFINITY);
         }
         return dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
     }

@@ -36,6 +36,8 @@ final class StageLoop {
     private final Motion source;
     private final Skeleton target;
     private final DynDgp dgp;
+    /** {@link #dgp} with the settings' horizon of the interaction distance: the instance the frames are solved on. */
+    private final DynDgp solveInstance;
     private final Motion base;
     private final Motion guide;
     private final FrameLog log;
@@ -74,7 +76,9 @@ final class StageLoop {
     private double[] previousX;
 
     /**
-     * @param dgp the instance from {@code source}'s skeleton to {@code target} along {@code map}
+     * @param dgp the instance from {@code source}'s skeleton to {@code target} along {@code map}, with the
+     *     paper's unbounded horizon of the interaction distance: the floors' and the figures' (the solve
+     *     looks {@link DgpSettings#interactionHorizonSeconds} ahead)
      * @param base the transfer: pinned joints, the proximal centre, feet and position channels
      * @param guide the angles a restart starts from and whose change the warm start follows
      *     (the transfer, or stage K − 1's output for the last stage of {@link StageChain#GUIDED})
@@ -89,6 +93,7 @@ final class StageLoop {
         this.source = source;
         this.target = target;
         this.dgp = dgp;
+        this.solveInstance = dgp.withInteractionHorizon(settings.interactionHorizonFrames(source.frameTimeSeconds()));
         this.base = base;
         this.guide = guide;
         this.log = log;
@@ -123,7 +128,7 @@ final class StageLoop {
                 : null;
         // on one tree only (the pairs' source vertices are the target's)
         this.contacts = !acrossRigs && settings.contactWeight() > 0
-                ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null;
+                ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null;
         this.turn = acrossRigs && sourceUp != targetUp ? PoseTransfer.upRotation(sourceUp, targetUp) : null;
         this.restartsAtCuts = acrossRigs;
         this.segment = restartsAtCuts || settings.smoothingFrames() > 0 ? DeviationSmoothing.segments(base) : null;
@@ -138,9 +143,9 @@ final class StageLoop {
                 : () -> new FloorSolves(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held, worldHeld),
                         new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, held, worldHeld),
                         new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, held, worldHeld),
-                        dgp, towardTransfer,
-                        pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null,
-                        pairs ? ContactTerms.of(dgp, target, settings.contactWeight(), source, held) : null, log);
+                        solveInstance, towardTransfer,
+                        pairs ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null,
+                        pairs ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null, log);
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, twist, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
                 contact != null ? () -> contact : contactFrames, solves);
@@ -175,14 +180,16 @@ final class StageLoop {
         if (restart) {
             start.restart(guideRow, theta0);
             solver.resetSpectralStep();
-            terms = dgp.firstFrame(x);
+            terms = solveInstance.firstFrame(x);
         } else {
             start.predict(guideRow, previousGuideRow, theta0);
-            terms = dgp.nextFrame(previousX, x, solvedPrevious, basePositions);
+            terms = solveInstance.nextFrame(previousX, x, solvedPrevious, basePositions);
         }
         // the floor's terms of frame t > 0 are those from frames t − 1 and t, which a cut's restart does not build
-        // (the paper's pairs: the floor keeps the residual at most the transfer's on the paper's instance)
-        FrameInstance floorTerms = restart && t > 0 ? null : terms;
+        // (the paper's pairs: the floor keeps the residual at most the transfer's on the paper's instance,
+        // whose priorities are the solve's only where the horizons agree)
+        FrameInstance floorTerms = restart && t > 0 ? null
+                : solveInstance == dgp ? terms : t == 0 ? dgp.firstFrame(x) : dgp.intraFrame(previousX, x);
         if (contacts != null) {
             terms = contacts.applyTo(terms, t);
         }

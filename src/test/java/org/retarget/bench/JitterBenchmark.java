@@ -45,7 +45,7 @@ public final class JitterBenchmark {
      * {@code -}-separated tokens, applied in order: {@code awW} (inter-frame weight W), {@code awNx}
      * (N × the balanced weight), {@code aw-balanced}, {@code feetW} (planted-feet weight W),
      * {@code feet} (the inter-frame weight), {@code no-feet}, {@code tX} (relative stop X; {@code t0}: off), {@code sdX} (step-decrease stop X),
-     * {@code smS} (smoothing σ = S frames), {@code pwN} (posture terms N × balanced; {@code pw0}: off), {@code cwK} (contact pairs' weight K; {@code cw0}: off), {@code check} / {@code nocheck} (transfer check), {@code reach} / {@code noreach} (edit reach), {@code floor} / {@code nofloor} (the clip's floor at the transfer), {@code twist} / {@code notwist} (the turn no distance sees at the transfer's),
+     * {@code smS} (smoothing σ = S frames), {@code pwN} (posture terms N × balanced; {@code pw0}: off), {@code cwK} (contact pairs' weight K; {@code cw0}: off), {@code ihS} (the interaction distance's horizon, S seconds), {@code check} / {@code nocheck} (transfer check), {@code reach} / {@code noreach} (edit reach), {@code floor} / {@code nofloor} (the clip's floor at the transfer), {@code twist} / {@code notwist} (the turn no distance sees at the transfer's),
      * {@code paper} (weight 1, no feet, no smoothing, no posture terms, no contact pairs, the solve's turns). Example: {@code aw80-t0.01-feet-sm2}; the old
      * defaults: {@code aw1-feet1-t0.003-check-sm0}.
      */
@@ -61,6 +61,8 @@ public final class JitterBenchmark {
                         .withEditReach(false).withClipFloor(false).withContactWeight(0).withTwistToTransfer(false);
             } else if (token.equals("twist") || token.equals("notwist")) {
                 s = s.withTwistToTransfer(token.equals("twist"));
+            } else if (token.startsWith("ih")) {
+                s = s.withInteractionHorizon(Double.parseDouble(token.substring(2)));
             } else if (token.startsWith("cw")) {
                 s = s.withContactWeight(Double.parseDouble(token.substring(2)));
             } else if (token.equals("awbalanced")) {

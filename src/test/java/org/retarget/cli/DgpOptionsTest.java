@@ -125,7 +125,7 @@ class DgpOptionsTest {
         RetargetCommand command = new RetargetCommand();
         new CommandLine(command).parseArgs("in.bvh", "-o", "x.bvh", "--inter-frame", "distance-unscaled",
                 "--warm-start", "plain", "--nonmonotone", "zh", "--tolerance", "1e-4", "--max-iterations", "50",
-                "--max-evaluations", "70", "--delta", "3", "--fresh-spectral-step", "--steps", "5", "--memory", "5", "--transfer-check", "--interaction-horizon", "30");
+                "--max-evaluations", "70", "--delta", "3", "--fresh-spectral-step", "--steps", "5", "--memory", "5", "--transfer-check", "--interaction-horizon", "0.25");
         var s = command.dgpOptions.settings();
         assertEquals(InterFrame.DISTANCE_UNSCALED, s.interFrame());
         assertEquals(WarmStart.PLAIN, s.warmStart());
@@ -138,7 +138,12 @@ class DgpOptionsTest {
         assertFalse(s.carrySpectralStep());
         assertEquals(5, s.steps());
         assertTrue(s.transferCheck());
-        assertEquals(30, s.interactionHorizonFrames());
+        assertEquals(0.25, s.interactionHorizonSeconds());
+        // seconds of the clip: 30 frames at 120 frames a second, 7.5 at 30; no frame time, unbounded
+        assertEquals(30, s.interactionHorizonFrames(1 / 120.0), 1e-12);
+        assertEquals(7.5, s.interactionHorizonFrames(1 / 30.0), 1e-12);
+        assertEquals(Double.POSITIVE_INFINITY, s.interactionHorizonFrames(0));
+        assertEquals(1, DgpSettings.defaults().interactionHorizonSeconds());
         RetargetCommand defaults = new RetargetCommand();
         new CommandLine(defaults).parseArgs("in.bvh", "-o", "x.bvh");
         assertFalse(defaults.dgpOptions.settings().transferCheck());
@@ -171,6 +176,7 @@ class DgpOptionsTest {
         assertFalse(s.editReach(), "the paper's instance moves every joint");
         assertEquals(0.0, s.contactWeight(), "the paper's instance has no contact weights");
         assertFalse(s.clipFloor());
+        assertEquals(Double.POSITIVE_INFINITY, s.interactionHorizonFrames(1 / 120.0), "the paper's closest approach is unbounded");
         assertEquals(DgpSettings.defaults().paperLiteral().withSteps(5).withSpg(s.spg()), s,
                 "nothing but the given options departs from the paper's choices");
     }
@@ -192,6 +198,7 @@ class DgpOptionsTest {
         assertEquals(paper.withCarrySpectralStep(true), parsed("--paper", "--no-fresh-spectral-step"));
         assertEquals(paper.withClipFloor(true), parsed("--paper", "--clip-floor"));
         assertEquals(paper.withTwistToTransfer(true), parsed("--paper", "--transfer-twist"));
+        assertEquals(paper.withInteractionHorizon(0.5), parsed("--paper", "--interaction-horizon", "0.5"));
     }
 
     @Test

@@ -173,6 +173,34 @@ class DynDgpTest {
         }
     }
 
+    @Test
+    void anotherHorizonGivesTheInstanceBuiltWithIt() {
+        Motion m = SmallSkeletons.real("cmu/05_20.bvh").frames(0, 120);
+        Skeleton s = m.skeleton();
+        ForwardKinematics fk = new ForwardKinematics(s);
+        DynDgp unbounded = DynDgp.of(s, s, 2.5, InterFrame.POSITION).withAnchorWeight(41);
+        DynDgp bounded = unbounded.withInteractionHorizon(3);
+        DynDgp built = DynDgp.of(s, s, 2.5, InterFrame.POSITION, 3).withAnchorWeight(41);
+        assertTrue(unbounded.withInteractionHorizon(Double.POSITIVE_INFINITY) == unbounded);
+        assertEquals(41, bounded.anchorWeight());
+        int differ = 0;
+        for (int t = 1; t < 120; t += 7) {
+            double[] now = fk.compute(m.frame(t)).positions().clone();
+            double[] before = fk.compute(m.frame(t - 1)).positions().clone();
+            FrameInstance a = bounded.nextFrame(before, now, now, now);
+            FrameInstance b = built.nextFrame(before, now, now, now);
+            assertArrayEquals(b.pairTarget(), a.pairTarget());
+            assertArrayEquals(b.pairPriority(), a.pairPriority());
+            assertArrayEquals(b.anchorPosition(), a.anchorPosition());
+            double[] far = unbounded.nextFrame(before, now, now, now).pairPriority();
+            for (int e = 0; e < far.length; e++) {
+                differ += far[e] != a.pairPriority()[e] ? 1 : 0;
+            }
+        }
+        // pairs whose line of motion passes within Δ only after more than 3 frames
+        assertTrue(differ > 0);
+    }
+
     /**
      * pairSums gives, bit for bit, the sums of nextFrame's terms (Σπδ² and Σπ(d − δ)² at two
      * position sets) on a real clip and a shortened target, across rigs' ratios included.

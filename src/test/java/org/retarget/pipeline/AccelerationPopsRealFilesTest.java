@@ -54,6 +54,19 @@ class AccelerationPopsRealFilesTest {
         assertTrue(s.accelerationRatio() <= s.transferAccelerationRatio() + 0.02, s.toString());
     }
 
+    @Test
+    void handsThatBarelyMoveKeepTheirPriorities() {
+        // 120 frames a second, the hands twice Δ apart and almost still: with an unbounded horizon the
+        // interaction distance of 63 pairs a frame flipped with the direction of their tiny relative
+        // motion (main: 1.311 × and 1.346 × the source's acceleration, the transfer 0.998 × and 1.011 ×)
+        Motion m = SharedBvhData.motion("other/pybvh/pybvh_bvh_test3_crlf_mixed_orders.bvh");
+        for (String edit : List.of("shoulders=0.7", "shoulders=1.3")) {
+            RunSummary s = run(m, edit).summary();
+            assertTrue(s.accelerationRatio() <= s.transferAccelerationRatio() + 0.03, edit + ": " + s);
+            assertTrue(s.residual() <= s.transferResidual(), edit + ": " + s);
+        }
+    }
+
     private static DgpRun run(Motion m, String edit) {
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse(edit)));
         return DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });

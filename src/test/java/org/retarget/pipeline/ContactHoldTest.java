@@ -179,7 +179,7 @@ class ContactHoldTest {
         DgpRun unfloored = runs[1];
         Skeleton s = m.skeleton();
         org.retarget.dgp.DynDgp dgp = org.retarget.dgp.DynDgp.of(s, morphology.target(), settings.delta(s.height()),
-                settings.interFrame(), settings.interactionHorizonFrames());
+                settings.interFrame());
         dgp = dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
         double[] everyFrame = unfloored.output().values();
         assertTrue(ClipFloor.apply(everyFrame, run.transfer(), m, dgp, null, null, null, null) > 0);

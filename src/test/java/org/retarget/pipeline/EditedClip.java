@@ -22,7 +22,7 @@ record EditedClip(Motion motion, Skeleton source, Skeleton target, Motion transf
         Skeleton t = morphology.target();
         Motion transfer = AngleTransfer.of(RootTranslation.COPY, 1).transfer(m, morphology);
         DgpSettings settings = DgpSettings.defaults();
-        DynDgp dgp = DynDgp.of(s, t, settings.delta(s.height()), settings.interFrame(), settings.interactionHorizonFrames());
+        DynDgp dgp = DynDgp.of(s, t, settings.delta(s.height()), settings.interFrame(), settings.interactionHorizonFrames(m.frameTimeSeconds()));
         dgp = dgp.withAnchorWeight(settings.anchorWeight().resolve(dgp));
         boolean[] held = EditReach.heldJoints(s, t);
         FrameSolver solver = new FrameSolver(settings, settings.spg(), t, dgp.targetVertices(), false, held, null);

@@ -164,7 +164,7 @@ class ThreadsRealFilesTest {
             DgpRun run = DistanceRetargeting.of(settings, AngleTransfer.of(RootTranslation.COPY, 1))
                     .run(clip, shorter, i -> { });
             DynDgp dgp = DynDgp.of(clip.skeleton(), shorter.target(), settings.delta(clip.skeleton().height()),
-                    settings.interFrame(), settings.interactionHorizonFrames());
+                    settings.interFrame());
             FrameLog log = new FrameLog(clip.frameCount());
             RunFigures pass = RunFigures.measure(clip, run.output(), run.transfer(), dgp, run.map(), null, log);
             RunSummary s = run.summary();

@@ -70,8 +70,8 @@ public final class DgpOptions {
             description = "Pairs whose interaction distance is below it get priority 1. Default: 0.1 x height. e.g. --delta 2.5")
     Double delta;
 
-    @Option(hidden = true, names = "--interaction-horizon", paramLabel = "SECONDS",
-            description = "The interaction distance looks at most SECONDS ahead (default: 1; --paper: unbounded). e.g. --interaction-horizon 0.25")
+    @Option(hidden = true, names = "--interaction-horizon", paramLabel = "SEC",
+            description = "The interaction distance looks SEC seconds ahead (default 1; --paper: no end). e.g. --interaction-horizon 0.25")
     Double interactionHorizon;
 
     @Option(hidden = true, names = "--inter-frame", paramLabel = "FORM", defaultValue = "position",

@@ -95,8 +95,8 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
      * Default horizon of the interaction distance, in seconds: a pair counts as interacting when the
      * source's relative motion, continued for at most this long, brings it within Δ. Unbounded, any
      * pair whose line of motion passes within Δ counts however slowly it moves, and where the source
-     * barely moves the direction of that motion turns from frame to frame (docs/quality.md, issue
-     * 15's eleventh round).
+     * barely moves the direction of that motion turns from frame to frame (docs/quality.md, "The
+     * interaction distance's horizon").
      */
     public static final double DEFAULT_INTERACTION_HORIZON_SECONDS = 1;
     /** Default σ of the correction's smoothing, in frames ({@link DeviationSmoothing}; 0 would be off). */

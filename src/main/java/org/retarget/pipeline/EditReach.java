@@ -43,6 +43,23 @@ final class EditReach {
     }
 
     /**
+     * Per joint of {@code s}, whether it is a proper ancestor of the body's root {@code bodyRoot}
+     * (class comment): such joints only place the clip, have no vertex in the one-tree instance
+     * ({@code DynDgp#of}) and keep the transfer's rotation in every mode; null where there is none.
+     * {@link #heldJoints} holds them too.
+     */
+    static boolean[] aboveBody(Skeleton s, int bodyRoot) {
+        if (s.parent(bodyRoot) < 0) {
+            return null;
+        }
+        boolean[] above = new boolean[s.vertexCount()];
+        for (int v = s.parent(bodyRoot); v >= 0; v = s.parent(v)) {
+            above[v] = true;
+        }
+        return above;
+    }
+
+    /**
      * Whether each joint of {@code target} (the same tree as {@code source}, other offsets) keeps the
      * transfer's rotation under this edit.
      */
@@ -123,7 +140,8 @@ final class EditReach {
             // the body's root's OFFSET and those above it are replaced by the clip's translation
             boolean body = v != bodyRoot && !target.tree().isAncestor(v, bodyRoot);
             if (p >= 0 && body && edited(source, target, v, s)) {
-                free[target.parent(p) < 0 || p == bodyRoot ? v : p] = true;
+                boolean aboveBody = p == bodyRoot || target.tree().isAncestor(p, bodyRoot);
+                free[target.parent(p) < 0 || aboveBody ? v : p] = true;
             }
         }
         boolean[] held = new boolean[n];

@@ -60,7 +60,8 @@ public enum RootTranslation {
 
     /**
      * The joint that carries the clip's translation: the first root when its position channels
-     * change over the frames (or none does), else the shallowest joint whose position channels do.
+     * change over the frames, else the shallowest joint whose position channels do; where none does
+     * (a one-frame or still clip), the shallowest joint with position channels (else the first root).
      * Bandai Namco's layout puts a still {@code joint_Root} on the floor and the translation on
      * {@code Hips} below it; files with position channels on every joint repeat a constant OFFSET on
      * the others, so only the translated one changes.
@@ -77,8 +78,9 @@ public enum RootTranslation {
 
     /** The values are {@code value(frame, column)}. */
     private static int translatedJoint(Skeleton s, int frameCount, ChannelValues value) {
-        int best = 0;
+        int best = -1;
         int bestDepth = Integer.MAX_VALUE;
+        int positioned = -1;
         for (int v = 0; v < s.vertexCount(); v++) {
             if (s.tree().depth(v) >= bestDepth) {
                 continue;
@@ -86,6 +88,9 @@ public enum RootTranslation {
             for (int k = 0; k < s.channelCount(v); k++) {
                 if (s.channel(v, k).isRotation()) {
                     continue;
+                }
+                if (positioned < 0 || s.tree().depth(v) < s.tree().depth(positioned)) {
+                    positioned = v;
                 }
                 int column = s.channelStart(v) + k;
                 boolean moves = false;
@@ -99,7 +104,7 @@ public enum RootTranslation {
                 }
             }
         }
-        return best;
+        return best >= 0 ? best : Math.max(positioned, 0);
     }
 
     /** A clip's channel values by frame and column. */

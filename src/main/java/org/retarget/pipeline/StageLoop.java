@@ -99,10 +99,12 @@ final class StageLoop {
         this.log = log;
         boolean acrossRigs = !map.isIdentity();
         boolean reach = !acrossRigs && settings.editReach();
-        int bodyRoot = reach ? RootTranslation.translatedJoint(source) : 0;
+        int bodyRoot = acrossRigs ? 0 : RootTranslation.translatedJoint(source);
         boolean[] held = reach ? EditReach.heldJoints(source.skeleton(), target, bodyRoot) : null;
         boolean[] worldHeld = reach ? EditReach.worldHeldJoints(source.skeleton(), target, bodyRoot) : null;
-        this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, held, worldHeld);
+        // the joints above the body's root only place the clip: held whatever the edit's reach
+        boolean[] pinned = reach ? held : EditReach.aboveBody(target, bodyRoot);
+        this.solver = new FrameSolver(settings, spg, target, dgp.targetVertices(), acrossRigs, pinned, worldHeld);
         // h_t of the source's hands: where the transfer keeps the contacts (a trunk edit) the chest
         // keeps them too; the clip floor spends its slack on the touching frames (it asks for the
         // pairs only when it floors the clip)
@@ -116,7 +118,7 @@ final class StageLoop {
         this.columns = solver.columns();
         // the output's rows only (StageOutput): the next frame's solve starts from its own angles
         TwistToTransfer twist = settings.twistToTransfer() && !acrossRigs
-                ? TwistToTransfer.of(target, columns, FrameSolver.pinnedVariables(target, columns, dgp.targetVertices(), held))
+                ? TwistToTransfer.of(target, columns, FrameSolver.pinnedVariables(target, columns, dgp.targetVertices(), pinned))
                 : null;
         this.start = new WarmStartPredictor(settings.warmStart(), columns);
         double footWeight = settings.footWeight(dgp.anchorWeight());
@@ -140,9 +142,9 @@ final class StageLoop {
         boolean pairs = contacts != null;
         SpgOptions improvedStop = spg.withStepDecreaseTolerance(FloorSolves.IMPROVED_STOP_FACTOR * spg.stepDecreaseTolerance());
         Supplier<FloorSolves> solves = acrossRigs ? null
-                : () -> new FloorSolves(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, held, worldHeld),
-                        new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, held, worldHeld),
-                        new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, held, worldHeld),
+                : () -> new FloorSolves(new FrameSolver(settings, spg, target, dgp.targetVertices(), false, pinned, worldHeld),
+                        new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, pinned, worldHeld),
+                        new FrameSolver(settings, improvedStop, target, dgp.targetVertices(), false, pinned, worldHeld),
                         solveInstance, towardTransfer,
                         pairs ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null,
                         pairs ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null, log);

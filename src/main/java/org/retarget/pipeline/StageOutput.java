@@ -249,10 +249,12 @@ final class StageOutput {
             // the floor re-solves its rows near contact itself: it starts from the rows before the smoothing's re-solve
             double[] unresolved = contactResolve != null ? contactResolve.unresolved(out) : null;
             double[] rows = unresolved != null ? unresolved : out;
-            clipFloored = ClipFloor.apply(rows, base, source, dgp, turn, worldHeldAngles, contact, solves) > 0;
-            if (clipFloored && rows != out) {
+            boolean moved = ClipFloor.apply(rows, base, source, dgp, turn, worldHeldAngles, contact, solves) > 0;
+            // rows the floor leaves alone are at most the transfer's: the output then drops the re-solve too
+            if (rows != out) {
                 System.arraycopy(rows, 0, out, 0, out.length);
             }
+            clipFloored = moved || rows != out;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

@@ -82,6 +82,40 @@ class TranslatedHipsRealFilesTest {
         }
     }
 
+    @ParameterizedTest
+    @ValueSource(strings = {"edge/channel_count/bvhio_test_root3channels.bvh", "other/bvhio/bvhio_file2_jointRoot_6ch.bvh"})
+    void thePapersSettingsKeepTheJointAboveTheHipsAtTheTransfersAngles(String file) {
+        // not in the instance, joint_Root's turn is free of every distance: solved, it swung the actor metres
+        Motion m = SharedBvhData.motion(file).frames(0, 60);
+        Skeleton s = m.skeleton();
+        Morphology morphology = Morphology.identity(s).scaled(List.of(MorphologySpec.parse("legs=0.8")));
+        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults().paperLiteral(), AngleTransfer.of(RootTranslation.SCALE, 1))
+                .run(m, morphology, i -> { });
+        int root = s.parent(RootTranslation.translatedJoint(m));
+        for (int k = 0; k < s.channelCount(root); k++) {
+            int c = s.channelStart(root) + k;
+            for (int t = 0; t < m.frameCount(); t++) {
+                assertEquals(run.transfer().value(t, c), run.output().value(t, c), 1e-12, s.name(root) + " frame " + t);
+            }
+        }
+    }
+
+    @Test
+    void aOneFrameClipTakesTheHipsForTheTranslatedJoint() {
+        // joint_Root has no position channels: nothing moves in one frame, and the Hips still carry the translation
+        Motion m = SharedBvhData.motion("edge/channel_count/bvhio_test_root3channels.bvh").frames(0, 1);
+        assertEquals("Hips", m.skeleton().name(RootTranslation.translatedJoint(m)));
+        DgpRun run = run(m, RootTranslation.COPY, "spine=1.2");
+        Skeleton s = m.skeleton();
+        int hips = RootTranslation.translatedJoint(m);
+        for (int k = 0; k < s.channelCount(hips); k++) {
+            int c = s.channelStart(hips) + k;
+            if (!s.channel(hips, k).isRotation()) {
+                assertEquals(m.value(0, c), run.output().value(0, c), 1e-12, "Hips channel " + k);
+            }
+        }
+    }
+
     /** Mean horizontal (x, z) travel per frame of the vertices {@code feet} has planted on both frames. */
     private static double slide(Motion out, PlantedFeet feet) {
         double[] x = ForwardKinematics.positionsOfAllFrames(out);

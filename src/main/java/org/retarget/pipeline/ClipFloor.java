@@ -67,6 +67,18 @@ final class ClipFloor {
     static final double LEAST_MOVE = 0.05;
     /** σ in frames of the smoothing of the rows that keep the contacts (their deviation from the transfer's, {@link #keptRows}). */
     static final double KEPT_SMOOTHING = 3;
+    /**
+     * The stops of the touching runs' solves ({@link #solvedOnRuns}), as multiples of the stage's
+     * step-decrease tolerance: each run is solved at each and keeps the best.
+     */
+    static final List<Double> RUN_STOP_FACTORS = List.of(0.1, 0.01);
+    /**
+     * A touching run whose hands' contact error is at most this share of the transfer rows' keeps
+     * its rows without a solve ({@link #solvedOnRuns}).
+     */
+    static final double RUN_SHARE = 0.125;
+    /** Nor a run whose hands' contact error is at most this many Δ a frame above that (the benchmark's 0.01 % of height). */
+    static final double LEAST_RUN_ERROR = 0.001;
     /** The least contact error, in Δ, a raise of the protection must lower (no raise for rounding). */
     private static final double LEAST_GAIN = 1e-6;
 
@@ -128,13 +140,7 @@ final class ClipFloor {
     static int apply(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
             WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contactFrames, Supplier<FloorSolves> floorSolves) {
         int frames = source.frameCount();
-        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
-        double[] sourceRow = new double[source.skeleton().channelCount()];
-        double[][] sourcePositions = new double[frames][];
-        for (int t = 0; t < frames; t++) {
-            sourcePositions[t] = sourceFk.compute(source.copyFrame(t, sourceRow)).positions().clone();
-            PoseTransfer.turn(turn, sourcePositions[t]);
-        }
+        double[][] sourcePositions = sourcePositions(source, turn);
         ClipFloor floor = new ClipFloor(transfer, dgp, worldHeld);
         double clipError = 0;
         double clipTransferError = 0;
@@ -219,6 +225,122 @@ final class ClipFloor {
             floor.errorAt(move[t], protection[0][t], protection[1][t]);
             System.arraycopy(floor.moved, 0, out, t * floor.channels, floor.channels);
             count++;
+        }
+        return count;
+    }
+
+    /** The source's positions of every frame, turned by {@code turn} into the target's world (null: none). */
+    private static double[][] sourcePositions(Motion source, double[] turn) {
+        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
+        double[] sourceRow = new double[source.skeleton().channelCount()];
+        double[][] positions = new double[source.frameCount()][];
+        for (int t = 0; t < positions.length; t++) {
+            positions[t] = sourceFk.compute(source.copyFrame(t, sourceRow)).positions().clone();
+            PoseTransfer.turn(turn, positions[t]);
+        }
+        return positions;
+    }
+
+    /**
+     * The touching runs solved on (not in the paper), for a clip at most the transfer's error: each
+     * maximal run of frames with n_t &gt; 0 (the spread {@link #blurredMaximum(double[])} of whether the
+     * source's hands touch, {@code contact}) re-solved frame by frame in order by {@code solves}
+     * ({@link FloorSolves#resolved}, whose stop is tighter than the stage's: the descent the stage's
+     * stop cut short, which leaves a hand trailing its target over an approach), each tied to the
+     * previous frame's output and moved the fraction n_t along the geodesic to its re-solved row, so
+     * that the run's ends blend into the rows around it. A run is kept only where it lowers the hands'
+     * contact error Σ_t E_t ({@link ContactHold.ContactFrames#error}), no frame's error Σ π (d − δ)²
+     * ends above both its own and the transfer frame's, and the clip's stays at most the transfer's;
+     * else the run keeps its rows (where the converged solve has the hands further off). {@code out}
+     * changed in place; returns how many frames moved.
+     */
+    static int solvedOnRuns(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
+            ContactHold.ContactFrames contact, List<FloorSolves> solves) {
+        int frames = source.frameCount();
+        double[][] sourcePositions = sourcePositions(source, turn);
+        double[] near = new double[frames];
+        for (int t = 0; t < frames; t++) {
+            near[t] = contact.touching(sourcePositions[t]) ? 1 : 0;
+        }
+        double[] spread = blurredMaximum(near);
+        ClipFloor floor = new ClipFloor(transfer, dgp, null);
+        double[] error = new double[frames];
+        double[] limit = new double[frames];
+        double slack = 0;
+        for (int t = 0; t < frames; t++) {
+            floor.frame(t, sourcePositions, out);
+            error[t] = floor.errorAt(0);
+            limit[t] = floor.transferError;
+            slack += limit[t] - error[t];
+        }
+        int channels = floor.channels;
+        double[] row = new double[channels];
+        double[] run = new double[out.length];
+        double[] best = new double[out.length];
+        int count = 0;
+        for (int t = 0; t < frames; t++) {
+            if (spread[t] <= 0) {
+                for (FloorSolves solve : solves) {
+                    solve.skip(t);
+                }
+                continue;
+            }
+            int first = t;
+            while (t + 1 < frames && spread[t + 1] > 0) {
+                t++;
+            }
+            double before = 0;
+            double transferred = 0;
+            for (int s = first; s <= t; s++) {
+                floor.frame(s, sourcePositions, out);
+                before += contact.error(floor.x, floor.outFk.compute(floor.from).positions());
+                transferred += contact.error(floor.x, floor.z);
+            }
+            if (before <= RUN_SHARE * transferred + LEAST_RUN_ERROR * contact.delta() * (t - first + 1)) {
+                for (int s = first; s <= t; s++) {
+                    for (FloorSolves solve : solves) {
+                        solve.skip(s);
+                    }
+                }
+                continue;
+            }
+            double bestError = before;
+            double bestAdded = 0;
+            for (FloorSolves solve : solves) {
+                double[] previousOutput = first == 0 ? null
+                        : floor.outFk.compute(Arrays.copyOfRange(out, (first - 1) * channels, first * channels)).positions().clone();
+                double after = 0;
+                double added = 0;
+                boolean within = true;
+                for (int s = first; s <= t; s++) {
+                    if (!within) {
+                        // a frame above both its own and the transfer frame's error: the run keeps its rows
+                        solve.skip(s);
+                        continue;
+                    }
+                    floor.frame(s, sourcePositions, out);
+                    System.arraycopy(floor.from, 0, row, 0, channels);
+                    double[] resolved = solve.resolved(s, floor.previous, floor.x, row, previousOutput, floor.transferRow,
+                            floor.z);
+                    DeviationSmoothing.scaleDeviation(transfer.skeleton(), resolved, row, spread[s], floor.moved);
+                    double e = floor.rowError(floor.moved);
+                    previousOutput = floor.outFk.positions().clone();
+                    after += contact.error(floor.x, previousOutput);
+                    within &= e <= Math.max(error[s], limit[s]);
+                    added += e - error[s];
+                    System.arraycopy(floor.moved, 0, run, s * channels, channels);
+                }
+                if (within && after < bestError && added <= slack) {
+                    bestError = after;
+                    bestAdded = added;
+                    System.arraycopy(run, first * channels, best, first * channels, (t - first + 1) * channels);
+                }
+            }
+            if (bestError < before) {
+                System.arraycopy(best, first * channels, out, first * channels, (t - first + 1) * channels);
+                slack -= bestAdded;
+                count += t - first + 1;
+            }
         }
         return count;
     }

@@ -1,6 +1,7 @@
 package org.retarget.pipeline;
 
 import java.util.Arrays;
+import java.util.List;
 import java.util.concurrent.Executor;
 import java.util.function.Supplier;
 import org.retarget.dgp.DynDgp;
@@ -148,9 +149,15 @@ final class StageLoop {
                         solveInstance, towardTransfer,
                         pairs ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null,
                         pairs ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null, log);
+        // the touching runs' solves, one per stop (ClipFloor.solvedOnRuns)
+        Supplier<List<FloorSolves>> runSolves = acrossRigs || !pairs ? null
+                : () -> ClipFloor.RUN_STOP_FACTORS.stream().map(factor -> new FloorSolves(new FrameSolver(settings,
+                        spg.withStepDecreaseTolerance(factor * spg.stepDecreaseTolerance()), target,
+                        dgp.targetVertices(), false, held, worldHeld), null, null, solveInstance, towardTransfer,
+                        ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held), null, log)).toList();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, twist, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
-                contact != null ? () -> contact : contactFrames, solves);
+                contact != null ? () -> contact : contactFrames, solves, runSolves);
         this.smoothed = rows.smooths();
         this.out = rows.rows();
         this.theta0 = new double[columns.length];

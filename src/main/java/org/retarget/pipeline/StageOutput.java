@@ -1,6 +1,7 @@
 package org.retarget.pipeline;
 
 import java.util.ArrayDeque;
+import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
@@ -60,6 +61,10 @@ final class StageOutput {
     private final Supplier<ContactHold.ContactFrames> contact;
     /** The clip floor's own solves (null: none). */
     private final Supplier<FloorSolves> solves;
+    /** The solves of the touching runs of a clip the clip floor does not move ({@link ClipFloor#solvedOnRuns}; null: none). */
+    private final Supplier<List<FloorSolves>> runSolves;
+    /** Whether {@link #output()} re-solved touching runs after the figures were fed. */
+    private boolean runsSolved;
     /** The smoothed rows near contact re-solved where the smoothing lifted the hands' contact error (null: none). */
     private final ContactResolve contactResolve;
     /** Null: everything on the caller's thread. */
@@ -97,11 +102,15 @@ final class StageOutput {
      *     asked for only when the floor moves the clip
      * @param solves the clip floor's own solves ({@link FloorSolves}; null: none), asked for only when the
      *     floor moves the clip and no joint is world-held
+     * @param runSolves the touching runs' solves, a tighter stop ({@link ClipFloor#solvedOnRuns}; null: none), asked
+     *     for only where the smoothing's re-solve runs ({@link ContactResolve}) and the clip floor does not move the clip
      */
     StageOutput(Skeleton target, Motion source, Motion base, DynDgp dgp, double smoothingFrames, int[] segment,
             Executor helper, RunFigures figures, boolean clipFloor, double[] turn, TwistToTransfer twist,
-            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contact, Supplier<FloorSolves> solves) {
+            WorldHeldAngles worldHeld, Supplier<ContactHold.ContactFrames> contact, Supplier<FloorSolves> solves,
+            Supplier<List<FloorSolves>> runSolves) {
         this.solves = solves;
+        this.runSolves = runSolves;
         this.target = target;
         this.source = source;
         this.channels = target.channelCount();
@@ -133,11 +142,11 @@ final class StageOutput {
     }
 
     /**
-     * Whether {@link #output()} moved frames by the clip floor: the figures fed by the floor are then
-     * those of the rows before it.
+     * Whether {@link #output()} moved frames by the clip floor or re-solved touching runs: the figures
+     * fed by the floor are then those of the rows before it.
      */
     boolean clipFloored() {
-        return clipFloored;
+        return clipFloored || runsSolved;
     }
 
     /** Whether the rows are smoothed (else the output is the rows as solved). */
@@ -255,6 +264,9 @@ final class StageOutput {
                 System.arraycopy(rows, 0, out, 0, out.length);
             }
             clipFloored = moved || rows != out;
+        }
+        if (!clipFloored && contactResolve != null && runSolves != null && !Boolean.getBoolean("runs.off")) {
+            runsSolved = ClipFloor.solvedOnRuns(out, base, source, dgp, turn, contact.get(), runSolves.get()) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

@@ -77,7 +77,10 @@ final class ClipFloor {
      * its rows without a solve ({@link #solvedOnRuns}).
      */
     static final double RUN_SHARE = 0.125;
-    /** Nor a run whose hands' contact error is at most this many Δ a frame above that (the benchmark's 0.01 % of height). */
+    /**
+     * Nor a run whose hands' contact error is at most this many Δ above that per frame with an error
+     * (the benchmark's 0.01 % of height).
+     */
     static final double LEAST_RUN_ERROR = 0.001;
     /** The least contact error, in Δ, a raise of the protection must lower (no raise for rounding). */
     private static final double LEAST_GAIN = 1e-6;
@@ -291,12 +294,15 @@ final class ClipFloor {
             }
             double before = 0;
             double transferred = 0;
+            int counted = 0;
             for (int s = first; s <= t; s++) {
                 floor.frame(s, sourcePositions, out);
-                before += contact.error(floor.x, floor.outFk.compute(floor.from).positions());
+                double e = contact.error(floor.x, floor.outFk.compute(floor.from).positions());
+                before += e;
+                counted += e > 0 ? 1 : 0;
                 transferred += contact.error(floor.x, floor.z);
             }
-            if (before <= RUN_SHARE * transferred + LEAST_RUN_ERROR * contact.delta() * (t - first + 1)) {
+            if (before <= RUN_SHARE * transferred + LEAST_RUN_ERROR * contact.delta() * counted) {
                 for (int s = first; s <= t; s++) {
                     for (FloorSolves solve : solves) {
                         solve.skip(s);

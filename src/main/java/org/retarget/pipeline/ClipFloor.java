@@ -247,15 +247,18 @@ final class ClipFloor {
     /**
      * The touching runs solved on (not in the paper), for a clip at most the transfer's error: each
      * maximal run of frames with n_t &gt; 0 (the spread {@link #blurredMaximum(double[])} of whether the
-     * source's hands touch, {@code contact}) re-solved frame by frame in order by {@code solves}
-     * ({@link FloorSolves#resolved}, whose stop is tighter than the stage's: the descent the stage's
-     * stop cut short, which leaves a hand trailing its target over an approach), each tied to the
-     * previous frame's output and moved the fraction n_t along the geodesic to its re-solved row, so
-     * that the run's ends blend into the rows around it. A run is kept only where it lowers the hands'
-     * contact error Σ_t E_t ({@link ContactHold.ContactFrames#error}), no frame's error Σ π (d − δ)²
-     * ends above both its own and the transfer frame's, and the clip's stays at most the transfer's;
-     * else the run keeps its rows (where the converged solve has the hands further off). {@code out}
-     * changed in place; returns how many frames moved.
+     * source's hands touch, {@code contact}) whose hands' contact error Σ_t E_t
+     * ({@link ContactHold.ContactFrames#error}) is above {@value #RUN_SHARE} of the transfer rows'
+     * (and {@value #LEAST_RUN_ERROR} Δ a frame) is re-solved frame by frame in order by each of
+     * {@code solves} ({@link FloorSolves#resolved}, their stops tighter than the stage's
+     * ({@link #RUN_STOP_FACTORS}): the descent the stage's stop cut short, which leaves a hand
+     * trailing its target over an approach), each frame tied to the previous frame's output and
+     * moved the fraction n_t along the geodesic to its re-solved row, so that the run's ends blend
+     * into the rows around it. Of the re-solved runs where no frame's error Σ π (d − δ)² ends above
+     * both its own and the transfer frame's and the clip's stays at most the transfer's, the one of
+     * the lowest Σ_t E_t is kept if lower than the run's; else the run keeps its rows (where the
+     * converged solve has the hands further off). {@code out} changed in place; returns how many
+     * frames moved.
      */
     static int solvedOnRuns(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
             ContactHold.ContactFrames contact, List<FloorSolves> solves) {

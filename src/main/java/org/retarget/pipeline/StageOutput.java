@@ -249,7 +249,8 @@ final class StageOutput {
      * no frame's intra-frame error lifted above the transfer's where the solve kept it below; with
      * the clip floor, a clip whose error is then above the transfer's floored at it ({@link ClipFloor},
      * on the caller's thread: it needs every frame; a frame it puts back on its ramp may end above
-     * its own transfer frame's error, the clip not).
+     * its own transfer frame's error, the clip not); else the touching runs solved on where that keeps
+     * the hands better ({@link ClipFloor#solvedOnRuns}).
      */
     Motion output() {
         await(pending);
@@ -265,7 +266,7 @@ final class StageOutput {
             }
             clipFloored = moved || rows != out;
         }
-        if (!clipFloored && contactResolve != null && runSolves != null && !Boolean.getBoolean("runs.off")) {
+        if (!clipFloored && contactResolve != null && runSolves != null) {
             runsSolved = ClipFloor.solvedOnRuns(out, base, source, dgp, turn, contact.get(), runSolves.get()) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);

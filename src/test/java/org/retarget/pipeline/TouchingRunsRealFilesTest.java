@@ -13,9 +13,9 @@ import org.retarget.skeleton.Motion;
  * Issue 15's "contacts at most ¼ of the transfer's error where the edit changes the hands' reach" on
  * CMU 13_26 at all 0.9 + shoulders 0.7, a clip the clip floor leaves alone: the right index tip comes
  * within 10 % of height of the head top on four frames (1326–1329) at the end of an approach, over
- * which each frame's solve stops after a few evaluations and the hand trails its target (0.867 of
+ * which each frame's solve stops after a few evaluations and the hand trails its target (0.670 of
  * the transfer's contact error); the touching run solved on to tighter stops
- * ({@link ClipFloor#solvedOnRuns}) keeps it. Measured 0.184 of the transfer's.
+ * ({@link ClipFloor#solvedOnRuns}) keeps it. Measured 0.121 of the transfer's.
  */
 class TouchingRunsRealFilesTest {
     @Test

@@ -45,7 +45,7 @@ public final class Arguments {
     /** Fails unless {@code value > 0} and finite. */
     public static double positive(String option, double value) {
         if (!(value > 0) || Double.isInfinite(value)) {
-            throw new UserError(ExitCode.USAGE, option + " must be a number > 0, was " + value);
+            throw new UserError(ExitCode.USAGE, option + " must be a finite number > 0, was " + value);
         }
         return value;
     }

@@ -19,7 +19,7 @@ import org.retarget.skeleton.Motion;
  *     ({@link FloorSolves#resolved}), each moved along the geodesic to its re-solved row by n_t, the
  *     spread (as below) of whether the source has a contact pair touching (within Δ);</li>
  * <li>the target: the transfer's frame, or with {@link FloorSolves} (and no joint world-held) the
- *     transfer's frame improved on the paper's instance ({@link FloorSolves#improved}), its deviation
+ *     transfer's frame improved on the paper's distances ({@link FloorSolves#improved}), its deviation
  *     from the transfer's scaled by 1 − n_t (near contact the transfer's distances, not the paper's
  *     δ that asks the hands apart), halved until the frame's error is at most the transfer's;</li>
  * <li>α_t, a fraction that brings frame t to at most the transfer's error, found by bisection from

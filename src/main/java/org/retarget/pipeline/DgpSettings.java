@@ -214,11 +214,13 @@ public record DgpSettings(double deltaHeightFraction, OptionalDouble deltaUnits,
     }
 
     /**
-     * The horizon in frames of a clip of {@code frameTimeSeconds} a frame; unbounded for a frame
-     * time that is not a positive number.
+     * The horizon in frames of a clip of {@code frameTimeSeconds} a frame (positive: a horizon too
+     * short to show in a double is the least one); unbounded for a frame time that is not a positive
+     * number.
      */
     public double interactionHorizonFrames(double frameTimeSeconds) {
-        return frameTimeSeconds > 0 ? interactionHorizonSeconds / frameTimeSeconds : Double.POSITIVE_INFINITY;
+        return frameTimeSeconds > 0 ? Math.max(interactionHorizonSeconds / frameTimeSeconds, Double.MIN_VALUE)
+                : Double.POSITIVE_INFINITY;
     }
 
     public DgpSettings withInteractionHorizon(double seconds) {

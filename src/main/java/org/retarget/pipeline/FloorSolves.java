@@ -8,10 +8,12 @@ import org.retarget.dgp.FrameInstance;
  * {@link FrameSolver} over the joints the stage frees, with the stage's posture terms (which pull each
  * free vertex toward its transfer position):
  * <ul>
- * <li>{@link #improved}: the transfer's frame improved on the paper's instance — frame t's
- *     intra-frame terms (δ = τ̂/τ · d, the path priorities; no inter-frame, contact or feet terms) and
- *     the posture terms, from the transfer's angles. The posture terms are 0 there and SPG returns the
- *     best point it met, so the frame's error Σπ(d − δ)² is at most the transfer frame's; the posture
+ * <li>{@link #improved}: the transfer's frame improved on the paper's distances — frame t's
+ *     intra-frame terms of the solve's instance (δ = τ̂/τ · d, the path priorities with the solve's
+ *     horizon; no inter-frame, contact or feet terms) and the posture terms, from the transfer's
+ *     angles. The posture terms are 0 there and SPG returns the best point it met, so the frame's
+ *     error Σπ(d − δ)² on those terms is at most the transfer frame's ({@link ClipFloor} checks it
+ *     on the paper's unbounded priorities and halves the move until it holds); the posture
  *     terms keep the improved frames near the transfer's, which changes smoothly over time.</li>
  * <li>{@link #kept}: the transfer's frame improved as by {@link #improved} with the contact pairs
  *     ({@link ContactTerms}, frames in order) added: near contact a row that keeps the source's hands

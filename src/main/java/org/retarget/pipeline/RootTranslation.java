@@ -61,7 +61,9 @@ public enum RootTranslation {
     /**
      * The joint that carries the clip's translation: the first root when its position channels
      * change over the frames, else the shallowest joint whose position channels do; where none does
-     * (a one-frame or still clip), the shallowest joint with position channels (else the first root).
+     * (a one-frame or still clip), the shallowest joint with a position channel off 0 (a
+     * {@code joint_Root} at the world's origin only places the clip), else the shallowest with
+     * position channels, else the first root.
      * Bandai Namco's layout puts a still {@code joint_Root} on the floor and the translation on
      * {@code Hips} below it; files with position channels on every joint repeat a constant OFFSET on
      * the others, so only the translated one changes.
@@ -81,6 +83,7 @@ public enum RootTranslation {
         int best = -1;
         int bestDepth = Integer.MAX_VALUE;
         int positioned = -1;
+        int placed = -1;
         for (int v = 0; v < s.vertexCount(); v++) {
             if (s.tree().depth(v) >= bestDepth) {
                 continue;
@@ -89,10 +92,13 @@ public enum RootTranslation {
                 if (s.channel(v, k).isRotation()) {
                     continue;
                 }
+                int column = s.channelStart(v) + k;
                 if (positioned < 0 || s.tree().depth(v) < s.tree().depth(positioned)) {
                     positioned = v;
                 }
-                int column = s.channelStart(v) + k;
+                if (frameCount > 0 && value.at(0, column) != 0 && (placed < 0 || s.tree().depth(v) < s.tree().depth(placed))) {
+                    placed = v;
+                }
                 boolean moves = false;
                 for (int t = 1; t < frameCount && !moves; t++) {
                     moves = value.at(t, column) != value.at(0, column);
@@ -104,7 +110,7 @@ public enum RootTranslation {
                 }
             }
         }
-        return best >= 0 ? best : Math.max(positioned, 0);
+        return best >= 0 ? best : placed >= 0 ? placed : Math.max(positioned, 0);
     }
 
     /** A clip's channel values by frame and column. */

@@ -143,6 +143,8 @@ class DgpOptionsTest {
         assertEquals(30, s.interactionHorizonFrames(1 / 120.0), 1e-12);
         assertEquals(7.5, s.interactionHorizonFrames(1 / 30.0), 1e-12);
         assertEquals(Double.POSITIVE_INFINITY, s.interactionHorizonFrames(0));
+        // a horizon that underflows in frames stays a horizon (the instance refuses 0 frames)
+        assertTrue(s.withInteractionHorizon(Double.MIN_VALUE).interactionHorizonFrames(4) > 0);
         assertEquals(1, DgpSettings.defaults().interactionHorizonSeconds());
         RetargetCommand defaults = new RetargetCommand();
         new CommandLine(defaults).parseArgs("in.bvh", "-o", "x.bvh");

@@ -123,7 +123,7 @@ class ViewCommandTest {
         CommandRun noOutput = CommandRun.of("view", DEMO);
         assertEquals(2, noOutput.exitCode());
         assertTrue(noOutput.err().startsWith("retarget: Missing required option: '--output=OUT.html'"), noOutput.err());
-        assertEquals(new CommandRun(2, "", "retarget: --contact-threshold must be a number > 0, was 0.0\n"),
+        assertEquals(new CommandRun(2, "", "retarget: --contact-threshold must be a finite number > 0, was 0.0\n"),
                 CommandRun.of("view", DEMO, "--contact-threshold", "0", "-o", out.toString()));
     }
 

@@ -12,7 +12,8 @@ import org.retarget.skeleton.Skeleton;
 class FloorSolvesTest {
     /**
      * On every frame of a clip whose shoulders 0.7 solve is above the transfer's residual, the
-     * improved transfer's ({@link FloorSolves#improved}) error on the paper's instance is at most the
+     * improved transfer's ({@link FloorSolves#improved}, solved on the solve's instance: its horizon
+     * bounded) error on the paper's instance (unbounded: the floor's measure) is at most the
      * transfer's, and below it on most frames (measured: 1 % lower or more on every one of the 108
      * frames, the clip's Σ error 0.73 of the transfer's); the joints the edit does not reach keep the
      * transfer's angles.
@@ -23,6 +24,7 @@ class FloorSolvesTest {
         Motion m = clip.motion();
         Skeleton t = clip.target();
         DynDgp dgp = clip.dgp();
+        DynDgp paper = dgp.withInteractionHorizon(Double.POSITIVE_INFINITY);
         FrameSolver solver = clip.solver();
         PostureTerms posture = PostureTerms.of(t, dgp.targetVertices(),
                 clip.settings().postureWeight() * dgp.balancedAnchorWeight(), PostureTerms.TRUNK_FACTOR);
@@ -43,7 +45,7 @@ class FloorSolvesTest {
             double[] transferRow = transfer.frame(f);
             double[] z = transferFk.compute(transferRow).positions();
             double[] row = descent.improved(f, previous == null ? x : previous, x, transferRow, z);
-            dgp.pairSums(previous == null ? x : previous, x, improvedFk.compute(row).positions(), z, sums);
+            paper.pairSums(previous == null ? x : previous, x, improvedFk.compute(row).positions(), z, sums);
             assertTrue(sums[1] <= sums[2], "frame " + f + ": " + sums[1] + " against the transfer's " + sums[2]);
             lower += sums[1] < 0.99 * sums[2] ? 1 : 0;
             improvedTotal += sums[1];

@@ -3,10 +3,14 @@ package org.retarget.pipeline;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.retarget.bvh.BvhFormatException;
+import org.retarget.bvh.BvhReader;
 import org.retarget.bvh.SharedBvhData;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Morphology;
@@ -100,10 +104,11 @@ class TranslatedHipsRealFilesTest {
         }
     }
 
-    @Test
-    void aOneFrameClipTakesTheHipsForTheTranslatedJoint() {
-        // joint_Root has no position channels: nothing moves in one frame, and the Hips still carry the translation
-        Motion m = SharedBvhData.motion("edge/channel_count/bvhio_test_root3channels.bvh").frames(0, 1);
+    @ParameterizedTest
+    @ValueSource(strings = {"edge/channel_count/bvhio_test_root3channels.bvh", "other/bvhio/bvhio_file2_jointRoot_6ch.bvh"})
+    void aOneFrameClipTakesTheHipsForTheTranslatedJoint(String file) {
+        // nothing moves in one frame: joint_Root (no position channels, or 6 at 0) still only places the clip
+        Motion m = SharedBvhData.motion(file).frames(0, 1);
         assertEquals("Hips", m.skeleton().name(RootTranslation.translatedJoint(m)));
         DgpRun run = run(m, RootTranslation.COPY, "spine=1.2");
         Skeleton s = m.skeleton();
@@ -114,6 +119,25 @@ class TranslatedHipsRealFilesTest {
                 assertEquals(m.value(0, c), run.output().value(0, c), 1e-12, "Hips channel " + k);
             }
         }
+    }
+
+    @Test
+    void everySharedClipsFirstFrameAloneHasTheClipsTranslatedJoint() {
+        List<String> differ = new ArrayList<>();
+        for (Path p : SharedBvhData.files("cmu", "edge", "other")) {
+            Motion m;
+            try {
+                m = BvhReader.read(p).motion();
+            } catch (BvhFormatException e) {
+                continue; // the malformed files
+            }
+            int clip = RootTranslation.translatedJoint(m);
+            int first = RootTranslation.translatedJoint(m.frames(0, Math.min(1, m.frameCount())));
+            if (clip != first) {
+                differ.add(SharedBvhData.relative(p) + ": " + m.skeleton().name(clip) + ", first frame " + m.skeleton().name(first));
+            }
+        }
+        assertTrue(differ.isEmpty(), String.join("; ", differ));
     }
 
     /** Mean horizontal (x, z) travel per frame of the vertices {@code feet} has planted on both frames. */

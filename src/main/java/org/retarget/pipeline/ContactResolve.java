@@ -18,8 +18,11 @@ import org.retarget.skeleton.Skeleton;
  * tied to the previous frame's output, from the smoothed row) and moved along the geodesic to the
  * re-solved row by n_t, the spread ({@link ClipFloor#blurredMaximum(double[])}) of whether the
  * source's hands touch, as the clip floor's rows near contact are. Frames come in order; the rows
- * before the re-solve are kept, for a clip the floor moves ({@link #unresolved}): the floor
- * re-solves its rows near contact itself.
+ * before the re-solve are kept ({@link #unresolved}) for a clip whose residual is then above the
+ * transfer's: the floor starts from them (it re-solves its rows near contact itself), and where it
+ * finds them at most the transfer's it leaves them so, without the re-solve. Those rows are the
+ * smoothed ones before {@link TransferFloor}, so there a frame may end above its transfer frame's
+ * error (the clip not).
  */
 final class ContactResolve {
     /** The least rise of the hands' contact error, in Δ, that the smoothing must cause for a re-solve. */

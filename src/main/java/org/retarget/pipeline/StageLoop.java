@@ -153,7 +153,7 @@ final class StageLoop {
         Supplier<List<FloorSolves>> runSolves = acrossRigs || !pairs ? null
                 : () -> ClipFloor.RUN_STOP_FACTORS.stream().map(factor -> new FloorSolves(new FrameSolver(settings,
                         spg.withStepDecreaseTolerance(factor * spg.stepDecreaseTolerance()), target,
-                        dgp.targetVertices(), false, held, worldHeld), null, null, solveInstance, towardTransfer,
+                        dgp.targetVertices(), false, pinned, worldHeld), null, null, solveInstance, towardTransfer,
                         ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held), null, log)).toList();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, twist, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,

@@ -266,7 +266,7 @@ final class StageOutput {
             }
             clipFloored = moved || rows != out;
         }
-        if (!clipFloored && contactResolve != null && runSolves != null) {
+        if (clipFloor && !clipFloored && contactResolve != null && runSolves != null) {
             runsSolved = ClipFloor.solvedOnRuns(out, base, source, dgp, turn, contact.get(), runSolves.get()) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);

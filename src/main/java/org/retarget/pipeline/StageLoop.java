@@ -194,11 +194,11 @@ final class StageLoop {
             start.predict(guideRow, previousGuideRow, theta0);
             terms = solveInstance.nextFrame(previousX, x, solvedPrevious, basePositions);
         }
-        // the floor's terms of frame t > 0 are those from frames t − 1 and t, which a cut's restart does not build
-        // (the paper's pairs: the floor keeps the residual at most the transfer's on the paper's instance,
-        // whose priorities are the solve's only where the horizons agree)
-        FrameInstance floorTerms = restart && t > 0 ? null
-                : solveInstance == dgp ? terms : t == 0 ? dgp.firstFrame(x) : dgp.intraFrame(previousX, x);
+        // the floor's terms of frame t > 0 are those from frames t − 1 and t, which a cut's restart does not build;
+        // they are the paper's pairs (the floor keeps the residual at most the transfer's on the paper's
+        // instance), the solve's only where the horizons agree: else the floor takes them on the
+        // smoothing's thread (null: TransferFloor sums them itself)
+        FrameInstance floorTerms = restart && t > 0 || solveInstance != dgp ? null : terms;
         if (contacts != null) {
             terms = contacts.applyTo(terms, t);
         }

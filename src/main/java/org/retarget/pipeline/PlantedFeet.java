@@ -11,8 +11,11 @@ import org.retarget.skeleton.Skeleton;
  * instance has no ground or foot terms: the rescaled distances between the hands and the feet then
  * move feet that stand still in the source).
  *
- * <p>Foot vertices: the non-root vertices whose rest height (posture 0, along the up axis) is within {@value #FOOT_BAND} × height of
- * the lowest vertex — on a CMU skeleton the ankles, toe joints and toe End Sites. How planted
+ * <p>Foot vertices: the non-root vertices of the body whose rest height (posture 0, along the up axis)
+ * is within {@value #FOOT_BAND} × height of the body's lowest vertex — on a CMU skeleton the ankles, toe
+ * joints and toe End Sites. The body is every vertex but the proper ancestors of the joint that carries
+ * the clip's translation ({@link RootTranslation#translatedJoint}): a still {@code joint_Root} at the
+ * floor's origin only places the clip. How planted
  * vertex f is at frame t is a weight in [0, 1], the product of two ramps (continuous, so the foot
  * terms fade in and out instead of switching the objective from one frame to the next):
  * <pre>  w = r(s / (SPEED·h)) · r(z / (LOW_BAND·h)),   r(q) = clamp(2 − q, 0, 1),</pre>
@@ -71,10 +74,10 @@ public final class PlantedFeet {
     }
 
     /**
-     * The planted feet of {@code source} whose up axis is {@code up} (0, 1, 2 for x, y, z): the
-     * vertices within {@value #FOOT_BAND} of the height above the lowest point of posture 0, or, where
-     * that band holds any vertex outside the feet {@link BodyMap} finds (a rest pose that lies down),
-     * those feet's subtrees.
+     * The planted feet of {@code source} whose up axis is {@code up} (0, 1, 2 for x, y, z): the body's
+     * vertices within {@value #FOOT_BAND} of the height above its lowest point in posture 0, or, where
+     * that band holds none or any vertex outside the feet {@link BodyMap} finds (a rest pose that lies
+     * down), those feet's subtrees.
      */
     public static PlantedFeet of(Motion source, int up) {
         if (up < 0 || up > 2) {
@@ -84,20 +87,24 @@ public final class PlantedFeet {
         int n = s.vertexCount();
         double height = s.height();
         double[] rest = s.restPositions();
+        boolean[] above = EditReach.aboveBody(s, RootTranslation.translatedJoint(source));
+        boolean[] placement = above != null ? above : new boolean[n];
         double lowest = Double.POSITIVE_INFINITY;
         for (int v = 0; v < n; v++) {
-            lowest = Math.min(lowest, rest[3 * v + up]);
+            if (!placement[v]) {
+                lowest = Math.min(lowest, rest[3 * v + up]);
+            }
         }
         int[] feet = new int[n];
         int k = 0;
         for (int v = 0; v < n; v++) {
-            if (s.parent(v) >= 0 && rest[3 * v + up] <= lowest + FOOT_BAND * height) {
+            if (s.parent(v) >= 0 && !placement[v] && rest[3 * v + up] <= lowest + FOOT_BAND * height) {
                 feet[k++] = v;
             }
         }
         feet = Arrays.copyOf(feet, k);
         int[] anatomical = footSubtrees(s);
-        if (anatomical.length > 0 && !containsAll(anatomical, feet)) {
+        if (anatomical.length > 0 && (k == 0 || !containsAll(anatomical, feet))) {
             // a rest pose that does not stand (LaFAN1 and Rokoko rigs lie at posture 0): its lowest
             // band holds hands and spine, not feet; the feet are the subtrees of the feet found by BodyMap
             feet = anatomical;

@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.SharedBvhData;
 import org.retarget.dgp.FrameInstance;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
@@ -116,6 +117,29 @@ class PlantedFeetTest {
             for (int a = 0; a < 3; a++) {
                 assertEquals(x[3 * v + a], with.anchorPosition()[3 * (1 + i) + a]);
             }
+        }
+    }
+
+    /**
+     * The still {@code joint_Root} at the floor's origin is the lowest point of this file's lying rest
+     * pose: it is no foot and no floor. The feet are those of its sibling file whose rest pose stands
+     * (the same actor, {@code root3channels}), and they are planted on some frames each.
+     */
+    @Test
+    void aStillRootAtTheOriginIsNotTheFloorOfALyingRestPose() {
+        Motion lying = SharedBvhData.motion("other/bvhio/bvhio_file2_jointRoot_6ch.bvh");
+        Motion standing = SharedBvhData.motion("edge/channel_count/bvhio_test_root3channels.bvh");
+        PlantedFeet feet = PlantedFeet.of(lying, 1);
+        List<String> expected = List.of("Foot_L", "Toes_L", "Toes_L_End", "Foot_R", "Toes_R", "Toes_R_End");
+        assertEquals(expected, names(feet, lying.skeleton()));
+        assertEquals(expected, names(PlantedFeet.of(standing, 1), standing.skeleton()));
+        for (int i = 0; i < feet.count(); i++) {
+            double planted = 0;
+            for (int t = 0; t < lying.frameCount(); t++) {
+                planted += feet.weight(t, i);
+            }
+            assertTrue(planted > 0.1 * lying.frameCount() && planted < 0.9 * lying.frameCount(),
+                    expected.get(i) + " planted on " + planted + " of " + lying.frameCount() + " frames");
         }
     }
 

@@ -32,9 +32,10 @@ class TranslatedHipsRealFilesTest {
         return DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(root, 1)).run(m, morphology, i -> { });
     }
 
-    @Test
-    void aLegsEditSlidesThePlantedFeetAtMostAsFarAsTheTransfer() {
-        Motion m = SharedBvhData.motion("edge/channel_count/bvhio_test_root3channels.bvh");
+    @ParameterizedTest
+    @ValueSource(strings = {"edge/channel_count/bvhio_test_root3channels.bvh", "other/bvhio/bvhio_file2_jointRoot_6ch.bvh"})
+    void aLegsEditSlidesThePlantedFeetAtMostAsFarAsTheTransfer(String file) {
+        Motion m = SharedBvhData.motion(file);
         assertEquals("Hips", m.skeleton().name(RootTranslation.translatedJoint(m)));
         DgpRun run = run(m, RootTranslation.SCALE, "legs=0.8");
         PlantedFeet feet = PlantedFeet.of(m, 1);

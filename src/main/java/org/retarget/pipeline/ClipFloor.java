@@ -279,16 +279,11 @@ final class ClipFloor {
             limit[t] = floor.transferError;
             slack += limit[t] - error[t];
         }
-        int channels = floor.channels;
-        double[] row = new double[channels];
-        double[] run = new double[out.length];
-        double[] best = new double[out.length];
-        int count = 0;
+        // the runs to solve on, known before any solve: the output of one run changes no other's rows
+        List<int[]> runs = new ArrayList<>();
+        List<Double> runErrors = new ArrayList<>();
         for (int t = 0; t < frames; t++) {
             if (spread[t] <= 0) {
-                for (FloorSolves solve : solves) {
-                    solve.skip(t);
-                }
                 continue;
             }
             int first = t;
@@ -305,14 +300,30 @@ final class ClipFloor {
                 counted += e > 0 ? 1 : 0;
                 transferred += contact.error(floor.x, floor.z);
             }
-            if (before <= RUN_SHARE * transferred + LEAST_RUN_ERROR * contact.delta() * counted) {
-                for (int s = first; s <= t; s++) {
-                    for (FloorSolves solve : solves) {
-                        solve.skip(s);
-                    }
-                }
-                continue;
+            if (before > RUN_SHARE * transferred + LEAST_RUN_ERROR * contact.delta() * counted) {
+                runs.add(new int[] {first, t});
+                runErrors.add(before);
             }
+        }
+        int channels = floor.channels;
+        double[] row = new double[channels];
+        double[] run = new double[out.length];
+        double[] best = new double[out.length];
+        int count = 0;
+        int next = 0;
+        for (int r = 0; r < runs.size(); r++) {
+            int first = runs.get(r)[0];
+            int last = runs.get(r)[1];
+            for (; next < first; next++) {
+                for (FloorSolves solve : solves) {
+                    solve.skip(next);
+                }
+            }
+            next = last + 1;
+            double before = runErrors.get(r);
+            // each solve's spectral step carries on to its next run's first frame: only the last run's
+            // solves may stop where their contact error reaches the best one's (it only grows)
+            boolean lastRun = r == runs.size() - 1;
             double bestError = before;
             double bestAdded = 0;
             for (FloorSolves solve : solves) {
@@ -321,9 +332,9 @@ final class ClipFloor {
                 double after = 0;
                 double added = 0;
                 boolean within = true;
-                for (int s = first; s <= t; s++) {
-                    if (!within) {
-                        // a frame above both its own and the transfer frame's error: the run keeps its rows
+                for (int s = first; s <= last; s++) {
+                    if (!within || lastRun && after >= bestError) {
+                        // a frame above both its own and the transfer frame's error, or hands no better: the run keeps its rows
                         solve.skip(s);
                         continue;
                     }
@@ -342,13 +353,18 @@ final class ClipFloor {
                 if (within && after < bestError && added <= slack) {
                     bestError = after;
                     bestAdded = added;
-                    System.arraycopy(run, first * channels, best, first * channels, (t - first + 1) * channels);
+                    System.arraycopy(run, first * channels, best, first * channels, (last - first + 1) * channels);
                 }
             }
             if (bestError < before) {
-                System.arraycopy(best, first * channels, out, first * channels, (t - first + 1) * channels);
+                System.arraycopy(best, first * channels, out, first * channels, (last - first + 1) * channels);
                 slack -= bestAdded;
-                count += t - first + 1;
+                count += last - first + 1;
+            }
+        }
+        for (; next < frames; next++) {
+            for (FloorSolves solve : solves) {
+                solve.skip(next);
             }
         }
         return count;

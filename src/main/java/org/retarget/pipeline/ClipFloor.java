@@ -257,8 +257,10 @@ final class ClipFloor {
      * into the rows around it. Of the re-solved runs where no frame's error Σ π (d − δ)² ends above
      * both its own and the transfer frame's and the clip's stays at most the transfer's, the one of
      * the lowest Σ_t E_t is kept if lower than the run's; else the run keeps its rows (where the
-     * converged solve has the hands further off). {@code out} changed in place; returns how many
-     * frames moved.
+     * converged solve has the hands further off). A re-solve stops at its first frame above both
+     * errors and, on the last run solved on, where its Σ_t E_t reaches the best one's (on an earlier
+     * run it goes on: each solve's spectral step carries on to its next run). {@code out} changed in
+     * place; returns how many frames moved.
      */
     static int solvedOnRuns(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
             ContactHold.ContactFrames contact, List<FloorSolves> solves) {
@@ -321,8 +323,8 @@ final class ClipFloor {
             }
             next = last + 1;
             double before = runErrors.get(r);
-            // each solve's spectral step carries on to its next run's first frame: only the last run's
-            // solves may stop where their contact error reaches the best one's (it only grows)
+            // each solve's spectral step carries on to its next run: only on the last run may a solve
+            // stop where its contact error, which only grows, reaches the best one's
             boolean lastRun = r == runs.size() - 1;
             double bestError = before;
             double bestAdded = 0;

@@ -46,15 +46,20 @@ public final class BvhReader {
     private BvhReader() {
     }
 
-    /** Reads a file; errors name it by its path as given. */
+    /** Reads a file; errors name it by its path as given. Position channels: {@link PositionReading#AUTO}. */
     public static BvhFile read(Path file) {
+        return read(file, PositionReading.AUTO);
+    }
+
+    /** Reads a file, its position channels below the roots by {@code reading}. */
+    public static BvhFile read(Path file, PositionReading reading) {
         byte[] bytes;
         try {
             bytes = Files.readAllBytes(file);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot read " + file + ": " + e.getMessage(), e);
         }
-        return parse(file.toString(), bytes);
+        return parse(file.toString(), bytes, reading);
     }
 
     /**
@@ -89,7 +94,14 @@ public final class BvhReader {
      * byte order mark is skipped), or as ISO-8859-1 where they are not valid UTF-8.
      */
     public static BvhFile parse(String sourceName, byte[] bytes) {
-        return new Parser(sourceName, bytes, byteOrderMarkLength(bytes)).parse();
+        return parse(sourceName, bytes, PositionReading.AUTO);
+    }
+
+    /** {@link #parse(String, byte[])}, the position channels below the roots read by {@code reading}. */
+    public static BvhFile parse(String sourceName, byte[] bytes, PositionReading reading) {
+        Parser parser = new Parser(sourceName, bytes, byteOrderMarkLength(bytes));
+        parser.reading = reading;
+        return parser.parse();
     }
 
     /** Parses BVH text; {@code sourceName} is used in messages. */
@@ -111,6 +123,8 @@ public final class BvhReader {
     private static final class Parser {
         /** Stop after the hierarchy (the MOTION section may be absent). */
         boolean skeletonOnly;
+        /** How position channels below the roots are read. */
+        PositionReading reading = PositionReading.AUTO;
         private static final int MAX_CHANNELS = 6;
 
         private final String source;
@@ -121,6 +135,8 @@ public final class BvhReader {
         private final Skeleton.Builder builder = Skeleton.builder();
         /** First line of each joint name, to report names used twice. */
         private final Map<String, List<Integer>> nameLines = new LinkedHashMap<>();
+        /** The line of each joint's name, by vertex. */
+        private final Map<Integer, Integer> jointLines = new LinkedHashMap<>();
 
         /** Next unread byte. */
         private int pos;
@@ -376,6 +392,7 @@ public final class BvhReader {
             List<Channel> channels = readChannels(name);
             int v = builder.addJoint(name, parent, offset[0], offset[1], offset[2], channels);
             nameLines.computeIfAbsent(name, k -> new ArrayList<>()).add(headLine);
+            jointLines.put(v, headLine);
             return new Open(v, name, headLine);
         }
 
@@ -785,9 +802,50 @@ public final class BvhReader {
                         + "), found " + rows + "; the " + rowsText(rows) + " found are used");
             }
             double[] exact = values.length == rows * columns ? values : Arrays.copyOf(values, rows * columns);
-            Motion motion = Motion.ofOwned(skeleton, frameTime, rows, exact);
+            Motion motion = Motion.ofOwned(addOffsets(skeleton, exact, rows), frameTime, rows, exact);
             return new BvhFile(motion, Math.min(decimals, BvhWriter.MAX_DECIMALS), warnings,
                     Math.min(plainDecimals, BvhWriter.MAX_DECIMALS), exponents.build());
+        }
+
+        /**
+         * {@link #reading}'s skeleton: the joints it reads as {@link PositionReading#ADD} marked, their
+         * OFFSET components added to {@code values} (the file's) so that these hold translations, and
+         * under {@link PositionReading#AUTO} a warning naming how many.
+         */
+        private Skeleton addOffsets(Skeleton skeleton, double[] values, int rows) {
+            boolean[] added = reading.addedJoints(skeleton, values, rows);
+            int count = 0;
+            int first = -1;
+            double largest = 0;
+            int width = skeleton.channelCount();
+            for (int v = 0; v < added.length; v++) {
+                if (!added[v]) {
+                    continue;
+                }
+                count++;
+                first = first < 0 ? v : first;
+                largest = Math.max(largest, PositionReading.largestRatio(skeleton, v, values, rows));
+                for (int k = 0; k < skeleton.channelCount(v); k++) {
+                    Channel c = skeleton.channel(v, k);
+                    if (!c.isRotation()) {
+                        double o = skeleton.offset(v, c.axis());
+                        for (int t = 0, column = skeleton.channelStart(v) + k; t < rows; t++) {
+                            values[t * width + column] += o;
+                        }
+                    }
+                }
+            }
+            if (count == 0) {
+                return skeleton;
+            }
+            if (reading == PositionReading.AUTO) {
+                warn(jointLines.get(first), String.format(Locale.ROOT, "%d %s below the root (%s first) %s position"
+                        + " channels near 0 in every frame (at most %.2g of the OFFSET) and a non-zero OFFSET; read as"
+                        + " added to the OFFSET, as MakeHuman writes them (--position-channels replace: as replacing it,"
+                        + " which collapses those bones)", count, count == 1 ? "joint" : "joints",
+                        skeleton.name(first), count == 1 ? "has" : "have", largest));
+            }
+            return skeleton.withPositionsAddedToOffset(added);
         }
 
         private static boolean hasExponent(byte[] s, int from, int to) {

@@ -6,6 +6,7 @@ import java.io.Writer;
 import java.math.BigDecimal;
 import java.math.RoundingMode;
 import java.nio.charset.StandardCharsets;
+import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
 
@@ -28,6 +29,10 @@ import org.retarget.skeleton.Skeleton;
  * with its own text; changed values follow the grid. With the file's
  * {@link BvhFile#plainDecimals()} places, every unchanged value then comes out as its own text
  * (plain values in their shortest form).
+ *
+ * <p>A joint whose position channels the reader added to its OFFSET
+ * ({@link Skeleton#positionsAddedToOffset}, {@link PositionReading#ADD}) has them written less its
+ * OFFSET, so that they read back as they were read.
  */
 public final class BvhWriter {
     /**
@@ -158,9 +163,17 @@ public final class BvhWriter {
         Skeleton s = motion.skeleton();
         int columns = s.channelCount();
         boolean[] rotation = new boolean[columns];
+        // the OFFSET component a column's value is written less (Skeleton.positionsAddedToOffset)
+        double[] added = new double[columns];
+        boolean anyAdded = false;
         for (int v = 0; v < s.vertexCount(); v++) {
             for (int k = 0; k < s.channelCount(v); k++) {
-                rotation[s.channelStart(v) + k] = s.channel(v, k).isRotation();
+                Channel ch = s.channel(v, k);
+                rotation[s.channelStart(v) + k] = ch.isRotation();
+                if (!ch.isRotation() && s.positionsAddedToOffset(v)) {
+                    added[s.channelStart(v) + k] = s.offset(v, ch.axis());
+                    anyAdded = true;
+                }
             }
         }
         double[] row = new double[columns];
@@ -187,7 +200,7 @@ public final class BvhWriter {
                         == Double.doubleToRawLongBits(source.motion().value(t, c))) {
                     len = kept.putText(next, buf, len);
                 } else {
-                    len = putValue(buf, len, row[c], rotation[c], decimals);
+                    len = putValue(buf, len, anyAdded ? row[c] - added[c] : row[c], rotation[c], decimals);
                 }
             }
             if (len > buf.length - SLACK) {

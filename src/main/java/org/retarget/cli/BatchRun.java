@@ -73,7 +73,7 @@ final class BatchRun {
         }
 
         BatchRunner.FileJob work = (in, outPath) -> {
-            BvhFile file = BvhReader.read(in);
+            BvhFile file = BvhReader.read(in, c.positionChannels.reading);
             Inputs.printWarnings(file, err);
             c.warnIfUpAxisDoubtful(in, file.motion(), err);
             Retargeted r;

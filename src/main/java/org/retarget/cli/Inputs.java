@@ -5,6 +5,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.PositionReading;
 import org.retarget.skeleton.Skeleton;
 
 /** Reading inputs with user-facing errors. */
@@ -13,8 +14,13 @@ final class Inputs {
     }
 
     static BvhFile read(Path path) {
+        return read(path, PositionReading.AUTO);
+    }
+
+    /** {@link #read(Path)}, the position channels below the root read by {@code reading}. */
+    static BvhFile read(Path path, PositionReading reading) {
         requireFile(path);
-        return BvhReader.read(path);
+        return BvhReader.read(path, reading);
     }
 
     /** The skeleton of a file that may have no MOTION section (a rig shipped without motion). */
@@ -34,7 +40,12 @@ final class Inputs {
 
     /** {@link #read(Path)}, printing the file's repair warnings to {@code err}. */
     static BvhFile read(Path path, PrintWriter err) {
-        BvhFile file = read(path);
+        return read(path, PositionReading.AUTO, err);
+    }
+
+    /** {@link #read(Path, PositionReading)}, printing the file's repair warnings to {@code err}. */
+    static BvhFile read(Path path, PositionReading reading, PrintWriter err) {
+        BvhFile file = read(path, reading);
         printWarnings(file, err);
         return file;
     }

@@ -35,6 +35,9 @@ public final class InspectCommand implements Callable<Integer> {
     int upAxis;
 
     @CommandLine.Mixin
+    PositionChannelsOption positionChannels;
+
+    @CommandLine.Mixin
     VerboseOption verbose;
 
     @CommandLine.Spec
@@ -42,7 +45,7 @@ public final class InspectCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        BvhFile file = Inputs.read(input, spec.commandLine().getErr());
+        BvhFile file = Inputs.read(input, positionChannels.reading, spec.commandLine().getErr());
         PrintWriter out = spec.commandLine().getOut();
         Motion motion = file.motion();
         Skeleton s = motion.skeleton();
@@ -138,6 +141,9 @@ public final class InspectCommand implements Callable<Integer> {
             line.append("  ").append(names.isEmpty() ? "no channels" : String.join(" ", names));
             if (order.length() > 0) {
                 line.append(" (").append(order).append(')');
+            }
+            if (s.positionsAddedToOffset(v)) {
+                line.append(", positions added to the OFFSET");
             }
         }
         return line.toString();

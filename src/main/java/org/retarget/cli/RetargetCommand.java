@@ -133,6 +133,9 @@ public final class RetargetCommand implements Callable<Integer> {
     Integer decimals;
 
     @Mixin
+    PositionChannelsOption positionChannels;
+
+    @Mixin
     DgpOptions dgpOptions;
 
     @Option(names = "--verbose", description = "Print stack traces of errors and details of the run.")
@@ -195,7 +198,7 @@ public final class RetargetCommand implements Callable<Integer> {
             read.add(mapFile);
         }
         Outputs.checkOutput("--output", output, read);
-        BvhFile file = Inputs.read(input, spec.commandLine().getErr());
+        BvhFile file = Inputs.read(input, positionChannels.reading, spec.commandLine().getErr());
         warnIfNoEdit(specs);
         Motion source = file.motion();
         warnIfUpAxisDoubtful(input, source, spec.commandLine().getErr());

@@ -26,12 +26,15 @@ public final class Skeleton {
     private final int channelCount;
     private final int[][] children;
     private final TreeDistances tree;
+    /** Per vertex, {@link #positionsAddedToOffset}. */
+    private final boolean[] addedPositions;
     /** {@link BodyMap#of}'s result, made on first use (a function of this immutable skeleton). */
     volatile BodyMap bodyMap;
 
     private Skeleton(String[] names, int[] parents, double[] offsets, boolean[] endSite,
-            Channel[][] channels) {
+            Channel[][] channels, boolean[] addedPositions) {
         this.names = names;
+        this.addedPositions = addedPositions;
         this.parents = parents;
         this.offsets = offsets;
         this.endSite = endSite;
@@ -198,7 +201,25 @@ public final class Skeleton {
             throw new IllegalArgumentException("expected " + offsets.length + " offset values, was "
                     + newOffsets.length);
         }
-        return new Skeleton(names, parents, newOffsets.clone(), endSite, channels);
+        return new Skeleton(names, parents, newOffsets.clone(), endSite, channels, addedPositions);
+    }
+
+    /**
+     * Whether the BVH file writes vertex {@code v}'s position channels as amounts added to its OFFSET
+     * ({@code org.retarget.bvh.PositionReading}) rather than as its translation. The model's channel
+     * values are the translation either way ({@link ForwardKinematics} substitutes them); the BVH
+     * reader adds the OFFSET to the file's values and the writer subtracts it.
+     */
+    public boolean positionsAddedToOffset(int v) {
+        return addedPositions[v];
+    }
+
+    /** The same skeleton with {@link #positionsAddedToOffset} of each vertex as {@code perVertex} says (copied). */
+    public Skeleton withPositionsAddedToOffset(boolean[] perVertex) {
+        if (perVertex.length != names.length) {
+            throw new IllegalArgumentException("expected " + names.length + " flags, was " + perVertex.length);
+        }
+        return new Skeleton(names, parents, offsets, endSite, channels, perVertex.clone());
     }
 
     /** Whether {@code other} has the same vertices, names, parents and channel layout. */
@@ -305,7 +326,7 @@ public final class Skeleton {
                 System.arraycopy(offsets.get(v), 0, o, 3 * v, 3);
                 e[v] = endSites.get(v);
             }
-            return new Skeleton(names.toArray(new String[0]), p, o, e, channels.toArray(new Channel[0][]));
+            return new Skeleton(names.toArray(new String[0]), p, o, e, channels.toArray(new Channel[0][]), new boolean[n]);
         }
     }
 }

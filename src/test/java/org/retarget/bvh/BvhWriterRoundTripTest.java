@@ -64,7 +64,9 @@ class BvhWriterRoundTripTest {
         StringWriter out = new StringWriter();
         BvhWriter.withDecimals(decimals).write(motion, out);
         BvhFile reread = BvhReader.parse("rewritten.bvh", out.toString());
-        assertEquals(java.util.List.of(), reread.warnings());
+        // the one warning a written file may get again: its position channels read as added to the OFFSET
+        assertEquals(java.util.List.of(), reread.warnings().stream()
+                .filter(w -> !w.contains(PositionReadingTest.ADDED_WARNING)).toList());
         return reread.motion();
     }
 
@@ -73,6 +75,9 @@ class BvhWriterRoundTripTest {
         Skeleton b = actual.skeleton();
         assertTrue(a.sameTopology(b), "names, parents, End Sites and channel lists");
         assertArrayEquals(a.offsets(), b.offsets(), "offsets");
+        for (int v = 0; v < a.vertexCount(); v++) {
+            assertEquals(a.positionsAddedToOffset(v), b.positionsAddedToOffset(v), "position reading of " + a.name(v));
+        }
         assertEquals(Double.doubleToRawLongBits(expected.frameTimeSeconds()),
                 Double.doubleToRawLongBits(actual.frameTimeSeconds()), "frame time");
         assertEquals(expected.frameCount(), actual.frameCount());

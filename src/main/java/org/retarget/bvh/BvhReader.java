@@ -37,7 +37,9 @@ import org.retarget.skeleton.Skeleton;
  *     {@code Frame Time:} line, a frame time that is not positive;</li>
  * <li>warnings with a repair (in {@link BvhFile#warnings()}): {@code Frames:} disagreeing with the
  *     rows present (the rows win), a top-level {@code JOINT} (read as ROOT), a named
- *     {@code End Site NAME} (the name is dropped), joint names used more than once (kept).</li>
+ *     {@code End Site NAME} (the name is dropped), joint names used more than once (kept), position
+ *     channels below the root near 0 in every frame under {@link PositionReading#AUTO} (read as added
+ *     to the OFFSET).</li>
  * </ul>
  * Rotation values become radians ({@link Math#toRadians}); nothing else is converted.
  */
@@ -840,10 +842,9 @@ public final class BvhReader {
             }
             if (reading == PositionReading.AUTO) {
                 warn(jointLines.get(first), String.format(Locale.ROOT, "%d %s below the root (%s first) %s position"
-                        + " channels near 0 in every frame (at most %.2g of the OFFSET) and a non-zero OFFSET; read as"
-                        + " added to the OFFSET, as MakeHuman writes them (--position-channels replace: as replacing it,"
-                        + " which collapses those bones)", count, count == 1 ? "joint" : "joints",
-                        skeleton.name(first), count == 1 ? "has" : "have", largest));
+                        + " channels near 0 in every frame (at most %.2g of the OFFSET) and a non-zero OFFSET; %s",
+                        count, count == 1 ? "joint" : "joints", skeleton.name(first), count == 1 ? "has" : "have",
+                        largest, PositionReading.ADDED));
             }
             return skeleton.withPositionsAddedToOffset(added);
         }

@@ -36,6 +36,10 @@ public enum PositionReading {
      */
     public static final double NEAR_ZERO = 0.01;
 
+    /** How the reader's warning about the joints {@link #AUTO} adds ends. */
+    public static final String ADDED = "read as added to the OFFSET, as MakeHuman writes them (replacing it would"
+            + " collapse those bones)";
+
     /** The option's word: {@code replace}, {@code add} or {@code auto}. */
     @Override
     public String toString() {

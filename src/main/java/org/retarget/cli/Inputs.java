@@ -50,11 +50,15 @@ final class Inputs {
         return file;
     }
 
-    /** Prints each warning as one line {@code retarget: warning: ...} (whole lines under parallel runs). */
+    /**
+     * Prints each warning as one line {@code retarget: warning: ...} (whole lines under parallel runs),
+     * the one about position channels read as added with the option that reads them otherwise.
+     */
     static void printWarnings(BvhFile file, PrintWriter err) {
         synchronized (err) {
             for (String w : file.warnings()) {
-                err.println("retarget: warning: " + w);
+                err.println("retarget: warning: " + w + (w.endsWith(PositionReading.ADDED)
+                        ? "; --position-channels replace reads them so" : ""));
             }
             err.flush();
         }

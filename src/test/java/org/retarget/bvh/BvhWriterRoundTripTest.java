@@ -66,7 +66,7 @@ class BvhWriterRoundTripTest {
         BvhFile reread = BvhReader.parse("rewritten.bvh", out.toString());
         // the one warning a written file may get again: its position channels read as added to the OFFSET
         assertEquals(java.util.List.of(), reread.warnings().stream()
-                .filter(w -> !w.contains(PositionReadingTest.ADDED_WARNING)).toList());
+                .filter(w -> !w.contains(PositionReading.ADDED)).toList());
         return reread.motion();
     }
 

@@ -23,9 +23,6 @@ import org.retarget.skeleton.Skeleton;
  * OFFSET 3 0 0 repeated in its channels, as Daz exports do) and on the shared MakeHuman T-pose.
  */
 class PositionReadingTest {
-    /** Words of the warning of {@link PositionReading#AUTO} when it adds. */
-    static final String ADDED_WARNING = "read as added to the OFFSET";
-
     private static final String FIXTURE = "position_channels_near_zero.bvh";
 
     private static BvhFile fixture(PositionReading reading) {
@@ -51,9 +48,8 @@ class PositionReadingTest {
         assertEquals(15, distance(position(file.motion(), 1, "Hips"), position(file.motion(), 1, "Head")), 1e-4,
                 "frame 2: the spine 10 + about 4e-5 long, turned with the root");
         assertEquals(List.of(FIXTURE + ":6: 1 joint below the root (Spine first) has position channels near 0 in"
-                + " every frame (at most 4.5e-06 of the OFFSET) and a non-zero OFFSET; " + ADDED_WARNING + ", as"
-                + " MakeHuman writes them (--position-channels replace: as replacing it, which collapses those"
-                + " bones)"), file.warnings());
+                + " every frame (at most 4.5e-06 of the OFFSET) and a non-zero OFFSET; read as added to the OFFSET, as"
+                + " MakeHuman writes them (replacing it would collapse those bones)"), file.warnings());
     }
 
     @Test

@@ -40,6 +40,9 @@ class PositionChannelsCommandTest {
         assertEquals(0, auto.exitCode(), auto.err());
         assertTrue(auto.err().startsWith("retarget: warning: " + in + ":6: 1 joint below the root (Spine first)"),
                 auto.err());
+        assertTrue(auto.err().endsWith("(replacing it would collapse those bones); --position-channels replace reads"
+                + " them so\n"), auto.err());
+        assertEquals(1, auto.err().lines().count(), "one line");
         assertTrue(auto.out().contains("Spine  0 10 0  |10|  Xposition Yposition Zposition Zrotation Xrotation"
                 + " Yrotation (ZXY), positions added to the OFFSET\n"), auto.out());
         assertTrue(auto.out().contains("LeftArm  3 0 0  |3|  Xposition Yposition Zposition Zrotation Xrotation"

@@ -160,19 +160,15 @@ final class ClipFloor {
             return 0;
         }
         ContactHold.ContactFrames contact = contactFrames != null ? contactFrames.get() : null;
-        boolean[] touching = new boolean[frames];
-        for (int t = 0; t < frames && contact != null; t++) {
-            touching[t] = contact.touching(sourcePositions[t]);
-        }
+        ContactHold.NearContact near = contact != null ? contact.nearContact(source)
+                : new ContactHold.NearContact(new boolean[frames], new double[frames]);
+        boolean[] touching = near.touching();
         if (floorSolves != null && worldHeld == null) {
             FloorSolves solves = floorSolves.get();
-            double[] near = new double[frames];
-            for (int t = 0; t < frames; t++) {
-                near[t] = touching[t] ? 1 : 0;
-            }
-            double[] spread = blurredMaximum(near);
+            double[] spread = near.spread();
             if (contact != null && solves.hasContacts()) {
-                clipError = floor.resolve(solves, spread, error, sourcePositions, out);
+                clipError = floor.resolve(new BlendedResolve(transfer.skeleton(), () -> solves, spread), error,
+                        sourcePositions, out);
             }
             double[] above = new double[frames];
             for (int t = 0; t < frames; t++) {
@@ -246,31 +242,26 @@ final class ClipFloor {
 
     /**
      * The touching runs solved on (not in the paper), for a clip at most the transfer's error: each
-     * maximal run of frames with n_t &gt; 0 (the spread {@link #blurredMaximum(double[])} of whether the
-     * source's hands touch, {@code contact}) whose hands' contact error Σ_t E_t
+     * maximal run of frames with n_t &gt; 0 ({@code spread}: {@link ContactHold.NearContact#spread} of
+     * the source's contact pairs {@code contact}) whose hands' contact error Σ_t E_t
      * ({@link ContactHold.ContactFrames#error}) is above {@value #RUN_SHARE} of the transfer rows'
-     * (and {@value #LEAST_RUN_ERROR} Δ a frame) is re-solved frame by frame in order by each of
-     * {@code solves} ({@link FloorSolves#resolved}, their stops tighter than the stage's
-     * ({@link #RUN_STOP_FACTORS}): the descent the stage's stop cut short, which leaves a hand
-     * trailing its target over an approach), each frame tied to the previous frame's output and
-     * moved the fraction n_t along the geodesic to its re-solved row, so that the run's ends blend
-     * into the rows around it. Of the re-solved runs where no frame's error Σ π (d − δ)² ends above
-     * both its own and the transfer frame's and the clip's stays at most the transfer's, the one of
-     * the lowest Σ_t E_t is kept if lower than the run's; else the run keeps its rows (where the
-     * converged solve has the hands further off). A re-solve stops at its first frame above both
+     * (and {@value #LEAST_RUN_ERROR} Δ a frame) is re-solved and blended in ({@link BlendedResolve})
+     * by each of {@code solves}, their stops tighter than the stage's ({@link #RUN_STOP_FACTORS}: the
+     * descent the stage's stop cut short, which leaves a hand trailing its target over an approach),
+     * so that the run's ends blend into the rows around it. Of the re-solved runs where no frame's
+     * error Σ π (d − δ)² ends above both its own and the transfer frame's and the clip's stays at
+     * most the transfer's, the one of the lowest Σ_t E_t is kept if lower than the run's; else the
+     * run keeps its rows (where the converged solve has the hands further off). A re-solve stops at its first frame above both
      * errors and, on the last run solved on, where its Σ_t E_t reaches the best one's (on an earlier
      * run it goes on: each solve's spectral step carries on to its next run). {@code out} changed in
      * place; returns how many frames moved.
      */
     static int solvedOnRuns(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
-            ContactHold.ContactFrames contact, List<FloorSolves> solves) {
+            ContactHold.ContactFrames contact, double[] spread, List<FloorSolves> solves) {
         int frames = source.frameCount();
         double[][] sourcePositions = sourcePositions(source, turn);
-        double[] near = new double[frames];
-        for (int t = 0; t < frames; t++) {
-            near[t] = contact.touching(sourcePositions[t]) ? 1 : 0;
-        }
-        double[] spread = blurredMaximum(near);
+        List<BlendedResolve> resolves = solves.stream()
+                .map(solve -> new BlendedResolve(transfer.skeleton(), () -> solve, spread)).toList();
         ClipFloor floor = new ClipFloor(transfer, dgp, null);
         double[] error = new double[frames];
         double[] limit = new double[frames];
@@ -308,7 +299,6 @@ final class ClipFloor {
             }
         }
         int channels = floor.channels;
-        double[] row = new double[channels];
         double[] run = new double[out.length];
         double[] best = new double[out.length];
         int count = 0;
@@ -317,8 +307,8 @@ final class ClipFloor {
             int first = runs.get(r)[0];
             int last = runs.get(r)[1];
             for (; next < first; next++) {
-                for (FloorSolves solve : solves) {
-                    solve.skip(next);
+                for (BlendedResolve resolve : resolves) {
+                    resolve.skip(next);
                 }
             }
             next = last + 1;
@@ -328,29 +318,25 @@ final class ClipFloor {
             boolean lastRun = r == runs.size() - 1;
             double bestError = before;
             double bestAdded = 0;
-            for (FloorSolves solve : solves) {
-                double[] previousOutput = first == 0 ? null
-                        : floor.outFk.compute(Arrays.copyOfRange(out, (first - 1) * channels, first * channels)).positions().clone();
+            for (BlendedResolve resolve : resolves) {
+                resolve.follows(first == 0 ? null : Arrays.copyOfRange(out, (first - 1) * channels, first * channels));
                 double after = 0;
                 double added = 0;
                 boolean within = true;
                 for (int s = first; s <= last; s++) {
                     if (!within || lastRun && after >= bestError) {
                         // a frame above both its own and the transfer frame's error, or hands no better: the run keeps its rows
-                        solve.skip(s);
+                        resolve.skip(s);
                         continue;
                     }
                     floor.frame(s, sourcePositions, out);
-                    System.arraycopy(floor.from, 0, row, 0, channels);
-                    double[] resolved = solve.resolved(s, floor.previous, floor.x, row, previousOutput, floor.transferRow,
-                            floor.z);
-                    DeviationSmoothing.scaleDeviation(transfer.skeleton(), resolved, row, spread[s], floor.moved);
-                    double e = floor.rowError(floor.moved);
-                    previousOutput = floor.outFk.positions().clone();
-                    after += contact.error(floor.x, previousOutput);
+                    double[] moved = resolve.moved(s, floor.previous, floor.x, floor.from, floor.transferRow, floor.z);
+                    double e = floor.rowError(moved);
+                    after += contact.error(floor.x, floor.outFk.positions());
+                    resolve.follows(moved);
                     within &= e <= Math.max(error[s], limit[s]);
                     added += e - error[s];
-                    System.arraycopy(floor.moved, 0, run, s * channels, channels);
+                    System.arraycopy(moved, 0, run, s * channels, channels);
                 }
                 if (within && after < bestError && added <= slack) {
                     bestError = after;
@@ -365,39 +351,31 @@ final class ClipFloor {
             }
         }
         for (; next < frames; next++) {
-            for (FloorSolves solve : solves) {
-                solve.skip(next);
+            for (BlendedResolve resolve : resolves) {
+                resolve.skip(next);
             }
         }
         return count;
     }
 
     /**
-     * The rows near contact re-solved ({@link FloorSolves#resolved}): frame t's row moved the fraction
-     * n_t ({@code spread}: {@link #blurredMaximum(double[])} of whether the source's hands touch) along
-     * the geodesic to its re-solved row, in order, each tied to the previous frame's output;
-     * {@code error} updated. Returns the clip's error.
+     * The rows near contact ({@link BlendedResolve#near}) re-solved and blended in by {@code resolve},
+     * in order; {@code error} updated. Returns the clip's error.
      */
-    private double resolve(FloorSolves solves, double[] spread, double[] error, double[][] sourcePositions,
-            double[] out) {
+    private double resolve(BlendedResolve resolve, double[] error, double[][] sourcePositions, double[] out) {
         int frames = error.length;
-        double[] row = new double[channels];
-        double[] previousOutput = null;
         double clip = 0;
         for (int t = 0; t < frames; t++) {
             frame(t, sourcePositions, out);
-            if (spread[t] > 0) {
-                System.arraycopy(out, t * channels, row, 0, channels);
-                double[] resolved = solves.resolved(t, previous, x, row, previousOutput, transferRow, z);
-                DeviationSmoothing.scaleDeviation(transfer.skeleton(), resolved, row, spread[t], moved);
-                System.arraycopy(moved, 0, out, t * channels, channels);
+            if (resolve.near(t)) {
+                System.arraycopy(resolve.moved(t, previous, x, from, transferRow, z), 0, out, t * channels, channels);
                 frame(t, sourcePositions, out);
                 error[t] = errorAt(0);
             } else {
-                solves.skip(t);
+                resolve.skip(t);
             }
             clip += error[t];
-            previousOutput = outFk.compute(from).positions().clone();
+            resolve.follows(from);
         }
         return clip;
     }

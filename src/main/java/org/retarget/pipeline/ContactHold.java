@@ -181,6 +181,41 @@ final class ContactHold {
             }
             return false;
         }
+
+        /**
+         * The frames of {@code source} where some pair between two contact parts touches
+         * ({@link #touching(double[])}, on the positions of the pairs' ends alone) and their spread.
+         */
+        NearContact nearContact(Motion source) {
+            Skeleton s = source.skeleton();
+            int[] path = pathsToEnds(s, pairs);
+            ForwardKinematics fk = new ForwardKinematics(s);
+            double[] row = new double[s.channelCount()];
+            boolean[] touching = new boolean[source.frameCount()];
+            double[] near = new double[touching.length];
+            for (int t = 0; t < touching.length; t++) {
+                touching[t] = touching(fk.compute(source.copyFrame(t, row), path).positions());
+                near[t] = touching[t] ? 1 : 0;
+            }
+            return new NearContact(touching, ClipFloor.blurredMaximum(near));
+        }
+    }
+
+    /**
+     * Per frame whether the source's contact parts touch ({@link ContactFrames#touching(double[])}) and
+     * n_t, its spread ({@link ClipFloor#blurredMaximum(double[])} of 1 where they touch, 0 elsewhere):
+     * the fraction a row near contact moves toward its re-solved row ({@link BlendedResolve}).
+     */
+    record NearContact(boolean[] touching, double[] spread) {
+        /** Whether some frame touches. */
+        boolean any() {
+            for (boolean b : touching) {
+                if (b) {
+                    return true;
+                }
+            }
+            return false;
+        }
     }
 
     /**
@@ -197,8 +232,7 @@ final class ContactHold {
                 }
             }
         }
-        int[] ends = pairs.stream().flatMapToInt(Arrays::stream).distinct().toArray();
-        int[] path = ForwardKinematics.pathsTo(s, ends);
+        int[] path = pathsToEnds(s, pairs.toArray(new int[0][]));
         ForwardKinematics fk = new ForwardKinematics(s);
         double[] row = new double[s.channelCount()];
         int frames = source.frameCount();
@@ -219,6 +253,11 @@ final class ContactHold {
         int radius = (int) Math.ceil(3 * sigma);
         return new ContactFrames(ClipFloor.blurredMaximum(close, radius, sigma), pairs.toArray(new int[0][]),
                 BodyMap.of(s).handContactPairs(), delta);
+    }
+
+    /** The vertices {@link ForwardKinematics#compute(double[], int[])} needs for the ends of {@code pairs}. */
+    private static int[] pathsToEnds(Skeleton s, int[][] pairs) {
+        return ForwardKinematics.pathsTo(s, Arrays.stream(pairs).flatMapToInt(Arrays::stream).distinct().toArray());
     }
 
     /** h_t. */

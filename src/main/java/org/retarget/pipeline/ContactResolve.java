@@ -14,51 +14,43 @@ import org.retarget.skeleton.Skeleton;
  * two contact parts within Δ ({@link ContactHold.ContactFrames#touching}) and the smoothed frame's
  * hands' contact error E ({@link ContactHold.ContactFrames#error}: the wrists, each fingertip with
  * the head top) is above the solved frame's by more than {@value #LIFT} Δ, the smoothed row is
- * re-solved ({@link FloorSolves#resolved}: the stage's terms but the feet's, the inter-frame terms
- * tied to the previous frame's output, from the smoothed row) and moved along the geodesic to the
- * re-solved row by n_t, the spread ({@link ClipFloor#blurredMaximum(double[])}) of whether the
- * source's hands touch, as the clip floor's rows near contact are. Frames come in order; the rows
- * before the re-solve are kept ({@link #unresolved}) for a clip whose residual is then above the
- * transfer's: the floor starts from them (it re-solves its rows near contact itself), and where it
- * finds them at most the transfer's it leaves them so, without the re-solve. Those rows are the
- * smoothed ones before {@link TransferFloor}, so there a frame may end above its transfer frame's
- * error (the clip not).
+ * re-solved and blended in ({@link BlendedResolve}: moved along the geodesic to the row re-solved
+ * from it by n_t, the spread of whether the source's hands touch), as the clip floor's rows near
+ * contact are. Frames come in order; the rows before the re-solve are kept ({@link #unresolved})
+ * for a clip whose residual is then above the transfer's: the floor starts from them (it re-solves
+ * its rows near contact itself), and where it finds them at most the transfer's it leaves them so,
+ * without the re-solve. Those rows are the smoothed ones before {@link TransferFloor}, so there a
+ * frame may end above its transfer frame's error (the clip not).
  */
 final class ContactResolve {
     /** The least rise of the hands' contact error, in Δ, that the smoothing must cause for a re-solve. */
     static final double LIFT = 0.01;
 
-    private final Skeleton target;
     private final Motion transfer;
     private final ContactHold.ContactFrames contact;
-    private final Supplier<FloorSolves> supplier;
     /** n_t. */
     private final double[] spread;
+    private final BlendedResolve resolve;
     private final int channels;
     private final ForwardKinematics fk;
     private final double[] row;
     private final double[] solvedRow;
     private final double[] transferRow;
-    private final double[] moved;
     /** Per frame re-solved its row before (null elsewhere). */
     private final double[][] before;
-    private FloorSolves solves;
-    private double[] previousOutput;
     private int next;
 
     private ContactResolve(Skeleton target, Motion transfer, ContactHold.ContactFrames contact, double[] spread,
-            Supplier<FloorSolves> supplier) {
-        this.target = target;
+            Supplier<FloorSolves> solves) {
         this.transfer = transfer;
         this.contact = contact;
         this.spread = spread;
-        this.supplier = supplier;
+        this.resolve = new BlendedResolve(target, solves, spread);
         this.channels = target.channelCount();
         this.fk = new ForwardKinematics(target);
         this.row = new double[channels];
         this.solvedRow = new double[channels];
         this.transferRow = new double[channels];
-        this.moved = new double[channels];
         this.before = new double[spread.length][];
     }
 
@@ -69,18 +61,13 @@ final class ContactResolve {
      */
     static ContactResolve of(Skeleton target, Motion source, Motion transfer, ContactHold.ContactFrames contact,
             Supplier<FloorSolves> solves) {
-        if (contact == null) {
-            return null;
-        }
-        ForwardKinematics sourceFk = new ForwardKinematics(source.skeleton());
-        double[] sourceRow = new double[source.skeleton().channelCount()];
-        double[] near = new double[source.frameCount()];
-        boolean any = false;
-        for (int t = 0; t < near.length; t++) {
-            near[t] = contact.touching(sourceFk.compute(source.copyFrame(t, sourceRow)).positions()) ? 1 : 0;
-            any |= near[t] > 0;
-        }
-        return any ? new ContactResolve(target, transfer, contact, ClipFloor.blurredMaximum(near), solves) : null;
+        ContactHold.NearContact near = contact != null ? contact.nearContact(source) : null;
+        return near != null && near.any() ? new ContactResolve(target, transfer, contact, near.spread(), solves) : null;
+    }
+
+    /** n_t, the spread of whether the source's hands touch ({@link ContactHold.NearContact#spread}); not to be changed. */
+    double[] spread() {
+        return spread;
     }
 
     /**
@@ -100,22 +87,12 @@ final class ContactResolve {
             double smoothedError = contact.error(source, fk.compute(row).positions());
             lifted = smoothedError > contact.error(source, fk.compute(solvedRow).positions()) + LIFT * contact.delta();
         }
-        if (solves == null && lifted) {
-            solves = supplier.get();
-            for (int s = 0; s < t; s++) {
-                solves.skip(s);
-            }
-        }
         if (!lifted) {
-            if (solves != null) {
-                solves.skip(t);
-            }
+            resolve.skip(t);
             return;
         }
         transfer.copyFrame(t, transferRow);
-        double[] resolved = solves.resolved(t, previousSource, source, row, t == 0 ? null : previousOutput, transferRow,
-                transferPositions);
-        DeviationSmoothing.scaleDeviation(target, resolved, row, spread[t], moved);
+        double[] moved = resolve.moved(t, previousSource, source, row, transferRow, transferPositions);
         before[t] = row.clone();
         System.arraycopy(moved, 0, out, t * channels, channels);
     }
@@ -124,7 +101,7 @@ final class ContactResolve {
     void finished(int t, double[] out) {
         next = t + 1;
         if (next < spread.length && spread[next] > 0) {
-            previousOutput = fk.compute(Arrays.copyOfRange(out, t * channels, (t + 1) * channels)).positions().clone();
+            resolve.follows(Arrays.copyOfRange(out, t * channels, (t + 1) * channels));
         }
     }
 

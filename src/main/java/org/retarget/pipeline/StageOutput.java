@@ -267,7 +267,8 @@ final class StageOutput {
             clipFloored = moved || rows != out;
         }
         if (clipFloor && !clipFloored && contactResolve != null && runSolves != null) {
-            runsSolved = ClipFloor.solvedOnRuns(out, base, source, dgp, turn, contact.get(), runSolves.get()) > 0;
+            runsSolved = ClipFloor.solvedOnRuns(out, base, source, dgp, turn, contact.get(), contactResolve.spread(),
+                    runSolves.get()) > 0;
         }
         return Motion.ofOwned(target, source.frameTimeSeconds(), frames, out);
     }

@@ -31,7 +31,7 @@ import org.retarget.solve.StopReason;
  *     {@link DgpSettings#precondition()}, recomputed at restarts and every
  *     {@value #PRECONDITIONER_PERIOD} frames;</li>
  * <li>the spectral step λ of the previous solve starts the next one when
- *     {@link DgpSettings#carrySpectralStep()} (a restart starts from SPG2's own λ0);</li>
+ *     {@link DgpSettings#carrySpectralStep()} (after {@link #resetSpectralStep}, SPG2's own λ0: the stage loop resets it at each restart);</li>
  * <li>with {@link DgpSettings#transferCheck()} a frame t &gt; 0 starts from the transfer's angles
  *     when σ_t is lower there than at θ0 (two evaluations, counted);</li>
  * <li>the terms no free variable moves are summed once per frame, at the transfer's positions
@@ -148,7 +148,8 @@ final class FrameSolver {
     /**
      * Solves frame {@code t} with {@code terms} from {@code theta0} (after {@link #prepare});
      * {@code transferRow} holds the channel values of the non-variables (position channels),
-     * {@code transferPositions} the transfer's positions of the frame (three per target vertex).
+     * {@code transferPositions} the transfer's positions of the frame (three per target vertex);
+     * {@code restart} recomputes the preconditioner (the spectral step is reset by {@link #resetSpectralStep}).
      */
     Solution solve(int t, FrameInstance terms, double[] transferRow, double[] transferPositions, double[] theta0,
             boolean restart) {

@@ -78,7 +78,7 @@ final class BatchRun {
             c.warnIfUpAxisDoubtful(in, file.motion(), err);
             Retargeted r;
             try {
-                r = retargeter.retarget(file.motion(), c.morphology(file.motion().skeleton(), specs));
+                r = retargeter.retarget(file.motion(), c.morphology(file.motion(), specs));
             } catch (RootTranslation.NoHipHeight e) {
                 throw new UserError(ExitCode.USAGE, RetargetCommand.noHipHeight(e), e);
             }

@@ -49,6 +49,7 @@ public final class InspectCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         Motion motion = file.motion();
         Skeleton s = motion.skeleton();
+        int translated = RootTranslation.translatedJoint(motion);
         int joints = s.jointNames().size();
         double ft = motion.frameTimeSeconds();
         out.printf(Locale.ROOT, "file        %s%n", input);
@@ -58,15 +59,18 @@ public final class InspectCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "vertices    %d joints, %d End Sites, %d channels per frame%n", joints,
                 s.vertexCount() - joints, s.channelCount());
         out.printf(Locale.ROOT, "height      %s (largest extent of the rest pose)%n", number(s.height()));
-        out.printf(Locale.ROOT, "hip height  %s (root above the lowest point of the rest pose along %s)%n",
-                number(RootTranslation.hipHeight(s, upAxis)), "xyz".charAt(upAxis));
+        boolean rootTranslated = s.parent(translated) < 0;
+        out.printf(Locale.ROOT, "hip height  %s (%s above the lowest point of %s along %s)%n",
+                number(RootTranslation.hipHeight(s, upAxis, translated)), s.name(translated)
+                        + (rootTranslated ? "" : ", which carries the translation,"),
+                rootTranslated ? "the rest pose" : "its subtree in the rest pose", "xyz".charAt(upAxis));
         out.println();
         out.println("joint tree: NAME  OFFSET x y z  |bone| (length of OFFSET)  CHANNELS (rotation order)");
         for (int v = 0; v < s.vertexCount(); v++) {
             out.println(treeLine(s, v));
         }
         out.println();
-        printBoneGroups(out, s);
+        printBoneGroups(out, s, RootTranslation.unscalableBone(s, translated));
         printLandmarks(out, s);
         RepresentCommand.printDegreesOfFreedom(out, s);
         out.flush();
@@ -89,21 +93,26 @@ public final class InspectCommand implements Callable<Integer> {
         out.println();
     }
 
-    /** One line per group: its bones as {@code Parent→Child}, or that it does not resolve here. */
-    static void printBoneGroups(PrintWriter out, Skeleton s) {
+    /**
+     * One line per group: its bones as {@code Parent→Child}, or that it does not resolve here; the
+     * bone {@code unscalable} ({@link RootTranslation#unscalableBone}, −1 for none) is left out of
+     * every group, with a line saying why.
+     */
+    static void printBoneGroups(PrintWriter out, Skeleton s, int unscalable) {
         BoneGroups groups = BoneGroups.of(s);
         out.println("bone groups (for --scale GROUP=FACTOR; a bone Parent→Joint is the OFFSET of Joint):");
         int width = 0;
         for (String g : BoneGroups.GROUP_NAMES) {
             width = Math.max(width, g.length());
         }
+        String still = unscalable >= 0 ? groups.describe(unscalable) : null;
         for (String g : BoneGroups.GROUP_NAMES) {
-            List<Integer> bones = groups.bones(g);
+            List<Integer> bones = groups.bones(g).stream().filter(b -> b != unscalable).toList();
             String list;
             if (bones.isEmpty()) {
-                list = "(does not resolve on this skeleton)";
+                list = groups.bones(g).isEmpty() ? "(does not resolve on this skeleton)" : "(only " + still + ", below)";
             } else if (g.equals("all")) {
-                list = bones.size() + " bones: every OFFSET but the root's";
+                list = bones.size() + " bones: every OFFSET but the root's" + (still != null ? " and " + still : "");
             } else {
                 List<String> names = new ArrayList<>();
                 for (int b : bones) {
@@ -112,6 +121,10 @@ public final class InspectCommand implements Callable<Integer> {
                 list = String.join(", ", names);
             }
             out.printf(Locale.ROOT, "  %-" + width + "s  %s%n", g, list);
+        }
+        if (still != null) {
+            out.printf(Locale.ROOT, "  (%s is in no group: the position channels of %s carry the clip's translation and"
+                    + " replace its OFFSET, so scaling it changes nothing)%n", still, s.name(unscalable));
         }
     }
 

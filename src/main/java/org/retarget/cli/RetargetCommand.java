@@ -202,7 +202,7 @@ public final class RetargetCommand implements Callable<Integer> {
         warnIfNoEdit(specs);
         Motion source = file.motion();
         warnIfUpAxisDoubtful(input, source, spec.commandLine().getErr());
-        Morphology morphology = morphology(source.skeleton(), specs);
+        Morphology morphology = morphology(source, specs);
         Retargeted result;
         try {
             result = retargeter.retarget(source, morphology);
@@ -294,9 +294,12 @@ public final class RetargetCommand implements Callable<Integer> {
     /**
      * The target morphology: {@code --target-skeleton} first (the same tree: its offsets; another rig:
      * the character, along the automatic or {@code --map} correspondence), then every {@code --scale}
-     * in order, on the target's bones.
+     * in order, on the target's bones, but for {@link RootTranslation#unscalableBone} of the clip, which
+     * keeps its OFFSET from before the edits (scaling it would change no pose); a {@code --scale} whose
+     * one bone it is is refused, like a name that resolves to no bone.
      */
-    Morphology morphology(Skeleton skeleton, List<MorphologySpec> specs) {
+    Morphology morphology(Motion source, List<MorphologySpec> specs) {
+        Skeleton skeleton = source.skeleton();
         Morphology m = Morphology.identity(skeleton);
         if (targetSkeleton != null) {
             Skeleton other = otherSkeleton();
@@ -321,14 +324,24 @@ public final class RetargetCommand implements Callable<Integer> {
                 warnIfUnusedAcrossRigs();
             }
         }
+        int unscalable = m.acrossRigs() ? -1
+                : RootTranslation.unscalableBone(skeleton, RootTranslation.translatedJoint(source));
+        Morphology unscaled = m;
         for (MorphologySpec s : specs) {
             try {
+                if (unscalable >= 0 && m.bones(s.name()).equals(List.of(unscalable))) {
+                    String joint = skeleton.name(unscalable);
+                    throw new UserError(ExitCode.USAGE, "--scale " + s + ": its one bone "
+                            + skeleton.name(skeleton.parent(unscalable)) + "→" + joint + " changes nothing: the position"
+                            + " channels of " + joint + " replace that OFFSET (they carry the clip's translation, which"
+                            + " --root-translation scale scales)");
+                }
                 m = m.scaled(List.of(s));
             } catch (MorphologyException e) {
                 throw new UserError(ExitCode.USAGE, "--scale " + s + ": " + e.getMessage(), e);
             }
         }
-        return m;
+        return unscalable >= 0 ? m.withBoneOf(unscaled, unscalable) : m;
     }
 
     /** The dgp options that act on one skeleton tree only (onto another rig dgp has none of these terms or floors). */

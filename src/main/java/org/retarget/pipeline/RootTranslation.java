@@ -113,6 +113,25 @@ public enum RootTranslation {
         return best >= 0 ? best : placed >= 0 ? placed : Math.max(positioned, 0);
     }
 
+    /**
+     * The bone no {@code --scale} changes: the OFFSET of the translated joint {@code joint} when it is
+     * not a root and its position channels replace all three components (they carry the clip's
+     * translation, which only the root treatment changes: {@link AngleTransfer}), so that scaling it
+     * moves no vertex; else −1. Bandai Namco's {@code joint_Root → Hips}.
+     */
+    public static int unscalableBone(Skeleton s, int joint) {
+        if (s.parent(joint) < 0) {
+            return -1;
+        }
+        boolean[] replaced = new boolean[3];
+        for (Channel c : s.channels(joint)) {
+            if (!c.isRotation()) {
+                replaced[c.axis()] = true;
+            }
+        }
+        return replaced[0] && replaced[1] && replaced[2] ? joint : -1;
+    }
+
     /** A clip's channel values by frame and column. */
     @FunctionalInterface
     private interface ChannelValues {

@@ -118,6 +118,23 @@ public final class Morphology {
     }
 
     /**
+     * This morphology of one tree with the bone ending at {@code v} as {@code other} (of the same
+     * source) has it, offset and factor: the edits since {@code other} undone on that bone.
+     */
+    public Morphology withBoneOf(Morphology other, int v) {
+        if (correspondence != null || other.correspondence != null || other.source != source) {
+            throw new IllegalStateException("withBoneOf is for morphologies of one source tree");
+        }
+        double[] offsets = target.offsets();
+        double[] f = factors.clone();
+        for (int a = 0; a < 3; a++) {
+            offsets[3 * v + a] = other.target.offset(v, a);
+        }
+        f[v] = other.factors[v];
+        return new Morphology(source, target.withOffsets(offsets), f, null);
+    }
+
+    /**
      * Takes every offset from {@code other}: vertex by vertex when it is the same tree
      * ({@link Skeleton#sameTopology}), else matched by vertex name (End Sites by their generated
      * names {@code <parent>_End}); {@code other} may have extra joints. Fails naming the vertices

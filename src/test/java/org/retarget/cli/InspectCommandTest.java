@@ -1,12 +1,15 @@
 package org.retarget.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.retarget.bvh.SharedBvhData;
 
 class InspectCommandTest {
@@ -51,5 +54,28 @@ class InspectCommandTest {
         assertTrue(run.out().contains("\n  shoulders   LeftShoulder→LeftArm, RightShoulder→RightArm\n"), run.out());
         assertTrue(run.out().contains("\n  thighs      LeftUpLeg→LeftLeg, RightUpLeg→RightLeg\n"), run.out());
         assertTrue(run.out().contains("frames      2752\nframe time  0.0083333 s (120.0005 fps), duration 22.9332 s\n"), run.out());
+        assertTrue(run.out().contains("\nhip height  16.289 (Hips above the lowest point of the rest pose along y)\n"), run.out());
+        assertTrue(run.out().contains("\n  spine       Hips→LowerBack, LowerBack→Spine, Spine→Spine1\n"), run.out());
+        assertTrue(run.out().contains("\n  all         37 bones: every OFFSET but the root's\n"), run.out());
+        assertFalse(run.out().contains("is in no group"), run.out());
+    }
+
+    /**
+     * Below a still {@code joint_Root} at the floor's origin the translation is on {@code Hips}: the hip
+     * height is that of Hips (not of the root, 0.0125 above the toes, or 0 where the rest pose lies),
+     * and {@code joint_Root → Hips}, whose OFFSET the translation replaces, is in no group.
+     */
+    @ParameterizedTest
+    @CsvSource({"edge/channel_count/bvhio_test_root3channels.bvh, 1.1402", "other/bvhio/bvhio_file2_jointRoot_6ch.bvh, 6.4694"})
+    void theTranslatedJointGivesTheHipHeightAndItsOffsetIsInNoGroup(String file, String hipHeight) {
+        CommandRun run = CommandRun.of("inspect", SharedBvhData.file(file).toString());
+        assertEquals(0, run.exitCode(), run.err());
+        String out = run.out();
+        assertTrue(out.contains("\nhip height  " + hipHeight + " (Hips, which carries the translation, above the lowest point"
+                + " of its subtree in the rest pose along y)\n"), out);
+        assertTrue(out.contains("\n  spine       Hips→Spine, Spine→Chest\n"), out);
+        assertTrue(out.contains("\n  all         25 bones: every OFFSET but the root's and joint_Root→Hips\n"), out);
+        assertTrue(out.contains("\n  (joint_Root→Hips is in no group: the position channels of Hips carry the clip's"
+                + " translation and replace its OFFSET, so scaling it changes nothing)\n"), out);
     }
 }

@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.bvh.BvhReader;
@@ -101,6 +102,37 @@ class RetargetCommandTest {
                 + " forearms, hands, arms, thighs, shins, feet, legs, spine, neck, head, all (resolving here: head,"
                 + " all)\n", run.err());
         assertEquals(1, run.err().lines().count());
+    }
+
+    /**
+     * Below a still {@code joint_Root} the position channels of the translated {@code Hips} replace its
+     * OFFSET: a {@code --scale} that reaches only {@code joint_Root → Hips} is refused like an unknown
+     * name, in one line, and nothing is written; {@code spine} reaches other bones too, and the output
+     * keeps that OFFSET.
+     */
+    @Test
+    void aScaleOfTheTranslatedJointsOffsetAloneIsRefused() {
+        Path in = SharedBvhData.file("edge/channel_count/bvhio_test_root3channels.bvh");
+        Path out = dir.resolve("out.bvh");
+        for (String spec : List.of("joint_Root=1.2", "joint_*=1.2")) {
+            CommandRun run = CommandRun.of(in.toString(), "--method", "transfer", "--scale", spec, "-o", out.toString());
+            assertEquals(2, run.exitCode(), run.err());
+            assertEquals("retarget: --scale " + spec + ": its one bone joint_Root→Hips changes nothing: the position"
+                    + " channels of Hips replace that OFFSET (they carry the clip's translation, which --root-translation"
+                    + " scale scales)\n", run.err());
+            assertFalse(Files.exists(out));
+        }
+        CommandRun spine = CommandRun.of(in.toString(), "--method", "transfer", "--scale", "spine=1.2", "-o", out.toString(),
+                "-q");
+        assertEquals(0, spine.exitCode(), spine.err());
+        Skeleton before = BvhReader.read(in).motion().skeleton();
+        Skeleton after = BvhReader.read(out).motion().skeleton();
+        int hips = before.indexOf("Hips");
+        int chest = before.indexOf("Chest");
+        for (int a = 0; a < 3; a++) {
+            assertEquals(before.offset(hips, a), after.offset(hips, a), "Hips");
+            assertEquals(1.2 * before.offset(chest, a), after.offset(chest, a), 1e-12, "Chest");
+        }
     }
 
     @Test

@@ -74,6 +74,20 @@ class MorphologyTest {
     }
 
     @Test
+    void withBoneOfUndoesTheEditsOnOneBone() {
+        Morphology before = Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("all=0.5")));
+        Morphology after = before.scaled(List.of(MorphologySpec.parse("all=3")));
+        int arm = after.target().indexOf("LeftForeArm");
+        Morphology kept = after.withBoneOf(before, arm);
+        assertEquals(0.5, factorOf(kept, "LeftForeArm"), 1e-12);
+        assertEquals(1.5, factorOf(kept, "RightForeArm"), 1e-12);
+        for (int a = 0; a < 3; a++) {
+            assertEquals(before.target().offset(arm, a), kept.target().offset(arm, a), 0.0);
+        }
+        assertEquals(1.5, factorOf(after, "LeftForeArm"), 1e-12);
+    }
+
+    @Test
     void editsComposeInOrder() {
         Morphology m = Morphology.identity(body()).scaled(List.of(MorphologySpec.parse("all=2"),
                 MorphologySpec.parse("LeftArm=0.25")));

@@ -123,8 +123,8 @@ public final class InspectCommand implements Callable<Integer> {
             out.printf(Locale.ROOT, "  %-" + width + "s  %s%n", g, list);
         }
         if (still != null) {
-            out.printf(Locale.ROOT, "  (%s is in no group: the position channels of %s carry the clip's translation and"
-                    + " replace its OFFSET, so scaling it changes nothing)%n", still, s.name(unscalable));
+            out.printf(Locale.ROOT, "  (%s is in no group: scaling it changes nothing, %s is placed by its position"
+                    + " channels, the clip's translation)%n", still, s.name(unscalable));
         }
     }
 

@@ -332,9 +332,9 @@ public final class RetargetCommand implements Callable<Integer> {
                 if (unscalable >= 0 && m.bones(s.name()).equals(List.of(unscalable))) {
                     String joint = skeleton.name(unscalable);
                     throw new UserError(ExitCode.USAGE, "--scale " + s + ": its one bone "
-                            + skeleton.name(skeleton.parent(unscalable)) + "→" + joint + " changes nothing: the position"
-                            + " channels of " + joint + " replace that OFFSET (they carry the clip's translation, which"
-                            + " --root-translation scale scales)");
+                            + skeleton.name(skeleton.parent(unscalable)) + "→" + joint + " changes nothing: " + joint
+                            + " is placed by its position channels, the clip's translation (--root-translation scale"
+                            + " scales that)");
                 }
                 m = m.scaled(List.of(s));
             } catch (MorphologyException e) {

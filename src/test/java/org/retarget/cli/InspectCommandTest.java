@@ -75,7 +75,7 @@ class InspectCommandTest {
                 + " of its subtree in the rest pose along y)\n"), out);
         assertTrue(out.contains("\n  spine       Hips→Spine, Spine→Chest\n"), out);
         assertTrue(out.contains("\n  all         25 bones: every OFFSET but the root's and joint_Root→Hips\n"), out);
-        assertTrue(out.contains("\n  (joint_Root→Hips is in no group: the position channels of Hips carry the clip's"
-                + " translation and replace its OFFSET, so scaling it changes nothing)\n"), out);
+        assertTrue(out.contains("\n  (joint_Root→Hips is in no group: scaling it changes nothing, Hips is placed by its"
+                + " position channels, the clip's translation)\n"), out);
     }
 }

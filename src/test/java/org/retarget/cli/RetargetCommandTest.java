@@ -117,9 +117,9 @@ class RetargetCommandTest {
         for (String spec : List.of("joint_Root=1.2", "joint_*=1.2")) {
             CommandRun run = CommandRun.of(in.toString(), "--method", "transfer", "--scale", spec, "-o", out.toString());
             assertEquals(2, run.exitCode(), run.err());
-            assertEquals("retarget: --scale " + spec + ": its one bone joint_Root→Hips changes nothing: the position"
-                    + " channels of Hips replace that OFFSET (they carry the clip's translation, which --root-translation"
-                    + " scale scales)\n", run.err());
+            assertEquals("retarget: --scale " + spec + ": its one bone joint_Root→Hips changes nothing: Hips is placed"
+                    + " by its position channels, the clip's translation (--root-translation scale scales that)\n",
+                    run.err());
             assertFalse(Files.exists(out));
         }
         CommandRun spine = CommandRun.of(in.toString(), "--method", "transfer", "--scale", "spine=1.2", "-o", out.toString(),

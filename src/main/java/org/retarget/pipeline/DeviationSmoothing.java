@@ -25,6 +25,16 @@ import org.retarget.skeleton.Skeleton;
  * (else a deviation crossing π, whose log flips from about +π u to −π u, would average to about 0:
  * the transfer's rotation where the solve turned the joint half round).
  *
+ * <p><b>The side of a large correction.</b> The same correction seen from the parent's side,
+ * <pre>  l_t = log(R̂_t R_t⁻¹) = R_t r_t,</pre>
+ * is smooth where r_t is not: a correction about an axis fixed in the parent's frame (on a joint's
+ * first Euler channel, say) is R_t⁻¹ conjugated in the joint's own frame, and turns with the
+ * source's angles below it. Where a joint's |r_s| reaches {@value #SIDE_RADIANS} rad within frame t's
+ * kernel (and none passes π/2), frame t averages the side whose deviation is the less rough over the
+ * kernel's frames, Σ_s ‖d_{s+1} − 2d_s + d_{s−1}‖², and a parent-side average is put back as
+ * exp(l̃_t) · R_t. Below that the two sides differ by less than the solve's frame-to-frame noise
+ * (|l − r| ≤ 2|r| sin(θ/2) for a turn θ of R between frames) and the child's side is kept.
+ *
  * <p>The source's own motion — every frequency of it — is carried by R_t untouched; only the
  * frame-to-frame noise a per-frame solve leaves in the correction (each frame stops somewhere in a
  * flat valley of its stress, METHOD.md §3) and the steps where it changes basin are smoothed.
@@ -230,6 +240,10 @@ public final class DeviationSmoothing {
         private final int[] angles;
         /** Per slot (frame t at t mod slots): 3 per rotation, then 1 per angle. */
         private final double[][] deviation;
+        /** Per slot: l_t = R_t r_t of each rotation (3 per rotation), the deviation on the parent's side. */
+        private final double[][] parentDeviation;
+        /** Per slot: |r_t| of each rotation. */
+        private final double[][] size;
         /** Per slot: the transfer's quaternion of each rotation. */
         private final double[][] transferQuaternion;
         /** Per slot: whether some rotation's deviation is above π/2. */
@@ -289,6 +303,8 @@ public final class DeviationSmoothing {
             this.angles = angleList.stream().mapToInt(Integer::intValue).toArray();
             int slots = Math.min(frames, 2 * (kernel.length - 1) + 1);
             this.deviation = new double[slots][3 * rotations.length + angles.length];
+            this.parentDeviation = new double[slots][3 * rotations.length];
+            this.size = new double[slots][rotations.length];
             this.transferQuaternion = new double[slots][4 * rotations.length];
             this.pastQuarterTurn = new boolean[slots];
             this.aligned = new double[3 * rotations.length + angles.length];
@@ -327,8 +343,12 @@ public final class DeviationSmoothing {
             double[] quaternions = transferQuaternion[t % deviation.length];
             // a method per joint: short loops here, so a cold run compiles no copy of this one on the stack
             boolean past = false;
+            double[] sizes = size[t % deviation.length];
+            double[] l = parentDeviation[t % deviation.length];
             for (int j = 0; j < rotations.length; j++) {
-                past |= rotationDeviation(t, j, r, quaternions) > QUARTER_TURN;
+                sizes[j] = rotationDeviation(t, j, r, quaternions);
+                past |= sizes[j] > QUARTER_TURN;
+                rotate(quaternions, 4 * j, r, 3 * j, l);
             }
             pastQuarterTurn[t % deviation.length] = past;
             for (int i = 0; i < angles.length; i++) {
@@ -405,6 +425,10 @@ public final class DeviationSmoothing {
             }
             double[] r = deviation[t % deviation.length];
             for (int j = 0; j < rotations.length; j++) {
+                if (parentSide(t, j, radius)) {
+                    smoothOnParentSide(t, j, radius);
+                    continue;
+                }
                 double rx = sums[3 * j] / weight;
                 double ry = sums[3 * j + 1] / weight;
                 double rz = sums[3 * j + 2] / weight;
@@ -414,13 +438,93 @@ public final class DeviationSmoothing {
                 if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
                     // (else nothing to smooth here, e.g. no correction at all: the solved angles, bit for bit)
                     applyCorrection(out, t * channels, rotations[j], axes[j], transferQuaternion[t % deviation.length],
-                            4 * j, rx, ry, rz, reference, step, result);
+                            4 * j, false, rx, ry, rz, reference, step, result);
                 }
             }
             for (int i = 0; i < angles.length; i++) {
                 int k = 3 * rotations.length + i;
                 // next to the solved value: no 2π jump from it
                 out[t * channels + angles[i]] += sums[k] / weight - r[k];
+            }
+        }
+
+        /**
+         * Whether frame t smooths rotation j on the parent's side: some |r_s| of its kernel's frames
+         * (of t's segment) reaches {@value #SIDE_RADIANS}, none passes π/2, and the parent's side is
+         * the less rough over them (see the class comment); at least three frames.
+         */
+        private boolean parentSide(int t, int j, int radius) {
+            int from = Math.max(0, t - radius);
+            int to = Math.min(frames - 1, t + radius);
+            double largest = 0;
+            for (int s = from; s <= to; s++) {
+                if (segment[s] == segment[t]) {
+                    largest = Math.max(largest, size[s % deviation.length][j]);
+                }
+            }
+            if (largest < SIDE_RADIANS || largest > QUARTER_TURN) {
+                return false;
+            }
+            // the frames of t's segment in its kernel, and the widest symmetric window in them nearest t
+            while (segment[from] != segment[t]) {
+                from++;
+            }
+            while (segment[to] != segment[t]) {
+                to--;
+            }
+            int half = (to - from) / 2;
+            if (half == 0) {
+                return false;
+            }
+            int centre = Math.max(from + half, Math.min(to - half, t));
+            return curvature(parentDeviation, centre, half, 3 * j) < curvature(deviation, centre, half, 3 * j);
+        }
+
+        /**
+         * ‖Σ_k (k² − m) d_{t+k}‖², |k| ≤ h, m the mean of k²: the curvature of the least-squares parabola through
+         * the three values at {@code k} of the slots' {@code d} over 2h + 1 frames, up to a factor (noise
+         * alternating from frame to frame mostly cancels in it; at h = 1 it is the second difference).
+         */
+        private double curvature(double[][] d, int t, int h, int k) {
+            double m = h * (h + 1) / 3.0;
+            double sum = 0;
+            for (int i = k; i < k + 3; i++) {
+                double c = 0;
+                for (int o = -h; o <= h; o++) {
+                    c += (o * o - m) * d[(t + o) % deviation.length][i];
+                }
+                sum += c * c;
+            }
+            return sum;
+        }
+
+        /** Frame t's rotation j of {@code out}: exp(l̃_t) · R_t, l̃_t the kernel's average of l_s over t's segment. */
+        private void smoothOnParentSide(int t, int j, int radius) {
+            double lx = 0;
+            double ly = 0;
+            double lz = 0;
+            double weight = 0;
+            for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
+                if (segment[s] != segment[t]) {
+                    continue;
+                }
+                double g = kernel[Math.abs(s - t)];
+                double[] l = parentDeviation[s % deviation.length];
+                lx += g * l[3 * j];
+                ly += g * l[3 * j + 1];
+                lz += g * l[3 * j + 2];
+                weight += g;
+            }
+            lx /= weight;
+            ly /= weight;
+            lz /= weight;
+            double[] own = parentDeviation[t % deviation.length];
+            double cx = lx - own[3 * j];
+            double cy = ly - own[3 * j + 1];
+            double cz = lz - own[3 * j + 2];
+            if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
+                applyCorrection(out, t * channels, rotations[j], axes[j], transferQuaternion[t % deviation.length],
+                        4 * j, true, lx, ly, lz, reference, step, result);
             }
         }
 
@@ -452,6 +556,9 @@ public final class DeviationSmoothing {
             return out;
         }
     }
+
+    /** From this |r| (radians) on, within a frame's kernel, the smoothing may take the parent's side. */
+    static final double SIDE_RADIANS = 0.2;
 
     /** Past this |r| (π/2) a deviation may enter a neighbour's sum as its other representation. */
     static final double QUARTER_TURN = Math.PI / 2;
@@ -516,18 +623,20 @@ public final class DeviationSmoothing {
                 continue;
             }
             double scale = sign * keep * 2 * StrictArcs.atan2(sine, sign * d[0]) / sine;
-            applyCorrection(result, 0, columns, axes, q, 0, scale * d[1], scale * d[2], scale * d[3], reference, step,
-                    product);
+            applyCorrection(result, 0, columns, axes, q, 0, false, scale * d[1], scale * d[2], scale * d[3], reference,
+                    step, product);
         }
     }
 
     /**
      * Writes into the row at {@code row} the Euler triple (in {@code order}, nearest the row's own)
-     * of the transfer's quaternion at {@code transfer[at…]} times exp of the rotation vector r.
-     * A method of its own per frame, so the JIT compiles it once rather than inside the frame loop.
+     * of the transfer's quaternion at {@code transfer[at…]} times exp of the rotation vector r — or,
+     * {@code onParentSide}, of exp(r) times it. A method of its own per frame, so the JIT compiles it
+     * once rather than inside the frame loop.
      */
     private static void applyCorrection(double[] out, int row, int[] columns, int[] axes, double[] transfer,
-            int at, double rx, double ry, double rz, double[] reference, double[] step, double[] result) {
+            int at, boolean onParentSide, double rx, double ry, double rz, double[] reference, double[] step,
+            double[] result) {
         double angle = Math.sqrt(rx * rx + ry * ry + rz * rz);
         double half = angle / 2;
         double s = angle < 1e-12 ? 0.5 : Math.sin(half) / angle;
@@ -535,7 +644,11 @@ public final class DeviationSmoothing {
         step[1] = s * rx;
         step[2] = s * ry;
         step[3] = s * rz;
-        multiply(transfer, at, step, result);
+        if (onParentSide) {
+            multiplyBy(step, transfer, at, result);
+        } else {
+            multiply(transfer, at, step, result);
+        }
         double[] angles = taitBryanAngles(result, axes);
         for (int k = 0; k < 3; k++) {
             reference[k] = out[row + columns[k]];
@@ -616,6 +729,39 @@ public final class DeviationSmoothing {
         q[1] = x;
         q[2] = y;
         q[3] = z;
+    }
+
+    /** out = a · b[from..from+3], Hamilton product (w, x, y, z). */
+    private static void multiplyBy(double[] a, double[] b, int from, double[] out) {
+        double bw = b[from];
+        double bx = b[from + 1];
+        double by = b[from + 2];
+        double bz = b[from + 3];
+        out[0] = a[0] * bw - a[1] * bx - a[2] * by - a[3] * bz;
+        out[1] = a[0] * bx + a[1] * bw + a[2] * bz - a[3] * by;
+        out[2] = a[0] * by - a[1] * bz + a[2] * bw + a[3] * bx;
+        out[3] = a[0] * bz + a[1] * by - a[2] * bx + a[3] * bw;
+    }
+
+    /**
+     * out[3j…] = the vector v[k…k+2] turned by the unit quaternion q[at…] (w, u): v + 2w (u × v) + 2u × (u × v),
+     * j = k / 3.
+     */
+    private static void rotate(double[] q, int at, double[] v, int k, double[] out) {
+        double w = q[at];
+        double ux = q[at + 1];
+        double uy = q[at + 2];
+        double uz = q[at + 3];
+        double vx = v[k];
+        double vy = v[k + 1];
+        double vz = v[k + 2];
+        // c = u × v
+        double cx = uy * vz - uz * vy;
+        double cy = uz * vx - ux * vz;
+        double cz = ux * vy - uy * vx;
+        out[k] = vx + 2 * (w * cx + uy * cz - uz * cy);
+        out[k + 1] = vy + 2 * (w * cy + uz * cx - ux * cz);
+        out[k + 2] = vz + 2 * (w * cz + ux * cy - uy * cx);
     }
 
     /** out = a[from..from+3] · b, Hamilton product (w, x, y, z). */

@@ -58,6 +58,11 @@ class DeviationSmoothingTest {
 
     /** {@code transfer} with every local rotation R replaced by R · D_t, and the hinge angle + h_t. */
     private static Motion corrected(Motion transfer, QuaternionRotation[] d, double[] hinge) {
+        return corrected(transfer, d, hinge, false);
+    }
+
+    /** {@link #corrected(Motion, QuaternionRotation[], double[])}, or with D_t · R ({@code onParentSide}). */
+    private static Motion corrected(Motion transfer, QuaternionRotation[] d, double[] hinge, boolean onParentSide) {
         Skeleton s = transfer.skeleton();
         double[] v = transfer.values();
         int c = s.channelCount();
@@ -66,7 +71,7 @@ class DeviationSmoothingTest {
                 AxisSequence order = joint[0] == 3 ? AxisSequence.ZXY : AxisSequence.ZYX;
                 QuaternionRotation r = QuaternionRotation.fromAxisAngleSequence(AxisAngleSequence.createRelative(order,
                         v[t * c + joint[0]], v[t * c + joint[1]], v[t * c + joint[2]]));
-                double[] a = r.multiply(d[t]).toAxisAngleSequence(
+                double[] a = (onParentSide ? d[t].multiply(r) : r.multiply(d[t])).toAxisAngleSequence(
                         AxisReferenceFrame.RELATIVE, order)
                         .getAngles();
                 // the same rotation through another triple: 2π shifts, or the other Tait–Bryan triple
@@ -127,6 +132,39 @@ class DeviationSmoothingTest {
         for (int i = 0; i < a.length; i++) {
             assertTrue(Math.abs(a[i] - b[i]) < 1e-6, "column " + i % 10 + ": " + a[i] + " vs " + b[i]);
         }
+    }
+
+    /**
+     * A correction of 0.4 rad fixed in the parent's frame, D · R_t, under the source's fast turns: on the
+     * joint's own side it is R_t⁻¹ D R_t and turns with them, so averaged there it would move (by 0.02
+     * here); averaged on the parent's side, where it is constant, it passes unchanged.
+     */
+    @Test
+    void aLargeCorrectionFixedInTheParentsFramePassesUnchanged() {
+        Motion t = transfer(skeleton());
+        QuaternionRotation[] d = new QuaternionRotation[FRAMES];
+        for (int i = 0; i < FRAMES; i++) {
+            d[i] = QuaternionRotation.fromAxisAngle(Vector3D.of(1, 2, -1), 0.4);
+        }
+        Motion solved = corrected(t, d, new double[FRAMES], true);
+        Motion out = DeviationSmoothing.smooth(solved, t, 1);
+        assertTrue(largestPositionDifference(solved, out) < 1e-9, "moved by " + largestPositionDifference(solved, out));
+    }
+
+    /**
+     * Below {@value DeviationSmoothing#SIDE_RADIANS} rad the deviation stays on the joint's own side,
+     * where a correction fixed in the parent's frame turns: it is averaged there (and moves).
+     */
+    @Test
+    void aSmallCorrectionIsAveragedOnTheJointsOwnSide() {
+        Motion t = transfer(skeleton());
+        QuaternionRotation[] d = new QuaternionRotation[FRAMES];
+        for (int i = 0; i < FRAMES; i++) {
+            d[i] = QuaternionRotation.fromAxisAngle(Vector3D.of(1, 2, -1), 0.9 * DeviationSmoothing.SIDE_RADIANS);
+        }
+        Motion solved = corrected(t, d, new double[FRAMES], true);
+        Motion out = DeviationSmoothing.smooth(solved, t, 1);
+        assertTrue(largestPositionDifference(solved, out) > 1e-3, "moved by " + largestPositionDifference(solved, out));
     }
 
     /**

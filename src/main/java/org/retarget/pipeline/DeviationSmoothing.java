@@ -28,12 +28,16 @@ import org.retarget.skeleton.Skeleton;
  * <p><b>The side of a large correction.</b> The same correction seen from the parent's side,
  * <pre>  l_t = log(R̂_t R_t⁻¹) = R_t r_t,</pre>
  * is smooth where r_t is not: a correction about an axis fixed in the parent's frame (on a joint's
- * first Euler channel, say) is R_t⁻¹ conjugated in the joint's own frame, and turns with the
- * source's angles below it. Where a joint's |r_s| reaches {@value #SIDE_RADIANS} rad within frame t's
- * kernel (and none passes π/2), frame t averages the side whose deviation is the less rough over the
- * kernel's frames, Σ_s ‖d_{s+1} − 2d_s + d_{s−1}‖², and a parent-side average is put back as
- * exp(l̃_t) · R_t. Below that the two sides differ by less than the solve's frame-to-frame noise
- * (|l − r| ≤ 2|r| sin(θ/2) for a turn θ of R between frames) and the child's side is kept.
+ * first Euler channel, say) is conjugated by R_t in the joint's own frame and turns with the source's
+ * angles there; a correction fixed in the joint's frame (its last channel) turns on the parent's side.
+ * Where a joint's |r_s| reaches {@value #SIDE_RADIANS} rad within frame t's kernel (and none passes
+ * π/2), frame t averages l_s instead when the parent's side curves at most {@value #SIDE_CURVATURE}
+ * times as much there — the curvature ‖Σ_k (k² − m) d_{c+k}‖² of the least-squares parabola through
+ * the widest symmetric window |k| ≤ h of the kernel's frames of t's segment, centred at c nearest t
+ * (m the mean of k²; noise alternating from frame to frame mostly cancels in it) — and puts the
+ * average back as exp(l̃_t) · R_t. Elsewhere the two sides' averages differ by about |r| times the
+ * turn of R_t across the kernel, or the curvatures by the solve's own noise rather than by a side's
+ * turning, and the joint's own side is kept.
  *
  * <p>The source's own motion — every frequency of it — is carried by R_t untouched; only the
  * frame-to-frame noise a per-frame solve leaves in the correction (each frame stops somewhere in a
@@ -450,8 +454,8 @@ public final class DeviationSmoothing {
 
         /**
          * Whether frame t smooths rotation j on the parent's side: some |r_s| of its kernel's frames
-         * (of t's segment) reaches {@value #SIDE_RADIANS}, none passes π/2, and the parent's side is
-         * the less rough over them (see the class comment); at least three frames.
+         * (of t's segment) reaches {@value #SIDE_RADIANS}, none passes π/2, and the parent's side curves
+         * at most {@value #SIDE_CURVATURE} times as much over them (see the class comment); at least three frames.
          */
         private boolean parentSide(int t, int j, int radius) {
             int from = Math.max(0, t - radius);
@@ -477,7 +481,8 @@ public final class DeviationSmoothing {
                 return false;
             }
             int centre = Math.max(from + half, Math.min(to - half, t));
-            return curvature(parentDeviation, centre, half, 3 * j) < curvature(deviation, centre, half, 3 * j);
+            return curvature(parentDeviation, centre, half, 3 * j)
+                    <= SIDE_CURVATURE * curvature(deviation, centre, half, 3 * j);
         }
 
         /**
@@ -557,8 +562,10 @@ public final class DeviationSmoothing {
         }
     }
 
-    /** From this |r| (radians) on, within a frame's kernel, the smoothing may take the parent's side. */
+    /** From this |r| (radians) on, within a frame's kernel, the smoothing takes the parent's side ... */
     static final double SIDE_RADIANS = 0.2;
+    /** ... where the parent's side curves at most this share of the joint's own side's (squared norms). */
+    static final double SIDE_CURVATURE = 0.1;
 
     /** Past this |r| (π/2) a deviation may enter a neighbour's sum as its other representation. */
     static final double QUARTER_TURN = Math.PI / 2;
@@ -743,10 +750,7 @@ public final class DeviationSmoothing {
         out[3] = a[0] * bz + a[1] * by - a[2] * bx + a[3] * bw;
     }
 
-    /**
-     * out[3j…] = the vector v[k…k+2] turned by the unit quaternion q[at…] (w, u): v + 2w (u × v) + 2u × (u × v),
-     * j = k / 3.
-     */
+    /** out[k…k+2] = the vector v[k…k+2] turned by the unit quaternion q[at…] (w, u): v + 2w (u × v) + 2u × (u × v). */
     private static void rotate(double[] q, int at, double[] v, int k, double[] out) {
         double w = q[at];
         double ux = q[at + 1];

@@ -67,6 +67,17 @@ class AccelerationPopsRealFilesTest {
         }
     }
 
+    @Test
+    void aForearmsLargeCorrectionIsSmoothedWhereItIsSmooth() {
+        // longer arms bend the forearms 23° off the transfer's while their own angles turn fast: averaged on the
+        // joint's own side, where that correction turns with them, the clip had 1.308 × the source's acceleration
+        // (issue 15 was filed at 1.27 ×, the transfer has 1.041 ×); on the parent's side, where it is smooth, 1.16 ×
+        Motion m = SharedBvhData.motion("other/pybvh/pybvh_bvh_test3_crlf_mixed_orders.bvh");
+        RunSummary s = run(m, "arms=1.2").summary();
+        assertTrue(s.accelerationRatio() <= 1.27, s.toString());
+        assertTrue(s.residual() <= s.transferResidual(), s.toString());
+    }
+
     private static DgpRun run(Motion m, String edit) {
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse(edit)));
         return DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });

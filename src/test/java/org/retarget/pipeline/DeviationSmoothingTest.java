@@ -136,7 +136,7 @@ class DeviationSmoothingTest {
 
     /**
      * A correction of 0.4 rad fixed in the parent's frame, D · R_t, under the source's fast turns: on the
-     * joint's own side it is R_t⁻¹ D R_t and turns with them, so averaged there it would move (by 0.02
+     * joint's own side it is R_t⁻¹ D R_t and turns with them, so averaged there it would move (by 0.14
      * here); averaged on the parent's side, where it is constant, it passes unchanged.
      */
     @Test

@@ -71,7 +71,7 @@ class AccelerationPopsRealFilesTest {
     void aForearmsLargeCorrectionIsSmoothedWhereItIsSmooth() {
         // longer arms bend the forearms 23° off the transfer's while their own angles turn fast: averaged on the
         // joint's own side, where that correction turns with them, the clip had 1.308 × the source's acceleration
-        // (issue 15 was filed at 1.27 ×, the transfer has 1.041 ×); on the parent's side, where it is smooth, 1.16 ×
+        // (issue 15 was filed at 1.27 ×, the transfer has 1.041 ×); on the parent's side, where it is smooth, 1.178 ×
         Motion m = SharedBvhData.motion("other/pybvh/pybvh_bvh_test3_crlf_mixed_orders.bvh");
         RunSummary s = run(m, "arms=1.2").summary();
         assertTrue(s.accelerationRatio() <= 1.27, s.toString());

@@ -255,6 +255,8 @@ public final class DeviationSmoothing {
         /** A slot's deviations with the half-turn ones next to the smoothed frame's. */
         private final double[] aligned;
         private final double[] sums;
+        /** Frame t's Σ_s g(s − t) l_s of each rotation. */
+        private final double[] parentSums;
         private final double[] q = new double[4];
         private final double[] solvedQuaternion = new double[4];
         private final double[] d = new double[4];
@@ -313,6 +315,7 @@ public final class DeviationSmoothing {
             this.pastQuarterTurn = new boolean[slots];
             this.aligned = new double[3 * rotations.length + angles.length];
             this.sums = new double[3 * rotations.length + angles.length];
+            this.parentSums = new double[3 * rotations.length];
         }
 
         /** Frame {@code t}'s row of {@code solved} is final (t = 0, 1, … in order); returns {@link #done()}. */
@@ -414,6 +417,7 @@ public final class DeviationSmoothing {
             }
             int radius = kernel.length - 1;
             Arrays.fill(sums, 0);
+            Arrays.fill(parentSums, 0);
             double weight = 0;
             for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
                 if (segment[s] != segment[t]) {
@@ -425,25 +429,14 @@ public final class DeviationSmoothing {
                     rs = nearer(rs, deviation[t % deviation.length]);
                 }
                 accumulate(sums, g, rs);
+                accumulate(parentSums, g, parentDeviation[s % deviation.length]);
                 weight += g;
             }
             double[] r = deviation[t % deviation.length];
             for (int j = 0; j < rotations.length; j++) {
-                if (parentSide(t, j, radius)) {
-                    smoothOnParentSide(t, j, radius);
-                    continue;
-                }
-                double rx = sums[3 * j] / weight;
-                double ry = sums[3 * j + 1] / weight;
-                double rz = sums[3 * j + 2] / weight;
-                double cx = rx - r[3 * j];
-                double cy = ry - r[3 * j + 1];
-                double cz = rz - r[3 * j + 2];
-                if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
-                    // (else nothing to smooth here, e.g. no correction at all: the solved angles, bit for bit)
-                    applyCorrection(out, t * channels, rotations[j], axes[j], transferQuaternion[t % deviation.length],
-                            4 * j, false, rx, ry, rz, reference, step, result);
-                }
+                boolean onParentSide = parentSide(t, j, radius);
+                smoothRotation(t, j, onParentSide ? parentSums : sums,
+                        onParentSide ? parentDeviation[t % deviation.length] : r, weight, onParentSide);
             }
             for (int i = 0; i < angles.length; i++) {
                 int k = 3 * rotations.length + i;
@@ -503,33 +496,22 @@ public final class DeviationSmoothing {
             return sum;
         }
 
-        /** Frame t's rotation j of {@code out}: exp(l̃_t) · R_t, l̃_t the kernel's average of l_s over t's segment. */
-        private void smoothOnParentSide(int t, int j, int radius) {
-            double lx = 0;
-            double ly = 0;
-            double lz = 0;
-            double weight = 0;
-            for (int s = Math.max(0, t - radius); s <= Math.min(frames - 1, t + radius); s++) {
-                if (segment[s] != segment[t]) {
-                    continue;
-                }
-                double g = kernel[Math.abs(s - t)];
-                double[] l = parentDeviation[s % deviation.length];
-                lx += g * l[3 * j];
-                ly += g * l[3 * j + 1];
-                lz += g * l[3 * j + 2];
-                weight += g;
-            }
-            lx /= weight;
-            ly /= weight;
-            lz /= weight;
-            double[] own = parentDeviation[t % deviation.length];
-            double cx = lx - own[3 * j];
-            double cy = ly - own[3 * j + 1];
-            double cz = lz - own[3 * j + 2];
+        /**
+         * Frame t's rotation j of {@code out}: R_t · exp(r̃_t), r̃_t = {@code sum} / {@code weight} (the kernel's
+         * average of r_s over t's segment), or {@code onParentSide} exp(l̃_t) · R_t of the average of l_s;
+         * {@code own} holds frame t's r_t (l_t).
+         */
+        private void smoothRotation(int t, int j, double[] sum, double[] own, double weight, boolean onParentSide) {
+            double x = sum[3 * j] / weight;
+            double y = sum[3 * j + 1] / weight;
+            double z = sum[3 * j + 2] / weight;
+            double cx = x - own[3 * j];
+            double cy = y - own[3 * j + 1];
+            double cz = z - own[3 * j + 2];
             if (cx * cx + cy * cy + cz * cz > UNCHANGED * UNCHANGED) {
+                // (else nothing to smooth here, e.g. no correction at all: the solved angles, bit for bit)
                 applyCorrection(out, t * channels, rotations[j], axes[j], transferQuaternion[t % deviation.length],
-                        4 * j, true, lx, ly, lz, reference, step, result);
+                        4 * j, onParentSide, x, y, z, reference, step, result);
             }
         }
 

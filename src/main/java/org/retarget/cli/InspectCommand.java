@@ -64,6 +64,11 @@ public final class InspectCommand implements Callable<Integer> {
                 number(RootTranslation.hipHeight(s, upAxis, translated)), s.name(translated)
                         + (rootTranslated ? "" : ", which carries the translation,"),
                 rootTranslated ? "the rest pose" : "its subtree in the rest pose", "xyz".charAt(upAxis));
+        double inPoses = RootTranslation.hipHeightInPoses(motion, upAxis, translated);
+        out.printf(Locale.ROOT, "            %s%n", Double.isNaN(inPoses)
+                ? "- in the clip's poses (no sampled frame stands on feet along " + "xyz".charAt(upAxis) + ")"
+                : number(inPoses) + " in the clip's poses (median of the sampled frames where it stands, as"
+                        + " --root-translation scale measures)");
         out.println();
         out.println("joint tree: NAME  OFFSET x y z  |bone| (length of OFFSET)  CHANNELS (rotation order)");
         for (int v = 0; v < s.vertexCount(); v++) {

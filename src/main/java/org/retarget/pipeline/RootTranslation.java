@@ -3,6 +3,7 @@ package org.retarget.pipeline;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.function.DoubleBinaryOperator;
 import java.util.function.IntUnaryOperator;
 import org.retarget.skeleton.BodyMap;
 import org.retarget.skeleton.Channel;
@@ -181,8 +182,34 @@ public enum RootTranslation {
      */
     static double hipRatioInPoses(int frames, PosedFrame poses, int sourcePelvis, int targetPelvis, List<int[]> feet,
             int sourceUpAxis, int targetUpAxis, double legLength) {
+        return medianInPoses(frames, poses, sourcePelvis, targetPelvis, feet, sourceUpAxis, targetUpAxis, legLength,
+                (hs, ht) -> ht / hs);
+    }
+
+    /**
+     * The hip height of {@code joint} in {@code motion}'s own poses, as {@link #hipRatioInPoses} measures
+     * the source's: the median over the sampled frames where it stands of its coordinate along
+     * {@code upAxis} minus the lowest of the feet's. NaN where no frame stands or the rig has no feet
+     * ({@link #SCALE} then takes the rest poses' ratio).
+     */
+    public static double hipHeightInPoses(Motion motion, int upAxis, int joint) {
+        Skeleton s = motion.skeleton();
+        ForwardKinematics fk = new ForwardKinematics(s);
+        double[] row = new double[s.channelCount()];
+        return medianInPoses(motion.frameCount(), t -> {
+            double[] x = fk.compute(motion.copyFrame(t, row)).positions();
+            return new double[][] {x, x};
+        }, joint, joint, feet(s, v -> v), upAxis, upAxis, legLength(s, joint), (hs, ht) -> hs);
+    }
+
+    /**
+     * The median of {@code value(h_source, h_target)} over the sampled frames of
+     * {@link #hipRatioInPoses} where the source stands and h_target is positive; NaN where none does.
+     */
+    private static double medianInPoses(int frames, PosedFrame poses, int sourcePelvis, int targetPelvis,
+            List<int[]> feet, int sourceUpAxis, int targetUpAxis, double legLength, DoubleBinaryOperator value) {
         int count = Math.min(HIP_SAMPLES, frames);
-        double[] ratios = new double[count];
+        double[] values = new double[count];
         int valid = 0;
         for (int i = 0; i < count && !feet.isEmpty(); i++) {
             int t = count == 1 ? 0 : (int) ((long) i * (frames - 1) / (count - 1));
@@ -196,14 +223,14 @@ public enum RootTranslation {
             double hs = x[0][3 * sourcePelvis + sourceUpAxis] - lowS;
             double ht = x[1][3 * targetPelvis + targetUpAxis] - lowT;
             if (hs > 0.5 * legLength && ht > 0) {
-                ratios[valid++] = ht / hs;
+                values[valid++] = value.applyAsDouble(hs, ht);
             }
         }
         if (valid == 0) {
             return Double.NaN;
         }
-        Arrays.sort(ratios, 0, valid);
-        return valid % 2 == 1 ? ratios[valid / 2] : 0.5 * (ratios[valid / 2 - 1] + ratios[valid / 2]);
+        Arrays.sort(values, 0, valid);
+        return valid % 2 == 1 ? values[valid / 2] : 0.5 * (values[valid / 2 - 1] + values[valid / 2]);
     }
 
     /** The pairs {source vertex, target vertex} of every leg's foot, toe and toe tip that {@code targetOf} maps. */

@@ -26,6 +26,7 @@ class InspectCommandTest {
         assertTrue(out.contains("frame time  0.0333333 s (30 fps), duration 0.0667 s\n"), out);
         assertTrue(out.contains("vertices    6 joints, 3 End Sites, 21 channels per frame\n"), out);
         assertTrue(out.contains("hip height  9 "), out);
+        assertTrue(out.contains("\n            - in the clip's poses (no sampled frame stands on feet along y)\n"), out);
         assertTrue(out.contains("\n      LeftShoulder  1 1 0  |1.4142|  Zrotation Yrotation Xrotation (ZYX)\n"), out);
         assertTrue(out.contains("\n          End Site LeftArm_End  3 0 0  |3|\n"), out);
         assertTrue(out.contains("\n  Hips  0 0 0  |0|  Xposition Yposition Zposition Zrotation Yrotation Xrotation (ZYX)\n"),
@@ -54,7 +55,9 @@ class InspectCommandTest {
         assertTrue(run.out().contains("\n  shoulders   LeftShoulder→LeftArm, RightShoulder→RightArm\n"), run.out());
         assertTrue(run.out().contains("\n  thighs      LeftUpLeg→LeftLeg, RightUpLeg→RightLeg\n"), run.out());
         assertTrue(run.out().contains("frames      2752\nframe time  0.0083333 s (120.0005 fps), duration 22.9332 s\n"), run.out());
-        assertTrue(run.out().contains("\nhip height  16.289 (Hips above the lowest point of the rest pose along y)\n"), run.out());
+        assertTrue(run.out().contains("\nhip height  16.289 (Hips above the lowest point of the rest pose along y)\n"
+                + "            16.8764 in the clip's poses (median of the sampled frames where it stands, as"
+                + " --root-translation scale measures)\n"), run.out());
         assertTrue(run.out().contains("\n  spine       Hips→LowerBack, LowerBack→Spine, Spine→Spine1\n"), run.out());
         assertTrue(run.out().contains("\n  all         37 bones: every OFFSET but the root's\n"), run.out());
         assertFalse(run.out().contains("is in no group"), run.out());
@@ -62,17 +65,19 @@ class InspectCommandTest {
 
     /**
      * Below a still {@code joint_Root} at the floor's origin the translation is on {@code Hips}: the hip
-     * height is that of Hips (not of the root, 0.0125 above the toes, or 0 where the rest pose lies),
-     * and {@code joint_Root → Hips}, whose OFFSET the translation replaces, is in no group.
+     * height is that of Hips (not of the root, 0.0125 above the toes, or 0 where the rest pose lies), in
+     * the rest pose and in the clip's poses (where the lying rest pose's 6.47 stands at 85.39), and
+     * {@code joint_Root → Hips}, whose OFFSET the translation replaces, is in no group.
      */
     @ParameterizedTest
-    @CsvSource({"edge/channel_count/bvhio_test_root3channels.bvh, 1.1402", "other/bvhio/bvhio_file2_jointRoot_6ch.bvh, 6.4694"})
-    void theTranslatedJointGivesTheHipHeightAndItsOffsetIsInNoGroup(String file, String hipHeight) {
+    @CsvSource({"edge/channel_count/bvhio_test_root3channels.bvh, 1.1402, 1.0298",
+        "other/bvhio/bvhio_file2_jointRoot_6ch.bvh, 6.4694, 85.3928"})
+    void theTranslatedJointGivesTheHipHeightAndItsOffsetIsInNoGroup(String file, String hipHeight, String inPoses) {
         CommandRun run = CommandRun.of("inspect", SharedBvhData.file(file).toString());
         assertEquals(0, run.exitCode(), run.err());
         String out = run.out();
         assertTrue(out.contains("\nhip height  " + hipHeight + " (Hips, which carries the translation, above the lowest point"
-                + " of its subtree in the rest pose along y)\n"), out);
+                + " of its subtree in the rest pose along y)\n            " + inPoses + " in the clip's poses"), out);
         assertTrue(out.contains("\n  spine       Hips→Spine, Spine→Chest\n"), out);
         assertTrue(out.contains("\n  all         25 bones: every OFFSET but the root's and joint_Root→Hips\n"), out);
         assertTrue(out.contains("\n  (joint_Root→Hips is in no group: scaling it changes nothing, Hips is placed by its"

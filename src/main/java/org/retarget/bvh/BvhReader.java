@@ -826,7 +826,7 @@ public final class BvhReader {
                 }
                 count++;
                 first = first < 0 ? v : first;
-                largest = Math.max(largest, PositionReading.largestRatio(skeleton, v, values, rows));
+                largest = Math.max(largest, PositionReading.largestRatio(skeleton, v, rows, (t, c) -> values[t * width + c]));
                 for (int k = 0; k < skeleton.channelCount(v); k++) {
                     Channel c = skeleton.channel(v, k);
                     if (!c.isRotation()) {

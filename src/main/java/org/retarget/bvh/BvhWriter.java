@@ -6,6 +6,8 @@ import java.io.Writer;
 import java.math.BigDecimal;
 import java.math.RoundingMode;
 import java.nio.charset.StandardCharsets;
+import java.util.Locale;
+import java.util.function.Consumer;
 import org.retarget.skeleton.Channel;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -32,7 +34,14 @@ import org.retarget.skeleton.Skeleton;
  *
  * <p>A joint whose position channels the reader added to its OFFSET
  * ({@link Skeleton#positionsAddedToOffset}, {@link PositionReading#ADD}) has them written less its
- * OFFSET, so that they read back as they were read.
+ * OFFSET where they then read back, under {@link PositionReading#AUTO}, as added (near 0 in every
+ * frame): a round trip writes them as they were read. Where they would not (the output moved the
+ * joint away from its OFFSET), they are written as its translation, replacing the OFFSET, which
+ * {@code AUTO} reads so; {@link #warningsTo} is told. Either way the file reads back, by default, as
+ * the motion written. It is told too of a joint whose translation, written so, is itself near 0
+ * against its OFFSET, which {@code AUTO} would read as added (only {@link PositionReading#REPLACE}
+ * reads it back as written). Written for an explicit reading ({@link #readBackBy}), the channels are
+ * written as marked, as that reading reads them back.
  */
 public final class BvhWriter {
     /**
@@ -40,6 +49,11 @@ public final class BvhWriter {
      * (the smallest subnormal, 4.9e-324, has 324 zeros after the point and 17 significant digits).
      */
     public static final int MAX_DECIMALS = 340;
+    /**
+     * How the warning about joints written with a translation near 0 against their OFFSET ends:
+     * {@link PositionReading#AUTO} reads them back as added.
+     */
+    public static final String READ_BACK_ADDED = "the default reading adds them to the OFFSET";
     /** Decimal places used when nothing better is known (CMU files carry 4 to 6). */
     public static final int DEFAULT_DECIMALS = 6;
 
@@ -89,10 +103,16 @@ public final class BvhWriter {
     private final int decimals;
     /** The file whose exponent-form values are kept where unchanged, or null. */
     private final BvhFile source;
+    /** Told how position channels are written where that is not as the model marks them. */
+    private final Consumer<String> warnings;
+    /** The reading the output is written for. */
+    private final PositionReading reading;
 
-    private BvhWriter(int decimals, BvhFile source) {
+    private BvhWriter(int decimals, BvhFile source, Consumer<String> warnings, PositionReading reading) {
         this.decimals = decimals;
         this.source = source;
+        this.warnings = warnings;
+        this.reading = reading;
     }
 
     /** A writer with {@code decimals} places (0 to {@link #MAX_DECIMALS}) for motion values. */
@@ -100,7 +120,7 @@ public final class BvhWriter {
         if (decimals < 0 || decimals > MAX_DECIMALS) {
             throw new IllegalArgumentException("decimals must be in 0.." + MAX_DECIMALS + ", was " + decimals);
         }
-        return new BvhWriter(decimals, null);
+        return new BvhWriter(decimals, null, w -> { }, PositionReading.AUTO);
     }
 
     /**
@@ -108,7 +128,25 @@ public final class BvhWriter {
      * where the motion written has them unchanged.
      */
     public BvhWriter keeping(BvhFile file) {
-        return new BvhWriter(decimals, file);
+        return new BvhWriter(decimals, file, warnings, reading);
+    }
+
+    /**
+     * This writer, telling {@code sink} (one sentence per write, at most two) where position channels
+     * below a root are written otherwise than the model marks them, or read back otherwise by default.
+     */
+    public BvhWriter warningsTo(Consumer<String> sink) {
+        return new BvhWriter(decimals, source, sink, reading);
+    }
+
+    /**
+     * This writer, writing for {@code reading} (by default {@link PositionReading#AUTO}): under
+     * {@code REPLACE} and {@code ADD} the joints' position channels are written as the model marks
+     * them, which that reading reads back so; only {@code AUTO}'s output is checked and changed
+     * (class comment).
+     */
+    public BvhWriter readBackBy(PositionReading reading) {
+        return new BvhWriter(decimals, source, warnings, reading);
     }
 
     public int decimals() {
@@ -163,24 +201,18 @@ public final class BvhWriter {
         Skeleton s = motion.skeleton();
         int columns = s.channelCount();
         boolean[] rotation = new boolean[columns];
-        // the OFFSET component a column's value is written less (Skeleton.positionsAddedToOffset)
-        double[] added = new double[columns];
-        boolean anyAdded = false;
         for (int v = 0; v < s.vertexCount(); v++) {
             for (int k = 0; k < s.channelCount(v); k++) {
-                Channel ch = s.channel(v, k);
-                rotation[s.channelStart(v) + k] = ch.isRotation();
-                if (!ch.isRotation() && s.positionsAddedToOffset(v)) {
-                    added[s.channelStart(v) + k] = s.offset(v, ch.axis());
-                    anyAdded = true;
-                }
+                rotation[s.channelStart(v) + k] = s.channel(v, k).isRotation();
             }
         }
+        ExponentValues kept = source != null && source.motion().frameCount() == motion.frameCount()
+                && source.motion().skeleton().sameTopology(s) ? source.exponentValues() : ExponentValues.NONE;
+        PositionForms forms = new PositionForms(motion, kept);
+        double[] subtracted = forms.subtracted;
         double[] row = new double[columns];
         byte[] buf = new byte[CHUNK];
         int len = 0;
-        ExponentValues kept = source != null && source.motion().frameCount() == motion.frameCount()
-                && source.motion().skeleton().sameTopology(s) ? source.exponentValues() : ExponentValues.NONE;
         int next = 0;
         for (int t = 0; t < motion.frameCount(); t++) {
             motion.copyFrame(t, row);
@@ -196,11 +228,10 @@ public final class BvhWriter {
                 while (next < kept.count() && kept.position(next) < position) {
                     next++;
                 }
-                if (next < kept.count() && kept.position(next) == position && Double.doubleToRawLongBits(row[c])
-                        == Double.doubleToRawLongBits(source.motion().value(t, c))) {
+                if (next < kept.count() && kept.position(next) == position && forms.keepsText(c, row[c], t)) {
                     len = kept.putText(next, buf, len);
                 } else {
-                    len = putValue(buf, len, anyAdded ? row[c] - added[c] : row[c], rotation[c], decimals);
+                    len = putValue(buf, len, forms.any ? row[c] - subtracted[c] : row[c], rotation[c], decimals);
                 }
             }
             if (len > buf.length - SLACK) {
@@ -210,6 +241,107 @@ public final class BvhWriter {
             buf[len++] = '\n';
         }
         out.accept(buf, len);
+    }
+
+    /**
+     * How the position channels below the roots of one motion are written: per column the OFFSET
+     * component its values are written less (0 but on the columns written added to the OFFSET), and
+     * whether the source's text of an unchanged value may be kept there (where the source wrote that
+     * column in the same form, less the same OFFSET component).
+     */
+    private final class PositionForms {
+        final double[] subtracted;
+        /** Whether any column is written less an OFFSET component. */
+        boolean any;
+        /** Per column, what the source's text of it was written less; null without a source kept. */
+        private final double[] sourceSubtracted;
+        private final Motion motion;
+        private final ExponentValues kept;
+        private final BvhNumbers numbers = new BvhNumbers();
+        private final byte[] scratch = new byte[SLACK];
+
+        PositionForms(Motion motion, ExponentValues kept) {
+            this.motion = motion;
+            this.kept = kept;
+            Skeleton s = motion.skeleton();
+            subtracted = new double[s.channelCount()];
+            if (kept.count() > 0) {
+                Skeleton from = source.motion().skeleton();
+                sourceSubtracted = new double[s.channelCount()];
+                for (int v = 0; v < from.vertexCount(); v++) {
+                    setSubtracted(from, v, from.positionsAddedToOffset(v), sourceSubtracted);
+                }
+            } else {
+                sourceSubtracted = null;
+            }
+            int frames = motion.frameCount();
+            int movedOff = 0;
+            int firstMovedOff = -1;
+            int nearZero = 0;
+            int firstNearZero = -1;
+            for (int v = 0; v < s.vertexCount(); v++) {
+                if (s.parent(v) < 0 || !PositionReading.hasPosition(s, v)) {
+                    continue;
+                }
+                boolean added = s.positionsAddedToOffset(v);
+                setSubtracted(s, v, added, subtracted);
+                boolean checked = reading == PositionReading.AUTO && frames > 0;
+                if (checked && added && !PositionReading.readsAsAdded(s, v, frames, this::readBack)) {
+                    added = false;
+                    setSubtracted(s, v, false, subtracted);
+                    movedOff++;
+                    firstMovedOff = firstMovedOff < 0 ? v : firstMovedOff;
+                }
+                if (checked && !added && PositionReading.readsAsAdded(s, v, frames, this::readBack)) {
+                    nearZero++;
+                    firstNearZero = firstNearZero < 0 ? v : firstNearZero;
+                }
+                any |= added;
+            }
+            if (movedOff > 0) {
+                warnings.accept(String.format(Locale.ROOT, "%s whose position channels were read as added to the"
+                        + " OFFSET (%s first) %s them written as the translation, replacing the OFFSET, as the"
+                        + " output moves %s off the OFFSET", joints(movedOff), s.name(firstMovedOff),
+                        movedOff == 1 ? "has" : "have", movedOff == 1 ? "it" : "them"));
+            }
+            if (nearZero > 0) {
+                warnings.accept(String.format(Locale.ROOT, "%s (%s first) %s position channels near 0 in every"
+                        + " frame against a non-zero OFFSET, written as the translation; %s", joints(nearZero),
+                        s.name(firstNearZero), nearZero == 1 ? "has" : "have", READ_BACK_ADDED));
+            }
+        }
+
+        private static String joints(int count) {
+            return count + (count == 1 ? " joint" : " joints") + " below the root";
+        }
+
+        /** Sets {@code into} at {@code v}'s position columns to its OFFSET's components ({@code added}) or 0. */
+        private static void setSubtracted(Skeleton s, int v, boolean added, double[] into) {
+            for (int k = 0; k < s.channelCount(v); k++) {
+                Channel ch = s.channel(v, k);
+                if (!ch.isRotation()) {
+                    into[s.channelStart(v) + k] = added ? s.offset(v, ch.axis()) : 0;
+                }
+            }
+        }
+
+        /** The value the reader reads back at frame {@code t}, position column {@code c}, as now written. */
+        private double readBack(int t, int c) {
+            double x = motion.value(t, c);
+            int k = kept.indexOf(t * motion.skeleton().channelCount() + c);
+            int end = k >= 0 && keepsText(c, x, t) ? kept.putText(k, scratch, 0)
+                    : putValue(scratch, 0, x - subtracted[c], false, decimals);
+            return numbers.parse(scratch, 0, end);
+        }
+
+        /**
+         * Whether the source's text at frame {@code t}, column {@code c} (there is one) is written for
+         * {@code value}: the value unchanged, written in the source's form.
+         */
+        boolean keepsText(int c, double value, int t) {
+            return Double.doubleToRawLongBits(subtracted[c]) == Double.doubleToRawLongBits(sourceSubtracted[c])
+                    && Double.doubleToRawLongBits(value) == Double.doubleToRawLongBits(source.motion().value(t, c));
+        }
     }
 
     /** Writes the tree under root {@code root} depth-first, without recursion. */

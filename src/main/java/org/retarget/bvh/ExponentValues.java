@@ -33,6 +33,12 @@ public final class ExponentValues {
         return positions[k];
     }
 
+    /** The index {@code k} of the value at {@code position} in the motion's values; −1 if it has none. */
+    int indexOf(int position) {
+        int k = Arrays.binarySearch(positions, position);
+        return k >= 0 ? k : -1;
+    }
+
     /** The text of the {@code k}-th value, as the file wrote it. */
     public String text(int k) {
         return new String(text, starts[k], starts[k + 1] - starts[k], java.nio.charset.StandardCharsets.ISO_8859_1);

@@ -55,15 +55,30 @@ public enum PositionReading {
         if (this == REPLACE) {
             return added;
         }
+        int width = s.channelCount();
         for (int v = 0; v < s.vertexCount(); v++) {
             if (s.parent(v) >= 0 && hasPosition(s, v)) {
-                added[v] = this == ADD || largestRatio(s, v, values, frames) <= NEAR_ZERO;
+                added[v] = this == ADD || readsAsAdded(s, v, frames, (t, c) -> values[t * width + c]);
             }
         }
         return added;
     }
 
-    private static boolean hasPosition(Skeleton s, int v) {
+    /** A motion's values by frame and column (the column in the whole row). */
+    @FunctionalInterface
+    interface FrameValues {
+        double value(int frame, int column);
+    }
+
+    /**
+     * Whether {@link #AUTO} reads vertex {@code v} of {@code s}, a joint below a root with position
+     * channels, as added: {@link #largestRatio} of its values at most {@link #NEAR_ZERO}.
+     */
+    static boolean readsAsAdded(Skeleton s, int v, int frames, FrameValues values) {
+        return largestRatio(s, v, frames, values) <= NEAR_ZERO;
+    }
+
+    static boolean hasPosition(Skeleton s, int v) {
         for (Channel c : s.channels(v)) {
             if (!c.isRotation()) {
                 return true;
@@ -76,7 +91,7 @@ public enum PositionReading {
      * The largest {@code |p_f| / |o|} over the frames of vertex {@code v}'s position channels in
      * {@code values}; infinite where {@code o = 0} or there is no frame.
      */
-    static double largestRatio(Skeleton s, int v, double[] values, int frames) {
+    static double largestRatio(Skeleton s, int v, int frames, FrameValues values) {
         double offsetSquared = 0;
         for (Channel c : s.channels(v)) {
             if (!c.isRotation()) {
@@ -86,14 +101,13 @@ public enum PositionReading {
         if (!(offsetSquared > 0) || frames == 0) {
             return Double.POSITIVE_INFINITY;
         }
-        int width = s.channelCount();
         int start = s.channelStart(v);
         double largest = 0;
         for (int t = 0; t < frames; t++) {
             double squared = 0;
             for (int k = 0; k < s.channelCount(v); k++) {
                 if (!s.channel(v, k).isRotation()) {
-                    double p = values[t * width + start + k];
+                    double p = values.value(t, start + k);
                     squared += p * p;
                 }
             }

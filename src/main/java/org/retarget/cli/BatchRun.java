@@ -82,7 +82,7 @@ final class BatchRun {
             } catch (RootTranslation.NoHipHeight e) {
                 throw new UserError(ExitCode.USAGE, RetargetCommand.noHipHeight(e), e);
             }
-            Outputs.writeBvh(outPath, r.motion(), file, c.decimals);
+            Outputs.writeBvh(outPath, r.motion(), file, c.decimals, c.positionChannels.reading, err);
             return new BatchRunner.Outcome(r.motion().frameCount(), r.residual(), r.transferResidual());
         };
         Consumer<BatchRunner.FileResult> report = r -> {

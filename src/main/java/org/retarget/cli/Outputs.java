@@ -1,11 +1,13 @@
 package org.retarget.cli;
 
 import java.io.IOException;
+import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhWriter;
+import org.retarget.bvh.PositionReading;
 import org.retarget.files.AtomicFile;
 import org.retarget.skeleton.Motion;
 
@@ -41,11 +43,22 @@ final class Outputs {
      * Writes the result {@code motion} of {@code source}: with {@code --decimals} ({@code decimals}
      * not null) rounded to that many places; else with the file's usual places
      * ({@link BvhFile#plainDecimals()}, at least {@link BvhWriter#DEFAULT_DECIMALS}), the values it
-     * wrote with an exponent kept as they were where unchanged.
+     * wrote with an exponent kept as they were where unchanged. The writer's warnings (how position
+     * channels below the root are written for {@code reading}, the input's, {@link BvhWriter#warningsTo})
+     * go to {@code err}, naming {@code target}.
      */
-    static void writeBvh(Path target, Motion motion, BvhFile source, Integer decimals) throws IOException {
-        BvhWriter writer = decimals != null ? BvhWriter.withDecimals(Math.min(decimals, BvhWriter.MAX_DECIMALS))
-                : BvhWriter.withDecimals(Math.max(BvhWriter.DEFAULT_DECIMALS, source.plainDecimals())).keeping(source);
+    static void writeBvh(Path target, Motion motion, BvhFile source, Integer decimals, PositionReading reading,
+            PrintWriter err) throws IOException {
+        BvhWriter writer = (decimals != null ? BvhWriter.withDecimals(Math.min(decimals, BvhWriter.MAX_DECIMALS))
+                : BvhWriter.withDecimals(Math.max(BvhWriter.DEFAULT_DECIMALS, source.plainDecimals())).keeping(source))
+                .readBackBy(reading).warningsTo(w -> {
+                    synchronized (err) {
+                        err.println("retarget: warning: " + target + ": " + w
+                                + (w.endsWith(BvhWriter.READ_BACK_ADDED) ? "; --position-channels replace reads them as"
+                                + " written" : ""));
+                        err.flush();
+                    }
+                });
         AtomicFile.writeText(target, out -> writer.write(motion, out));
     }
 }

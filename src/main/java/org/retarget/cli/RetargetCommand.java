@@ -211,7 +211,8 @@ public final class RetargetCommand implements Callable<Integer> {
         } catch (MorphologyException e) {
             throw new UserError(ExitCode.USAGE, input + ": " + e.getMessage(), e);
         }
-        Outputs.writeBvh(output, result.motion(), file, decimals);
+        Outputs.writeBvh(output, result.motion(), file, decimals, positionChannels.reading,
+                spec.commandLine().getErr());
         if (!quietOption.quiet) {
             spec.commandLine().getErr().printf("retarget: wrote %s (%d frames, method %s)%n", output,
                     result.motion().frameCount(), method);

@@ -18,7 +18,10 @@ import org.retarget.skeleton.Skeleton;
  * <li>position channels of the other <em>non-root</em> joints (6 channels on every joint: Perception
  *     Neuron, mocopi, Blender exports). They replace the OFFSET (see {@code ForwardKinematics}), so
  *     they are the bone; each is scaled by {@link Morphology#factor(int)} of its joint, the length
- *     ratio of its bone, so that the edit shows in the output.</li>
+ *     ratio of its bone, so that the edit shows in the output. A joint whose channels were read as
+ *     added to the OFFSET ({@link Skeleton#positionsAddedToOffset}, MakeHuman's about 0) has the
+ *     translation {@code t = o + p}: it becomes {@code o' + f · p} on the target's OFFSET
+ *     {@code o'}, its bone the target's and the added amount scaled with it.</li>
  * </ul>
  * With the identity morphology and {@link RootTranslation#COPY} the output equals the input value
  * for value.
@@ -96,9 +99,11 @@ public final class AngleTransfer implements Retargeter {
         int frames = source.frameCount();
         int width = from.channelCount();
         int translated = RootTranslation.translatedJoint(from, values, frames);
+        Skeleton read = source.skeleton();
         for (int v = 0; v < from.vertexCount(); v++) {
             double f = morphology.factor(v);
-            if (from.parent(v) < 0 || f == 1.0 || v == translated) {
+            boolean added = read.positionsAddedToOffset(v);
+            if (from.parent(v) < 0 || v == translated || f == 1.0 && (!added || sameOffset(read, to, v))) {
                 continue;
             }
             int start = from.channelStart(v);
@@ -106,13 +111,24 @@ public final class AngleTransfer implements Retargeter {
                 if (from.channel(v, k).isRotation()) {
                     continue;
                 }
+                int a = from.channel(v, k).axis();
                 for (int t = 0; t < frames; t++) {
-                    values[t * width + start + k] *= f;
+                    int i = t * width + start + k;
+                    values[i] = added ? to.offset(v, a) + f * (values[i] - read.offset(v, a)) : f * values[i];
                 }
             }
         }
         RootTranslation.scaleRootChannels(from, values, frames, upAxis,
                 rootTranslation.factor(source, to, values, upAxis, translated), translated);
         return Motion.ofOwned(to, source.frameTimeSeconds(), frames, values);
+    }
+
+    private static boolean sameOffset(Skeleton a, Skeleton b, int v) {
+        for (int axis = 0; axis < 3; axis++) {
+            if (Double.doubleToRawLongBits(a.offset(v, axis)) != Double.doubleToRawLongBits(b.offset(v, axis))) {
+                return false;
+            }
+        }
+        return true;
     }
 }

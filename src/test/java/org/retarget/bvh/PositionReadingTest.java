@@ -86,7 +86,7 @@ class PositionReadingTest {
             BvhFile file = fixture(reading);
             ByteArrayOutputStream out = new ByteArrayOutputStream();
             BvhWriter.withDecimals(Math.max(BvhWriter.DEFAULT_DECIMALS, file.plainDecimals())).keeping(file)
-                    .write(file.motion(), out);
+                    .readBackBy(reading).write(file.motion(), out);
             assertEquals(new String(original, StandardCharsets.UTF_8), out.toString(StandardCharsets.UTF_8),
                     reading.toString());
         }

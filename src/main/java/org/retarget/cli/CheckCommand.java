@@ -50,6 +50,9 @@ public final class CheckCommand implements Callable<Integer> {
     Path csv;
 
     @Mixin
+    PositionChannelsOption positionChannels;
+
+    @Mixin
     VerboseOption verbose;
 
     @CommandLine.Spec
@@ -74,7 +77,7 @@ public final class CheckCommand implements Callable<Integer> {
         if (csv != null) {
             Outputs.checkOutput("--csv", csv, List.of(input, against.resolve("database.json")));
         }
-        BvhFile file = Inputs.read(input, spec.commandLine().getErr());
+        BvhFile file = Inputs.read(input, positionChannels.reading, spec.commandLine().getErr());
         Naturalness.Report report = Naturalness.check(file.motion(), db, rareMass, coarsen);
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "%s against %s (%s, bins of %s°, %,d sampled frames from %d file%s; rare: lowest %s of the mass)%n",

@@ -48,6 +48,9 @@ public final class ContactsCommand implements Callable<Integer> {
     List<String> labels;
 
     @Mixin
+    PositionChannelsOption positionChannels;
+
+    @Mixin
     VerboseOption verbose;
 
     @CommandLine.Spec
@@ -59,7 +62,7 @@ public final class ContactsCommand implements Callable<Integer> {
         List<String> columns = columnLabels();
         List<Motion> motions = new ArrayList<>();
         for (Path p : inputs) {
-            BvhFile file = Inputs.read(p, spec.commandLine().getErr());
+            BvhFile file = Inputs.read(p, positionChannels.reading, spec.commandLine().getErr());
             motions.add(file.motion());
         }
         Motion source = motions.get(0);

@@ -13,11 +13,7 @@ final class Inputs {
     private Inputs() {
     }
 
-    static BvhFile read(Path path) {
-        return read(path, PositionReading.AUTO);
-    }
-
-    /** {@link #read(Path)}, the position channels below the root read by {@code reading}. */
+    /** Reads {@code path}, the position channels below the root read by {@code reading}. */
     static BvhFile read(Path path, PositionReading reading) {
         requireFile(path);
         return BvhReader.read(path, reading);
@@ -36,11 +32,6 @@ final class Inputs {
         if (Files.isDirectory(path)) {
             throw new UserError(ExitCode.USAGE, path + ": is a folder, expected a .bvh file");
         }
-    }
-
-    /** {@link #read(Path)}, printing the file's repair warnings to {@code err}. */
-    static BvhFile read(Path path, PrintWriter err) {
-        return read(path, PositionReading.AUTO, err);
     }
 
     /** {@link #read(Path, PositionReading)}, printing the file's repair warnings to {@code err}. */

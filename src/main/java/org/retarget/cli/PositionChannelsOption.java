@@ -7,8 +7,8 @@ import picocli.CommandLine.Option;
 /** {@code --position-channels auto|replace|add} of the commands that read a motion, a picocli mixin. */
 final class PositionChannelsOption {
     @Option(names = "--position-channels", paramLabel = "HOW", defaultValue = "auto", converter = Converter.class,
-            description = "Below the root: replace or add to the OFFSET, or auto (default). e.g."
-                    + " --position-channels replace")
+            description = "Position channels below the root: replace or add to the OFFSET, or auto"
+                    + " (default). e.g. --position-channels replace")
     PositionReading reading;
 
     /** {@code replace}, {@code add} or {@code auto}, case-insensitively. */

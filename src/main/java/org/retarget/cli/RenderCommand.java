@@ -83,6 +83,9 @@ public final class RenderCommand implements Callable<Integer> {
     PanelOptions panelOptions;
 
     @Mixin
+    PositionChannelsOption positionChannels;
+
+    @Mixin
     VerboseOption verbose;
 
     @Mixin
@@ -140,7 +143,7 @@ public final class RenderCommand implements Callable<Integer> {
         int lastCommon = Integer.MAX_VALUE;
         for (int i = 0; i < inputs.size(); i++) {
             Path p = inputs.get(i);
-            BvhFile file = Inputs.read(p, spec.commandLine().getErr());
+            BvhFile file = Inputs.read(p, positionChannels.reading, spec.commandLine().getErr());
             Motion m = file.motion();
             if (m.frameCount() == 0) {
                 throw new UserError(ExitCode.BAD_INPUT, p + ": has no frames to draw");

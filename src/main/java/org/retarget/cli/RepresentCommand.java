@@ -56,6 +56,9 @@ public final class RepresentCommand implements Callable<Integer> {
     int decimals;
 
     @Mixin
+    PositionChannelsOption positionChannels;
+
+    @Mixin
     VerboseOption verbose;
 
     @Mixin
@@ -70,7 +73,7 @@ public final class RepresentCommand implements Callable<Integer> {
         Arguments.between("--decimals", decimals, 0, 17);
         Outputs.checkOutput("--output", output, List.of(input));
         PrintWriter err = spec.commandLine().getErr();
-        BvhFile file = Inputs.read(input, err);
+        BvhFile file = Inputs.read(input, positionChannels.reading, err);
         Motion motion = file.motion();
         MixedRepresentation rep = MixedRepresentation.of(motion, rule);
         java.util.Optional<String> problem = BoneLengths.of(motion).problemOutside(rep.chains());

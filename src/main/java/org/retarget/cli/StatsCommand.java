@@ -23,6 +23,7 @@ import org.retarget.analysis.SamplingOptions;
 import org.retarget.analysis.plot.HeatMapPlotter;
 import org.retarget.bvh.BvhFormatException;
 import org.retarget.bvh.BvhReader;
+import org.retarget.bvh.PositionReading;
 import org.retarget.pipeline.BvhLibrary;
 import org.retarget.pipeline.Progress;
 import org.retarget.skeleton.Motion;
@@ -90,6 +91,9 @@ public final class StatsCommand implements Callable<Integer> {
     boolean noPng;
 
     @Mixin
+    PositionChannelsOption positionChannels;
+
+    @Mixin
     VerboseOption verbose;
 
     @Mixin
@@ -152,7 +156,7 @@ public final class StatsCommand implements Callable<Integer> {
         try (Progress.Tracker bar = ConsoleProgress.of(spec, quietOption.quiet, " MB", 1_000_000).start("stats",
                 totalBytes)) {
             for (BvhLibrary.Entry f : files) {
-                Optional<String> failure = sampleOne(sampler, f);
+                Optional<String> failure = sampleOne(sampler, f, positionChannels.reading);
                 if (failure.isPresent()) {
                     skipped++;
                     err.println("retarget: warning: " + failure.get() + "; skipped");
@@ -198,10 +202,11 @@ public final class StatsCommand implements Callable<Integer> {
     }
 
     /** Reads and samples one file; the reason when it cannot be read (the rest go on). */
-    private static Optional<String> sampleOne(DatabaseSampler sampler, BvhLibrary.Entry f) {
+    private static Optional<String> sampleOne(DatabaseSampler sampler, BvhLibrary.Entry f,
+            PositionReading reading) {
         Motion motion;
         try {
-            motion = BvhReader.read(f.file()).motion();
+            motion = BvhReader.read(f.file(), reading).motion();
         } catch (BvhFormatException e) {
             return Optional.of(e.getMessage());
         } catch (UncheckedIOException e) {

@@ -53,6 +53,9 @@ public final class ViewCommand implements Callable<Integer> {
     PanelOptions panelOptions;
 
     @Mixin
+    PositionChannelsOption positionChannels;
+
+    @Mixin
     VerboseOption verbose;
 
     @Mixin
@@ -71,7 +74,7 @@ public final class ViewCommand implements Callable<Integer> {
         List<ViewerPage.Clip> clips = new ArrayList<>();
         for (int i = 0; i < inputs.size(); i++) {
             Path p = inputs.get(i);
-            Motion m = Inputs.read(p, err).motion();
+            Motion m = Inputs.read(p, positionChannels.reading, err).motion();
             if (m.frameCount() == 0) {
                 throw new UserError(ExitCode.BAD_INPUT, p + ": has no frames to show");
             }

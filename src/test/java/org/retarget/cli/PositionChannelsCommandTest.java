@@ -8,10 +8,15 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.retarget.bvh.BvhReader;
 import org.retarget.bvh.SharedBvhData;
+import org.retarget.pipeline.AngleTransfer;
+import org.retarget.pipeline.RootTranslation;
+import org.retarget.skeleton.Morphology;
+import org.retarget.skeleton.MorphologySpec;
 import org.retarget.skeleton.ForwardKinematics;
 import org.retarget.skeleton.Motion;
 import org.retarget.skeleton.Skeleton;
@@ -127,5 +132,94 @@ class PositionChannelsCommandTest {
         double sourceSpan = Math.abs(y[3 * wrist] - y[3 * s.indexOf("wrist.R")]);
         assertTrue(sourceSpan > 0.5 * source.skeleton().height(), "the source's wrists are a T-pose apart: " + sourceSpan);
         assertTrue(span > 1.1 * sourceSpan, "longer arms reach further: " + span + " against " + sourceSpan);
+    }
+
+    /**
+     * The review's two cases end to end: MakeHuman's T-pose onto its skeleton with {@code upperleg01.R}'s
+     * OFFSET 0.4 higher, and a still root above a translated {@code Hips} read as added, scaled with the
+     * hip height. Read back by default, each output is the pose the angle transfer made (to the 6
+     * places written); before, the right leg moved 1.14 (7 % of the height) and the hips 94 down.
+     */
+    @Test
+    void outputsReadBackAsThePoseWritten() throws IOException {
+        Path in = SharedBvhData.file("other/makehuman/mh_tpose.bvh");
+        String text = Files.readString(in);
+        String leg = "OFFSET -1.026150 0.083862 -0.083200";
+        assertTrue(text.contains(leg));
+        Path mod = dir.resolve("mod.bvh");
+        Files.writeString(mod, text.replaceFirst(leg, "OFFSET -1.026150 0.483862 -0.083200"));
+        Path out = dir.resolve("onto_mod.bvh");
+        CommandRun run = CommandRun.of(in.toString(), "--target-skeleton", mod.toString(), "-o", out.toString(),
+                "--method", "transfer", "-q");
+        assertEquals(0, run.exitCode(), run.err());
+        Motion source = BvhReader.read(in).motion();
+        Motion expected = AngleTransfer.of(RootTranslation.COPY, 1).transfer(source,
+                Morphology.identity(source.skeleton()).withOffsetsOf(BvhReader.readSkeleton(mod), "mod"));
+        assertSamePose(expected, BvhReader.read(out).motion(), 1e-5);
+
+        Path still = dir.resolve("still.bvh");
+        try (InputStream s = PositionChannelsCommandTest.class.getResourceAsStream("/bvh/still_root_hips_near_zero.bvh")) {
+            Files.write(still, s.readAllBytes());
+        }
+        Path scaled = dir.resolve("still_legs.bvh");
+        run = CommandRun.of(still.toString(), "--scale", "legs=0.8", "--root-translation", "scale", "--method",
+                "transfer", "-o", scaled.toString(), "-q");
+        assertEquals(0, run.exitCode(), run.err());
+        assertTrue(run.err().contains("retarget: warning: " + scaled + ": 1 joint below the root whose position"
+                + " channels were read as added to the OFFSET (Hips first) has them written as the translation,"
+                + " replacing the OFFSET, as the output moves it off the OFFSET\n"), run.err());
+        Motion stillSource = BvhReader.read(still).motion();
+        Morphology legs = Morphology.identity(stillSource.skeleton()).scaled(List.of(MorphologySpec.parse("legs=0.8")));
+        assertSamePose(AngleTransfer.of(RootTranslation.SCALE, 1).transfer(stillSource, legs),
+                BvhReader.read(scaled).motion(), 1e-5);
+    }
+
+    /** Every joint of every frame within {@code tolerance} of the height. */
+    private static void assertSamePose(Motion expected, Motion actual, double tolerance) {
+        Skeleton s = expected.skeleton();
+        ForwardKinematics a = new ForwardKinematics(s);
+        ForwardKinematics b = new ForwardKinematics(actual.skeleton());
+        for (int t = 0; t < expected.frameCount(); t++) {
+            double[] x = a.compute(expected.frame(t)).positions().clone();
+            double[] y = b.compute(actual.frame(t)).positions();
+            for (int i = 0; i < x.length; i++) {
+                assertEquals(x[i], y[i], tolerance * s.height(), "frame " + t + ", " + s.name(i / 3));
+            }
+        }
+    }
+
+    /**
+     * The warning's hint, {@code --position-channels replace}, holds on every command that reads a
+     * motion (all but {@code map}, which reads skeletons, and {@code help}): each takes the option,
+     * and the ones run here warn with the hint under the default and read without a warning under it.
+     */
+    @Test
+    void everyCommandThatReadsAMotionTakesTheReading() throws IOException {
+        List<String> without = new java.util.ArrayList<>();
+        for (picocli.CommandLine sub : RetargetCommand.commandLine().getSubcommands().values()) {
+            if (sub.getCommandSpec().findOption("--position-channels") == null) {
+                without.add(sub.getCommandName());
+            }
+        }
+        assertEquals(List.of("map", "help"), without);
+        Path in = fixture();
+        String hint = "; --position-channels replace reads them so\n";
+        String[][] commands = {
+            {"contacts", in.toString()},
+            {"represent", in.toString(), "-o", dir.resolve("r.csv").toString()},
+            {"view", in.toString(), "-o", dir.resolve("v.html").toString()},
+            {"render", in.toString(), "--frame", "0", "-o", dir.resolve("r.png").toString()},
+        };
+        for (String[] command : commands) {
+            CommandRun auto = CommandRun.of(command);
+            assertEquals(0, auto.exitCode(), auto.err());
+            assertTrue(auto.err().contains("(Spine first)") && auto.err().contains(hint), command[0] + ": " + auto.err());
+            String[] replacing = java.util.Arrays.copyOf(command, command.length + 2);
+            replacing[command.length] = "--position-channels";
+            replacing[command.length + 1] = "replace";
+            CommandRun replace = CommandRun.of(replacing);
+            assertEquals(0, replace.exitCode(), replace.err());
+            assertFalse(replace.err().contains("warning"), command[0] + ": " + replace.err());
+        }
     }
 }

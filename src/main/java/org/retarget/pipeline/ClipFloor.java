@@ -69,7 +69,8 @@ final class ClipFloor {
     static final double KEPT_SMOOTHING = 3;
     /**
      * The stops of the touching runs' solves ({@link #solvedOnRuns}), as multiples of the stage's
-     * step-decrease tolerance: each run is solved at each and keeps the best.
+     * step-decrease tolerance, loosest first: a run is solved at each in turn while the looser ones
+     * kept every frame within both errors, and keeps the best.
      */
     static final List<Double> RUN_STOP_FACTORS = List.of(0.1, 0.01);
     /**
@@ -246,15 +247,16 @@ final class ClipFloor {
      * the source's contact pairs {@code contact}) whose hands' contact error Σ_t E_t
      * ({@link ContactHold.ContactFrames#error}) is above {@value #RUN_SHARE} of the transfer rows'
      * (and {@value #LEAST_RUN_ERROR} Δ a frame) is re-solved and blended in ({@link BlendedResolve})
-     * by each of {@code solves}, their stops tighter than the stage's ({@link #RUN_STOP_FACTORS}: the
-     * descent the stage's stop cut short, which leaves a hand trailing its target over an approach),
-     * so that the run's ends blend into the rows around it. Of the re-solved runs where no frame's
-     * error Σ π (d − δ)² ends above both its own and the transfer frame's and the clip's stays at
-     * most the transfer's, the one of the lowest Σ_t E_t is kept if lower than the run's; else the
-     * run keeps its rows (where the converged solve has the hands further off). A re-solve stops at its first frame above both
-     * errors and, on the last run solved on, where its Σ_t E_t reaches the best one's (on an earlier
-     * run it goes on: each solve's spectral step carries on to its next run). {@code out} changed in
-     * place; returns how many frames moved.
+     * by {@code solves} in turn, their stops tighter than the stage's ({@link #RUN_STOP_FACTORS},
+     * loosest first: the descent the stage's stop cut short, which leaves a hand trailing its target
+     * over an approach), so that the run's ends blend into the rows around it. Of the re-solved runs
+     * where no frame's error Σ π (d − δ)² ends above both its own and the transfer frame's and the
+     * clip's stays at most the transfer's, the one of the lowest Σ_t E_t is kept if lower than the
+     * run's; else the run keeps its rows (where the converged solve has the hands further off). A
+     * re-solve stops at its first frame above both errors, and the tighter stops are then not solved
+     * on the run; on the last run solved on, it also stops where its Σ_t E_t reaches the best one's
+     * (on an earlier run it goes on: each solve's spectral step carries on to its next run).
+     * {@code out} changed in place; returns how many frames moved.
      */
     static int solvedOnRuns(double[] out, Motion transfer, Motion source, DynDgp dgp, double[] turn,
             ContactHold.ContactFrames contact, double[] spread, List<FloorSolves> solves) {
@@ -318,7 +320,15 @@ final class ClipFloor {
             boolean lastRun = r == runs.size() - 1;
             double bestError = before;
             double bestAdded = 0;
+            // a tighter stop is solved on the run only where every looser one kept each frame within both errors
+            boolean looserWithin = true;
             for (BlendedResolve resolve : resolves) {
+                if (!looserWithin) {
+                    for (int s = first; s <= last; s++) {
+                        resolve.skip(s);
+                    }
+                    continue;
+                }
                 resolve.follows(first == 0 ? null : Arrays.copyOfRange(out, (first - 1) * channels, first * channels));
                 double after = 0;
                 double added = 0;
@@ -338,6 +348,7 @@ final class ClipFloor {
                     added += e - error[s];
                     System.arraycopy(moved, 0, run, s * channels, channels);
                 }
+                looserWithin = within;
                 if (within && after < bestError && added <= slack) {
                     bestError = after;
                     bestAdded = added;

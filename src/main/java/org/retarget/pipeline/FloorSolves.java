@@ -49,6 +49,8 @@ final class FloorSolves {
     private final double[] theta0;
     /** Where the solves' work is counted, frame by frame (the run's). */
     private final FrameLog log;
+    /** How many frames {@link #resolved} re-solved. */
+    private int resolvedFrames;
 
     /**
      * With the stage's instance {@code dgp} (its inter-frame weight), a solver of its own for each kind
@@ -93,9 +95,15 @@ final class FloorSolves {
      */
     double[] resolved(int t, double[] previousSource, double[] source, double[] row, double[] previousOutput,
             double[] transferRow, double[] transferPositions) {
+        resolvedFrames++;
         FrameInstance terms = previousOutput == null ? dgp.firstFrame(source)
                 : dgp.nextFrame(previousSource, source, previousOutput, transferPositions);
         return solve(resolving, t, contacts.applyTo(terms, t), row, transferRow, transferPositions);
+    }
+
+    /** How many frames {@link #resolved} re-solved so far. */
+    int resolvedFrames() {
+        return resolvedFrames;
     }
 
     /** Frame t not re-solved: the contact pairs' envelope moves on. */

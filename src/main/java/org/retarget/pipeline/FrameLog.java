@@ -18,6 +18,8 @@ public final class FrameLog {
     private final int[] iterations;
     private final int[] evaluations;
     private final StopReason[] stopReason;
+    /** Per stop of {@link ClipFloor#RUN_STOP_FACTORS}, the frames the touching runs' solves re-solved. */
+    private final int[] touchingRunResolves = new int[ClipFloor.RUN_STOP_FACTORS.size()];
 
     FrameLog(int frames) {
         this.stress = new double[frames];
@@ -84,6 +86,19 @@ public final class FrameLog {
     void floorSolved(int t, int iter, int eval) {
         iterations[t] += iter;
         evaluations[t] += eval;
+    }
+
+    /**
+     * How many frames the touching runs' solve at the {@code stop}-th stop (0: the loosest) re-solved,
+     * summed over the stages ({@link ClipFloor#solvedOnRuns}).
+     */
+    public int touchingRunResolves(int stop) {
+        return touchingRunResolves[stop];
+    }
+
+    /** The touching runs' solve at the {@code stop}-th stop re-solved {@code frames} frames more. */
+    void touchingRunResolved(int stop, int frames) {
+        touchingRunResolves[stop] += frames;
     }
 
     /** Frame t repeated frame t − 1's output: its stress, no work. */

@@ -42,6 +42,8 @@ final class StageLoop {
     private final Motion base;
     private final Motion guide;
     private final FrameLog log;
+    /** The touching runs' solves, one per stop, once {@link #output()} asked for them (null: not asked). */
+    private List<FloorSolves> touchingRunSolves;
 
     private final FrameSolver solver;
     /** The angles of the joints that keep the transfer's world rotation ({@link EditReach}); null: none. */
@@ -151,10 +153,11 @@ final class StageLoop {
                         pairs ? ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held) : null, log);
         // the touching runs' solves, one per stop (ClipFloor.solvedOnRuns)
         Supplier<List<FloorSolves>> runSolves = acrossRigs || !pairs ? null
-                : () -> ClipFloor.RUN_STOP_FACTORS.stream().map(factor -> new FloorSolves(new FrameSolver(settings,
-                        spg.withStepDecreaseTolerance(factor * spg.stepDecreaseTolerance()), target,
-                        dgp.targetVertices(), false, pinned, worldHeld), null, null, solveInstance, towardTransfer,
-                        ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held), null, log)).toList();
+                : () -> touchingRunSolves = ClipFloor.RUN_STOP_FACTORS.stream().map(factor -> new FloorSolves(
+                        new FrameSolver(settings, spg.withStepDecreaseTolerance(factor * spg.stepDecreaseTolerance()),
+                                target, dgp.targetVertices(), false, pinned, worldHeld), null, null, solveInstance,
+                        towardTransfer, ContactTerms.of(solveInstance, target, settings.contactWeight(), source, held),
+                        null, log)).toList();
         this.rows = new StageOutput(target, source, base, dgp, settings.smoothingFrames(), segment, helper, figures,
                 settings.clipFloor() && !acrossRigs, turn, twist, reach ? WorldHeldAngles.of(target, worldHeld, hold) : null,
                 contact != null ? () -> contact : contactFrames, solves, runSolves);
@@ -274,10 +277,17 @@ final class StageLoop {
     /**
      * The stage's output ({@link StageOutput}): its correction over the transfer
      * {@link DeviationSmoothing smoothed}, no frame's intra-frame error lifted above the transfer's
-     * where the solve kept it below ({@link TransferFloor}).
+     * where the solve kept it below ({@link TransferFloor}); the frames the touching runs' solves
+     * re-solved added to the log ({@link FrameLog#touchingRunResolves}).
      */
     Motion output() {
-        return rows.output();
+        Motion output = rows.output();
+        if (touchingRunSolves != null) {
+            for (int stop = 0; stop < touchingRunSolves.size(); stop++) {
+                log.touchingRunResolved(stop, touchingRunSolves.get(stop).resolvedFrames());
+            }
+        }
+        return output;
     }
 
     /** Whether {@link #output()} moved frames by the clip floor ({@link ClipFloor}). */

@@ -78,7 +78,8 @@ class AccelerationPopsRealFilesTest {
         assertTrue(s.residual() <= s.transferResidual(), s.toString());
     }
 
-    private static DgpRun run(Motion m, String edit) {
+    /** {@code m} at the one edit {@code edit} (NAME=FACTOR), the root's translation copied, the defaults. */
+    static DgpRun run(Motion m, String edit) {
         Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse(edit)));
         return DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1)).run(m, morphology, i -> { });
     }

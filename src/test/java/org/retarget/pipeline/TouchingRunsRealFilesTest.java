@@ -39,11 +39,8 @@ class TouchingRunsRealFilesTest {
 
     @Test
     void aTighterStopIsNotSolvedWhereTheLooserBrokeTheRule() {
-        Motion m = SharedBvhData.motion("other/quadruped_dog/rubtsov_mann_dog_D1_010_KAN01_002.bvh");
-        Morphology morphology = Morphology.identity(m.skeleton()).scaled(List.of(MorphologySpec.parse("arms=1.2")));
-        DgpRun run = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.COPY, 1))
-                .run(m, morphology, i -> { });
-        FrameLog log = run.frames();
+        FrameLog log = AccelerationPopsRealFilesTest.run(
+                SharedBvhData.motion("other/quadruped_dog/rubtsov_mann_dog_D1_010_KAN01_002.bvh"), "arms=1.2").frames();
         assertTrue(log.touchingRunResolves(0) > 0, "the 0.1 x re-solve solved no frame");
         assertEquals(0, log.touchingRunResolves(1), "frames the 0.01 x re-solve solved");
     }

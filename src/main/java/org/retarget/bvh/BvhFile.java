@@ -13,15 +13,16 @@ import org.retarget.skeleton.Motion;
  * @param plainDecimals  the most decimal places of the values written without an exponent: the
  *                       file's usual precision, which a value such as {@code 1.5e-20} does not raise
  * @param exponentValues the values written with an exponent, with their texts
+ * @param addedPositions the values of the position channels read as added to the OFFSET, as written
  */
 public record BvhFile(Motion motion, int valueDecimals, List<String> warnings, int plainDecimals,
-        ExponentValues exponentValues) {
+        ExponentValues exponentValues, AddedPositions addedPositions) {
     public BvhFile {
         warnings = List.copyOf(warnings);
     }
 
-    /** A file without values written with an exponent. */
+    /** A file without values written with an exponent or position channels read as added. */
     public BvhFile(Motion motion, int valueDecimals, List<String> warnings) {
-        this(motion, valueDecimals, warnings, valueDecimals, ExponentValues.NONE);
+        this(motion, valueDecimals, warnings, valueDecimals, ExponentValues.NONE, AddedPositions.NONE);
     }
 }

@@ -137,6 +137,8 @@ public final class BvhReader {
         private final Skeleton.Builder builder = Skeleton.builder();
         /** First line of each joint name, to report names used twice. */
         private final Map<String, List<Integer>> nameLines = new LinkedHashMap<>();
+        /** The file's values of the position channels {@link #reading} adds to the OFFSET. */
+        private AddedPositions addedPositions = AddedPositions.NONE;
         /** The line of each joint's name, by vertex. */
         private final Map<Integer, Integer> jointLines = new LinkedHashMap<>();
 
@@ -806,16 +808,18 @@ public final class BvhReader {
             double[] exact = values.length == rows * columns ? values : Arrays.copyOf(values, rows * columns);
             Motion motion = Motion.ofOwned(addOffsets(skeleton, exact, rows), frameTime, rows, exact);
             return new BvhFile(motion, Math.min(decimals, BvhWriter.MAX_DECIMALS), warnings,
-                    Math.min(plainDecimals, BvhWriter.MAX_DECIMALS), exponents.build());
+                    Math.min(plainDecimals, BvhWriter.MAX_DECIMALS), exponents.build(), addedPositions);
         }
 
         /**
          * {@link #reading}'s skeleton: the joints it reads as {@link PositionReading#ADD} marked, their
-         * OFFSET components added to {@code values} (the file's) so that these hold translations, and
-         * under {@link PositionReading#AUTO} a warning naming how many.
+         * values kept in {@link #addedPositions} and their OFFSET components added to {@code values}
+         * (the file's) so that these hold translations, and under {@link PositionReading#AUTO} a
+         * warning naming how many.
          */
         private Skeleton addOffsets(Skeleton skeleton, double[] values, int rows) {
             boolean[] added = reading.addedJoints(skeleton, values, rows);
+            addedPositions = AddedPositions.of(skeleton, added, values, rows);
             int count = 0;
             int first = -1;
             double largest = 0;

@@ -200,16 +200,10 @@ public final class BvhWriter {
     private void writeRows(Motion motion, Chunks out) throws IOException {
         Skeleton s = motion.skeleton();
         int columns = s.channelCount();
-        boolean[] rotation = new boolean[columns];
-        for (int v = 0; v < s.vertexCount(); v++) {
-            for (int k = 0; k < s.channelCount(v); k++) {
-                rotation[s.channelStart(v) + k] = s.channel(v, k).isRotation();
-            }
-        }
-        ExponentValues kept = source != null && source.motion().frameCount() == motion.frameCount()
-                && source.motion().skeleton().sameTopology(s) ? source.exponentValues() : ExponentValues.NONE;
-        PositionForms forms = new PositionForms(motion, kept);
-        double[] subtracted = forms.subtracted;
+        boolean sameSource = source != null && source.motion().frameCount() == motion.frameCount()
+                && source.motion().skeleton().sameTopology(s);
+        Values values = new Values(motion, sameSource);
+        ExponentValues kept = values.kept;
         double[] row = new double[columns];
         byte[] buf = new byte[CHUNK];
         int len = 0;
@@ -228,11 +222,8 @@ public final class BvhWriter {
                 while (next < kept.count() && kept.position(next) < position) {
                     next++;
                 }
-                if (next < kept.count() && kept.position(next) == position && forms.keepsText(c, row[c], t)) {
-                    len = kept.putText(next, buf, len);
-                } else {
-                    len = putValue(buf, len, forms.any ? row[c] - subtracted[c] : row[c], rotation[c], decimals);
-                }
+                len = values.put(buf, len, t, c, row[c], next < kept.count() && kept.position(next) == position
+                        ? next : -1);
             }
             if (len > buf.length - SLACK) {
                 out.accept(buf, len);
@@ -244,35 +235,40 @@ public final class BvhWriter {
     }
 
     /**
-     * How the position channels below the roots of one motion are written: per column the OFFSET
-     * component its values are written less (0 but on the columns written added to the OFFSET), and
-     * whether the source's text of an unchanged value may be kept there (where the source wrote that
-     * column in the same form, less the same OFFSET component).
+     * How one motion's values are written: per column the OFFSET component its values are written
+     * less (0 but on the position columns written added to the OFFSET, class comment), and, from the
+     * source kept ({@link #keeping}), the text of each unchanged value written with an exponent and
+     * the file's own value of each unchanged one read as added (where the source wrote that column
+     * in the same form, less the same OFFSET component).
      */
-    private final class PositionForms {
-        final double[] subtracted;
-        /** Whether any column is written less an OFFSET component. */
-        boolean any;
-        /** Per column, what the source's text of it was written less; null without a source kept. */
+    private final class Values {
+        final ExponentValues kept;
+        private final AddedPositions read;
+        private final boolean[] rotation;
+        private final double[] subtracted;
+        /** Per column, what the source's values of it were written less; null without a source kept. */
         private final double[] sourceSubtracted;
         private final Motion motion;
-        private final ExponentValues kept;
         private final BvhNumbers numbers = new BvhNumbers();
         private final byte[] scratch = new byte[SLACK];
 
-        PositionForms(Motion motion, ExponentValues kept) {
+        Values(Motion motion, boolean sameSource) {
             this.motion = motion;
-            this.kept = kept;
             Skeleton s = motion.skeleton();
-            subtracted = new double[s.channelCount()];
-            if (kept.count() > 0) {
-                Skeleton from = source.motion().skeleton();
-                sourceSubtracted = new double[s.channelCount()];
-                for (int v = 0; v < from.vertexCount(); v++) {
+            int columns = s.channelCount();
+            kept = sameSource ? source.exponentValues() : ExponentValues.NONE;
+            read = sameSource ? source.addedPositions() : AddedPositions.NONE;
+            rotation = new boolean[columns];
+            subtracted = new double[columns];
+            sourceSubtracted = sameSource ? new double[columns] : null;
+            for (int v = 0; v < s.vertexCount(); v++) {
+                for (int k = 0; k < s.channelCount(v); k++) {
+                    rotation[s.channelStart(v) + k] = s.channel(v, k).isRotation();
+                }
+                if (sameSource) {
+                    Skeleton from = source.motion().skeleton();
                     setSubtracted(from, v, from.positionsAddedToOffset(v), sourceSubtracted);
                 }
-            } else {
-                sourceSubtracted = null;
             }
             int frames = motion.frameCount();
             int movedOff = 0;
@@ -296,7 +292,6 @@ public final class BvhWriter {
                     nearZero++;
                     firstNearZero = firstNearZero < 0 ? v : firstNearZero;
                 }
-                any |= added;
             }
             if (movedOff > 0) {
                 warnings.accept(String.format(Locale.ROOT, "%s whose position channels were read as added to the"
@@ -325,22 +320,31 @@ public final class BvhWriter {
             }
         }
 
+        /**
+         * Puts the value of frame {@code t}, column {@code c}, {@code x} in the model, at
+         * {@code buf[at]}; {@code k} the index of the source's exponent text there, or −1. Returns the
+         * new end.
+         */
+        int put(byte[] buf, int at, int t, int c, double x, int k) {
+            if (k >= 0 && unchanged(t, c, x)) {
+                return kept.putText(k, buf, at);
+            }
+            if (read.has(c) && unchanged(t, c, x)) {
+                return putValue(buf, at, read.value(t, c), false, decimals);
+            }
+            return putValue(buf, at, x - subtracted[c], rotation[c], decimals);
+        }
+
         /** The value the reader reads back at frame {@code t}, position column {@code c}, as now written. */
         private double readBack(int t, int c) {
-            double x = motion.value(t, c);
-            int k = kept.indexOf(t * motion.skeleton().channelCount() + c);
-            int end = k >= 0 && keepsText(c, x, t) ? kept.putText(k, scratch, 0)
-                    : putValue(scratch, 0, x - subtracted[c], false, decimals);
+            int end = put(scratch, 0, t, c, motion.value(t, c), kept.indexOf(t * motion.skeleton().channelCount() + c));
             return numbers.parse(scratch, 0, end);
         }
 
-        /**
-         * Whether the source's text at frame {@code t}, column {@code c} (there is one) is written for
-         * {@code value}: the value unchanged, written in the source's form.
-         */
-        boolean keepsText(int c, double value, int t) {
+        /** Whether {@code x} is the source's value at frame {@code t}, column {@code c}, written in the source's form. */
+        private boolean unchanged(int t, int c, double x) {
             return Double.doubleToRawLongBits(subtracted[c]) == Double.doubleToRawLongBits(sourceSubtracted[c])
-                    && Double.doubleToRawLongBits(value) == Double.doubleToRawLongBits(source.motion().value(t, c));
+                    && Double.doubleToRawLongBits(x) == Double.doubleToRawLongBits(source.motion().value(t, c));
         }
     }
 

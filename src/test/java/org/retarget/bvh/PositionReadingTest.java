@@ -92,6 +92,49 @@ class PositionReadingTest {
         }
     }
 
+    /** A two-joint file: Hips (6 channels) and Spine with {@code spineChannels}, OFFSET {@code offset}, one row. */
+    private static String twoJoints(String offset, String row) {
+        return "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 1 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation"
+                + " Yrotation\n\tJOINT Spine\n\t{\n\t\tOFFSET " + offset + "\n\t\tCHANNELS 6 Xposition Yposition"
+                + " Zposition Zrotation Xrotation Yrotation\n\t\tEnd Site\n\t\t{\n\t\t\tOFFSET 0 5 0\n\t\t}\n\t}\n}\n"
+                + "MOTION\nFrames: 1\nFrame Time: 0.04\n" + row + "\n";
+    }
+
+    /**
+     * The file's own values of the channels read as added come back where translation and OFFSET are
+     * unchanged, as the same doubles: {@code (o + p) − o} is not {@code p} for full-precision values
+     * ({@code 1.2345678901234567 + 0.00012345678901234567} came back {@code …4947}; under {@code add},
+     * {@code 3.3333333333333333} as {@code 3.333333333333333}), and {@code o + (−0)} is {@code o}.
+     */
+    @Test
+    void unchangedAddedValuesComeBackAsTheFilesDoubles() throws IOException {
+        String[][] cases = {
+            {"auto", "0.1 1.2345678901234567 0.3", "0 1 0 0 0 0 0.00012345678901234567 0.00000123456789012345 0 0 0 0"},
+            {"add", "0.1 1.2345678901234567 0.3", "0 1 0 0 0 0 0.7777777777777777 3.3333333333333333 0.123456789012345678 0 0 0"},
+            {"auto", "0 10 0", "0 1 0 0 0 0 -0 0.00001 -0.000000 0 0 0"},
+        };
+        for (String[] c : cases) {
+            PositionReading reading = PositionReading.valueOf(c[0].toUpperCase(java.util.Locale.ROOT));
+            BvhFile file = BvhReader.parse("two.bvh", twoJoints(c[1], c[2]).getBytes(StandardCharsets.UTF_8), reading);
+            int spine = file.motion().skeleton().indexOf("Spine");
+            assertTrue(file.motion().skeleton().positionsAddedToOffset(spine), c[2]);
+            ByteArrayOutputStream out = new ByteArrayOutputStream();
+            BvhWriter.withDecimals(Math.max(BvhWriter.DEFAULT_DECIMALS, file.plainDecimals())).keeping(file)
+                    .readBackBy(reading).write(file.motion(), out);
+            String rows = out.toString(StandardCharsets.UTF_8);
+            rows = rows.substring(rows.indexOf("Frame Time"));
+            BvhFile back = BvhReader.parse("back.bvh", out.toByteArray(), reading);
+            String[] read = c[2].split(" ");
+            String[] written = rows.substring(rows.indexOf('\n') + 1).trim().split(" ");
+            for (int k = 6; k < 9; k++) {
+                assertEquals(Double.doubleToRawLongBits(Double.parseDouble(read[k])),
+                        Double.doubleToRawLongBits(Double.parseDouble(written[k])), c[2] + ": " + rows);
+                assertEquals(Double.doubleToRawLongBits(file.motion().value(0, k)),
+                        Double.doubleToRawLongBits(back.motion().value(0, k)), c[2]);
+            }
+        }
+    }
+
     /**
      * MakeHuman's T-pose, one frame whose 143 six-channel joints below the root carry position channels
      * of at most 1.9e-4 of their OFFSET: replaced, the figure collapses to a few units around the root;

@@ -29,10 +29,8 @@ public enum PositionReading {
     AUTO;
 
     /**
-     * The largest {@code |p_f| / |o|} that {@link #AUTO} reads as added: the shared files' ratios
-     * are at most 1.9e-4 (MakeHuman's rounding of a rest translation) or at least 0.995 (files that
-     * repeat the OFFSET in the channels, or move the joint), and 0.01 lies between them by a factor
-     * of 50 or more on either side.
+     * The largest {@code |p_f| / |o|} that {@link #AUTO} reads as added (how it was chosen over the
+     * shared files: docs/conventions.md).
      */
     public static final double NEAR_ZERO = 0.01;
 

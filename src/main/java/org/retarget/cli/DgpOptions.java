@@ -317,6 +317,10 @@ public final class DgpOptions {
         return e.name().toLowerCase(Locale.ROOT).replace('_', '-');
     }
 
+    /**
+     * The constant of {@code type} whose {@link #cliName} is {@code value}, case-insensitively, for
+     * the options' converters; else a conversion error {@code expected EXPECTED, was 'VALUE'}.
+     */
     static <E extends Enum<E>> E parse(Class<E> type, String value, String expected) {
         for (E e : type.getEnumConstants()) {
             if (cliName(e).equalsIgnoreCase(value)) {

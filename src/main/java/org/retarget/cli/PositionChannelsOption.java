@@ -15,12 +15,7 @@ final class PositionChannelsOption {
     static final class Converter implements CommandLine.ITypeConverter<PositionReading> {
         @Override
         public PositionReading convert(String value) {
-            for (PositionReading r : PositionReading.values()) {
-                if (r.toString().equalsIgnoreCase(value)) {
-                    return r;
-                }
-            }
-            throw new CommandLine.TypeConversionException("expected auto, replace or add, was '" + value + "'");
+            return DgpOptions.parse(PositionReading.class, value, "auto, replace or add");
         }
     }
 }

@@ -574,12 +574,7 @@ public final class RetargetCommand implements Callable<Integer> {
     static final class MethodConverter implements CommandLine.ITypeConverter<Method> {
         @Override
         public Method convert(String value) {
-            for (Method m : Method.values()) {
-                if (m.toString().equalsIgnoreCase(value)) {
-                    return m;
-                }
-            }
-            throw new CommandLine.TypeConversionException("expected transfer or dgp, was '" + value + "'");
+            return DgpOptions.parse(Method.class, value, "transfer or dgp");
         }
     }
 
@@ -587,12 +582,7 @@ public final class RetargetCommand implements Callable<Integer> {
     static final class RootTranslationConverter implements CommandLine.ITypeConverter<RootTranslation> {
         @Override
         public RootTranslation convert(String value) {
-            for (RootTranslation r : RootTranslation.values()) {
-                if (r.name().equalsIgnoreCase(value)) {
-                    return r;
-                }
-            }
-            throw new CommandLine.TypeConversionException("expected copy or scale, was '" + value + "'");
+            return DgpOptions.parse(RootTranslation.class, value, "copy or scale");
         }
     }
 

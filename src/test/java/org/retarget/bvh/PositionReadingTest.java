@@ -156,8 +156,10 @@ class PositionReadingTest {
         // the frame's arms are turned a little from the rest pose's: 16.92 across
         assertEquals(height, extent(auto.motion()), 0.05 * height, "the T-pose spans about its rest pose's height");
         assertTrue(extent(replaced.motion()) < 0.3 * height, "replaced: collapsed, extent " + extent(replaced.motion()));
-        assertEquals(1, auto.warnings().size(), auto.warnings().toString());
-        assertTrue(auto.warnings().get(0).contains("143 joints below the root"), auto.warnings().get(0));
+        // docs/bad-input.md's row, exactly
+        assertEquals(List.of(path + ":10: 143 joints below the root (upperleg01.R first) have position channels near"
+                + " 0 in every frame (at most 0.00019 of the OFFSET) and a non-zero OFFSET; read as added to the"
+                + " OFFSET, as MakeHuman writes them (replacing it would collapse those bones)"), auto.warnings());
     }
 
     private static double distance(double[] a, double[] b) {

@@ -282,13 +282,13 @@ public final class BvhWriter {
                 boolean added = s.positionsAddedToOffset(v);
                 setSubtracted(s, v, added, subtracted);
                 boolean checked = reading == PositionReading.AUTO && frames > 0;
-                if (checked && added && !PositionReading.readsAsAdded(s, v, frames, this::readBack)) {
+                if (checked && added && !readsBackAsAdded(s, v, frames)) {
                     added = false;
                     setSubtracted(s, v, false, subtracted);
                     movedOff++;
                     firstMovedOff = firstMovedOff < 0 ? v : firstMovedOff;
                 }
-                if (checked && !added && PositionReading.readsAsAdded(s, v, frames, this::readBack)) {
+                if (checked && !added && readsBackAsAdded(s, v, frames)) {
                     nearZero++;
                     firstNearZero = firstNearZero < 0 ? v : firstNearZero;
                 }
@@ -333,6 +333,34 @@ public final class BvhWriter {
                 return putValue(buf, at, read.value(t, c), false, decimals);
             }
             return putValue(buf, at, x - subtracted[c], rotation[c], decimals);
+        }
+
+        /**
+         * Whether {@link PositionReading#AUTO} reads {@code v}'s position channels, as now written,
+         * as added: decided on the values before rounding unless the rounding to {@link #decimals}
+         * places (at most half a unit of the last place per value) could move their ratio across
+         * {@link PositionReading#NEAR_ZERO}, and there on the values the written texts read back as.
+         */
+        private boolean readsBackAsAdded(Skeleton s, int v, int frames) {
+            double unrounded = PositionReading.largestRatio(s, v, frames, this::unrounded);
+            double offset = 0;
+            for (Channel ch : s.channels(v)) {
+                if (!ch.isRotation()) {
+                    offset = Math.hypot(offset, s.offset(v, ch.axis()));
+                }
+            }
+            // sqrt(3) half units of the last place, and some slack for the ratio's own rounding
+            double reach = 0.9 * Math.pow(10, -decimals) / offset + 1e-9 * PositionReading.NEAR_ZERO;
+            if (Double.isNaN(reach) || Math.abs(unrounded - PositionReading.NEAR_ZERO) <= reach) {
+                return PositionReading.readsAsAdded(s, v, frames, this::readBack);
+            }
+            return unrounded <= PositionReading.NEAR_ZERO;
+        }
+
+        /** The value written at frame {@code t}, position column {@code c}, before it is rounded. */
+        private double unrounded(int t, int c) {
+            double x = motion.value(t, c);
+            return read.has(c) && unchanged(t, c, x) ? read.value(t, c) : x - subtracted[c];
         }
 
         /** The value the reader reads back at frame {@code t}, position column {@code c}, as now written. */

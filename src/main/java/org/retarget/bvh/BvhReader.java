@@ -845,9 +845,9 @@ public final class BvhReader {
                 return skeleton;
             }
             if (reading == PositionReading.AUTO) {
-                warn(jointLines.get(first), String.format(Locale.ROOT, "%d %s below the root (%s first) %s position"
+                warn(jointLines.get(first), String.format(Locale.ROOT, "%d %s below the root (%s%s) %s position"
                         + " channels near 0 in every frame (at most %.2g of the OFFSET) and a non-zero OFFSET; %s",
-                        count, count == 1 ? "joint" : "joints", skeleton.name(first), count == 1 ? "has" : "have",
+                        count, count == 1 ? "joint" : "joints", skeleton.name(first), count == 1 ? "" : " first", count == 1 ? "has" : "have",
                         largest, PositionReading.ADDED));
             }
             return skeleton.withPositionsAddedToOffset(added);

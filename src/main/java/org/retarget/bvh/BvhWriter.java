@@ -41,7 +41,8 @@ import org.retarget.skeleton.Skeleton;
  * the motion written. It is told too of a joint whose translation, written so, is itself near 0
  * against its OFFSET, which {@code AUTO} would read as added (only {@link PositionReading#REPLACE}
  * reads it back as written). Written for an explicit reading ({@link #readBackBy}), the channels are
- * written as marked, as that reading reads them back.
+ * written as marked, as that reading reads them back; {@link #warningsTo} is told of the joints that
+ * {@code AUTO} would read otherwise.
  */
 public final class BvhWriter {
     /**
@@ -54,6 +55,11 @@ public final class BvhWriter {
      * {@link PositionReading#AUTO} reads them back as added.
      */
     public static final String READ_BACK_ADDED = "the default reading adds them to the OFFSET";
+    /**
+     * How the warning about joints written for an explicit reading ({@link #readBackBy}) that
+     * {@link PositionReading#AUTO} reads otherwise ends.
+     */
+    public static final String READ_OTHERWISE_BY_DEFAULT = "the default reading reads them otherwise";
     /** Decimal places used when nothing better is known (CMU files carry 4 to 6). */
     public static final int DEFAULT_DECIMALS = 6;
 
@@ -275,6 +281,8 @@ public final class BvhWriter {
             int firstMovedOff = -1;
             int nearZero = 0;
             int firstNearZero = -1;
+            int otherwise = 0;
+            int firstOtherwise = -1;
             for (int v = 0; v < s.vertexCount(); v++) {
                 if (s.parent(v) < 0 || !PositionReading.hasPosition(s, v)) {
                     continue;
@@ -292,22 +300,39 @@ public final class BvhWriter {
                     nearZero++;
                     firstNearZero = firstNearZero < 0 ? v : firstNearZero;
                 }
+                if (reading != PositionReading.AUTO && frames > 0 && added != readsBackAsAdded(s, v, frames)) {
+                    otherwise++;
+                    firstOtherwise = firstOtherwise < 0 ? v : firstOtherwise;
+                }
             }
             if (movedOff > 0) {
                 warnings.accept(String.format(Locale.ROOT, "%s whose position channels were read as added to the"
-                        + " OFFSET (%s first) %s them written as the translation, replacing the OFFSET, as the"
-                        + " output moves %s off the OFFSET", joints(movedOff), s.name(firstMovedOff),
-                        movedOff == 1 ? "has" : "have", movedOff == 1 ? "it" : "them"));
+                        + " OFFSET (%s) %s them written as the translation, replacing the OFFSET, as the output"
+                        + " moves %s off the OFFSET: read back by default as written, but readers that add the"
+                        + " channels to the OFFSET (MakeHuman, three.js) place %s elsewhere", joints(movedOff),
+                        named(s, firstMovedOff, movedOff), movedOff == 1 ? "has" : "have",
+                        movedOff == 1 ? "it" : "them", movedOff == 1 ? "it" : "them"));
             }
             if (nearZero > 0) {
-                warnings.accept(String.format(Locale.ROOT, "%s (%s first) %s position channels near 0 in every"
+                warnings.accept(String.format(Locale.ROOT, "%s (%s) %s position channels near 0 in every"
                         + " frame against a non-zero OFFSET, written as the translation; %s", joints(nearZero),
-                        s.name(firstNearZero), nearZero == 1 ? "has" : "have", READ_BACK_ADDED));
+                        named(s, firstNearZero, nearZero), nearZero == 1 ? "has" : "have", READ_BACK_ADDED));
+            }
+            if (otherwise > 0) {
+                warnings.accept(String.format(Locale.ROOT, "%s (%s) %s position channels written for the %s"
+                        + " reading, as read; %s", joints(otherwise), named(s, firstOtherwise, otherwise),
+                        otherwise == 1 ? "has" : "have", reading.name().toLowerCase(Locale.ROOT),
+                        READ_OTHERWISE_BY_DEFAULT));
             }
         }
 
         private static String joints(int count) {
             return count + (count == 1 ? " joint" : " joints") + " below the root";
+        }
+
+        /** {@code first}'s name, with "first" where it is one of {@code count} joints. */
+        private static String named(Skeleton s, int first, int count) {
+            return s.name(first) + (count == 1 ? "" : " first");
         }
 
         /** Sets {@code into} at {@code v}'s position columns to its OFFSET's components ({@code added}) or 0. */

@@ -5,6 +5,7 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Locale;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhWriter;
 import org.retarget.bvh.PositionReading;
@@ -55,7 +56,9 @@ final class Outputs {
                     synchronized (err) {
                         err.println("retarget: warning: " + target + ": " + w
                                 + (w.endsWith(BvhWriter.READ_BACK_ADDED) ? "; --position-channels replace reads them as"
-                                + " written" : ""));
+                                + " written" : "")
+                                + (w.endsWith(BvhWriter.READ_OTHERWISE_BY_DEFAULT) ? ": read it back with"
+                                + " --position-channels " + reading.name().toLowerCase(Locale.ROOT) : ""));
                         err.flush();
                     }
                 });

@@ -47,7 +47,7 @@ class PositionReadingTest {
         assertEquals(16, position(file.motion(), 0, "Head")[1], 1e-12);
         assertEquals(15, distance(position(file.motion(), 1, "Hips"), position(file.motion(), 1, "Head")), 1e-4,
                 "frame 2: the spine 10 + about 4e-5 long, turned with the root");
-        assertEquals(List.of(FIXTURE + ":6: 1 joint below the root (Spine first) has position channels near 0 in"
+        assertEquals(List.of(FIXTURE + ":6: 1 joint below the root (Spine) has position channels near 0 in"
                 + " every frame (at most 4.5e-06 of the OFFSET) and a non-zero OFFSET; read as added to the OFFSET, as"
                 + " MakeHuman writes them (replacing it would collapse those bones)"), file.warnings());
     }

@@ -43,7 +43,7 @@ class PositionChannelsCommandTest {
         Path in = fixture();
         CommandRun auto = CommandRun.of("inspect", in.toString());
         assertEquals(0, auto.exitCode(), auto.err());
-        assertTrue(auto.err().startsWith("retarget: warning: " + in + ":6: 1 joint below the root (Spine first)"),
+        assertTrue(auto.err().startsWith("retarget: warning: " + in + ":6: 1 joint below the root (Spine)"),
                 auto.err());
         assertTrue(auto.err().endsWith("(replacing it would collapse those bones); --position-channels replace reads"
                 + " them so\n"), auto.err());
@@ -79,8 +79,12 @@ class PositionChannelsCommandTest {
             CommandRun run = CommandRun.of(in.toString(), "-o", out.toString(), "--method", "transfer", "--scale",
                     "Hips=2", "--position-channels", reading, "-q");
             assertEquals(0, run.exitCode(), run.err());
-            assertEquals(reading.equals("auto"), run.err().contains("1 joint below the root (Spine first)"),
-                    "-q keeps warnings about the input: " + run.err());
+            assertEquals(reading.equals("auto"), run.err().contains("1 joint below the root (Spine) has position"
+                    + " channels near 0"), "-q keeps warnings about the input: " + run.err());
+            // the replace reading's file: the default reading would add the Spine's near-0 channels
+            assertEquals(reading.equals("replace"), run.err().contains("retarget: warning: " + out + ": 1 joint below"
+                    + " the root (Spine) has position channels written for the replace reading, as read; the default"
+                    + " reading reads them otherwise: read it back with --position-channels replace\n"), run.err());
             String text = Files.readString(out);
             assertTrue(text.contains("\n\t\tOFFSET 0 20 0\n"), text);
             assertTrue(text.endsWith("\n0 1 0 0 0 0 0 0 0 0 0 0 0 0 0 3 0 0 0 0 0\n"
@@ -166,8 +170,10 @@ class PositionChannelsCommandTest {
                 "transfer", "-o", scaled.toString(), "-q");
         assertEquals(0, run.exitCode(), run.err());
         assertTrue(run.err().contains("retarget: warning: " + scaled + ": 1 joint below the root whose position"
-                + " channels were read as added to the OFFSET (Hips first) has them written as the translation,"
-                + " replacing the OFFSET, as the output moves it off the OFFSET\n"), run.err());
+                + " channels were read as added to the OFFSET (Hips) has them written as the translation,"
+                + " replacing the OFFSET, as the output moves it off the OFFSET: read back by default as written,"
+                + " but readers that add the channels to the OFFSET (MakeHuman, three.js) place it elsewhere\n"),
+                run.err());
         Motion stillSource = BvhReader.read(still).motion();
         Morphology legs = Morphology.identity(stillSource.skeleton()).scaled(List.of(MorphologySpec.parse("legs=0.8")));
         assertSamePose(AngleTransfer.of(RootTranslation.SCALE, 1).transfer(stillSource, legs),
@@ -213,7 +219,7 @@ class PositionChannelsCommandTest {
         for (String[] command : commands) {
             CommandRun auto = CommandRun.of(command);
             assertEquals(0, auto.exitCode(), auto.err());
-            assertTrue(auto.err().contains("(Spine first)") && auto.err().contains(hint), command[0] + ": " + auto.err());
+            assertTrue(auto.err().contains("(Spine)") && auto.err().contains(hint), command[0] + ": " + auto.err());
             String[] replacing = java.util.Arrays.copyOf(command, command.length + 2);
             replacing[command.length] = "--position-channels";
             replacing[command.length + 1] = "replace";

@@ -123,8 +123,9 @@ class AddedPositionsOutputTest {
         List<String> scaled = assertReadsBackAsWritten(AngleTransfer.of(RootTranslation.SCALE, 1)
                 .transfer(m, legs), file, "legs=0.8, root scaled");
         assertEquals(List.of("1 joint below the root whose position channels were read as added to the OFFSET"
-                + " (Hips first) has them written as the translation, replacing the OFFSET, as the output moves it"
-                + " off the OFFSET"), scaled);
+                + " (Hips) has them written as the translation, replacing the OFFSET, as the output moves it"
+                + " off the OFFSET: read back by default as written, but readers that add the channels to the"
+                + " OFFSET (MakeHuman, three.js) place it elsewhere"), scaled);
         assertEquals(List.of(), assertReadsBackAsWritten(AngleTransfer.of(RootTranslation.COPY, 1)
                 .transfer(m, legs), file, "legs=0.8, root copied"));
         Motion dgp = DistanceRetargeting.of(DgpSettings.defaults(), AngleTransfer.of(RootTranslation.SCALE, 1))

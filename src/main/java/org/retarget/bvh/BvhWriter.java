@@ -367,13 +367,17 @@ public final class BvhWriter {
          * {@link PositionReading#NEAR_ZERO}, and there on the values the written texts read back as.
          */
         private boolean readsBackAsAdded(Skeleton s, int v, int frames) {
-            double unrounded = PositionReading.largestRatio(s, v, frames, this::unrounded);
             double offset = 0;
             for (Channel ch : s.channels(v)) {
                 if (!ch.isRotation()) {
                     offset = Math.hypot(offset, s.offset(v, ch.axis()));
                 }
             }
+            if (!(offset > 0)) {
+                // an OFFSET of 0 there: never read as added
+                return false;
+            }
+            double unrounded = PositionReading.largestRatio(s, v, frames, this::unrounded);
             // sqrt(3) half units of the last place, and some slack for the ratio's own rounding
             double reach = 0.9 * Math.pow(10, -decimals) / offset + 1e-9 * PositionReading.NEAR_ZERO;
             if (Double.isNaN(reach) || Math.abs(unrounded - PositionReading.NEAR_ZERO) <= reach) {

@@ -321,7 +321,7 @@ public final class BvhWriter {
             if (otherwise > 0) {
                 warnings.accept(String.format(Locale.ROOT, "%s (%s) %s position channels written for the %s"
                         + " reading, as read; %s", joints(otherwise), named(s, firstOtherwise, otherwise),
-                        otherwise == 1 ? "has" : "have", reading.name().toLowerCase(Locale.ROOT),
+                        otherwise == 1 ? "has" : "have", reading,
                         READ_OTHERWISE_BY_DEFAULT));
             }
         }
@@ -367,12 +367,7 @@ public final class BvhWriter {
          * {@link PositionReading#NEAR_ZERO}, and there on the values the written texts read back as.
          */
         private boolean readsBackAsAdded(Skeleton s, int v, int frames) {
-            double offset = 0;
-            for (Channel ch : s.channels(v)) {
-                if (!ch.isRotation()) {
-                    offset = Math.hypot(offset, s.offset(v, ch.axis()));
-                }
-            }
+            double offset = Math.sqrt(PositionReading.offsetSquared(s, v));
             if (!(offset > 0)) {
                 // an OFFSET of 0 there: never read as added
                 return false;

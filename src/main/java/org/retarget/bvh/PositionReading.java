@@ -76,6 +76,17 @@ public enum PositionReading {
         return largestRatio(s, v, frames, values) <= NEAR_ZERO;
     }
 
+    /** |o|² of vertex {@code v}'s OFFSET components that its position channels name. */
+    static double offsetSquared(Skeleton s, int v) {
+        double squared = 0;
+        for (Channel c : s.channels(v)) {
+            if (!c.isRotation()) {
+                squared += s.offset(v, c.axis()) * s.offset(v, c.axis());
+            }
+        }
+        return squared;
+    }
+
     static boolean hasPosition(Skeleton s, int v) {
         for (Channel c : s.channels(v)) {
             if (!c.isRotation()) {
@@ -90,12 +101,7 @@ public enum PositionReading {
      * {@code values}; infinite where {@code o = 0} or there is no frame.
      */
     static double largestRatio(Skeleton s, int v, int frames, FrameValues values) {
-        double offsetSquared = 0;
-        for (Channel c : s.channels(v)) {
-            if (!c.isRotation()) {
-                offsetSquared += s.offset(v, c.axis()) * s.offset(v, c.axis());
-            }
-        }
+        double offsetSquared = offsetSquared(s, v);
         if (!(offsetSquared > 0) || frames == 0) {
             return Double.POSITIVE_INFINITY;
         }

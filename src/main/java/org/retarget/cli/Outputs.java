@@ -5,7 +5,6 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Locale;
 import org.retarget.bvh.BvhFile;
 import org.retarget.bvh.BvhWriter;
 import org.retarget.bvh.PositionReading;
@@ -58,7 +57,7 @@ final class Outputs {
                                 + (w.endsWith(BvhWriter.READ_BACK_ADDED) ? "; --position-channels replace reads them as"
                                 + " written" : "")
                                 + (w.endsWith(BvhWriter.READ_OTHERWISE_BY_DEFAULT) ? ": read it back with"
-                                + " --position-channels " + reading.name().toLowerCase(Locale.ROOT) : ""));
+                                + " --position-channels " + reading : ""));
                         err.flush();
                     }
                 });

@@ -634,7 +634,7 @@ public final class DeviationSmoothing {
         step[2] = s * ry;
         step[3] = s * rz;
         if (onParentSide) {
-            multiplyBy(step, transfer, at, result);
+            multiply(step, 0, transfer, at, result);
         } else {
             multiply(transfer, at, step, result);
         }
@@ -720,18 +720,6 @@ public final class DeviationSmoothing {
         q[3] = z;
     }
 
-    /** out = a · b[from..from+3], Hamilton product (w, x, y, z). */
-    private static void multiplyBy(double[] a, double[] b, int from, double[] out) {
-        double bw = b[from];
-        double bx = b[from + 1];
-        double by = b[from + 2];
-        double bz = b[from + 3];
-        out[0] = a[0] * bw - a[1] * bx - a[2] * by - a[3] * bz;
-        out[1] = a[0] * bx + a[1] * bw + a[2] * bz - a[3] * by;
-        out[2] = a[0] * by - a[1] * bz + a[2] * bw + a[3] * bx;
-        out[3] = a[0] * bz + a[1] * by - a[2] * bx + a[3] * bw;
-    }
-
     /** out[k…k+2] = the vector v[k…k+2] turned by the unit quaternion q[at…] (w, u): v + 2w (u × v) + 2u × (u × v). */
     private static void rotate(double[] q, int at, double[] v, int k, double[] out) {
         double w = q[at];
@@ -752,14 +740,23 @@ public final class DeviationSmoothing {
 
     /** out = a[from..from+3] · b, Hamilton product (w, x, y, z). */
     static void multiply(double[] a, int from, double[] b, double[] out) {
-        double aw = a[from];
-        double ax = a[from + 1];
-        double ay = a[from + 2];
-        double az = a[from + 3];
-        out[0] = aw * b[0] - ax * b[1] - ay * b[2] - az * b[3];
-        out[1] = aw * b[1] + ax * b[0] + ay * b[3] - az * b[2];
-        out[2] = aw * b[2] - ax * b[3] + ay * b[0] + az * b[1];
-        out[3] = aw * b[3] + ax * b[2] - ay * b[1] + az * b[0];
+        multiply(a, from, b, 0, out);
+    }
+
+    /** out = a[aFrom..aFrom+3] · b[bFrom..bFrom+3], Hamilton product (w, x, y, z). */
+    static void multiply(double[] a, int aFrom, double[] b, int bFrom, double[] out) {
+        double aw = a[aFrom];
+        double ax = a[aFrom + 1];
+        double ay = a[aFrom + 2];
+        double az = a[aFrom + 3];
+        double bw = b[bFrom];
+        double bx = b[bFrom + 1];
+        double by = b[bFrom + 2];
+        double bz = b[bFrom + 3];
+        out[0] = aw * bw - ax * bx - ay * by - az * bz;
+        out[1] = aw * bx + ax * bw + ay * bz - az * by;
+        out[2] = aw * by - ax * bz + ay * bw + az * bx;
+        out[3] = aw * bz + ax * by - ay * bx + az * bw;
     }
 
     /**
